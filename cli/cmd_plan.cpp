@@ -1,0 +1,170 @@
+// quadsteer plan: plan one scenario with the multi-modal planner (or the Ackermann-only baseline) and write
+// the result as JSON, CSV and an SVG figure that also shows the baseline.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "quadsteer/io/path_csv.hpp"
+#include "quadsteer/io/result_json.hpp"
+#include "quadsteer/io/svg.hpp"
+#include "quadsteer/planner.hpp"
+#include "quadsteer/world.hpp"
+
+namespace quadsteer::cli {
+
+namespace {
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  for (const char c : text + ",") {
+    if (c != ',') {
+      if (c != ' ') item += c;
+      continue;
+    }
+    out.push_back(item);
+    item.clear();
+  }
+  return out;
+}
+
+std::string issues_text(const InputError& e) {
+  std::string out;
+  for (const InputIssue& issue : e.issues()) out += (out.empty() ? "" : "; ") + issue.message;
+  return out;
+}
+
+/// Applies --modes, --heuristic and --mode-selection through the scenario reader's planner rules, so
+/// they are validated exactly like a scenario's "planner" keys. Problems are usage errors naming the option.
+void apply_overrides(Scenario& s, const Args& args, const std::string& label) {
+  struct Override {
+    const char* option;
+    const char* key;
+  };
+  for (const Override& o : {Override{"modes", "modes"}, Override{"heuristic", "heuristic"},
+                            Override{"mode-selection", "mode_selection"}}) {
+    const auto text = args.value(o.option);
+    if (!text) continue;
+    nlohmann::json overrides = nlohmann::json::object();
+    if (std::string(o.key) == "modes") {
+      overrides[o.key] = nlohmann::json::array();
+      if (!text->empty())
+        for (const std::string& m : split_list(*text)) overrides[o.key].push_back(m);
+    } else {
+      overrides[o.key] = *text;
+    }
+    std::vector<InputIssue> warnings;
+    try {
+      io::apply_planner_overrides(s.planner, overrides, label, warnings);
+    } catch (const InputError& e) {
+      throw UsageError("--" + std::string(o.option) + ": " + issues_text(e));
+    }
+  }
+  // The start and goal modes must still be enabled.
+  const std::vector<InputIssue> issues = io::scenario_consistency_issues(s, label);
+  if (issues.empty()) return;
+  if (args.value("modes")) {
+    std::string text;
+    for (const InputIssue& issue : issues) text += (text.empty() ? "" : "; ") + issue.path + " " + issue.message;
+    throw UsageError("--modes " + *args.value("modes") + ": " + text + " (" + label + ")");
+  }
+  throw InputError(issues);
+}
+
+}  // namespace
+
+/// The paper's baseline for scenario `s`: the same search with ackermann as its only mode. The start and
+/// a set goal mode are forced to ackermann (the baseline robot starts in ackermann whatever start.mode says).
+Scenario baseline_scenario(const Scenario& s) {
+  Scenario b = s;
+  b.planner.modes = {Mode::ackermann};
+  b.start_mode = Mode::ackermann;
+  if (b.goal_mode) b.goal_mode = Mode::ackermann;
+  return b;
+}
+
+PlanResult plan_scenario(const Scenario& s, bool trace) {
+  const World world(s.map, s.robot);
+  const HybridAStar planner(world, s.planner);
+  return planner.plan({s.start, s.start_mode, s.goal, s.goal_mode, trace});
+}
+
+std::string plan_summary(const Scenario& s, const PlanResult& r) {
+  char buf[256];
+  if (r.success) {
+    const PathMetrics& m = r.path.metrics;
+    std::snprintf(buf, sizeof buf, "success, length %.2f m, cost %.2f, %d switches, %d reversals, %d expansions, %.1f ms",
+                  m.length, m.cost, m.switches, m.reversals, r.expansions, r.time_ms);
+  } else {
+    std::snprintf(buf, sizeof buf, "no path (%s), %d expansions, %.1f ms", std::string(reason_name(r.reason)).c_str(),
+                  r.expansions, r.time_ms);
+  }
+  return s.name + ": " + buf;
+}
+
+namespace {
+
+void write_file(const std::string& option, const std::string& path, const std::string& content) {
+  std::ofstream file(path, std::ios::binary);
+  if (!file || !(file << content) || !(file.flush()))
+    throw UsageError("--" + option + ": cannot write '" + path + "'");
+}
+
+int run_plan(const Args& args) {
+  const std::string& file = args.positional.at(0);
+  const io::ScenarioLoad load = load_scenario_reporting_warnings(file);
+  if (args.flag("baseline") && args.value("modes"))
+    throw UsageError("--baseline plans with ackermann only; it cannot be combined with --modes");
+
+  Scenario multimodal = load.scenario;
+  apply_overrides(multimodal, args, file);
+  const Scenario baseline = baseline_scenario(multimodal);
+  const bool want_baseline = args.flag("baseline");
+  const Scenario& planned = want_baseline ? baseline : multimodal;
+
+  const PlanResult result = plan_scenario(planned, args.flag("trace"));
+  std::cout << plan_summary(planned, result) << "\n";
+  std::cout.flush();
+
+  if (const auto out = args.value("out"))
+    write_file("out", *out, io::plan_result_to_string(result, planned, want_baseline ? "baseline" : "multi-modal"));
+  if (const auto csv = args.value("csv")) write_file("csv", *csv, io::path_to_csv(result.path));
+  if (const auto svg = args.value("svg")) {
+    // The figure always compares the multi-modal path with the baseline.
+    const PlanResult mm = want_baseline ? plan_scenario(multimodal, false) : result;
+    const PlanResult base = want_baseline ? result : plan_scenario(baseline, false);
+    write_file("svg", *svg, io::plan_svg(multimodal, mm, &base));
+  }
+  return result.success ? kExitOk : kExitNoSolution;
+}
+
+}  // namespace
+
+Command plan_command() {
+  return {{"plan",
+           "quadsteer plan SCENARIO.json [--modes a,b,…] [--heuristic paper|admissible] "
+           "[--mode-selection all|heuristic] [--out result.json] [--svg fig.svg] [--csv path.csv] [--trace] "
+           "[--baseline]",
+           "Plan one scenario; print a summary, write the result as JSON, CSV or an SVG figure.\n"
+           "Plans with the multi-modal Hybrid A* (or --baseline: ackermann only) and prints one line: length,\n"
+           "cost, switches, reversals, expansions, time. Exit 0 with a path, 3 when none was found (--out is\n"
+           "still written, with success false and the reason), 2 on bad input.",
+           {{"modes", "LIST", "enabled modes, comma-separated (ackermann,lateral,parallel,spin); overrides planner.modes"},
+            {"heuristic", "KIND", "paper or admissible; overrides planner.heuristic"},
+            {"mode-selection", "HOW", "all or heuristic; overrides planner.mode_selection"},
+            {"out", "FILE", "write the result JSON (docs/result-format.md)"},
+            {"svg", "FILE", "draw the path and the Ackermann-only baseline (planned for the figure) as SVG"},
+            {"csv", "FILE", "write the waypoints as CSV"},
+            {"trace", "", "record the expanded nodes into the result JSON's \"trace\""},
+            {"baseline", "", "plan the Ackermann-only baseline (paper's Hybrid A*) instead of the multi-modal planner"}},
+           1,
+           1},
+          run_plan};
+}
+
+}  // namespace quadsteer::cli

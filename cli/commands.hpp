@@ -1,0 +1,33 @@
+// The subcommands of the `quadsteer` CLI. Exit codes, for every subcommand:
+// 0 success, 1 internal error, 2 bad input (message on stderr), 3 a valid problem without a solution.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "quadsteer/io/scenario_json.hpp"
+
+namespace quadsteer::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitNoSolution = 3;
+
+struct Command {
+  CommandSpec spec;
+  int (*run)(const Args&);
+};
+
+const std::vector<Command>& all_commands();
+
+Command check_command();
+Command curve_command();
+Command plan_command();
+Command bench_command();
+
+/// Loads a scenario file, printing its warnings to stderr; throws InputError on bad input.
+io::ScenarioLoad load_scenario_reporting_warnings(const std::string& path);
+
+}  // namespace quadsteer::cli

@@ -1,0 +1,66 @@
+// quadsteer: command-line front end of the multi-modal Hybrid A* planner.
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "commands.hpp"
+#include "quadsteer/errors.hpp"
+
+using namespace quadsteer;
+using namespace quadsteer::cli;
+
+namespace {
+
+void print_overview(std::ostream& out) {
+  out << "quadsteer " << QUADSTEER_VERSION
+      << " — multi-modal Hybrid A* for four-wheel independent steering robots\n\n"
+         "usage: quadsteer SUBCOMMAND [options]\n\nsubcommands:\n";
+  for (const Command& c : all_commands()) {
+    std::string name = "  " + c.spec.name;
+    name.resize(12, ' ');
+    out << name << c.spec.summary.substr(0, c.spec.summary.find('\n')) << "\n";
+  }
+  out << "\n`quadsteer SUBCOMMAND --help` describes every option.\n"
+         "exit codes: 0 success, 1 internal error, 2 bad input, 3 valid problem without a solution\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_overview(std::cerr);
+    return kExitBadInput;
+  }
+  const std::string sub = argv[1];
+  if (sub == "--help" || sub == "-h" || sub == "help") {
+    print_overview(std::cout);
+    return kExitOk;
+  }
+  if (sub == "--version") {
+    std::cout << "quadsteer " << QUADSTEER_VERSION << "\n";
+    return kExitOk;
+  }
+  for (const Command& c : all_commands()) {
+    if (c.spec.name != sub) continue;
+    try {
+      const Args args = Args::parse(c.spec, argc, argv, 2);
+      if (args.flag("help")) {
+        std::cout << help_text(c.spec);
+        return kExitOk;
+      }
+      return c.run(args);
+    } catch (const UsageError& e) {
+      std::cerr << "error: " << e.what() << "\n(see `quadsteer " << sub << " --help`)\n";
+      return kExitBadInput;
+    } catch (const InputError& e) {
+      for (const InputIssue& issue : e.issues()) std::cerr << "error: " << issue.to_string() << "\n";
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "internal error: " << e.what() << "\n";
+      return kExitInternal;
+    }
+  }
+  std::cerr << "error: unknown subcommand '" << sub << "'\n\n";
+  print_overview(std::cerr);
+  return kExitBadInput;
+}

@@ -1,0 +1,40 @@
+// The extended accumulated cost g(n) of the paper ("Cost and Heuristic Functions"), applied to motions:
+//   per step   Δs + C_reverse·[d = −1] + C_steer·|φ| + C_steer-change·|Δφ| + C_direction-change·[d ≠ d_prev]
+//   per switch C_switch (all other terms zero at a switch node).
+// The search always steps Δs; analytic curves are cut into Δs steps with a shorter last one, whose
+// per-step terms (reverse, steer) are scaled by its length/Δs. Conventions for each mode are in
+// docs/planner.md: parallel's φ is a travel direction (no C_steer, C_steer-change on its wrapped change),
+// spin has neither steer nor direction penalties.
+#pragma once
+
+#include <optional>
+
+#include "quadsteer/motion.hpp"
+#include "quadsteer/planner_config.hpp"
+
+namespace quadsteer {
+
+class CostModel {
+ public:
+  CostModel(const CostWeights& weights, const Robot& robot);
+
+  const CostWeights& weights() const { return weights_; }
+  double step_length() const { return step_length_; }
+
+  /// C_switch, with the acceleration part halved at the start node (the robot is already at rest).
+  double switch_cost(bool at_start) const { return at_start ? start_switch_cost_ : switch_cost_; }
+
+  /// Cost of one motion piece following `previous` (nullopt at the start or right after a mode switch:
+  /// the robot is at rest with its wheels re-oriented, so no steer-change or direction-change is charged).
+  /// Length-proportional terms are charged per Δs of travel, so a search step of exactly Δs costs exactly
+  /// the paper's per-step g(n) increment. A parallel arc also pays C_steer-change for its course turn.
+  double piece_cost(const MotionPiece& piece, const std::optional<Motion>& previous) const;
+
+ private:
+  CostWeights weights_;
+  double step_length_;
+  double switch_cost_;
+  double start_switch_cost_;
+};
+
+}  // namespace quadsteer

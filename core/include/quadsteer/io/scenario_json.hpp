@@ -1,0 +1,61 @@
+// Scenario files (format: docs/scenario-format.md). JSON in, validated, with every problem reported as
+// `file: json.path: message`; Scenario out as JSON (export); planner overrides for the CLI and the JS API.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "quadsteer/errors.hpp"
+#include "quadsteer/scenario.hpp"
+
+namespace quadsteer::io {
+
+/// A parsed scenario and the warnings (unknown keys, suspicious values) found on the way.
+struct ScenarioLoad {
+  Scenario scenario;
+  std::vector<InputIssue> warnings;
+};
+
+/// Parses scenario JSON. `file_label` names the file in messages (and gives the default name, its stem);
+/// `base_dir` is the folder that "map.image" is relative to. Throws InputError carrying every error found.
+ScenarioLoad parse_scenario(std::string_view json_text, const std::string& file_label, const std::string& base_dir);
+
+/// Reads `path` and parses it (label = path, base_dir = its folder). Unreadable files throw InputError too.
+ScenarioLoad load_scenario_file(const std::string& path);
+
+struct ValidationReport {
+  bool ok = false;  ///< no errors (warnings allowed)
+  std::vector<InputIssue> errors;
+  std::vector<InputIssue> warnings;
+};
+
+/// As parse_scenario, but reports instead of throwing. Never throws.
+ValidationReport validate_scenario(std::string_view json_text, const std::string& file_label,
+                                   const std::string& base_dir);
+ValidationReport validate_scenario_file(const std::string& path);
+
+/// Applies a JSON object of planner keys (the same keys, units and rules as a scenario's "planner") on top of
+/// `cfg`. Issues name `label` as the file and `path_prefix` + key as the path (e.g. prefix "" → "modes[1]").
+/// Unknown keys are appended to `warnings`. Throws InputError and leaves `cfg` unchanged on any error.
+/// Afterwards call check_scenario: the start and goal modes must still be enabled.
+void apply_planner_overrides(PlannerConfig& cfg, const nlohmann::json& overrides, const std::string& label,
+                             std::vector<InputIssue>& warnings, const std::string& path_prefix = "");
+
+/// The checks that relate one part of a scenario to another: start and goal inside the map, start.mode and
+/// goal.mode among planner.modes, planner.xy_resolution not finer than the cell limit over the map.
+/// parse_scenario runs them; call again after changing a parsed scenario. Empty when consistent.
+std::vector<InputIssue> scenario_consistency_issues(const Scenario& scenario, const std::string& label);
+/// Throws InputError with scenario_consistency_issues, if there are any.
+void check_scenario(const Scenario& scenario, const std::string& label);
+
+/// Scenario → JSON that parse_scenario reads back to an equal Scenario. Every robot and planner field is
+/// written (angles in degrees, as in the files). A raster map (e.g. from a ROS image) is embedded inline as
+/// "map.raster" (run-length encoded) with "map.origin"; the image reference itself is not kept.
+nlohmann::json scenario_to_json(const Scenario& scenario);
+nlohmann::json robot_to_json(const RobotParams& robot);
+nlohmann::json planner_to_json(const PlannerConfig& planner);
+
+}  // namespace quadsteer::io

@@ -1,0 +1,26 @@
+// A planning problem as plain data: the world description, start and goal, robot and planner settings.
+// Parsed from JSON by io/scenario_json.hpp; the core itself never reads files.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "quadsteer/grid_map.hpp"
+#include "quadsteer/planner_config.hpp"
+#include "quadsteer/robot.hpp"
+
+namespace quadsteer {
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  MapSpec map;
+  Pose start;
+  Mode start_mode = Mode::ackermann;
+  Pose goal;
+  std::optional<Mode> goal_mode;  ///< free when absent
+  RobotParams robot;
+  PlannerConfig planner;
+};
+
+}  // namespace quadsteer

@@ -1,0 +1,29 @@
+// Everything the planner plans in: the occupancy grid with its distance field, the robot,
+// and the footprint validity checker bound to both. Built once per scenario.
+#pragma once
+
+#include "quadsteer/collision.hpp"
+#include "quadsteer/grid_map.hpp"
+#include "quadsteer/robot.hpp"
+
+namespace quadsteer {
+
+class World {
+ public:
+  World(const MapSpec& map, const RobotParams& robot);
+
+  // The checker refers to the map inside this object, so a World stays where it was built.
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const GridMap& map() const { return map_; }
+  const Robot& robot() const { return robot_; }
+  const FootprintChecker& footprint() const { return footprint_; }
+
+ private:
+  GridMap map_;
+  Robot robot_;
+  FootprintChecker footprint_;
+};
+
+}  // namespace quadsteer

@@ -1,0 +1,185 @@
+// FootprintChecker: distance-field quick tests, then an exact sweep of the rotated rectangle column by
+// column. In each grid column the rectangle's cross-section is one interval of y (the rectangle is convex),
+// read off its lower and upper boundary chains; the rows of that interval are looked up in the column's
+// run-length table. Bounds and proofs: docs/collision.md.
+#include "quadsteer/collision.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace quadsteer {
+
+namespace {
+
+constexpr std::uint16_t kRunCap = std::numeric_limits<std::uint16_t>::max();
+
+/// Which corner (index into the counter-clockwise corners) is the rightmost: a quarter turn of the heading
+/// moves every extreme one corner on. Total over (cos, sin) ≠ (0, 0).
+int rightmost_corner(double c, double s) {
+  if (c > 0.0 && s >= 0.0) return 0;
+  if (c <= 0.0 && s > 0.0) return 3;
+  if (c < 0.0 && s <= 0.0) return 2;
+  return 1;
+}
+
+std::int32_t clamp_to_int32(double v) {
+  if (!(v < 2.0e9)) return std::numeric_limits<std::int32_t>::max();
+  return static_cast<std::int32_t>(std::max(v, 0.0));
+}
+
+}  // namespace
+
+/// The grown rectangle as a convex polygon: its leftmost, bottom, rightmost and top corners (consecutive
+/// counter-clockwise) and the slopes of the lower chain (left→bottom→right) and the upper chain
+/// (left→top→right). A zero-width edge (heading on an axis) has slope 0 and is never interpolated.
+struct FootprintChecker::SweepShape {
+  Vec2 left, bottom, right, top;
+  double slope_left_bottom, slope_bottom_right, slope_left_top, slope_top_right;
+
+  SweepShape(const Pose& pose, double half_length, double half_width) {
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    const Vec2 centre{pose.x, pose.y};
+    const Vec2 along{c * half_length, s * half_length};
+    const Vec2 across{-s * half_width, c * half_width};
+    const Vec2 front = centre + along, rear = centre - along;
+    const std::array<Vec2, 4> p{front - across, front + across, rear + across, rear - across};
+    const int r = rightmost_corner(c, s);
+    right = p[r];
+    top = p[(r + 1) % 4];
+    left = p[(r + 2) % 4];
+    bottom = p[(r + 3) % 4];
+    slope_left_bottom = slope(left, bottom);
+    slope_bottom_right = slope(bottom, right);
+    slope_left_top = slope(left, top);
+    slope_top_right = slope(top, right);
+  }
+
+  static double slope(const Vec2& a, const Vec2& b) { return b.x() > a.x() ? (b.y() - a.y()) / (b.x() - a.x()) : 0.0; }
+
+  /// Lowest / highest y of the rectangle on the vertical line at x, for left.x ≤ x ≤ right.x.
+  double lower(double x) const {
+    if (x > bottom.x()) return bottom.y() + (x - bottom.x()) * slope_bottom_right;
+    return bottom.x() > left.x() ? left.y() + (x - left.x()) * slope_left_bottom : bottom.y();
+  }
+  double upper(double x) const {
+    if (x > top.x()) return top.y() + (x - top.x()) * slope_top_right;
+    return top.x() > left.x() ? left.y() + (x - left.x()) * slope_left_top : top.y();
+  }
+};
+
+FootprintChecker::FootprintChecker(const GridMap& map, double length, double width)
+    : map_(&map),
+      field_(map),
+      half_length_(0.5 * length),
+      half_width_(0.5 * width),
+      margin_(map.contact_margin()),
+      x0_(map.origin().x()),
+      y0_(map.origin().y()),
+      x1_(map.origin().x() + map.width()),
+      y1_(map.origin().y() + map.height()),
+      resolution_(map.resolution()),
+      inverse_resolution_(1.0 / map.resolution()),
+      cols_(map.cols()),
+      rows_(map.rows()) {
+  if (!(std::isfinite(length) && std::isfinite(width) && length > 0.0 && width > 0.0)) {
+    throw std::invalid_argument("FootprintChecker: length and width must be finite and > 0");
+  }
+  // Radius of the grown rectangle's circumscribed circle: the quick accept and the border test use it.
+  grown_circumscribed_ = std::hypot(half_length_ + margin_, half_width_ + margin_);
+
+  // Accept when D − res·√2/2 (occupied square's extent) − res·√2/2 (point to its cell centre) > R, i.e.
+  // √d² > R/res + √2; the 1e-9 absorbs rounding of this threshold.
+  const double accept = grown_circumscribed_ / resolution_ + std::sqrt(2.0) + 1e-9;
+  accept_squared_ = clamp_to_int32(std::floor(accept * accept) + 1.0);
+  // Reject when an occupied cell centre lies strictly inside the inscribed disc: D + res·√2/2 < r_in.
+  // d² = 0 (the centre's own cell occupied) always rejects.
+  const double reject = inscribed_radius() / resolution_ - std::sqrt(0.5) - 1e-9;
+  reject_squared_ = reject > 0.0 ? clamp_to_int32(std::ceil(reject * reject) - 1.0) : 0;
+
+  // Top row first, so each row's runs extend the row above it.
+  free_run_.resize(map.cells().size());
+  const std::size_t stride = static_cast<std::size_t>(cols_);
+  for (int row = rows_ - 1; row >= 0; --row) {
+    const std::uint8_t* occupied = map.cells().data() + row * stride;
+    std::uint16_t* runs = free_run_.data() + row * stride;
+    const std::uint16_t* above = row + 1 < rows_ ? runs + stride : nullptr;
+    for (std::size_t col = 0; col < stride; ++col) {
+      const int extended = above ? std::min<int>(above[col] + 1, kRunCap) : 1;
+      runs[col] = occupied[col] ? 0 : static_cast<std::uint16_t>(extended);
+    }
+  }
+}
+
+OrientedRect FootprintChecker::footprint(const Pose& pose) const {
+  return {Vec2{pose.x, pose.y}, pose.theta, half_length_, half_width_};
+}
+
+bool FootprintChecker::is_free(const Pose& pose) const {
+  // The rectangle contains its centre, so the centre must be strictly inside the map (also rejects NaN).
+  if (!(pose.x > x0_ && pose.x < x1_ && pose.y > y0_ && pose.y < y1_ && std::isfinite(pose.theta))) return false;
+  const int col = std::min(static_cast<int>((pose.x - x0_) * inverse_resolution_), cols_ - 1);
+  const int row = std::min(static_cast<int>((pose.y - y0_) * inverse_resolution_), rows_ - 1);
+  const std::int32_t squared = field_.squared_cells()[static_cast<std::size_t>(row) * cols_ + col];
+  if (quick_accept(pose, squared)) return true;
+  if (squared <= reject_squared_) return false;
+  return exact_is_free(pose);
+}
+
+bool FootprintChecker::quick_accept(const Pose& pose, std::int32_t squared_cells) const {
+  if (squared_cells < accept_squared_) return false;
+  const double to_border = std::min(std::min(pose.x - x0_, x1_ - pose.x), std::min(pose.y - y0_, y1_ - pose.y));
+  return to_border > grown_circumscribed_;
+}
+
+bool FootprintChecker::inside_map(const Pose& pose) const {
+  const SweepShape shape(pose, half_length_ + margin_, half_width_ + margin_);
+  return shape.left.x() > x0_ && shape.right.x() < x1_ && shape.bottom.y() > y0_ && shape.top.y() < y1_;
+}
+
+bool FootprintChecker::exact_is_free(const Pose& pose) const {
+  const SweepShape shape(pose, half_length_ + margin_, half_width_ + margin_);
+  const double x_min = shape.left.x(), x_max = shape.right.x();
+  if (!(x_min > x0_ && x_max < x1_ && shape.bottom.y() > y0_ && shape.top.y() < y1_)) return false;
+  const int col_lo = static_cast<int>((x_min - x0_) * inverse_resolution_);
+  const int col_hi = static_cast<int>((x_max - x0_) * inverse_resolution_);
+  if (col_hi >= cols_) return false;  // into the grid's outside (only by rounding at the map edge)
+
+  // Walk the grid lines left to right; each line's chain values serve the columns on both sides.
+  double xa = x_min, lower_a = shape.lower(xa), upper_a = shape.upper(xa);
+  for (int col = col_lo; col <= col_hi; ++col) {
+    const double xb = col == col_hi ? x_max : std::min(std::max(x0_ + (col + 1) * resolution_, x_min), x_max);
+    const double lower_b = shape.lower(xb), upper_b = shape.upper(xb);
+    // Within [xa, xb] the lower chain is convex and the upper concave: the extremes are at the ends or at
+    // the bottom/top corner.
+    const bool has_bottom = shape.bottom.x() >= xa && shape.bottom.x() <= xb;
+    const bool has_top = shape.top.x() >= xa && shape.top.x() <= xb;
+    const double y_lo = has_bottom ? shape.bottom.y() : std::min(lower_a, lower_b);
+    const double y_hi = has_top ? shape.top.y() : std::max(upper_a, upper_b);
+    if (column_blocked(col, y_lo, y_hi)) return false;
+    xa = xb;
+    lower_a = lower_b;
+    upper_a = upper_b;
+  }
+  return true;
+}
+
+bool FootprintChecker::column_blocked(int col, double y_lo, double y_hi) const {
+  const int row_lo = static_cast<int>((y_lo - y0_) * inverse_resolution_);  // y_lo > y0: truncation is ⌊⌋
+  const int row_hi = static_cast<int>((y_hi - y0_) * inverse_resolution_);
+  if (row_hi >= rows_) return true;
+  return any_occupied_in_column(col, row_lo, row_hi);
+}
+
+bool FootprintChecker::any_occupied_in_column(int col, int row_lo, int row_hi) const {
+  const std::uint16_t* runs = free_run_.data() + col;
+  const std::size_t stride = static_cast<std::size_t>(cols_);
+  for (int row = row_lo;;) {
+    const int run = runs[row * stride];
+    if (row + run > row_hi) return false;  // rows row..row_hi are all free
+    if (run < kRunCap) return true;        // row + run is occupied
+    row += run;
+  }
+}
+
+}  // namespace quadsteer

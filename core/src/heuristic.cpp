@@ -1,0 +1,138 @@
+#include "quadsteer/heuristic.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace quadsteer {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSqrt2 = 1.41421356237309504880;
+
+/// An upper bound on the distance from (x, y) to the nearest occupied cell or the map border: the
+/// distance to the nearest occupied cell centre is at most the field's value at the point's cell plus the
+/// point's offset from that cell's centre.
+double clearance_upper_bound(const World& world, const Vec2& p) {
+  const GridMap& map = world.map();
+  const CellIndex cell = map.cell_of(p.x(), p.y());
+  return world.footprint().distance_field().distance_at(cell.col, cell.row) +
+         (p - map.cell_center(cell.col, cell.row)).norm();
+}
+
+}  // namespace
+
+ObstacleDistance::ObstacleDistance(const World& world, double cell_size, const Vec2& goal)
+    : cell_(cell_size), origin_(world.map().origin()) {
+  const GridMap& map = world.map();
+  cols_ = std::max(1, static_cast<int>(std::ceil(map.width() / cell_ - 1e-9)));
+  rows_ = std::max(1, static_cast<int>(std::ceil(map.height() / cell_ - 1e-9)));
+  // A valid centre p has clearance > r_in; the clearance lower bound at this cell's centre may be
+  // lower than p's by at most the half-diagonal of the cell.
+  const double keep_out = world.robot().inscribed_radius() - cell_ * kSqrt2 / 2;
+  blocked_.assign(static_cast<std::size_t>(cols_) * rows_, 0);
+  for (int r = 0; r < rows_; ++r)
+    for (int c = 0; c < cols_; ++c) {
+      const Vec2 centre = origin_ + Vec2((c + 0.5) * cell_, (r + 0.5) * cell_);
+      blocked_[r * cols_ + c] = clearance_upper_bound(world, centre) <= keep_out;
+    }
+  distance_.assign(blocked_.size(), kInf);
+  settled_.assign(blocked_.size(), 0);
+  const int g = index_of(goal);
+  if (g >= 0) {
+    distance_[g] = 0.0;
+    frontier_.push({0.0, g});
+  }
+}
+
+int ObstacleDistance::index_of(const Vec2& p) const {
+  const int c = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_));
+  const int r = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
+  if (c < 0 || r < 0 || c >= cols_ || r >= rows_) return -1;
+  return r * cols_ + c;
+}
+
+double ObstacleDistance::operator()(const Vec2& p) {
+  const int i = index_of(p);
+  if (i < 0) return kInf;
+  if (!settled_[i]) settle_until(i);
+  return distance_[i];
+}
+
+void ObstacleDistance::settle_until(int target) {
+  static constexpr int kDc[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static constexpr int kDr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  while (!frontier_.empty() && !settled_[target]) {
+    const auto [d, i] = frontier_.top();
+    frontier_.pop();
+    if (settled_[i]) continue;
+    settled_[i] = 1;
+    const int c = i % cols_, r = i / cols_;
+    for (int k = 0; k < 8; ++k) {
+      const int nc = c + kDc[k], nr = r + kDr[k];
+      if (nc < 0 || nr < 0 || nc >= cols_ || nr >= rows_) continue;
+      const int n = nr * cols_ + nc;
+      if (blocked_[n] || settled_[n]) continue;
+      const double nd = d + (k < 4 ? cell_ : cell_ * kSqrt2);
+      if (nd < distance_[n]) {
+        distance_[n] = nd;
+        frontier_.push({nd, n});
+      }
+    }
+  }
+  if (!settled_[target]) settled_[target] = 1;  // unreachable: stays +inf
+}
+
+Heuristic::Heuristic(const World& world, const PlannerConfig& config, const ModalConnector& curves,
+                     const Pose& goal, std::optional<Mode> goal_mode)
+    : config_(config),
+      curves_(curves),
+      goal_(goal),
+      goal_mode_(goal_mode),
+      switch_cost_(world.robot().switch_cost(false)),
+      obstacle_distance_(world, config.xy_resolution, goal.position()) {
+  min_turn_radius_ = kInf;
+  for (Mode m : config.modes) {
+    if (m == Mode::parallel) continue;  // parallel never turns the heading
+    const double per_radian = m == Mode::spin ? world.robot().wheel_circle_radius()
+                                              : 1.0 / world.robot().max_curvature(m);
+    min_turn_radius_ = std::min(min_turn_radius_, per_radian);
+  }
+}
+
+double Heuristic::operator()(const Pose& pose, Mode mode) {
+  const double d2 = obstacle_distance_(pose.position());
+  return config_.heuristic == HeuristicKind::paper ? paper(pose, mode, d2) : admissible(pose, mode, d2);
+}
+
+double Heuristic::paper(const Pose& pose, Mode mode, double obstacle_distance) const {
+  // max(h_2D, min_m' X_m'): as soon as one X_m' ≤ h_2D the result is h_2D, so the current mode (no switch
+  // cost, the likeliest to be small) goes first and the remaining curves are skipped.
+  double best_curve = kInf;
+  auto consider = [&](Mode m) {
+    double x = m == mode ? 0.0 : switch_cost_;
+    if (goal_mode_ && m != *goal_mode_) x += switch_cost_;
+    if (x >= best_curve) return false;
+    x += curves_.length(m, pose, goal_);
+    best_curve = std::min(best_curve, x);
+    return best_curve <= obstacle_distance;
+  };
+  if (std::find(config_.modes.begin(), config_.modes.end(), mode) != config_.modes.end() && consider(mode))
+    return obstacle_distance;
+  for (Mode m : config_.modes)
+    if (m != mode && consider(m)) return obstacle_distance;
+  return std::max(obstacle_distance, best_curve);
+}
+
+double Heuristic::admissible(const Pose& pose, Mode mode, double obstacle_distance) const {
+  const double straight = std::hypot(goal_.x - pose.x, goal_.y - pose.y);
+  const double turn = std::abs(angle_difference(goal_.theta, pose.theta));
+  const double rotation = turn > 0 ? turn * min_turn_radius_ : 0.0;  // inf·0 guarded: parallel-only robots
+  const double grid = std::max(0.0, obstacle_distance / kSqrt2 - obstacle_distance_.cell_size());
+  double h = std::max({grid, straight, rotation});
+  if (goal_mode_ && mode != *goal_mode_) h += switch_cost_;
+  return h;
+}
+
+}  // namespace quadsteer

@@ -1,0 +1,791 @@
+#include "quadsteer/io/svg.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace quadsteer::io {
+
+namespace {
+
+// ---- Style -----------------------------------------------------------------------------------------
+
+constexpr const char* kFontFamily = "DejaVu Sans, Helvetica, Arial, sans-serif";
+constexpr double kTitleSize = 16.0;
+constexpr double kTextSize = 12.5;
+constexpr double kSmallSize = 10.5;
+constexpr double kMargin = 16.0;
+constexpr const char* kInk = "#222222";
+constexpr const char* kObstacleFill = "#5b5b5b";
+constexpr const char* kBaselineColour = "#8c8c8c";
+constexpr const char* kGridMinor = "#ececec";
+constexpr const char* kGridMajor = "#d4d4d4";
+constexpr double kPathWidth = 2.6;
+
+// ---- Text and numbers ------------------------------------------------------------------------------
+
+/// Pixel coordinates with at most two decimals, no trailing zeros.
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  std::string s = buf;
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string escape(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+/// A generous estimate of the rendered width of `text` (sans-serif, UTF-8) for layout.
+double text_width(std::string_view text, double size) {
+  int chars = 0;
+  for (const char c : text)
+    if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++chars;
+  return chars * 0.6 * size;
+}
+
+std::string metres_text(double v) {
+  if (std::abs(v - std::round(v)) < 1e-9) return fixed(std::round(v), 0) + " m";
+  return fixed(v, v < 1 ? 2 : 1) + " m";
+}
+
+// ---- Canvas ----------------------------------------------------------------------------------------
+
+/// A world rectangle drawn into a pixel rectangle, y up.
+struct Frame {
+  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;  ///< world extent shown [m]
+  double left = 0, top = 0;               ///< pixel position of the world point (x0, y1)
+  double ppm = 1;                         ///< pixels per metre
+
+  double px(double x) const { return left + (x - x0) * ppm; }
+  double py(double y) const { return top + (y1 - y) * ppm; }
+  double width() const { return (x1 - x0) * ppm; }
+  double height() const { return (y1 - y0) * ppm; }
+  std::string pt(double x, double y) const { return num(px(x)) + "," + num(py(y)); }
+  std::string pt(const Vec2& p) const { return pt(p.x(), p.y()); }
+};
+
+class Svg {
+ public:
+  void add(const std::string& element) {
+    body_ += element;
+    body_ += '\n';
+  }
+  void text(double x, double y, std::string_view s, double size, const std::string& extra = "") {
+    add("<text x=\"" + num(x) + "\" y=\"" + num(y) + "\" font-size=\"" + num(size) + "\"" +
+        (extra.empty() ? "" : " " + extra) + ">" + escape(s) + "</text>");
+  }
+  std::string finish(double width, double height) const {
+    const std::string w = num(std::ceil(width)), h = num(std::ceil(height));
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+           "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w +
+           " " + h + "\" font-family=\"" + kFontFamily + "\" fill=\"" + kInk + "\">\n" +
+           "<rect x=\"0\" y=\"0\" width=\"" + w + "\" height=\"" + h + "\" fill=\"#ffffff\"/>\n" + body_ + "</svg>\n";
+  }
+
+ private:
+  std::string body_;
+};
+
+std::string points_attr(const Frame& f, const std::vector<Vec2>& points) {
+  std::string out;
+  for (const Vec2& p : points) out += (out.empty() ? "" : " ") + f.pt(p);
+  return out;
+}
+
+Vec2 body_to_world(const Pose& pose, double bx, double by) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  return {pose.x + c * bx - s * by, pose.y + s * bx + c * by};
+}
+
+/// A rectangle of half sizes (hl, hw) about body point (cx, cy), rotated by `angle` relative to the body.
+std::vector<Vec2> body_rect(const Pose& pose, double cx, double cy, double angle, double hl, double hw) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  std::vector<Vec2> out;
+  for (const auto& [a, b] : std::array<std::pair<double, double>, 4>{{{hl, -hw}, {hl, hw}, {-hl, hw}, {-hl, -hw}}})
+    out.push_back(body_to_world(pose, cx + c * a - s * b, cy + s * a + c * b));
+  return out;
+}
+
+/// "1, 2, 5 × 10^k" steps: the smallest one at least `at_least`.
+double nice_step(double at_least) {
+  double base = std::pow(10.0, std::floor(std::log10(std::max(at_least, 1e-6))));
+  for (;;) {
+    for (const double k : {1.0, 2.0, 5.0})
+      if (k * base >= at_least - 1e-12) return k * base;
+    base *= 10.0;
+  }
+}
+
+// ---- Pieces of a figure ----------------------------------------------------------------------------
+
+/// Light grid lines every `step` metres (darker every 5 steps) across the frame, clipped to it.
+void draw_grid(Svg& svg, const Frame& f, double step) {
+  std::string minor, major;
+  auto lines = [&](double lo, double hi, bool vertical) {
+    const long first = static_cast<long>(std::ceil(lo / step - 1e-9));
+    const long last = static_cast<long>(std::floor(hi / step + 1e-9));
+    for (long i = first; i <= last; ++i) {
+      const double v = i * step;
+      std::string& d = (i % 5 == 0) ? major : minor;
+      if (vertical) d += "M" + num(f.px(v)) + "," + num(f.py(f.y1)) + "V" + num(f.py(f.y0));
+      else d += "M" + num(f.px(f.x0)) + "," + num(f.py(v)) + "H" + num(f.px(f.x1));
+    }
+  };
+  lines(f.x0, f.x1, true);
+  lines(f.y0, f.y1, false);
+  if (!minor.empty()) svg.add("<path d=\"" + minor + "\" stroke=\"" + kGridMinor + "\" stroke-width=\"0.8\" fill=\"none\"/>");
+  if (!major.empty()) svg.add("<path d=\"" + major + "\" stroke=\"" + kGridMajor + "\" stroke-width=\"0.9\" fill=\"none\"/>");
+}
+
+/// Axis labels in metres along the bottom and left edges of the frame.
+void draw_axis_labels(Svg& svg, const Frame& f) {
+  const double step = nice_step(45.0 / f.ppm);
+  std::string ticks;
+  for (long i = static_cast<long>(std::ceil(f.x0 / step - 1e-9)); i * step <= f.x1 + 1e-9; ++i) {
+    const double x = i * step;
+    ticks += "M" + num(f.px(x)) + "," + num(f.py(f.y0)) + "v4";
+    svg.text(f.px(x), f.py(f.y0) + 15, fixed(x, step < 1 ? 1 : 0), kSmallSize, "text-anchor=\"middle\" fill=\"#555\"");
+  }
+  for (long i = static_cast<long>(std::ceil(f.y0 / step - 1e-9)); i * step <= f.y1 + 1e-9; ++i) {
+    const double y = i * step;
+    ticks += "M" + num(f.px(f.x0)) + "," + num(f.py(y)) + "h-4";
+    svg.text(f.px(f.x0) - 6, f.py(y) + 3.5, fixed(y, step < 1 ? 1 : 0), kSmallSize, "text-anchor=\"end\" fill=\"#555\"");
+  }
+  svg.add("<path d=\"" + ticks + "\" stroke=\"#555\" stroke-width=\"1\" fill=\"none\"/>");
+}
+
+/// A scale bar with its lower-left corner at (x, y) [px]; returns its width.
+double draw_scale_bar(Svg& svg, double x, double y, double ppm) {
+  const double metres = nice_step(std::max(70.0 / ppm, 1e-3));
+  const double w = metres * ppm, h = 5.0;
+  svg.add("<rect x=\"" + num(x) + "\" y=\"" + num(y - h) + "\" width=\"" + num(w / 2) + "\" height=\"" + num(h) +
+          "\" fill=\"" + kInk + "\" stroke=\"" + kInk + "\" stroke-width=\"1\"/>");
+  svg.add("<rect x=\"" + num(x + w / 2) + "\" y=\"" + num(y - h) + "\" width=\"" + num(w / 2) + "\" height=\"" +
+          num(h) + "\" fill=\"#ffffff\" stroke=\"" + kInk + "\" stroke-width=\"1\"/>");
+  svg.text(x + w / 2, y - h - 4, metres_text(metres), kSmallSize, "text-anchor=\"middle\"");
+  return w;
+}
+
+/// Obstacles as given (exact shapes) plus raster cells merged into rectangles, clipped to the map.
+void draw_obstacles(Svg& svg, const Frame& f, const MapSpec& map, const std::string& clip_id) {
+  svg.add("<g clip-path=\"url(#" + clip_id + ")\" fill=\"" + kObstacleFill + "\">");
+  if (map.raster_cols > 0 && map.raster_rows > 0 &&
+      map.raster.size() == static_cast<std::size_t>(map.raster_cols) * static_cast<std::size_t>(map.raster_rows)) {
+    // Horizontal runs of occupied cells, merged with identical runs in the rows above.
+    std::string d;
+    std::map<std::pair<int, int>, int> open;  // run [c0, c1) → first row
+    const double res = map.resolution;
+    auto emit = [&](int c0, int c1, int r0, int r1) {
+      const double xa = map.origin.x() + c0 * res, xb = map.origin.x() + c1 * res;
+      const double ya = map.origin.y() + r0 * res, yb = map.origin.y() + r1 * res;
+      d += "M" + f.pt(xa, yb) + "H" + num(f.px(xb)) + "V" + num(f.py(ya)) + "H" + num(f.px(xa)) + "z";
+    };
+    for (int r = 0; r <= map.raster_rows; ++r) {
+      std::set<std::pair<int, int>> runs;
+      if (r < map.raster_rows) {
+        const std::uint8_t* row = map.raster.data() + static_cast<std::size_t>(r) * map.raster_cols;
+        for (int c = 0; c < map.raster_cols;) {
+          if (!row[c]) {
+            ++c;
+            continue;
+          }
+          int e = c;
+          while (e < map.raster_cols && row[e]) ++e;
+          runs.insert({c, e});
+          c = e;
+        }
+      }
+      for (auto it = open.begin(); it != open.end();) {
+        if (runs.count(it->first)) {
+          ++it;
+          continue;
+        }
+        emit(it->first.first, it->first.second, it->second, r);
+        it = open.erase(it);
+      }
+      for (const auto& run : runs) open.emplace(run, r);
+    }
+    if (!d.empty()) svg.add("<path class=\"raster\" d=\"" + d + "\"/>");
+  }
+  for (const Obstacle& o : map.obstacles) {
+    if (const auto* r = std::get_if<RectObstacle>(&o)) {
+      if (!(r->w >= 0 && r->h >= 0)) continue;
+      svg.add("<rect class=\"obstacle\" x=\"" + num(f.px(r->x)) + "\" y=\"" + num(f.py(r->y + r->h)) + "\" width=\"" +
+              num(r->w * f.ppm) + "\" height=\"" + num(r->h * f.ppm) + "\"/>");
+    } else if (const auto* c = std::get_if<CircleObstacle>(&o)) {
+      if (!(c->r >= 0)) continue;
+      svg.add("<circle class=\"obstacle\" cx=\"" + num(f.px(c->x)) + "\" cy=\"" + num(f.py(c->y)) + "\" r=\"" +
+              num(c->r * f.ppm) + "\"/>");
+    } else if (const auto* p = std::get_if<PolygonObstacle>(&o)) {
+      svg.add("<polygon class=\"obstacle\" fill-rule=\"evenodd\" points=\"" + points_attr(f, p->points) + "\"/>");
+    }
+  }
+  svg.add("</g>");
+}
+
+void add_clip(Svg& svg, const Frame& f, const std::string& id) {
+  svg.add("<defs><clipPath id=\"" + id + "\"><rect x=\"" + num(f.px(f.x0)) + "\" y=\"" + num(f.py(f.y1)) +
+          "\" width=\"" + num(f.width()) + "\" height=\"" + num(f.height()) + "\"/></clipPath></defs>");
+}
+
+/// The robot's body rectangle at `pose` with a heading mark and its four wheels at their steering angles.
+void draw_footprint(Svg& svg, const Frame& f, const Robot& robot, const Pose& pose, const WheelStates& wheels,
+                    std::string_view colour, double fill_opacity, bool dashed = false) {
+  const RobotParams& p = robot.params();
+  const double hl = p.length / 2, hw = p.width / 2;
+  std::string g = "<g class=\"footprint\">";
+  g += "<polygon points=\"" + points_attr(f, body_rect(pose, 0, 0, 0, hl, hw)) + "\" fill=\"" + std::string(colour) +
+       "\" fill-opacity=\"" + num(fill_opacity) + "\" stroke=\"" + std::string(colour) + "\" stroke-width=\"1\"" +
+       (dashed ? " stroke-dasharray=\"4 3\"" : "") + "/>";
+  // Heading mark: a small triangle pointing forward near the front edge.
+  const std::vector<Vec2> nose{body_to_world(pose, 0.92 * hl, 0), body_to_world(pose, 0.55 * hl, 0.32 * hw),
+                               body_to_world(pose, 0.55 * hl, -0.32 * hw)};
+  g += "<polygon points=\"" + points_attr(f, nose) + "\" fill=\"" + std::string(colour) + "\" fill-opacity=\"0.75\"/>";
+  const double wl = 0.1 * p.length, ww = 0.055 * p.width + 0.01;
+  std::string d;
+  for (int i = 0; i < 4; ++i) {
+    const Vec2 at = robot.wheel_position(i);
+    const std::vector<Vec2> r = body_rect(pose, at.x(), at.y(), wheels[i].angle, wl, ww);
+    d += "M" + f.pt(r[0]) + "L" + f.pt(r[1]) + "L" + f.pt(r[2]) + "L" + f.pt(r[3]) + "z";
+  }
+  g += "<path d=\"" + d + "\" fill=\"#333333\"/></g>";
+  svg.add(g);
+}
+
+/// An arrow from `pose` along its heading, `length` metres long.
+void draw_arrow(Svg& svg, const Frame& f, const Pose& pose, double length, std::string_view colour,
+                const std::string& css_class) {
+  const double x0 = f.px(pose.x), y0 = f.py(pose.y);
+  const double dx = std::cos(pose.theta), dy = -std::sin(pose.theta);  // pixel space, y down
+  const double len = std::max(length * f.ppm, 18.0), head = 9.0, half = 4.5;
+  const double x1 = x0 + dx * len, y1 = y0 + dy * len;
+  const double bx = x1 - dx * head, by = y1 - dy * head;
+  const std::string c(colour);
+  svg.add("<g class=\"" + css_class + "\"><line x1=\"" + num(x0) + "\" y1=\"" + num(y0) + "\" x2=\"" + num(bx) +
+          "\" y2=\"" + num(by) + "\" stroke=\"" + c + "\" stroke-width=\"2.2\"/><polygon points=\"" + num(x1) + "," +
+          num(y1) + " " + num(bx - dy * half) + "," + num(by + dx * half) + " " + num(bx + dy * half) + "," +
+          num(by - dx * half) + "\" fill=\"" + c + "\"/><circle cx=\"" + num(x0) + "\" cy=\"" + num(y0) +
+          "\" r=\"3\" fill=\"" + c + "\"/></g>");
+}
+
+/// A label next to a pose, placed on the side opposite its heading arrow.
+void draw_pose_label(Svg& svg, const Frame& f, const Pose& pose, const std::string& label, double offset_px) {
+  const double dx = -std::cos(pose.theta), dy = std::sin(pose.theta);
+  const double x = f.px(pose.x) + dx * offset_px, y = f.py(pose.y) + dy * offset_px + 4;
+  const char* anchor = dx > 0.35 ? "start" : (dx < -0.35 ? "end" : "middle");
+  svg.text(x, y, label, kTextSize,
+           std::string("text-anchor=\"") + anchor +
+               "\" font-weight=\"bold\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\"");
+}
+
+/// Spin runs have no translation: an arc with an arrowhead around the centre shows the rotation.
+std::string spin_arc_d(const Frame& f, const Vec2& centre, double from, double yaw, double radius) {
+  const double r = radius * f.ppm;
+  yaw = std::clamp(yaw, -kTwoPi * 0.97, kTwoPi * 0.97);
+  if (std::abs(yaw) < 1e-6) yaw = 1e-6;
+  std::string d;
+  const int n = std::max(8, static_cast<int>(std::ceil(std::abs(yaw) / 0.1)));
+  for (int k = 0; k <= n; ++k) {
+    const double a = from + yaw * k / n;
+    d += (k == 0 ? "M" : "L") + num(f.px(centre.x()) + r * std::cos(a)) + "," + num(f.py(centre.y()) - r * std::sin(a));
+  }
+  // Arrowhead at the end, tangent to the arc.
+  const double a = from + yaw, sgn = yaw > 0 ? 1.0 : -1.0;
+  const double ex = f.px(centre.x()) + r * std::cos(a), ey = f.py(centre.y()) - r * std::sin(a);
+  const double tx = -std::sin(a) * sgn, ty = -std::cos(a) * sgn;  // pixel-space tangent
+  d += "M" + num(ex - tx * 6 - ty * 4) + "," + num(ey - ty * 6 + tx * 4) + "L" + num(ex) + "," + num(ey) + "L" +
+       num(ex - tx * 6 + ty * 4) + "," + num(ey - ty * 6 - tx * 4);
+  return d;
+}
+
+// ---- Legend ----------------------------------------------------------------------------------------
+
+struct LegendItem {
+  enum class Kind { line, dashed, switch_marker, cusp, footprint, arrow, heading };
+  Kind kind;
+  std::string colour;
+  std::string label;
+};
+
+double legend_item_width(const LegendItem& item) {
+  if (item.kind == LegendItem::Kind::heading) return text_width(item.label, kTextSize) + 8;
+  return 30 + text_width(item.label, kTextSize) + 18;
+}
+
+/// Draws the items left to right from (x, y) [px, y = top], wrapping at `max_width`; returns the height used.
+double draw_legend(Svg& svg, double x, double y, double max_width, const std::vector<LegendItem>& items) {
+  const double row_height = 20;
+  double cx = x, cy = y + 10;
+  std::string g = "<g class=\"legend\">";
+  svg.add(g);
+  for (const LegendItem& item : items) {
+    const double w = legend_item_width(item);
+    if (cx > x && cx + w > x + max_width) {
+      cx = x;
+      cy += row_height;
+    }
+    const std::string c = item.colour;
+    switch (item.kind) {
+      case LegendItem::Kind::line:
+        svg.add("<line x1=\"" + num(cx) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(cx + 24) + "\" y2=\"" + num(cy) +
+                "\" stroke=\"" + c + "\" stroke-width=\"" + num(kPathWidth) + "\" stroke-linecap=\"round\"/>");
+        break;
+      case LegendItem::Kind::dashed:
+        svg.add("<line x1=\"" + num(cx) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(cx + 24) + "\" y2=\"" + num(cy) +
+                "\" stroke=\"" + c + "\" stroke-width=\"2.2\" stroke-dasharray=\"6 4\"/>");
+        break;
+      case LegendItem::Kind::switch_marker:
+        svg.add("<circle cx=\"" + num(cx + 12) + "\" cy=\"" + num(cy) + "\" r=\"4.5\" fill=\"#ffffff\" stroke=\"" +
+                std::string(kInk) + "\" stroke-width=\"1.6\"/>");
+        break;
+      case LegendItem::Kind::cusp:
+        svg.add("<rect x=\"" + num(cx + 9) + "\" y=\"" + num(cy - 3) + "\" width=\"6\" height=\"6\" fill=\"" + c +
+                "\" transform=\"rotate(45 " + num(cx + 12) + " " + num(cy) + ")\"/>");
+        break;
+      case LegendItem::Kind::footprint:
+        svg.add("<rect x=\"" + num(cx + 3) + "\" y=\"" + num(cy - 6) + "\" width=\"18\" height=\"12\" fill=\"" + c +
+                "\" fill-opacity=\"0.12\" stroke=\"" + c + "\" stroke-width=\"1\"/>");
+        break;
+      case LegendItem::Kind::arrow:
+        svg.add("<line x1=\"" + num(cx + 2) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(cx + 16) + "\" y2=\"" + num(cy) +
+                "\" stroke=\"" + c + "\" stroke-width=\"2.2\"/><polygon points=\"" + num(cx + 24) + "," + num(cy) + " " +
+                num(cx + 15) + "," + num(cy - 4.5) + " " + num(cx + 15) + "," + num(cy + 4.5) + "\" fill=\"" + c + "\"/>");
+        break;
+      case LegendItem::Kind::heading:
+        svg.text(cx, cy + 4.5, item.label, kTextSize, "font-weight=\"bold\"");
+        cx += w;
+        continue;
+    }
+    svg.text(cx + 30, cy + 4.5, item.label, kTextSize);
+    cx += w;
+  }
+  svg.add("</g>");
+  return cy - y + 10;
+}
+
+// ---- Paths -----------------------------------------------------------------------------------------
+
+bool same_position(const Pose& a, const Pose& b) { return a.x == b.x && a.y == b.y; }
+
+bool is_switch(const std::vector<Waypoint>& w, std::size_t i) {
+  return i + 1 < w.size() && w[i].mode != w[i + 1].mode && same_position(w[i].pose, w[i + 1].pose);
+}
+
+/// Waypoints where the direction flips within one mode (cusps), excluding spin.
+std::vector<Vec2> cusps_of(const std::vector<Waypoint>& w) {
+  std::vector<Vec2> out;
+  for (std::size_t i = 1; i + 1 < w.size(); ++i) {
+    if (w[i].mode == w[i + 1].mode && w[i].mode != Mode::spin && w[i].direction != w[i + 1].direction &&
+        w[i].s != w[0].s)
+      out.push_back(w[i].pose.position());
+  }
+  return out;
+}
+
+std::string polyline_d(const Frame& f, const std::vector<Waypoint>& w, std::size_t first, std::size_t last) {
+  std::string d;
+  std::string previous;
+  for (std::size_t i = first; i <= last; ++i) {
+    const std::string p = f.pt(w[i].pose.x, w[i].pose.y);
+    if (p == previous) continue;
+    d += (d.empty() ? "M" : "L") + p;
+    previous = p;
+  }
+  if (d.find('L') == std::string::npos) d += "L" + previous;  // a single point: round caps draw a dot
+  return d;
+}
+
+double yaw_travelled(const std::vector<Waypoint>& w, std::size_t first, std::size_t last) {
+  double yaw = 0;
+  for (std::size_t i = first; i < last; ++i) yaw += angle_difference(w[i + 1].pose.theta, w[i].pose.theta);
+  return yaw;
+}
+
+void draw_cusps(Svg& svg, const Frame& f, const std::vector<Vec2>& cusps, std::string_view colour) {
+  for (const Vec2& c : cusps) {
+    const double x = f.px(c.x()), y = f.py(c.y());
+    svg.add("<rect class=\"cusp\" x=\"" + num(x - 3.2) + "\" y=\"" + num(y - 3.2) +
+            "\" width=\"6.4\" height=\"6.4\" fill=\"" + std::string(colour) + "\" stroke=\"#ffffff\" stroke-width=\"0.8\"" +
+            " transform=\"rotate(45 " + num(x) + " " + num(y) + ")\"/>");
+  }
+}
+
+std::string modes_text(const std::vector<Mode>& modes) {
+  std::string out;
+  for (const Mode m : modes) out += (out.empty() ? "" : ", ") + std::string(mode_name(m));
+  return out;
+}
+
+std::string summary_text(const std::string& label, const std::string& modes, const PlanResult* r) {
+  std::string out = label + (modes.empty() ? "" : " (" + modes + ")") + ": ";
+  if (!r) return out + "not planned";
+  if (!r->success) return out + "no path (" + std::string(reason_name(r->reason)) + ")";
+  const PathMetrics& m = r->path.metrics;
+  out += "length " + fixed(m.length, 2) + " m, cost " + fixed(m.cost, 2);
+  out += ", " + std::to_string(m.switches) + (m.switches == 1 ? " switch" : " switches");
+  out += ", " + std::to_string(m.reversals) + (m.reversals == 1 ? " reversal" : " reversals");
+  return out;
+}
+
+}  // namespace
+
+std::string_view mode_colour(Mode mode) {
+  switch (mode) {
+    case Mode::ackermann: return "#1f77b4";
+    case Mode::lateral: return "#d62728";
+    case Mode::parallel: return "#2ca02c";
+    case Mode::spin: return "#9467bd";
+  }
+  return "#000000";
+}
+
+// ---- The plan figure ---------------------------------------------------------------------------------
+
+std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, const PlanResult* baseline,
+                     const PlanFigureOptions& options) {
+  const MapSpec& map = scenario.map;
+  const Robot robot(scenario.robot);
+  const double extent = std::max({map.width, map.height, 1e-3});
+  const double ppm = options.pixels_per_metre > 0 ? options.pixels_per_metre : std::clamp(800.0 / extent, 4.0, 200.0);
+
+  // Header text.
+  const std::string title = scenario.name.empty() ? "scenario" : scenario.name;
+  const PlanResult* base = baseline;
+  const std::string base_line = summary_text(options.baseline_label, "ackermann only", base);
+  const std::string mm_line = summary_text(options.multimodal_label, modes_text(scenario.planner.modes), &multimodal);
+
+  Frame f;
+  f.x0 = map.origin.x();
+  f.y0 = map.origin.y();
+  f.x1 = f.x0 + map.width;
+  f.y1 = f.y0 + map.height;
+  f.ppm = ppm;
+  f.left = kMargin + 34;
+  f.top = kMargin + kTitleSize + 2 * (kTextSize + 6) + 14;
+
+  const double header_width = std::max({text_width(title, kTitleSize), text_width(base_line, kTextSize),
+                                        text_width(mm_line, kTextSize)}) + 2 * kMargin;
+  const double width = std::max({f.left + f.width() + kMargin, header_width, 560.0});
+
+  Svg svg;
+  svg.text(kMargin, kMargin + kTitleSize - 2, title, kTitleSize, "font-weight=\"bold\"");
+  svg.text(kMargin, kMargin + kTitleSize + kTextSize + 4, base_line, kTextSize, "fill=\"#555555\"");
+  svg.text(kMargin, kMargin + kTitleSize + 2 * kTextSize + 10, mm_line, kTextSize);
+
+  // Map.
+  add_clip(svg, f, "map-clip");
+  draw_grid(svg, f, ppm >= 8 ? 1.0 : nice_step(8.0 / ppm));
+  draw_obstacles(svg, f, map, "map-clip");
+  svg.add("<rect class=\"border\" x=\"" + num(f.px(f.x0)) + "\" y=\"" + num(f.py(f.y1)) + "\" width=\"" +
+          num(f.width()) + "\" height=\"" + num(f.height()) + "\" fill=\"none\" stroke=\"" + kInk +
+          "\" stroke-width=\"1.5\"/>");
+  draw_axis_labels(svg, f);
+
+  std::vector<LegendItem> legend;
+  svg.add("<g clip-path=\"url(#map-clip)\">");
+
+  // Goal footprint (target pose), then the baseline underneath the multi-modal path.
+  const WheelStates goal_wheels = robot.inverse_kinematics(scenario.goal_mode.value_or(Mode::ackermann), 0.0, 0.0);
+  draw_footprint(svg, f, robot, scenario.goal, goal_wheels, kInk, 0.0, true);
+  if (base && base->success && !base->path.waypoints.empty()) {
+    const auto& w = base->path.waypoints;
+    svg.add("<path class=\"baseline\" d=\"" + polyline_d(f, w, 0, w.size() - 1) + "\" fill=\"none\" stroke=\"" +
+            kBaselineColour + "\" stroke-width=\"2.2\" stroke-dasharray=\"7 4\" stroke-linejoin=\"round\"/>");
+    draw_cusps(svg, f, cusps_of(w), kBaselineColour);
+    legend.push_back({LegendItem::Kind::dashed, kBaselineColour, options.baseline_label + " (ackermann only)"});
+  }
+
+  bool any_cusp = base && base->success && !cusps_of(base->path.waypoints).empty();
+  if (multimodal.success && !multimodal.path.waypoints.empty()) {
+    const std::vector<Waypoint>& w = multimodal.path.waypoints;
+    // Footprints: at the start, at every switch (in the new mode), every footprint_spacing, at the end.
+    double last_s = w.front().s;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      const bool first = i == 0, end = i + 1 == w.size();
+      const bool after_switch = i > 0 && is_switch(w, i - 1);
+      const bool spaced = options.footprint_spacing > 0 && w[i].s - last_s >= options.footprint_spacing - 1e-9;
+      if (!(first || end || after_switch || spaced) || is_switch(w, i)) continue;
+      draw_footprint(svg, f, robot, w[i].pose, w[i].wheels, mode_colour(w[i].mode), 0.10);
+      last_s = w[i].s;
+    }
+    // One path element per mode run.
+    std::vector<Mode> used;
+    std::size_t first = 0;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      if (i + 1 < w.size() && w[i + 1].mode == w[i].mode) continue;
+      const Mode m = w[i].mode;
+      if (std::find(used.begin(), used.end(), m) == used.end()) used.push_back(m);
+      const std::string colour(mode_colour(m));
+      std::string d = m == Mode::spin ? spin_arc_d(f, w[first].pose.position(), w[first].pose.theta,
+                                                    yaw_travelled(w, first, i), 0.45 * robot.inscribed_radius())
+                                      : polyline_d(f, w, first, i);
+      svg.add("<path class=\"run mode-" + std::string(mode_name(m)) + "\" d=\"" + d + "\" fill=\"none\" stroke=\"" +
+              colour + "\" stroke-width=\"" + num(kPathWidth) + "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>");
+      first = i + 1;
+    }
+    const std::vector<Vec2> cusps = cusps_of(w);
+    draw_cusps(svg, f, cusps, kInk);
+    any_cusp = any_cusp || !cusps.empty();
+    for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+      if (!is_switch(w, i)) continue;
+      svg.add("<circle class=\"switch\" cx=\"" + num(f.px(w[i].pose.x)) + "\" cy=\"" + num(f.py(w[i].pose.y)) +
+              "\" r=\"4.5\" fill=\"#ffffff\" stroke=\"" + kInk + "\" stroke-width=\"1.6\"/>");
+    }
+    legend.push_back({LegendItem::Kind::heading, kInk, options.multimodal_label + ":"});
+    for (const Mode m : kAllModes)
+      if (std::find(used.begin(), used.end(), m) != used.end())
+        legend.push_back({LegendItem::Kind::line, std::string(mode_colour(m)), std::string(mode_name(m))});
+    if (multimodal.path.metrics.switches > 0) legend.push_back({LegendItem::Kind::switch_marker, kInk, "mode switch"});
+  } else {
+    const WheelStates start_wheels = robot.inverse_kinematics(scenario.start_mode, 0.0, 0.0);
+    draw_footprint(svg, f, robot, scenario.start, start_wheels, kInk, 0.0);
+  }
+  const double arrow = 0.9 * robot.params().length;
+  draw_arrow(svg, f, scenario.start, arrow, kInk, "start");
+  draw_arrow(svg, f, scenario.goal, arrow, kInk, "goal");
+  const double label_offset = 0.55 * robot.params().length * ppm + 8;
+  draw_pose_label(svg, f, scenario.start, "start", label_offset);
+  draw_pose_label(svg, f, scenario.goal, "goal", label_offset);
+  svg.add("</g>");
+
+  if (any_cusp) legend.push_back({LegendItem::Kind::cusp, kInk, "reversal"});
+  legend.push_back({LegendItem::Kind::footprint, std::string(mode_colour(Mode::ackermann)),
+                    options.footprint_spacing > 0 ? "footprint (every " + metres_text(options.footprint_spacing) + ")"
+                                                  : "footprint"});
+  legend.push_back({LegendItem::Kind::arrow, kInk, "start / goal"});
+
+  // Below the map: scale bar, then the legend.
+  const double below = f.top + f.height() + 26;
+  const double bar = draw_scale_bar(svg, kMargin, below + 20, ppm);
+  const double legend_x = kMargin + bar + 24;
+  const double legend_h = draw_legend(svg, legend_x, below + 2, width - legend_x - kMargin, legend);
+  const double height = below + std::max(legend_h, 24.0) + kMargin;
+  return svg.finish(width, height);
+}
+
+// ---- The curve figure --------------------------------------------------------------------------------
+
+namespace {
+
+/// Sample poses along a piece: at most 2 cm of travel and 0.05 rad of turning apart.
+std::vector<Pose> sample_piece(const MotionPiece& piece) {
+  const double rate = std::max(std::abs(piece.yaw_rate), std::abs(piece.course_rate));
+  double step = 0.02;
+  if (rate > 0) step = std::min(step, 0.05 / rate);
+  const int n = std::clamp(static_cast<int>(std::ceil(piece.length() / step)), 1, 2000);
+  std::vector<Pose> out;
+  for (int k = 0; k <= n; ++k) out.push_back(piece.pose_at(piece.length() * k / n));
+  return out;
+}
+
+WheelStates wheels_on(const Robot& robot, const MotionPiece& piece, double s) {
+  const double v_ref = robot.params().v_ref;
+  const double v = piece.motion.mode == Mode::spin ? (piece.yaw_rate >= 0 ? v_ref : -v_ref)
+                                                   : piece.motion.direction * v_ref;
+  return robot.inverse_kinematics(piece.motion.mode, v, piece.relative_course_at(s));
+}
+
+std::string curve_title(const ModalCurve& c) {
+  std::string out(mode_name(c.mode));
+  if (c.exists && !c.word.empty()) out += "  " + c.word;
+  return out;
+}
+
+std::string curve_subtitle(const ModalCurve& c) {
+  if (!c.exists) return "no curve";
+  return "length " + fixed(c.length, 2) + " m, cost " + fixed(c.cost, 2);
+}
+
+std::string pose_text(const Pose& p) {
+  return "(" + fixed(p.x, 2) + ", " + fixed(p.y, 2) + ", " + fixed(rad_to_deg(p.theta), 0) + "°)";
+}
+
+void draw_curve(Svg& svg, const Frame& f, const Robot& robot, const ModalCurve& c, double footprint_spacing) {
+  if (!c.exists) return;
+  const std::string colour(mode_colour(c.mode));
+  // Footprints first, under the curve.
+  double travelled = 0, last = 0;
+  for (std::size_t i = 0; i < c.pieces.size(); ++i) {
+    const MotionPiece& p = c.pieces[i];
+    if (footprint_spacing > 0) {
+      for (double s = std::max(0.0, last + footprint_spacing - travelled); s < p.length() - 1e-9; s += footprint_spacing) {
+        if (travelled + s < 1e-9) continue;  // the start is drawn separately
+        draw_footprint(svg, f, robot, p.pose_at(s), wheels_on(robot, p, s), colour, 0.08);
+        last = travelled + s;
+      }
+    }
+    travelled += p.length();
+  }
+  if (!c.pieces.empty()) {
+    const MotionPiece& p0 = c.pieces.front();
+    const MotionPiece& pn = c.pieces.back();
+    draw_footprint(svg, f, robot, p0.start, wheels_on(robot, p0, 0.0), colour, 0.10);
+    draw_footprint(svg, f, robot, pn.end(), wheels_on(robot, pn, pn.length()), colour, 0.10);
+  }
+  std::vector<Vec2> cusps;
+  for (std::size_t i = 0; i < c.pieces.size(); ++i) {
+    const MotionPiece& p = c.pieces[i];
+    std::string d;
+    if (!p.translates) {
+      d = spin_arc_d(f, p.start.position(), p.start.theta, p.yaw_rate * p.length(), 0.45 * robot.inscribed_radius());
+    } else {
+      for (const Pose& q : sample_piece(p)) d += (d.empty() ? "M" : "L") + f.pt(q.x, q.y);
+    }
+    const bool reverse = p.motion.direction < 0 && p.motion.mode != Mode::spin;
+    svg.add("<path class=\"piece mode-" + std::string(mode_name(p.motion.mode)) + "\" d=\"" + d +
+            "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"" + num(kPathWidth) +
+            "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"" + (reverse ? " stroke-dasharray=\"7 4\"" : "") + "/>");
+    if (i > 0 && p.motion.mode != Mode::spin && p.motion.direction != c.pieces[i - 1].motion.direction)
+      cusps.push_back(p.start.position());
+  }
+  draw_cusps(svg, f, cusps, kInk);
+}
+
+}  // namespace
+
+std::string curves_svg(const std::vector<ModalCurve>& curves, const Pose& from, const Pose& to, const Robot& robot,
+                       const CurveFigureOptions& options) {
+  // Common extent: both poses and every curve, plus the footprint.
+  double x0 = std::min(from.x, to.x), x1 = std::max(from.x, to.x);
+  double y0 = std::min(from.y, to.y), y1 = std::max(from.y, to.y);
+  for (const ModalCurve& c : curves) {
+    if (!c.exists) continue;
+    for (const MotionPiece& p : c.pieces)
+      for (const Pose& q : sample_piece(p)) {
+        x0 = std::min(x0, q.x), x1 = std::max(x1, q.x);
+        y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+      }
+  }
+  const double pad = robot.circumscribed_radius() + 0.35;
+  x0 -= pad, x1 += pad, y0 -= pad, y1 += pad;
+  // At least 2 m each way, centred.
+  auto widen = [](double& lo, double& hi, double min_size) {
+    if (hi - lo >= min_size) return;
+    const double mid = 0.5 * (lo + hi);
+    lo = mid - min_size / 2, hi = mid + min_size / 2;
+  };
+  widen(x0, x1, 2.0);
+  widen(y0, y1, 2.0);
+  const double ppm = options.pixels_per_metre > 0 ? options.pixels_per_metre
+                                                  : std::clamp(320.0 / std::max(x1 - x0, y1 - y0), 10.0, 250.0);
+
+  const std::size_t panels = options.overlay ? 1 : std::max<std::size_t>(1, curves.size());
+  const std::size_t per_row = std::min<std::size_t>(panels, 4);
+  const std::size_t rows = (panels + per_row - 1) / per_row;
+  const double panel_w = (x1 - x0) * ppm, panel_h = (y1 - y0) * ppm;
+  const double gap = 34, header = 40;
+  const double top = kMargin + kTitleSize + kTextSize + 16;
+
+  const std::string title = "Multi-modal Reeds–Shepp curves";
+  const std::string subtitle = "from " + pose_text(from) + " to " + pose_text(to);
+  const double width = std::max({kMargin * 2 + 30 + per_row * panel_w + (per_row - 1) * gap,
+                                 text_width(subtitle, kTextSize) + 2 * kMargin, 520.0});
+
+  Svg svg;
+  svg.text(kMargin, kMargin + kTitleSize - 2, title, kTitleSize, "font-weight=\"bold\"");
+  svg.text(kMargin, kMargin + kTitleSize + kTextSize + 4, subtitle, kTextSize, "fill=\"#555555\"");
+
+  bool any_reverse = false, any_cusp = false;
+  std::vector<Mode> used;
+  for (const ModalCurve& c : curves) {
+    if (!c.exists) continue;
+    if (std::find(used.begin(), used.end(), c.mode) == used.end()) used.push_back(c.mode);
+    for (std::size_t i = 0; i < c.pieces.size(); ++i) {
+      const MotionPiece& p = c.pieces[i];
+      if (p.motion.mode != Mode::spin && p.motion.direction < 0) any_reverse = true;
+      if (i > 0 && p.motion.mode != Mode::spin && p.motion.direction != c.pieces[i - 1].motion.direction)
+        any_cusp = true;
+    }
+  }
+
+  for (std::size_t k = 0; k < panels; ++k) {
+    Frame f;
+    f.x0 = x0, f.x1 = x1, f.y0 = y0, f.y1 = y1, f.ppm = ppm;
+    f.left = kMargin + 30 + (k % per_row) * (panel_w + gap);
+    f.top = top + header + (k / per_row) * (panel_h + header + 30);
+    const std::string clip = "panel-clip-" + std::to_string(k);
+    add_clip(svg, f, clip);
+
+    // Panel header.
+    if (options.overlay) {
+      svg.text(f.left, f.top - 24, "all curves", kTextSize, "font-weight=\"bold\"");
+      std::string sub;
+      for (const ModalCurve& c : curves)
+        sub += (sub.empty() ? "" : ",  ") + std::string(mode_name(c.mode)) + " " +
+               (c.exists ? fixed(c.length, 2) + " m" : "none");
+      svg.text(f.left, f.top - 8, sub, kSmallSize, "fill=\"#555555\"");
+    } else if (!curves.empty()) {
+      const ModalCurve& c = curves[k];
+      svg.text(f.left, f.top - 24, curve_title(c), kTextSize,
+               "font-weight=\"bold\" fill=\"" + std::string(mode_colour(c.mode)) + "\"");
+      svg.text(f.left, f.top - 8, curve_subtitle(c), kSmallSize, "fill=\"#555555\"");
+    }
+
+    draw_grid(svg, f, ppm >= 8 ? (ppm >= 120 ? 0.5 : 1.0) : nice_step(8.0 / ppm));
+    svg.add("<rect x=\"" + num(f.px(x0)) + "\" y=\"" + num(f.py(y1)) + "\" width=\"" + num(panel_w) + "\" height=\"" +
+            num(panel_h) + "\" fill=\"none\" stroke=\"#9a9a9a\" stroke-width=\"1\"/>");
+    draw_axis_labels(svg, f);
+    svg.add("<g clip-path=\"url(#" + clip + ")\">");
+    draw_footprint(svg, f, robot, to, robot.inverse_kinematics(Mode::ackermann, 0.0, 0.0), kInk, 0.0, true);
+    if (options.overlay) {
+      for (const ModalCurve& c : curves) draw_curve(svg, f, robot, c, options.footprint_spacing);
+    } else if (!curves.empty()) {
+      draw_curve(svg, f, robot, curves[k], options.footprint_spacing);
+      if (!curves[k].exists)
+        svg.text(f.px(0.5 * (x0 + x1)), f.py(y1) + 18, "no curve of this mode connects the poses", kSmallSize,
+                 "text-anchor=\"middle\" fill=\"#777777\"");
+    }
+    const double arrow = 0.9 * robot.params().length;
+    draw_arrow(svg, f, from, arrow, kInk, "start");
+    draw_arrow(svg, f, to, arrow, kInk, "goal");
+    svg.add("</g>");
+  }
+
+  std::vector<LegendItem> legend;
+  for (const Mode m : kAllModes)
+    if (std::find(used.begin(), used.end(), m) != used.end())
+      legend.push_back({LegendItem::Kind::line, std::string(mode_colour(m)), std::string(mode_name(m))});
+  if (any_reverse) legend.push_back({LegendItem::Kind::dashed, kInk, "reverse"});
+  if (any_cusp) legend.push_back({LegendItem::Kind::cusp, kInk, "cusp"});
+  legend.push_back({LegendItem::Kind::footprint, std::string(mode_colour(Mode::ackermann)),
+                    options.footprint_spacing > 0 ? "footprint (every " + metres_text(options.footprint_spacing) + ")"
+                                                  : "footprint"});
+  legend.push_back({LegendItem::Kind::arrow, kInk, "start / goal (dashed)"});
+
+  const double below = top + header + rows * (panel_h + header + 30) - header - 30 + 30;
+  const double bar = draw_scale_bar(svg, kMargin + 30, below + 20, ppm);
+  const double legend_x = kMargin + 30 + bar + 24;
+  const double legend_h = draw_legend(svg, legend_x, below + 2, width - legend_x - kMargin, legend);
+  return svg.finish(width, below + std::max(legend_h, 24.0) + kMargin);
+}
+
+}  // namespace quadsteer::io
