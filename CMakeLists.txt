@@ -12,8 +12,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Same floating-point results natively and in WebAssembly: no fused multiply-add contraction.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3.10 REQUIRED)
+# Under emcmake, find_package cannot see the host's packages; wasm/CMakeLists.txt defines the two header-only
+# targets itself (docs/wasm.md).
+if(NOT EMSCRIPTEN)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(nlohmann_json 3.10 REQUIRED)
+endif()
 
 # --- core: the planner library, free of I/O -------------------------------------------------------
 file(GLOB QUADSTEER_CORE_SOURCES CONFIGURE_DEPENDS core/src/*.cpp core/src/curves/*.cpp core/src/search/*.cpp)

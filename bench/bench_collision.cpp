@@ -23,7 +23,8 @@ constexpr double kRobotWidth = 0.62;
 MapSpec maze(int n, double pitch, double wall, unsigned seed) {
   std::mt19937 rng(seed);
   // east[i][j]: wall between room (i, j) and (i+1, j); north[i][j]: between (i, j) and (i, j+1).
-  std::vector<std::vector<bool>> east(n, std::vector<bool>(n, true)), north = east, seen(n, std::vector<bool>(n, false));
+  std::vector<std::vector<bool>> east(n, std::vector<bool>(n, true)), north = east,
+                                                                      seen(n, std::vector<bool>(n, false));
   std::vector<std::pair<int, int>> stack{{0, 0}};
   seen[0][0] = true;
   while (!stack.empty()) {
@@ -51,8 +52,10 @@ MapSpec maze(int n, double pitch, double wall, unsigned seed) {
                     RectObstacle{0, 0, wall, side}, RectObstacle{side - wall, 0, wall, side}};
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      if (i + 1 < n && east[i][j]) spec.obstacles.push_back(RectObstacle{(i + 1) * pitch, j * pitch, wall, pitch + wall});
-      if (j + 1 < n && north[i][j]) spec.obstacles.push_back(RectObstacle{i * pitch, (j + 1) * pitch, pitch + wall, wall});
+      if (i + 1 < n && east[i][j])
+        spec.obstacles.push_back(RectObstacle{(i + 1) * pitch, j * pitch, wall, pitch + wall});
+      if (j + 1 < n && north[i][j])
+        spec.obstacles.push_back(RectObstacle{i * pitch, (j + 1) * pitch, pitch + wall, wall});
     }
   }
   return spec;

@@ -17,7 +17,6 @@
 namespace quadsteer::cli {
 
 // Defined in cmd_plan.cpp.
-Scenario baseline_scenario(const Scenario& s);
 
 namespace {
 
@@ -93,7 +92,8 @@ std::string fmt(const char* f, double v) {
 
 std::string ms_text(double ms) { return fmt(ms < 10 ? "%.2f" : "%.1f", ms); }
 
-/// The cells of one run: length, cost, [switches], reversals, expansions, median ms.
+/// The cells of one run: length, cost, [switches], [reversals], expansions, median ms. A failed plan shows
+/// its reason in place of the length.
 std::vector<std::string> cells(const Run& r, bool switches, bool reversals) {
   std::vector<std::string> c;
   const PlanResult& p = r.result;
@@ -218,10 +218,11 @@ int run_bench(const Args& args) {
 Command bench_command() {
   return {{"bench", "quadsteer bench [DIR or SCENARIO.json …] [--repeat N] [--json]",
            "Benchmark scenarios as in the paper's Table III (baseline against multi-modal).\n"
-           "For each scenario plan with the Ackermann-only baseline and with the multi-modal planner (its own settings, and with mode_selection \"all\" and\n"
-           "\"heuristic\"); print length, cost, switches, reversals, expansions and the median planning time\n"
-           "as a Markdown table (or JSON). Default: every *.json in scenarios/. Exit 0 when the bench ran\n"
-           "(failed plans are rows with their reason), 2 on bad input.",
+           "For each scenario plan with the Ackermann-only baseline and with the multi-modal planner (its\n"
+           "own settings, and with mode_selection \"all\" and \"heuristic\"); print length, cost, switches,\n"
+           "reversals, expansions and the median planning time as a Markdown table (or JSON). Default: every\n"
+           "*.json in scenarios/. Exit 0 when the bench ran (failed plans are rows with their reason), 2 on\n"
+           "bad input.",
            {{"repeat", "N", "plan each configuration N times and report the median time (default 5)"},
             {"json", "", "print the results as JSON instead of a Markdown table"}},
            0,

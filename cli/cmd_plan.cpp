@@ -98,8 +98,9 @@ std::string plan_summary(const Scenario& s, const PlanResult& r) {
   char buf[256];
   if (r.success) {
     const PathMetrics& m = r.path.metrics;
-    std::snprintf(buf, sizeof buf, "success, length %.2f m, cost %.2f, %d switches, %d reversals, %d expansions, %.1f ms",
-                  m.length, m.cost, m.switches, m.reversals, r.expansions, r.time_ms);
+    std::snprintf(buf, sizeof buf, "success, length %.2f m, cost %.2f, %d %s, %d %s, %d expansions, %.1f ms", m.length,
+                  m.cost, m.switches, m.switches == 1 ? "switch" : "switches", m.reversals,
+                  m.reversals == 1 ? "reversal" : "reversals", r.expansions, r.time_ms);
   } else {
     std::snprintf(buf, sizeof buf, "no path (%s), %d expansions, %.1f ms", std::string(reason_name(r.reason)).c_str(),
                   r.expansions, r.time_ms);

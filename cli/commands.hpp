@@ -27,6 +27,9 @@ Command curve_command();
 Command plan_command();
 Command bench_command();
 
+/// The scenario as the Ackermann-only baseline plans it (modes = [ackermann], start and goal modes ackermann).
+Scenario baseline_scenario(const Scenario& s);
+
 /// Loads a scenario file, printing its warnings to stderr; throws InputError on bad input.
 io::ScenarioLoad load_scenario_reporting_warnings(const std::string& path);
 

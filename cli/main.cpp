@@ -11,6 +11,13 @@ using namespace quadsteer::cli;
 
 namespace {
 
+std::string first_sentence(std::string text) {
+  for (char& ch : text)
+    if (ch == '\n') ch = ' ';
+  const std::size_t end = text.find(". ");
+  return end == std::string::npos ? text : text.substr(0, end + 1);
+}
+
 void print_overview(std::ostream& out) {
   out << "quadsteer " << QUADSTEER_VERSION
       << " — multi-modal Hybrid A* for four-wheel independent steering robots\n\n"
@@ -18,7 +25,7 @@ void print_overview(std::ostream& out) {
   for (const Command& c : all_commands()) {
     std::string name = "  " + c.spec.name;
     name.resize(12, ' ');
-    out << name << c.spec.summary.substr(0, c.spec.summary.find('\n')) << "\n";
+    out << name << first_sentence(c.spec.summary) << "\n";
   }
   out << "\n`quadsteer SUBCOMMAND --help` describes every option.\n"
          "exit codes: 0 success, 1 internal error, 2 bad input, 3 valid problem without a solution\n";

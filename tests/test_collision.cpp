@@ -65,7 +65,8 @@ bool brute_force_free(const GridMap& map, const Pose& pose, double length, doubl
     y_hi = std::max(y_hi, p.y());
   }
   const Vec2 o = map.origin();
-  if (!(x_lo > o.x() && x_hi < o.x() + map.width() && y_lo > o.y() && y_hi < o.y() + map.height())) return false;
+  if (!(x_lo > o.x() && x_hi < o.x() + map.width() && y_lo > o.y() && y_hi < o.y() + map.height()))
+    return false;
   const double res = map.resolution();
   const int c0 = static_cast<int>(std::floor((x_lo - o.x()) / res)) - 1;
   const int c1 = static_cast<int>(std::floor((x_hi - o.x()) / res)) + 1;
@@ -75,7 +76,8 @@ bool brute_force_free(const GridMap& map, const Pose& pose, double length, doubl
     for (int row = r0; row <= r1; ++row) {
       if (!map.occupied(c, row)) continue;
       const double bx0 = o.x() + c * res, by0 = o.y() + row * res;
-      if (rectangle_meets_box(r, pose.theta, bx0, by0, o.x() + (c + 1) * res, o.y() + (row + 1) * res)) return false;
+      if (rectangle_meets_box(r, pose.theta, bx0, by0, o.x() + (c + 1) * res, o.y() + (row + 1) * res))
+        return false;
     }
   }
   return true;
@@ -169,12 +171,12 @@ TEST(Intersects, RotatedRectangleMissesCornerInsideItsBoundingBox) {
 
 TEST(Intersects, RectangleInConcaveNotchIsClearAndRectangleInsidePolygonHits) {
   // A U: outer [0, 6] × [0, 4], notch [2, 4] × [1, 4] open at the top.
-  const Obstacle u{PolygonObstacle{{Vec2{0, 0}, Vec2{6, 0}, Vec2{6, 4}, Vec2{4, 4}, Vec2{4, 1}, Vec2{2, 1},
-                                    Vec2{2, 4}, Vec2{0, 4}}}};
-  EXPECT_FALSE(intersects(OrientedRect{Vec2{3.0, 2.5}, 0.3, 0.6, 0.4}, u));   // in the notch
-  EXPECT_TRUE(intersects(OrientedRect{Vec2{1.0, 2.0}, 0.3, 0.5, 0.3}, u));    // wholly inside the left arm
-  EXPECT_TRUE(intersects(OrientedRect{Vec2{3.0, 2.0}, 0.0, 5.0, 5.0}, u));    // polygon wholly inside
-  EXPECT_TRUE(intersects(OrientedRect{Vec2{3.0, 1.5}, 0.0, 0.5, 0.5}, u));    // touches the notch floor
+  const Obstacle u{PolygonObstacle{
+      {Vec2{0, 0}, Vec2{6, 0}, Vec2{6, 4}, Vec2{4, 4}, Vec2{4, 1}, Vec2{2, 1}, Vec2{2, 4}, Vec2{0, 4}}}};
+  EXPECT_FALSE(intersects(OrientedRect{Vec2{3.0, 2.5}, 0.3, 0.6, 0.4}, u));  // in the notch
+  EXPECT_TRUE(intersects(OrientedRect{Vec2{1.0, 2.0}, 0.3, 0.5, 0.3}, u));   // wholly inside the left arm
+  EXPECT_TRUE(intersects(OrientedRect{Vec2{3.0, 2.0}, 0.0, 5.0, 5.0}, u));   // polygon wholly inside
+  EXPECT_TRUE(intersects(OrientedRect{Vec2{3.0, 1.5}, 0.0, 0.5, 0.5}, u));   // touches the notch floor
   EXPECT_TRUE(contains(u, Vec2{1.0, 3.0}));
   EXPECT_FALSE(contains(u, Vec2{3.0, 3.0}));
   EXPECT_TRUE(contains(u, Vec2{3.0, 1.0}));  // on the boundary
@@ -186,8 +188,8 @@ TEST(Intersects, RectObstacleAgreesWithTheSameRectangleAsPolygon) {
   int disagreements = 0;
   for (int i = 0; i < 20000; ++i) {
     const RectObstacle rect{u(rng), u(rng), s(rng), s(rng)};
-    const PolygonObstacle poly{{Vec2{rect.x, rect.y}, Vec2{rect.x + rect.w, rect.y}, Vec2{rect.x + rect.w, rect.y + rect.h},
-                                Vec2{rect.x, rect.y + rect.h}}};
+    const PolygonObstacle poly{{Vec2{rect.x, rect.y}, Vec2{rect.x + rect.w, rect.y},
+                                Vec2{rect.x + rect.w, rect.y + rect.h}, Vec2{rect.x, rect.y + rect.h}}};
     const OrientedRect r{Vec2{u(rng), u(rng)}, a(rng), s(rng), s(rng)};
     if (intersects(r, Obstacle{rect}) != intersects(r, Obstacle{poly})) ++disagreements;
   }
@@ -259,11 +261,11 @@ TEST(FootprintChecker, FootprintTouchingOccupiedCellIsInCollision) {
   for (int r = 8; r < 32; ++r) wall.push_back({20, r});
   const GridMap map = GridMap::build(raster_world(wall));
   const FootprintChecker checker(map, 1.0, 0.5);
-  EXPECT_FALSE(checker.is_free({4.5, 5.0, 0.0}));          // front edge exactly on x = 5
-  EXPECT_FALSE(checker.is_free({5.75, 5.0, kPi}));         // from the right: front edge exactly on x = 5.25
-  EXPECT_TRUE(checker.is_free({4.5 - 1e-6, 5.0, 0.0}));    // clear by 1e-6
+  EXPECT_FALSE(checker.is_free({4.5, 5.0, 0.0}));        // front edge exactly on x = 5
+  EXPECT_FALSE(checker.is_free({5.75, 5.0, kPi}));       // from the right: front edge exactly on x = 5.25
+  EXPECT_TRUE(checker.is_free({4.5 - 1e-6, 5.0, 0.0}));  // clear by 1e-6
   EXPECT_TRUE(checker.is_free({5.75 + 1e-6, 5.0, kPi}));
-  EXPECT_FALSE(checker.is_free({4.5 + 1e-6, 5.0, 0.0}));   // overlapping by 1e-6
+  EXPECT_FALSE(checker.is_free({4.5 + 1e-6, 5.0, 0.0}));  // overlapping by 1e-6
   // Sideways against the wall's end: the top of the wall is y = 8, the footprint's side at y = 8.
   EXPECT_FALSE(checker.is_free({5.1, 8.25, 0.0}));
   EXPECT_TRUE(checker.is_free({5.1, 8.25 + 1e-6, 0.0}));
@@ -359,7 +361,7 @@ TEST(FootprintChecker, TinyObstacleInCircumscribedCircleButOutsideRectangleIsCle
   EXPECT_LT(std::hypot(0.1, 0.4), checker.circumscribed_radius());
   EXPECT_TRUE(checker.is_free({5.0, 4.9, 0.0}));  // 0.51 m from the circle, 0.1 m below its cell
   EXPECT_TRUE(checker.is_free({5.0, 5.0 - 1e-6, 0.0}));
-  EXPECT_FALSE(checker.is_free({5.0, 5.0, 0.0}));  // long side exactly on y = 5.25, the cell's bottom
+  EXPECT_FALSE(checker.is_free({5.0, 5.0, 0.0}));      // long side exactly on y = 5.25, the cell's bottom
   EXPECT_FALSE(checker.is_free({5.0, 5.0, kPi / 2}));  // turned, the footprint reaches y = 5.5
 }
 

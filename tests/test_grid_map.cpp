@@ -51,7 +51,8 @@ MapSpec random_shapes(unsigned seed) {
   MapSpec spec = blank(6.0, 4.0, 0.07, {-1.3, 0.7});
   for (int i = 0; i < 10; ++i) spec.obstacles.push_back(RectObstacle{ux(rng), uy(rng), size(rng), size(rng)});
   for (int i = 0; i < 10; ++i) spec.obstacles.push_back(CircleObstacle{ux(rng), uy(rng), 0.5 * size(rng)});
-  for (int i = 0; i < 4; ++i) spec.obstacles.push_back(comb({ux(rng), uy(rng)}, 0.1 * size(rng) + 0.02, size(rng), 4));
+  for (int i = 0; i < 4; ++i)
+    spec.obstacles.push_back(comb({ux(rng), uy(rng)}, 0.1 * size(rng) + 0.02, size(rng), 4));
   for (int i = 0; i < 6; ++i) {
     PolygonObstacle star;
     const Vec2 c{ux(rng), uy(rng)};
@@ -347,10 +348,12 @@ TEST(DistanceField, ClearanceIsALowerBoundWithinOneAndAHalfDiagonalsOfTheTruth) 
   int exceeded = 0, loose = 0;
   for (int i = 0; i < 3000; ++i) {
     const double x = ux(rng), y = uy(rng);
-    double truth = std::min(std::min(x - o.x(), o.x() + map.width() - x), std::min(y - o.y(), o.y() + map.height() - y));
+    double truth =
+        std::min(std::min(x - o.x(), o.x() + map.width() - x), std::min(y - o.y(), o.y() + map.height() - y));
     truth = std::max(truth, 0.0);
     for (const AlignedBox& b : occupied) {
-      const double dx = std::max({b.x_min - x, 0.0, x - b.x_max}), dy = std::max({b.y_min - y, 0.0, y - b.y_max});
+      const double dx = std::max({b.x_min - x, 0.0, x - b.x_max}),
+                   dy = std::max({b.y_min - y, 0.0, y - b.y_max});
       truth = std::min(truth, std::hypot(dx, dy));
     }
     const double bound = field.clearance(x, y);

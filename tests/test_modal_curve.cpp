@@ -117,7 +117,8 @@ TEST(LateralCurve, SidewaysGoalIsAStraightLateralMove) {
   EXPECT_NEAR(c.cost, 1.5, 1e-12);  // forward (to the right), straight: length only
   EXPECT_EQ(c.word, "S+");
   const ModalCurve left = connector().connect(Mode::lateral, {0, 0, 0}, {0, 1.5, 0});
-  EXPECT_NEAR(left.cost, 1.5 + 1.5 / 0.2 * 2.0, 1e-9);  // moving left is lateral reverse
+  EXPECT_EQ(left.word, "S-");
+  EXPECT_NEAR(left.cost, 1.5, 1e-12);  // moving left is lateral "reverse", but sideways has no preferred sense
 }
 
 TEST(LateralCurve, EverySampleMovesPerpendicularToItsHeading) {

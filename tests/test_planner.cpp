@@ -97,7 +97,7 @@ double cost_from_waypoints(const Path& path, const Robot& robot, const CostWeigh
     if (len <= 0) continue;
     const Waypoint& in = w[i];
     double per_step = 0.0;
-    if (in.mode != Mode::spin && in.direction < 0) per_step += c.reverse;
+    if (in.mode == Mode::ackermann && in.direction < 0) per_step += c.reverse;
     if (in.mode == Mode::ackermann || in.mode == Mode::lateral) per_step += c.steer * std::abs(in.steer);
     cost += len + per_step * len / ds;
     if (previous_interval >= 0) {
@@ -293,7 +293,8 @@ TEST(Planner, TraceRecordsExpandedNodesWithParentsUpToTheLimit) {
 
 TEST(ObstacleDistance, EqualsTheOctileDistanceOnAnEmptyMap) {
   const World world(empty_map(6, 4), RobotParams{});
-  ObstacleDistance d(world, 0.1, {0.55, 0.45});  // goal cell (5, 4)
+  const CentreGrid grid(world, 0.1);
+  ObstacleDistance d(grid, {0.55, 0.45});  // goal cell (5, 4)
   for (int c = 4; c < 56; c += 7)
     for (int r = 4; r < 36; r += 5) {
       const int dc = std::abs(c - 5), dr = std::abs(r - 4);
@@ -309,7 +310,8 @@ TEST(Heuristic, AdmissibleNeverExceedsTheCostOfAFeasibleCurve) {
   cfg.modes = {Mode::ackermann, Mode::lateral, Mode::parallel, Mode::spin};
   const ModalConnector curves(world.robot(), cfg.weights, cfg.parallel_heading_tolerance);
   const Pose goal{15, 15, 0.3};
-  Heuristic h(world, cfg, curves, goal, std::nullopt);
+  const CentreGrid grid(world, cfg.xy_resolution);
+  Heuristic h(world, cfg, curves, grid, goal, std::nullopt);
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> xy(8, 22), th(-M_PI, M_PI);
   for (int i = 0; i < 2000; ++i) {
@@ -326,7 +328,8 @@ TEST(Heuristic, PaperTakesTheCheapestModeCurvePlusItsSwitch) {
   PlannerConfig cfg;
   const ModalConnector curves(world.robot(), cfg.weights, cfg.parallel_heading_tolerance);
   const Pose goal{15, 15, 0.0};
-  Heuristic h(world, cfg, curves, goal, std::nullopt);
+  const CentreGrid grid(world, cfg.xy_resolution);
+  Heuristic h(world, cfg, curves, grid, goal, std::nullopt);
   // 3 m straight to the left with the same heading: lateral reverses 3 m, parallel translates 3 m, and
   // ackermann needs a parallel-parking Reeds–Shepp path (R = 0.589 m).
   const Pose p{15, 12, 0.0};

@@ -5,8 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <random>
+#include <stdexcept>
 #include <set>
 #include <string>
 #include <vector>
@@ -209,9 +213,12 @@ TEST(ReedsShepp, InPlaceHeadingChangeCostsTheTurnTimesTheRadius) {
       EXPECT_NEAR(path.length, std::fabs(turn) * radius, 1e-12) << "turn " << turn;
       EXPECT_POSE_NEAR(drive_path(origin, path, radius), turned, kPoseTolerance);
     }
-    const Path half = rs.shortest({0, 0, 0}, {0, 0, kPi});
-    ASSERT_EQ(half.count, 3) << half.word();  // L+R−L+ or one of its images, which tie
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(std::fabs(half.segments[i].length), kPi / 3 * radius, 1e-12);
+    // Other words tie with L+R−L+ here (any whose arcs all turn the same way); check the construction itself.
+    const std::vector<Path> candidates = rs.all_candidates({0, 0, 0}, {0, 0, kPi});
+    const auto ccc = std::find_if(candidates.begin(), candidates.end(),
+                                  [](const Path& c) { return c.word() == "L+R-L+"; });
+    ASSERT_NE(ccc, candidates.end());
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(std::fabs(ccc->segments[i].length), kPi / 3 * radius, 1e-12);
   }
 }
 
@@ -270,9 +277,14 @@ TEST(ReedsShepp, TinyDisplacementsGiveTinyOrSquareRootLengths) {
 // --- Optimality ----------------------------------------------------------------------------------------------
 
 TEST(ReedsShepp, NoCandidateWordIsShorterThanTheShortest) {
-  for (const double radius : {0.589, 3.0}) {
+  struct Setting {
+    double radius, half_width;
+  };
+  // Near each other (every family feasible somewhere) and spread over the benchmark's 20 m square.
+  for (const Setting setting : {Setting{0.589, 4 * 0.589}, Setting{0.589, 10.0}, Setting{3.0, 12.0}}) {
+    const double radius = setting.radius;
     const ReedsShepp rs(radius);
-    PoseSource poses(21, 4.0 * radius);  // near each other, so that every family is feasible somewhere
+    PoseSource poses(21, setting.half_width);
     for (int i = 0; i < 2000; ++i) {
       const Pose from = poses.next(), to = poses.next();
       const Path best = rs.shortest(from, to);
@@ -393,6 +405,53 @@ TEST(ReedsShepp, RandomPathsOfUpToFiveSegmentsNeverBeatTheSolver) {
       worst = std::max(worst, excess);
     }
     EXPECT_EQ(beaten, 0) << "radius " << radius << ": worst excess " << worst << " m";
+  }
+}
+
+/// A path of `word` ("L+R-S-L-") with random lengths of the sizes optimal paths have: arcs up to a quarter
+/// turn and straights up to 4R, except that in the CCSC/CCSCC words an arc between the straight and a cusp is
+/// an exact quarter turn, and the two middle arcs of the CCCC words are equal.
+std::vector<Piece> random_path_of_word(const std::string& word, double radius, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> arc(0.0, kPi / 2), straight(0.0, 4.0);
+  const int n = static_cast<int>(word.size() / 2);
+  const std::size_t s_at = word.find('S');
+  const int straight_index = s_at == std::string::npos ? -1 : static_cast<int>(s_at / 2);
+  const bool cccc = n == 4 && straight_index < 0;
+  const double equal_arc = arc(rng);
+  std::vector<Piece> pieces;
+  for (int k = 0; k < n; ++k) {
+    const char letter = word[2 * k];
+    const double sign = word[2 * k + 1] == '+' ? 1.0 : -1.0;
+    // The quarter turns sit next to the straight, never at either end of the path.
+    const bool quarter_turn = straight_index >= 0 && std::abs(k - straight_index) == 1 && k > 0 && k < n - 1;
+    double l = arc(rng);
+    if (letter == 'S') l = straight(rng);
+    else if (quarter_turn) l = kPi / 2;
+    else if (cccc && (k == 1 || k == 2)) l = equal_arc;
+    const double kappa = letter == 'L' ? 1.0 / radius : letter == 'R' ? -1.0 / radius : 0.0;
+    pieces.push_back({kappa, sign * l * radius});
+  }
+  return pieces;
+}
+
+TEST(ReedsShepp, PathsOfEveryWordNeverBeatTheSolverAndEachWordIsSometimesOptimal) {
+  const double radius = 0.589;
+  const ReedsShepp rs(radius);
+  std::mt19937_64 rng(61);
+  const Pose start{-0.4, 2.0, 2.2};
+  for (const std::string& word : all_48_words()) {
+    int beaten = 0, optimal = 0;
+    double worst = 0.0;
+    for (int i = 0; i < 5000; ++i) {
+      const std::vector<Piece> pieces = random_path_of_word(word, radius, rng);
+      const double excess = rs.distance(start, drive_pieces(start, pieces)) - total(pieces);
+      if (excess > 1e-9) ++beaten;
+      if (excess > -1e-9) ++optimal;
+      worst = std::max(worst, excess);
+    }
+    EXPECT_EQ(beaten, 0) << word << ": worst excess " << worst << " m";
+    // Each word is the optimum for some of these goals (within 1e-9), so none of the 48 formulas is idle.
+    EXPECT_GE(optimal, 100) << word;
   }
 }
 
@@ -525,16 +584,18 @@ TEST(ReedsShepp, InterpolateAgreesWithTheSamplesAndClampsAtTheEnds) {
   for (int i = 0; i < 500; ++i) {
     const Pose from = poses.next(), to = poses.next();
     const Path path = rs.shortest(from, to);
-    for (const Sample& s : sample(from, path, radius, 0.37)) EXPECT_POSE_NEAR(interpolate(from, path, radius, s.s), s.pose, 1e-12);
+    for (const Sample& s : sample(from, path, radius, 0.37))
+      EXPECT_POSE_NEAR(interpolate(from, path, radius, s.s), s.pose, 1e-12);
     EXPECT_POSE_NEAR(interpolate(from, path, radius, -1.0), from, 0.0);
     EXPECT_POSE_NEAR(interpolate(from, path, radius, path.length + 5.0), to, kPoseTolerance);
   }
 }
 
 TEST(ReedsShepp, SampleWithoutAPositiveStepGivesTheBoundariesOnly) {
-  const ReedsShepp rs(1.0);
-  const Path path = rs.shortest({0, 0, 0}, {0, 0, kPi});  // L+R−L+: three segments
-  ASSERT_EQ(path.count, 3);
+  Path path;  // L+ 1, S− 2, R+ 0.5
+  path.segments = {{{Steer::left, 1.0}, {Steer::straight, -2.0}, {Steer::right, 0.5}}};
+  path.count = 3;
+  path.length = 3.5;
   for (const double step : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()})
     EXPECT_EQ(sample({0, 0, 0}, path, 1.0, step).size(), 4u);
 }

@@ -296,6 +296,20 @@ TEST(PlanSvg, OnePathElementPerModeRun) {
   EXPECT_NE(svg.find("#d62728"), std::string::npos);  // lateral's colour
 }
 
+TEST(PlanSvg, MarksEachReversal) {
+  const Pose start{1.0, 2.0, 0.0};
+  const MotionPiece ahead = MotionPiece::steered(kRobot, Mode::ackermann, start, 1, 0.0, 1.0);
+  const MotionPiece back = MotionPiece::steered(kRobot, Mode::ackermann, ahead.end(), -1, deg_to_rad(25.0), 0.8);
+  PlanResult r;
+  r.success = true;
+  r.path = make_path(start, Mode::ackermann, {ahead, back}, kRobot, kCost);
+  ASSERT_EQ(r.path.metrics.reversals, 1);
+  const std::string svg = io::plan_svg(sample_scenario(), r, nullptr);
+  EXPECT_EQ(count(svg, "class=\"cusp\""), 1u);
+  EXPECT_EQ(count(svg, "class=\"run "), 1u);  // one mode run, whatever the direction
+  EXPECT_EQ(io::plan_result_to_json(r, sample_scenario())["metrics"]["reversals"], 1);
+}
+
 TEST(PlanSvg, DrawsEveryObstacleAndMergesRasterCells) {
   const PlanResult r = sample_result();
   const std::string svg = io::plan_svg(sample_scenario(), r, &r);

@@ -248,6 +248,7 @@ Scenario everything_set() {
   p.spin_step = deg_to_rad(7.5);
   p.analytic_expansion_distance = 4.0;
   p.analytic_expansion_ratio = 2.5;
+  p.heuristic_weight = 1.25;
   p.max_expansions = 1234;
   p.time_limit_ms = 777.5;
   p.trace_limit = 55;
@@ -300,6 +301,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(p.spin_step, o.spin_step);
   EXPECT_EQ(p.analytic_expansion_distance, o.analytic_expansion_distance);
   EXPECT_EQ(p.analytic_expansion_ratio, o.analytic_expansion_ratio);
+  EXPECT_EQ(p.heuristic_weight, o.heuristic_weight);
   EXPECT_EQ(p.time_limit_ms, o.time_limit_ms);
 }
 

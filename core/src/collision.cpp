@@ -1,7 +1,7 @@
 // FootprintChecker: distance-field quick tests, then an exact sweep of the rotated rectangle column by
 // column. In each grid column the rectangle's cross-section is one interval of y (the rectangle is convex),
-// read off its lower and upper boundary chains; the rows of that interval are looked up in the column's
-// run-length table. Bounds and proofs: docs/collision.md.
+// read off its lower and upper boundary chains; the rows of that interval are tested against the column's
+// occupancy bits. Bounds and proofs: docs/collision.md.
 #include "quadsteer/collision.hpp"
 
 #include <cmath>
@@ -11,8 +11,6 @@
 namespace quadsteer {
 
 namespace {
-
-constexpr std::uint16_t kRunCap = std::numeric_limits<std::uint16_t>::max();
 
 /// Which corner (index into the counter-clockwise corners) is the rightmost: a quarter turn of the heading
 /// moves every extreme one corner on. Total over (cos, sin) ≠ (0, 0).
@@ -55,7 +53,9 @@ struct FootprintChecker::SweepShape {
     slope_top_right = slope(top, right);
   }
 
-  static double slope(const Vec2& a, const Vec2& b) { return b.x() > a.x() ? (b.y() - a.y()) / (b.x() - a.x()) : 0.0; }
+  static double slope(const Vec2& a, const Vec2& b) {
+    return b.x() > a.x() ? (b.y() - a.y()) / (b.x() - a.x()) : 0.0;
+  }
 
   /// Lowest / highest y of the rectangle on the vertical line at x, for left.x ≤ x ≤ right.x.
   double lower(double x) const {
@@ -87,6 +87,8 @@ FootprintChecker::FootprintChecker(const GridMap& map, double length, double wid
   }
   // Radius of the grown rectangle's circumscribed circle: the quick accept and the border test use it.
   grown_circumscribed_ = std::hypot(half_length_ + margin_, half_width_ + margin_);
+  disc_count_ = std::max(1, static_cast<int>(std::ceil(half_length_ / half_width_)) + 1);
+  disc_radius_ = std::hypot((half_length_ + margin_) / disc_count_, half_width_ + margin_);
 
   // Accept when D − res·√2/2 (occupied square's extent) − res·√2/2 (point to its cell centre) > R, i.e.
   // √d² > R/res + √2; the 1e-9 absorbs rounding of this threshold.
@@ -97,16 +99,35 @@ FootprintChecker::FootprintChecker(const GridMap& map, double length, double wid
   const double reject = inscribed_radius() / resolution_ - std::sqrt(0.5) - 1e-9;
   reject_squared_ = reject > 0.0 ? clamp_to_int32(std::ceil(reject * reject) - 1.0) : 0;
 
-  // Top row first, so each row's runs extend the row above it.
-  free_run_.resize(map.cells().size());
-  const std::size_t stride = static_cast<std::size_t>(cols_);
-  for (int row = rows_ - 1; row >= 0; --row) {
-    const std::uint8_t* occupied = map.cells().data() + row * stride;
-    std::uint16_t* runs = free_run_.data() + row * stride;
-    const std::uint16_t* above = row + 1 < rows_ ? runs + stride : nullptr;
-    for (std::size_t col = 0; col < stride; ++col) {
-      const int extended = above ? std::min<int>(above[col] + 1, kRunCap) : 1;
-      runs[col] = occupied[col] ? 0 : static_cast<std::uint16_t>(extended);
+  build_quick_answers();
+  build_column_bits();
+}
+
+void FootprintChecker::build_quick_answers() {
+  const std::vector<std::int32_t>& squared = field_.squared_cells();
+  quick_answers_.assign((squared.size() + 31) / 32, 0);
+  for (std::size_t i = 0; i < squared.size(); ++i) {
+    const QuickAnswer answer = squared[i] >= accept_squared_   ? QuickAnswer::free_if_inside_map
+                               : squared[i] <= reject_squared_ ? QuickAnswer::collision
+                                                               : QuickAnswer::exact_test;
+    quick_answers_[i / 32] |= static_cast<std::uint64_t>(answer) << (2 * (i % 32));
+  }
+}
+
+void FootprintChecker::build_column_bits() {
+  words_per_column_ = (rows_ + 63) / 64;
+  // Bits past the last row are set: occupied, like everything outside the grid.
+  column_bits_.assign(static_cast<std::size_t>(cols_) * words_per_column_, 0);
+  for (int col = 0; col < cols_; ++col) {
+    std::uint64_t* bits = column_bits_.data() + static_cast<std::size_t>(col) * words_per_column_;
+    for (int row = rows_; row < words_per_column_ * 64; ++row)
+      bits[row / 64] |= std::uint64_t{1} << (row % 64);
+  }
+  for (int row = 0; row < rows_; ++row) {
+    const std::uint8_t* occupied = map_->cells().data() + static_cast<std::size_t>(row) * cols_;
+    const std::uint64_t bit = std::uint64_t{1} << (row % 64);
+    for (int col = 0; col < cols_; ++col) {
+      if (occupied[col]) column_bits_[static_cast<std::size_t>(col) * words_per_column_ + row / 64] |= bit;
     }
   }
 }
@@ -117,19 +138,38 @@ OrientedRect FootprintChecker::footprint(const Pose& pose) const {
 
 bool FootprintChecker::is_free(const Pose& pose) const {
   // The rectangle contains its centre, so the centre must be strictly inside the map (also rejects NaN).
-  if (!(pose.x > x0_ && pose.x < x1_ && pose.y > y0_ && pose.y < y1_ && std::isfinite(pose.theta))) return false;
+  if (!(pose.x > x0_ && pose.x < x1_ && pose.y > y0_ && pose.y < y1_ && std::isfinite(pose.theta)))
+    return false;
   const int col = std::min(static_cast<int>((pose.x - x0_) * inverse_resolution_), cols_ - 1);
   const int row = std::min(static_cast<int>((pose.y - y0_) * inverse_resolution_), rows_ - 1);
-  const std::int32_t squared = field_.squared_cells()[static_cast<std::size_t>(row) * cols_ + col];
-  if (quick_accept(pose, squared)) return true;
-  if (squared <= reject_squared_) return false;
+  const QuickAnswer quick = quick_answer(col, row);
+  if (quick == QuickAnswer::collision) return false;
+  if (quick == QuickAnswer::free_if_inside_map) {
+    const double to_border =
+        std::min(std::min(pose.x - x0_, x1_ - pose.x), std::min(pose.y - y0_, y1_ - pose.y));
+    if (to_border > grown_circumscribed_) return true;
+  }
+  if (disc_cover_free(pose, 0.0)) return true;
   return exact_is_free(pose);
 }
 
-bool FootprintChecker::quick_accept(const Pose& pose, std::int32_t squared_cells) const {
-  if (squared_cells < accept_squared_) return false;
-  const double to_border = std::min(std::min(pose.x - x0_, x1_ - pose.x), std::min(pose.y - y0_, y1_ - pose.y));
-  return to_border > grown_circumscribed_;
+bool FootprintChecker::disc_cover_free(const Pose& pose, double extra_clearance) const {
+  // Free poses near walls are the search's common case: a few distance-field lookups settle most of them
+  // before the exact column sweep. clearance() is a lower bound on the distance to every occupied square
+  // and to the map border, so a disc with more clearance than its radius is free.
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double piece = 2.0 * (half_length_ + margin_) / disc_count_;
+  for (int k = 0; k < disc_count_; ++k) {
+    const double along = -(half_length_ + margin_) + piece * (k + 0.5);
+    if (!(field_.clearance(pose.x + along * c, pose.y + along * s) > disc_radius_ + extra_clearance)) return false;
+  }
+  return true;
+}
+
+FootprintChecker::QuickAnswer FootprintChecker::quick_answer(int col, int row) const {
+  const std::size_t i =
+      static_cast<std::size_t>(row) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(col);
+  return static_cast<QuickAnswer>((quick_answers_[i / 32] >> (2 * (i % 32))) & 3u);
 }
 
 bool FootprintChecker::inside_map(const Pose& pose) const {
@@ -172,14 +212,16 @@ bool FootprintChecker::column_blocked(int col, double y_lo, double y_hi) const {
 }
 
 bool FootprintChecker::any_occupied_in_column(int col, int row_lo, int row_hi) const {
-  const std::uint16_t* runs = free_run_.data() + col;
-  const std::size_t stride = static_cast<std::size_t>(cols_);
-  for (int row = row_lo;;) {
-    const int run = runs[row * stride];
-    if (row + run > row_hi) return false;  // rows row..row_hi are all free
-    if (run < kRunCap) return true;        // row + run is occupied
-    row += run;
+  const std::uint64_t* bits = column_bits_.data() + static_cast<std::size_t>(col) * words_per_column_;
+  const int first = row_lo / 64, last = row_hi / 64;
+  const std::uint64_t from_lo = ~std::uint64_t{0} << (row_lo % 64);
+  const std::uint64_t to_hi = ~std::uint64_t{0} >> (63 - row_hi % 64);
+  if (first == last) return (bits[first] & from_lo & to_hi) != 0;
+  if (bits[first] & from_lo) return true;
+  for (int w = first + 1; w < last; ++w) {
+    if (bits[w]) return true;
   }
+  return (bits[last] & to_hi) != 0;
 }
 
 }  // namespace quadsteer

@@ -15,7 +15,8 @@ double CostModel::piece_cost(const MotionPiece& piece, const std::optional<Motio
   const bool steers = m.mode == Mode::ackermann || m.mode == Mode::lateral;
   const bool has_direction = m.mode != Mode::spin;
   double per_step = 0.0;
-  if (has_direction && m.direction < 0) per_step += weights_.reverse;
+  // Only Ackermann has a preferred sense of travel (the body's front); sideways motion is symmetric.
+  if (m.mode == Mode::ackermann && m.direction < 0) per_step += weights_.reverse;
   if (steers) per_step += weights_.steer * std::abs(m.steer);
   double cost = m.length + per_step * (m.length / step_length_);
   if (m.mode == Mode::parallel) cost += weights_.steer_change * std::abs(piece.course_rate * m.length);

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace quadsteer {
 
@@ -79,12 +78,12 @@ DistanceField::DistanceField(const GridMap& map)
 /// Pass 1, along each row. The 1-D transform of a 0/∞ indicator is the squared distance to the nearest
 /// occupied sample, so this pass needs no envelope: one sweep each way (the walls at −1 and cols).
 void DistanceField::transform_rows(const std::vector<std::uint8_t>& occupied) {
-  const std::int32_t far = std::numeric_limits<std::int32_t>::max() / 4;
   std::vector<std::int32_t> run(static_cast<std::size_t>(cols_));
   for (int r = 0; r < rows_; ++r) {
-    std::int32_t to_left = 0;  // distance to the nearest wall on the left, the outside at −1 included
+    std::int32_t to_left =
+        0;  // distance to the nearest occupied cell on the left, the outside at −1 included
     for (int c = 0; c < cols_; ++c) {
-      to_left = occupied[index(c, r)] ? 0 : std::min(to_left + 1, far);
+      to_left = occupied[index(c, r)] ? 0 : to_left + 1;
       run[c] = to_left;
     }
     std::int32_t to_right = 0;

@@ -142,7 +142,8 @@ class Rasterizer {
       for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
         const Vec2& a = poly[i];
         const Vec2& b = poly[j];
-        if ((a.y() > yc) != (b.y() > yc)) crossings.push_back(a.x() + (yc - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+        if ((a.y() > yc) != (b.y() > yc))
+          crossings.push_back(a.x() + (yc - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
       }
       std::sort(crossings.begin(), crossings.end());
       for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
@@ -168,9 +169,11 @@ bool is_finite(const Obstacle& obstacle) {
   return std::isfinite(b.x_min) && std::isfinite(b.y_min) && std::isfinite(b.x_max) && std::isfinite(b.y_max);
 }
 
-/// ⌈extent/res⌉, a quotient within 1e-9 of an integer counting as that integer.
+/// ⌈extent/res⌉, a quotient within 1e-9 of an integer counting as that integer (saturating far beyond
+/// any accepted size).
 long long cell_count(double extent, double res) {
   const double q = extent / res;
+  if (!(q < 1e15)) return 1'000'000'000'000'000LL;
   return static_cast<long long>(std::ceil(q - 1e-9));
 }
 
@@ -188,9 +191,11 @@ GridMap GridMap::build(const MapSpec& spec) {
   require(std::isfinite(spec.origin.x()) && std::isfinite(spec.origin.y()), "origin must be finite");
   const long long cols = std::max(1LL, cell_count(spec.width, spec.resolution));
   const long long rows = std::max(1LL, cell_count(spec.height, spec.resolution));
-  require(cols <= kMaxCells / rows, "grid of " + std::to_string(cols) + " x " + std::to_string(rows) + " cells is too large");
+  require(cols <= kMaxCells / rows,
+          "grid of " + std::to_string(cols) + " x " + std::to_string(rows) + " cells is too large");
   require(spec.raster_cols >= 0 && spec.raster_rows >= 0 &&
-              spec.raster.size() == static_cast<std::size_t>(spec.raster_cols) * static_cast<std::size_t>(spec.raster_rows),
+              spec.raster.size() ==
+                  static_cast<std::size_t>(spec.raster_cols) * static_cast<std::size_t>(spec.raster_rows),
           "raster must hold raster_cols x raster_rows cells");
   for (const Obstacle& o : spec.obstacles) require(is_finite(o), "obstacle coordinates must be finite");
 
@@ -198,8 +203,9 @@ GridMap GridMap::build(const MapSpec& spec) {
   map.spec_ = spec;
   map.cols_ = static_cast<int>(cols);
   map.rows_ = static_cast<int>(rows);
-  const double scale = std::max({std::abs(spec.origin.x()), std::abs(spec.origin.y()),
-                                 std::abs(spec.origin.x() + spec.width), std::abs(spec.origin.y() + spec.height)});
+  const double scale =
+      std::max({std::abs(spec.origin.x()), std::abs(spec.origin.y()), std::abs(spec.origin.x() + spec.width),
+                std::abs(spec.origin.y() + spec.height)});
   map.contact_margin_ = 1e-9 * std::max(1.0, scale / 1000.0);
   map.cells_.assign(static_cast<std::size_t>(cols * rows), 0);
 
@@ -207,7 +213,8 @@ GridMap GridMap::build(const MapSpec& spec) {
   const int copy_rows = std::min(map.rows_, spec.raster_rows);
   for (int r = 0; r < copy_rows; ++r) {
     for (int c = 0; c < copy_cols; ++c) {
-      map.cells_[map.index(c, r)] = spec.raster[static_cast<std::size_t>(r) * spec.raster_cols + c] != 0 ? 1 : 0;
+      map.cells_[map.index(c, r)] =
+          spec.raster[static_cast<std::size_t>(r) * spec.raster_cols + c] != 0 ? 1 : 0;
     }
   }
 

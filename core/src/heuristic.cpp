@@ -11,9 +11,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSqrt2 = 1.41421356237309504880;
 
-/// An upper bound on the distance from (x, y) to the nearest occupied cell or the map border: the
-/// distance to the nearest occupied cell centre is at most the field's value at the point's cell plus the
-/// point's offset from that cell's centre.
+/// An upper bound on the distance from p to the nearest occupied cell or the map border: the distance to
+/// the nearest occupied cell centre is at most the field's value at p's cell plus p's offset from that
+/// cell's centre.
 double clearance_upper_bound(const World& world, const Vec2& p) {
   const GridMap& map = world.map();
   const CellIndex cell = map.cell_of(p.x(), p.y());
@@ -23,38 +23,39 @@ double clearance_upper_bound(const World& world, const Vec2& p) {
 
 }  // namespace
 
-ObstacleDistance::ObstacleDistance(const World& world, double cell_size, const Vec2& goal)
-    : cell_(cell_size), origin_(world.map().origin()) {
+CentreGrid::CentreGrid(const World& world, double cell_size) : cell_(cell_size), origin_(world.map().origin()) {
   const GridMap& map = world.map();
   cols_ = std::max(1, static_cast<int>(std::ceil(map.width() / cell_ - 1e-9)));
   rows_ = std::max(1, static_cast<int>(std::ceil(map.height() / cell_ - 1e-9)));
-  // A valid centre p has clearance > r_in; the clearance lower bound at this cell's centre may be
-  // lower than p's by at most the half-diagonal of the cell.
+  // A valid centre p has clearance > r_in, and p lies within the half-diagonal of its cell's centre.
   const double keep_out = world.robot().inscribed_radius() - cell_ * kSqrt2 / 2;
   blocked_.assign(static_cast<std::size_t>(cols_) * rows_, 0);
   for (int r = 0; r < rows_; ++r)
     for (int c = 0; c < cols_; ++c) {
       const Vec2 centre = origin_ + Vec2((c + 0.5) * cell_, (r + 0.5) * cell_);
-      blocked_[r * cols_ + c] = clearance_upper_bound(world, centre) <= keep_out;
+      blocked_[static_cast<std::size_t>(r) * cols_ + c] = clearance_upper_bound(world, centre) <= keep_out;
     }
-  distance_.assign(blocked_.size(), kInf);
-  settled_.assign(blocked_.size(), 0);
-  const int g = index_of(goal);
+}
+
+int CentreGrid::index_of(const Vec2& p) const {
+  const double fc = std::floor((p.x() - origin_.x()) / cell_), fr = std::floor((p.y() - origin_.y()) / cell_);
+  if (!(fc >= 0 && fr >= 0 && fc < cols_ && fr < rows_)) return -1;
+  return static_cast<int>(fr) * cols_ + static_cast<int>(fc);
+}
+
+ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal) : grid_(grid) {
+  const std::size_t n = static_cast<std::size_t>(grid.cols()) * grid.rows();
+  distance_.assign(n, kInf);
+  settled_.assign(n, 0);
+  const int g = grid.index_of(goal);
   if (g >= 0) {
     distance_[g] = 0.0;
-    frontier_.push({0.0, g});
+    buckets_.push_back({g});
   }
 }
 
-int ObstacleDistance::index_of(const Vec2& p) const {
-  const int c = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_));
-  const int r = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
-  if (c < 0 || r < 0 || c >= cols_ || r >= rows_) return -1;
-  return r * cols_ + c;
-}
-
 double ObstacleDistance::operator()(const Vec2& p) {
-  const int i = index_of(p);
+  const int i = grid_.index_of(p);
   if (i < 0) return kInf;
   if (!settled_[i]) settle_until(i);
   return distance_[i];
@@ -63,40 +64,50 @@ double ObstacleDistance::operator()(const Vec2& p) {
 void ObstacleDistance::settle_until(int target) {
   static constexpr int kDc[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static constexpr int kDr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  while (!frontier_.empty() && !settled_[target]) {
-    const auto [d, i] = frontier_.top();
-    frontier_.pop();
-    if (settled_[i]) continue;
-    settled_[i] = 1;
-    const int c = i % cols_, r = i / cols_;
-    for (int k = 0; k < 8; ++k) {
-      const int nc = c + kDc[k], nr = r + kDr[k];
-      if (nc < 0 || nr < 0 || nc >= cols_ || nr >= rows_) continue;
-      const int n = nr * cols_ + nc;
-      if (blocked_[n] || settled_[n]) continue;
-      const double nd = d + (k < 4 ? cell_ : cell_ * kSqrt2);
-      if (nd < distance_[n]) {
-        distance_[n] = nd;
-        frontier_.push({nd, n});
+  static constexpr double kStep[8] = {1, 1, 1, 1, kSqrt2, kSqrt2, kSqrt2, kSqrt2};
+  const int cols = grid_.cols(), rows = grid_.rows();
+  const double cell = grid_.cell_size();
+  while (current_bucket_ < buckets_.size() && !settled_[target]) {
+    std::vector<int> bucket = std::move(buckets_[current_bucket_]);
+    buckets_[current_bucket_].clear();
+    for (int i : bucket) {
+      if (settled_[i]) continue;
+      settled_[i] = 1;
+      const int c = i % cols, r = i / cols;
+      const double d = distance_[i] / cell;  // in cells
+      for (int k = 0; k < 8; ++k) {
+        const int nc = c + kDc[k], nr = r + kDr[k];
+        if (nc < 0 || nr < 0 || nc >= cols || nr >= rows) continue;
+        const int n = nr * cols + nc;
+        if (grid_.blocked(n) || settled_[n]) continue;
+        const double nd = d + kStep[k];
+        if (nd * cell < distance_[n]) {
+          distance_[n] = nd * cell;
+          // Edges are ≥ 1 cell, so the neighbour belongs to a later bucket; the max guards rounding at k+1.
+          const auto b = std::max(static_cast<std::size_t>(nd), current_bucket_ + 1);
+          if (b >= buckets_.size()) buckets_.resize(b + 1);
+          buckets_[b].push_back(n);
+        }
       }
     }
+    ++current_bucket_;
   }
-  if (!settled_[target]) settled_[target] = 1;  // unreachable: stays +inf
+  settled_[target] = 1;  // if the buckets ran out first, the target is unreachable and stays +inf
 }
 
 Heuristic::Heuristic(const World& world, const PlannerConfig& config, const ModalConnector& curves,
-                     const Pose& goal, std::optional<Mode> goal_mode)
+                     const CentreGrid& centres, const Pose& goal, std::optional<Mode> goal_mode)
     : config_(config),
       curves_(curves),
       goal_(goal),
       goal_mode_(goal_mode),
       switch_cost_(world.robot().switch_cost(false)),
-      obstacle_distance_(world, config.xy_resolution, goal.position()) {
+      obstacle_distance_(centres, goal.position()) {
   min_turn_radius_ = kInf;
   for (Mode m : config.modes) {
     if (m == Mode::parallel) continue;  // parallel never turns the heading
-    const double per_radian = m == Mode::spin ? world.robot().wheel_circle_radius()
-                                              : 1.0 / world.robot().max_curvature(m);
+    const double per_radian =
+        m == Mode::spin ? world.robot().wheel_circle_radius() : 1.0 / world.robot().max_curvature(m);
     min_turn_radius_ = std::min(min_turn_radius_, per_radian);
   }
 }
@@ -110,18 +121,17 @@ double Heuristic::paper(const Pose& pose, Mode mode, double obstacle_distance) c
   // max(h_2D, min_m' X_m'): as soon as one X_m' ≤ h_2D the result is h_2D, so the current mode (no switch
   // cost, the likeliest to be small) goes first and the remaining curves are skipped.
   double best_curve = kInf;
-  auto consider = [&](Mode m) {
+  auto settles_it = [&](Mode m) {
     double x = m == mode ? 0.0 : switch_cost_;
     if (goal_mode_ && m != *goal_mode_) x += switch_cost_;
     if (x >= best_curve) return false;
-    x += curves_.length(m, pose, goal_);
-    best_curve = std::min(best_curve, x);
+    best_curve = std::min(best_curve, x + curves_.length(m, pose, goal_));
     return best_curve <= obstacle_distance;
   };
-  if (std::find(config_.modes.begin(), config_.modes.end(), mode) != config_.modes.end() && consider(mode))
-    return obstacle_distance;
+  const bool mode_enabled = std::find(config_.modes.begin(), config_.modes.end(), mode) != config_.modes.end();
+  if (mode_enabled && settles_it(mode)) return obstacle_distance;
   for (Mode m : config_.modes)
-    if (m != mode && consider(m)) return obstacle_distance;
+    if (m != mode && settles_it(m)) return obstacle_distance;
   return std::max(obstacle_distance, best_curve);
 }
 

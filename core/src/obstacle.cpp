@@ -125,7 +125,8 @@ bool any_edge(const std::vector<Vec2>& poly, EdgeVisitor&& visit) {
 bool quad_intersects_polygon(const ConvexQuad& q, const PolygonObstacle& polygon) {
   const std::vector<Vec2>& poly = polygon.points;
   if (poly.empty()) return false;
-  if (any_edge(poly, [&](const Vec2& a, const Vec2& b) { return quad_intersects_segment(q, a, b); })) return true;
+  if (any_edge(poly, [&](const Vec2& a, const Vec2& b) { return quad_intersects_segment(q, a, b); }))
+    return true;
   return poly.size() >= 3 && inside_by_even_odd(poly, q.corners[0]);
 }
 
@@ -140,8 +141,8 @@ struct ContainsPoint {
   bool operator()(const PolygonObstacle& polygon) const {
     const std::vector<Vec2>& poly = polygon.points;
     if (poly.empty()) return false;
-    const bool on_boundary =
-        any_edge(poly, [&](const Vec2& a, const Vec2& b) { return squared_distance_to_segment(p, a, b) == 0.0; });
+    const bool on_boundary = any_edge(
+        poly, [&](const Vec2& a, const Vec2& b) { return squared_distance_to_segment(p, a, b) == 0.0; });
     return on_boundary || (poly.size() >= 3 && inside_by_even_odd(poly, p));
   }
 };
@@ -159,7 +160,9 @@ struct IntersectsQuad {
 
 struct BoundingBox {
   AlignedBox operator()(const RectObstacle& r) const { return {r.x, r.y, r.x + r.w, r.y + r.h}; }
-  AlignedBox operator()(const CircleObstacle& c) const { return {c.x - c.r, c.y - c.r, c.x + c.r, c.y + c.r}; }
+  AlignedBox operator()(const CircleObstacle& c) const {
+    return {c.x - c.r, c.y - c.r, c.x + c.r, c.y + c.r};
+  }
   AlignedBox operator()(const PolygonObstacle& p) const {
     const double inf = std::numeric_limits<double>::infinity();
     AlignedBox b{inf, inf, -inf, -inf};
@@ -184,7 +187,9 @@ std::array<Vec2, 4> OrientedRect::corners() const {
 
 AlignedBox bounding_box(const Obstacle& obstacle) { return std::visit(BoundingBox{}, obstacle); }
 
-bool contains(const Obstacle& obstacle, const Vec2& point) { return std::visit(ContainsPoint{point}, obstacle); }
+bool contains(const Obstacle& obstacle, const Vec2& point) {
+  return std::visit(ContainsPoint{point}, obstacle);
+}
 
 bool touches(const Obstacle& obstacle, const AlignedBox& box) {
   if (is_empty(box)) return false;

@@ -63,13 +63,13 @@ struct Connection {
 /// One run of the search: all per-plan state, so the planner object itself stays const and reusable.
 class Search {
  public:
-  Search(const World& world, const PlannerConfig& config, const PlanRequest& request)
+  Search(const World& world, const PlannerConfig& config, const CentreGrid& centres, const PlanRequest& request)
       : world_(world),
         config_(config),
         request_(request),
         curves_(world.robot(), config.weights, config.parallel_heading_tolerance),
         primitives_(world.robot(), config),
-        heuristic_(world, config, curves_, request.goal, request.goal_mode),
+        heuristic_(world, config, curves_, centres, request.goal, request.goal_mode),
         origin_(world.map().origin()),
         heuristic_weight_(config.heuristic == HeuristicKind::admissible ? 1.0 : config.heuristic_weight),
         bins_y_(static_cast<std::uint64_t>(std::ceil(world.map().height() / config.xy_resolution)) + 2),
@@ -322,7 +322,8 @@ class Search {
 
 }  // namespace
 
-HybridAStar::HybridAStar(const World& world, const PlannerConfig& config) : world_(world), config_(config) {
+HybridAStar::HybridAStar(const World& world, const PlannerConfig& config)
+    : world_(world), config_(config), centres_(world, config.xy_resolution > 0 ? config.xy_resolution : 1.0) {
   if (config_.modes.empty()) throw std::invalid_argument("planner.modes: must enable at least one mode");
   if (!(config_.xy_resolution > 0) || config_.theta_bins < 1 || config_.steer_samples < 1 ||
       config_.parallel_directions < 1 || !(config_.spin_step > 0))
@@ -334,7 +335,7 @@ PlanResult HybridAStar::plan(const PlanRequest& request) const {
     throw std::invalid_argument("start.mode: '" + std::string(mode_name(request.start_mode)) + "' is not enabled");
   if (request.goal_mode && !contains(config_.modes, *request.goal_mode))
     throw std::invalid_argument("goal.mode: '" + std::string(mode_name(*request.goal_mode)) + "' is not enabled");
-  Search search(world_, config_, request);
+  Search search(world_, config_, centres_, request);
   return search.run();
 }
 

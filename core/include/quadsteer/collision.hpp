@@ -25,7 +25,7 @@ namespace quadsteer {
 class FootprintChecker {
  public:
   /// Keeps a reference to `map`, which must outlive the checker (World owns both); builds its own
-  /// DistanceField and per-column occupancy runs. Throws std::invalid_argument unless length and width
+  /// DistanceField and per-column occupancy bits. Throws std::invalid_argument unless length and width
   /// are finite and > 0.
   FootprintChecker(const GridMap& map, double length, double width);
 
@@ -35,6 +35,13 @@ class FootprintChecker {
 
   /// Whether the footprint (grown by the contact margin) lies strictly inside the map rectangle.
   bool inside_map(const Pose& pose) const;
+
+  /// A conservative shortcut for checking a motion: true only if every pose whose footprint lies within
+  /// `sweep` metres of the footprint at `pose` (every point moved at most that far) is free. False means
+  /// "not known": check the poses one by one.
+  bool certainly_free_within(const Pose& pose, double sweep) const {
+    return std::isfinite(pose.theta) && disc_cover_free(pose, sweep);
+  }
 
   /// The footprint at a pose, and its corners (counter-clockwise from front-right, OrientedRect order).
   OrientedRect footprint(const Pose& pose) const;
@@ -52,10 +59,15 @@ class FootprintChecker {
   /// The rotated rectangle grown by the margin, with its corners named by where they lie.
   struct SweepShape;
 
-  bool quick_accept(const Pose& pose, std::int32_t squared_cells) const;
+  /// What the distance field alone says about a pose whose centre is in a given cell.
+  enum class QuickAnswer : std::uint64_t { exact_test = 0, free_if_inside_map = 1, collision = 2 };
+
+  QuickAnswer quick_answer(int col, int row) const;
   bool exact_is_free(const Pose& pose) const;
   bool column_blocked(int col, double y_lo, double y_hi) const;
   bool any_occupied_in_column(int col, int row_lo, int row_hi) const;
+  void build_quick_answers();
+  void build_column_bits();
 
   const GridMap* map_;
   DistanceField field_;
@@ -63,19 +75,28 @@ class FootprintChecker {
   double half_width_;
   double margin_;
   double grown_circumscribed_;  // of the rectangle grown by the margin
+  // The grown rectangle cut into disc_count_ equal pieces along its length, each inside a disc of
+  // disc_radius_ about its centre: all discs clear ⇒ the rectangle is clear (disc_cover_free).
+  int disc_count_ = 1;
+  double disc_radius_ = 0.0;
+  bool disc_cover_free(const Pose& pose, double extra_clearance) const;
 
   // Map geometry, copied for the hot path.
   double x0_, y0_, x1_, y1_, resolution_, inverse_resolution_;
   int cols_, rows_;
 
-  // Quick tests on the squared distance (cells²) of the centre's cell: accept at or above, reject at or
-  // below (derivations in docs/collision.md).
+  // Thresholds on the squared distance (cells²) of the centre's cell: free (if inside the map) at or
+  // above, collision at or below (derivations in docs/collision.md).
   std::int32_t accept_squared_;
   std::int32_t reject_squared_;
 
-  /// Row-major like the grid: free_run_[row·cols + col] = free cells from (col, row) upwards, capped at
-  /// 65535. A column's rows [lo, hi] are free iff lo + free_run ≥ hi + 1 (one look-up, two if capped).
-  std::vector<std::uint16_t> free_run_;
+  // The hot path reads only these two compact tables (40 KB and 22 KB for 400 × 400 cells), so they stay
+  // in cache where the 640 KB distance field would not.
+  /// 2-bit QuickAnswer per cell, 32 cells per word, row-major.
+  std::vector<std::uint64_t> quick_answers_;
+  /// Occupancy bits column by column: bit (row mod 64) of word [col·words_per_column_ + row/64].
+  std::vector<std::uint64_t> column_bits_;
+  int words_per_column_;
 };
 
 }  // namespace quadsteer

@@ -3,8 +3,9 @@
 //   per switch C_switch (all other terms zero at a switch node).
 // The search always steps Δs; analytic curves are cut into Δs steps with a shorter last one, whose
 // per-step terms (reverse, steer) are scaled by its length/Δs. Conventions for each mode are in
-// docs/planner.md: parallel's φ is a travel direction (no C_steer, C_steer-change on its wrapped change),
-// spin has neither steer nor direction penalties.
+// docs/planner.md: C_reverse applies to Ackermann only (sideways travel has no preferred sense), parallel's
+// φ is a travel direction (no C_steer, C_steer-change on its wrapped change), spin has neither steer nor
+// direction penalties.
 #pragma once
 
 #include <optional>

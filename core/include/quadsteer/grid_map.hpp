@@ -1,6 +1,7 @@
 // Map description (MapSpec, plain data from a scenario) and its occupancy grid.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -45,8 +46,9 @@ struct CellIndex {
 class GridMap {
  public:
   /// Rasterizes `spec`. The raster, if any, is copied where it overlaps the grid. Throws
-  /// std::invalid_argument for a non-finite or non-positive size or resolution, a raster whose length is
-  /// not raster_cols × raster_rows, or a grid larger than kMaxCells.
+  /// std::invalid_argument for a non-finite or non-positive size or resolution, a non-finite origin or
+  /// obstacle coordinate, a raster whose length is not raster_cols × raster_rows, or a grid larger than
+  /// kMaxCells.
   static GridMap build(const MapSpec& spec);
 
   /// Largest grid build() accepts (8192 × 8192 cells).

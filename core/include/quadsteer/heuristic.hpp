@@ -7,7 +7,6 @@
 
 #include <cstdint>
 #include <optional>
-#include <queue>
 #include <vector>
 
 #include "quadsteer/curves/modal_curve.hpp"
@@ -16,35 +15,54 @@
 
 namespace quadsteer {
 
-/// Obstacle-aware distance to the goal ignoring kinematics: an 8-connected Dijkstra from the goal cell
-/// over cells that could hold the robot's centre (a cell is blocked only when no valid centre can lie in
-/// it: its clearance is below the inscribed radius minus the discretization slack).
-class ObstacleDistance {
+/// The cells of side `cell_size` that could hold the robot's centre: a cell is blocked only when no valid
+/// centre can lie in it (an upper bound of its centre's clearance is at most the inscribed radius minus the
+/// cell's half-diagonal). Depends on the world only, so a planner builds it once for all its plans.
+class CentreGrid {
  public:
-  ObstacleDistance(const World& world, double cell_size, const Vec2& goal);
+  CentreGrid(const World& world, double cell_size);
 
-  /// Grid distance [m] from the cell holding `p` to the goal cell; +inf when unreachable.
-  double operator()(const Vec2& p);
   double cell_size() const { return cell_; }
+  const Vec2& origin() const { return origin_; }
+  int cols() const { return cols_; }
+  int rows() const { return rows_; }
+  bool blocked(int index) const { return blocked_[index] != 0; }
+  /// Row-major index of the cell holding `p`, or −1 outside the grid.
+  int index_of(const Vec2& p) const;
 
  private:
-  int index_of(const Vec2& p) const;
-  void settle_until(int index);
-
   double cell_;
   Vec2 origin_;
   int cols_ = 0, rows_ = 0;
   std::vector<std::uint8_t> blocked_;
+};
+
+/// Obstacle-aware distance to the goal ignoring kinematics: an 8-connected Dijkstra from the goal cell
+/// over the unblocked cells of a CentreGrid, settled lazily as far as queries reach. Every edge is at least
+/// one cell long, so a bucket queue with one-cell-wide buckets (Dial's algorithm) is exact: no cell in a
+/// bucket can improve another in the same bucket, so each bucket is final when its turn comes.
+class ObstacleDistance {
+ public:
+  ObstacleDistance(const CentreGrid& grid, const Vec2& goal);
+
+  /// Grid distance [m] from the cell holding `p` to the goal cell; +inf when unreachable.
+  double operator()(const Vec2& p);
+  double cell_size() const { return grid_.cell_size(); }
+
+ private:
+  void settle_until(int index);
+
+  const CentreGrid& grid_;
   std::vector<double> distance_;
   std::vector<std::uint8_t> settled_;
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> frontier_;
+  std::vector<std::vector<int>> buckets_;  ///< bucket k holds cells whose tentative distance is in [k, k+1) cells
+  std::size_t current_bucket_ = 0;
 };
 
 class Heuristic {
  public:
-  Heuristic(const World& world, const PlannerConfig& config, const ModalConnector& curves, const Pose& goal,
-            std::optional<Mode> goal_mode);
+  Heuristic(const World& world, const PlannerConfig& config, const ModalConnector& curves,
+            const CentreGrid& centres, const Pose& goal, std::optional<Mode> goal_mode);
 
   double operator()(const Pose& pose, Mode mode);
 

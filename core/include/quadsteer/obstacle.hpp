@@ -30,8 +30,8 @@ using Obstacle = std::variant<RectObstacle, CircleObstacle, PolygonObstacle>;
 // Every shape is a closed set (boundary included): two shapes that merely touch intersect. A RectObstacle
 // spans [x, x+w] × [y, y+h] as evaluated in double; negative sizes and radii give the empty set. A polygon
 // is its boundary plus the points the even-odd rule puts inside; with fewer than three points it is the
-// polyline (or point) through them. The predicates are exact up to the rounding of one double operation
-// per coordinate; rasterization adds its own safety margin on top (grid_map.hpp).
+// polyline (or point) through them. The predicates add no tolerance (they are exact up to floating-point
+// rounding); rasterization adds its own safety margin on top (grid_map.hpp).
 
 /// A closed axis-aligned box [x_min, x_max] × [y_min, y_max], e.g. one grid cell's square.
 struct AlignedBox {

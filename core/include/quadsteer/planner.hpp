@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "quadsteer/heuristic.hpp"
 #include "quadsteer/path.hpp"
 #include "quadsteer/planner_config.hpp"
 #include "quadsteer/world.hpp"
@@ -53,6 +54,7 @@ class HybridAStar {
  private:
   const World& world_;
   PlannerConfig config_;
+  CentreGrid centres_;  ///< the 2-D heuristic's grid, shared by every plan
 };
 
 }  // namespace quadsteer

@@ -48,18 +48,30 @@ Goal backwards(const Goal& g) {  // P: reverse the segment order (the path drive
 
 /// The vector between the centres of two unit turning circles, with what the tangent formulas need.
 struct CentreLink {
-  double dist_sq = 0.0, dist = 0.0, angle = 0.0;
+  double dist_sq = 0.0, dist = 0.0;
+  double angle = 0.0;         // of the vector, any representative (the images' shortcuts leave it unwrapped)
   bool coincident = false;    // dist < kCoincident: `angle` is meaningless
   bool crossing = false;      // dist ≥ 2: the circles have a crossing common tangent
   double tangent = 0.0;       // its length between the touching points, √(dist² − 4)
   double tangent_turn = 0.0;  // the angle from the centre line to it, atan2(2, tangent)
 };
 
+/// atan2(dy, dx) given the length: one asin (a quarter of atan2's cost here), taken where its argument stays
+/// below 1/√2 so it is as well conditioned as atan2 (they agree to 5e-16). Not wrapped: in [−3π/4, 5π/4].
+double direction_angle(double dx, double dy, double length) {
+  if (!(length > 0.0)) return 0.0;
+  if (std::fabs(dx) >= std::fabs(dy)) {
+    const double a = std::asin(dy / length);
+    return dx >= 0.0 ? a : kPi - a;
+  }
+  return std::copysign(kHalfPi - std::asin(dx / length), dy);
+}
+
 CentreLink make_link(double dx, double dy) {
   CentreLink link;
   link.dist_sq = dx * dx + dy * dy;
   link.dist = std::sqrt(link.dist_sq);
-  link.angle = std::atan2(dy, dx);
+  link.angle = direction_angle(dx, dy, link.dist);
   link.coincident = link.dist < kCoincident;
   link.crossing = link.dist_sq >= 4.0 - kDomainSlack;
   if (link.crossing) {
@@ -70,8 +82,9 @@ CentreLink make_link(double dx, double dy) {
   return link;
 }
 
+/// The same link pointing at `angle`, left unwrapped: every formula wraps what it derives from it.
 CentreLink turned_to(CentreLink link, double angle) {
-  link.angle = wrap(angle);
+  link.angle = angle;
   return link;
 }
 
@@ -88,7 +101,8 @@ Image direct_image(const Goal& g) {
           make_link(g.x + g.sin_phi, g.y - 1.0 - g.cos_phi)};
 }
 
-// Shortcuts for shortest(): the images' links follow from two direct ones by exact identities, saving atan2s.
+// Shortcuts for shortest(): the other images' links follow from two direct ones by exact identities, which
+// saves their square roots and inverse trigonometric calls.
 // Time flip (x → −x) mirrors both links: angle → π − angle.
 Image time_flipped(const Image& h) {
   return {-h.phi, turned_to(h.left_left, kPi - h.left_left.angle),
@@ -152,15 +166,20 @@ double first_arc(const CentreLink& link, double offset, double shared) {
   return link.coincident ? 0.5 * wrap(shared) : wrap(link.angle + offset);
 }
 
-// --- The formulas. With points written x + iy, the end-pose equation of each word reduces to
-// --- "centre link = e^{it}·w(u)": |w(u)| = |d| gives the middle length u, arg gives the first arc t, and the
-// --- heading equation the last arc v. Each formula reports its solution whatever the signs: every one is an
-// --- exact path, so keeping them is safe and makes a sign rounded the wrong way at a word's boundary
-// --- harmless. Only all_candidates() asks which of the 48 words a solution is.
+// The search calls the formulas 44 times per query from a few places; GCC would keep them out of line, which
+// costs about a tenth of distance()'s time. GCC and Clang (Emscripten) both take the attribute.
+#define QUADSTEER_RS_INLINE [[gnu::always_inline]] inline
+
+// --- The formulas ------------------------------------------------------------------------------------------
+// With points written x + iy, each word's end-pose equation reduces to "centre link = e^{it}·w(u)": |w(u)| = |d|
+// gives the middle length u, the argument the first arc t, and the heading equation the last arc v.
+// Each formula reports its solution whatever the signs come out as: every one is an exact path to the goal,
+// so keeping them can never undercut the optimum, and a sign rounded the wrong way at a word's boundary
+// cannot lose a path. Only all_candidates() asks which of the 48 words a solution is.
 
 // 8.1 LSL: left_left = u·e^{it}; heading t + v = φ.
 template <class Keep>
-void lsl(const Image& im, Symmetry sym, Keep& keep) {
+QUADSTEER_RS_INLINE void lsl(const Image& im, Symmetry sym, Keep& keep) {
   const CentreLink& a = im.left_left;
   const double t = first_arc(a, 0.0, im.phi);
   keep({BaseWord::lsl, sym, {t, a.dist, wrap(im.phi - t)}});
@@ -168,7 +187,7 @@ void lsl(const Image& im, Symmetry sym, Keep& keep) {
 
 // 8.2 LSR: left_right = e^{it}(u − 2i), so |d|² = u² + 4 and t = angle + atan2(2, u); heading t − v = φ.
 template <class Keep>
-void lsr(const Image& im, Symmetry sym, Keep& keep) {
+QUADSTEER_RS_INLINE void lsr(const Image& im, Symmetry sym, Keep& keep) {
   const CentreLink& b = im.left_right;
   if (!b.crossing) return;
   const double t = wrap(b.angle + b.tangent_turn);
@@ -178,7 +197,7 @@ void lsr(const Image& im, Symmetry sym, Keep& keep) {
 // 8.3/8.4 LRL: left_left = −2i·e^{it}(1 − e^{−iu}), so |d| = 4|sin(u/2)|, u = −2·asin(|d|/4) (the middle arc
 // of at most a half turn) and t = angle + u/2 + π; heading t − u + v = φ.
 template <class Keep>
-void lrl(const Image& im, Symmetry sym, Keep& keep) {
+QUADSTEER_RS_INLINE void lrl(const Image& im, Symmetry sym, Keep& keep) {
   const CentreLink& a = im.left_left;
   if (a.dist_sq > 16.0 + kDomainSlack) return;
   const double u = -2.0 * std::asin(std::min(1.0, 0.25 * a.dist));
@@ -189,7 +208,7 @@ void lrl(const Image& im, Symmetry sym, Keep& keep) {
 // 8.7 L+R+u L−u R−: left_right = −2i·e^{it}(1 − e^{−iu} + e^{−2iu}) = −2i·e^{i(t−u)}(2cos u − 1), so
 // cos u = (2 + |d|)/4 and t = angle + π/2 + u; heading t − 2u − v = φ.
 template <class Keep>
-void lrlr_cusp_between_equal_arcs(const Image& im, Symmetry sym, Keep& keep) {
+QUADSTEER_RS_INLINE void lrlr_cusp_between_equal_arcs(const Image& im, Symmetry sym, Keep& keep) {
   const CentreLink& b = im.left_right;
   if (b.dist_sq > 4.0 + kDomainSlack) return;
   const double u = std::acos(std::min(1.0, 0.25 * (2.0 + b.dist)));
@@ -200,7 +219,7 @@ void lrlr_cusp_between_equal_arcs(const Image& im, Symmetry sym, Keep& keep) {
 // 8.8 L+R−u L−u R+: left_right = −2i·e^{it}(2 − e^{−iu}), so cos u = (20 − |d|²)/16 (u ∈ [−π/2, 0]) and
 // t = angle + π/2 − atan2(sin u, 2 − cos u); heading t − v = φ.
 template <class Keep>
-void lrlr_cusps_around_equal_arcs(const Image& im, Symmetry sym, Keep& keep) {
+QUADSTEER_RS_INLINE void lrlr_cusps_around_equal_arcs(const Image& im, Symmetry sym, Keep& keep) {
   const CentreLink& b = im.left_right;
   if (b.dist_sq < 4.0 - kDomainSlack || b.dist_sq > 20.0 + kDomainSlack) return;
   const double cos_u = std::clamp((20.0 - b.dist_sq) / 16.0, 0.0, 1.0);
@@ -213,7 +232,7 @@ void lrlr_cusps_around_equal_arcs(const Image& im, Symmetry sym, Keep& keep) {
 // 8.9 L+R−(π/2) S−L−: left_left = e^{it}(−2 + i(u − 2)), so u = 2 − √(|d|² − 4) and
 // t = angle + atan2(√(|d|² − 4), −2) = angle + π/2 + atan2(2, √(|d|² − 4)); heading t + π/2 + v = φ.
 template <class Keep>
-void lrsl(const Image& im, Symmetry sym, Keep& keep) {
+QUADSTEER_RS_INLINE void lrsl(const Image& im, Symmetry sym, Keep& keep) {
   const CentreLink& a = im.left_left;
   if (!a.crossing) return;
   const double t = wrap(a.angle + kHalfPi + a.tangent_turn);
@@ -223,7 +242,7 @@ void lrsl(const Image& im, Symmetry sym, Keep& keep) {
 // 8.10 L+R−(π/2) S−R−: left_right = −i·e^{it}(2 − u), so u = 2 − |d| and t = angle + π/2;
 // heading t + π/2 − v = φ.
 template <class Keep>
-void lrsr(const Image& im, Symmetry sym, Keep& keep) {
+QUADSTEER_RS_INLINE void lrsr(const Image& im, Symmetry sym, Keep& keep) {
   const CentreLink& b = im.left_right;
   const double t = first_arc(b, kHalfPi, im.phi - kHalfPi);
   keep({BaseWord::lrsr, sym, {t, -kHalfPi, 2.0 - b.dist, wrap(t + kHalfPi - im.phi)}});
@@ -232,7 +251,7 @@ void lrsr(const Image& im, Symmetry sym, Keep& keep) {
 // 8.11 L+R−(π/2) S−L−(π/2) R+: left_right = e^{it}(−2 + i(u − 4)), so u = 4 − √(|d|² − 4) and
 // t = angle + π/2 + atan2(2, √(|d|² − 4)); heading t − v = φ.
 template <class Keep>
-void lrslr(const Image& im, Symmetry sym, Keep& keep) {
+QUADSTEER_RS_INLINE void lrslr(const Image& im, Symmetry sym, Keep& keep) {
   const CentreLink& b = im.left_right;
   if (!b.crossing) return;
   const double t = wrap(b.angle + kHalfPi + b.tangent_turn);
@@ -241,7 +260,7 @@ void lrslr(const Image& im, Symmetry sym, Keep& keep) {
 
 /// Every formula, for an image of the goal under time flip and/or reflection.
 template <class Keep>
-void solve_image(const Image& im, Symmetry sym, Keep& keep) {
+QUADSTEER_RS_INLINE void solve_image(const Image& im, Symmetry sym, Keep& keep) {
   lsl(im, sym, keep);
   lsr(im, sym, keep);
   lrl(im, sym, keep);
@@ -252,17 +271,18 @@ void solve_image(const Image& im, Symmetry sym, Keep& keep) {
   lrslr(im, sym, keep);
 }
 
-/// The formulas whose words are not already palindromes of the forward ones: C|CC from CC|C, CSC|C from C|CSC.
+/// Only the formulas whose reversed words are new: CC|C from C|CC and CSC(π/2)|C from C|C(π/2)SC. LSL, LSR,
+/// CCCC and CCSCC read backwards are their own reflections, already covered by solve_image.
 template <class Keep>
-void solve_backwards_image(const Image& im, Symmetry sym, Keep& keep) {
+QUADSTEER_RS_INLINE void solve_backwards_image(const Image& im, Symmetry sym, Keep& keep) {
   lrl(im, sym, keep);
   lrsl(im, sym, keep);
   lrsr(im, sym, keep);
 }
 
-constexpr Symmetry kIdentity{}, kFlip{true, false, false}, kReflect{false, true, false}, kFlipReflect{true, true, false};
-constexpr Symmetry kBack{false, false, true}, kBackFlip{true, false, true}, kBackReflect{false, true, true},
-    kBackFlipReflect{true, true, true};
+constexpr Symmetry kIdentity{}, kFlip{true, false, false}, kReflect{false, true, false};
+constexpr Symmetry kFlipReflect{true, true, false}, kBack{false, false, true}, kBackFlip{true, false, true};
+constexpr Symmetry kBackReflect{false, true, true}, kBackFlipReflect{true, true, true};
 
 /// Keeps the shortest candidate; ties keep the first.
 class KeepShortest {
@@ -292,10 +312,10 @@ class KeepShortestLength {
   double best_total_ = std::numeric_limits<double>::infinity();
 };
 
-/// The search behind shortest() and distance(): four atan2 calls for the two direct images, the other six
-/// images from the identities above.
+/// The search behind shortest() and distance(): the two direct images cost four square roots, four direction
+/// angles and up to four tangent turns; the other six images come from the identities above.
 template <class Keep>
-void search(const Goal& g, Keep& keep) {
+QUADSTEER_RS_INLINE void search(const Goal& g, Keep& keep) {
   const Image id = direct_image(g);
   const Image rf = direct_image(reflected(g));
   const Image tf = time_flipped(id);
@@ -412,6 +432,8 @@ Pose advance(const Pose& p, Steer steer, double length, double radius) {
 }
 
 int direction_of(const Segment& seg) { return std::signbit(seg.length) ? -1 : +1; }
+
+#undef QUADSTEER_RS_INLINE
 
 }  // namespace
 

@@ -437,6 +437,7 @@ const PlannerReal kPlannerReals[] = {
     {"steer_change_penalty", [](PlannerConfig& c) -> double& { return c.weights.steer_change; }, kNonNegative, false},
     {"direction_change_penalty", [](PlannerConfig& c) -> double& { return c.weights.direction_change; },
      kNonNegative, false},
+    {"heuristic_weight", [](PlannerConfig& c) -> double& { return c.heuristic_weight; }, {1.0, false}, false},
     {"xy_resolution", [](PlannerConfig& c) -> double& { return c.xy_resolution; }, kPositive, false},
     {"parallel_heading_tolerance_deg", [](PlannerConfig& c) -> double& { return c.parallel_heading_tolerance; },
      {0.0, false, 180.0, true}, true},

@@ -73,8 +73,9 @@ double text_width(std::string_view text, double size) {
 }
 
 std::string metres_text(double v) {
-  if (std::abs(v - std::round(v)) < 1e-9) return fixed(std::round(v), 0) + " m";
-  return fixed(v, v < 1 ? 2 : 1) + " m";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g m", v);
+  return buf;
 }
 
 // ---- Canvas ----------------------------------------------------------------------------------------
@@ -270,14 +271,14 @@ void draw_footprint(Svg& svg, const Frame& f, const Robot& robot, const Pose& po
   const std::vector<Vec2> nose{body_to_world(pose, 0.92 * hl, 0), body_to_world(pose, 0.55 * hl, 0.32 * hw),
                                body_to_world(pose, 0.55 * hl, -0.32 * hw)};
   g += "<polygon points=\"" + points_attr(f, nose) + "\" fill=\"" + std::string(colour) + "\" fill-opacity=\"0.75\"/>";
-  const double wl = 0.1 * p.length, ww = 0.055 * p.width + 0.01;
+  const double wl = 0.07 * p.length, ww = 0.022 * p.width + 0.008;  // half sizes of a wheel
   std::string d;
   for (int i = 0; i < 4; ++i) {
     const Vec2 at = robot.wheel_position(i);
     const std::vector<Vec2> r = body_rect(pose, at.x(), at.y(), wheels[i].angle, wl, ww);
     d += "M" + f.pt(r[0]) + "L" + f.pt(r[1]) + "L" + f.pt(r[2]) + "L" + f.pt(r[3]) + "z";
   }
-  g += "<path d=\"" + d + "\" fill=\"#333333\"/></g>";
+  g += "<path d=\"" + d + "\" fill=\"#333333\" fill-opacity=\"0.85\"/></g>";
   svg.add(g);
 }
 
@@ -330,7 +331,7 @@ std::string spin_arc_d(const Frame& f, const Vec2& centre, double from, double y
 // ---- Legend ----------------------------------------------------------------------------------------
 
 struct LegendItem {
-  enum class Kind { line, dashed, switch_marker, cusp, footprint, arrow, heading };
+  enum class Kind { line, dashed, switch_marker, cusp, footprint, arrow, heading, row_break };
   Kind kind;
   std::string colour;
   std::string label;
@@ -348,6 +349,10 @@ double draw_legend(Svg& svg, double x, double y, double max_width, const std::ve
   std::string g = "<g class=\"legend\">";
   svg.add(g);
   for (const LegendItem& item : items) {
+    if (item.kind == LegendItem::Kind::row_break) {
+      if (cx > x) cx = x, cy += row_height;
+      continue;
+    }
     const double w = legend_item_width(item);
     if (cx > x && cx + w > x + max_width) {
       cx = x;
@@ -384,6 +389,8 @@ double draw_legend(Svg& svg, double x, double y, double max_width, const std::ve
         svg.text(cx, cy + 4.5, item.label, kTextSize, "font-weight=\"bold\"");
         cx += w;
         continue;
+      case LegendItem::Kind::row_break:
+        continue;
     }
     svg.text(cx + 30, cy + 4.5, item.label, kTextSize);
     cx += w;
@@ -400,12 +407,12 @@ bool is_switch(const std::vector<Waypoint>& w, std::size_t i) {
   return i + 1 < w.size() && w[i].mode != w[i + 1].mode && same_position(w[i].pose, w[i + 1].pose);
 }
 
-/// Waypoints where the direction flips within one mode (cusps), excluding spin.
+/// Cusps: waypoints where the direction flips within one mode (spin excluded). The waypoint at a cusp already
+/// carries the new direction (path.hpp), so it is the first one that differs from its predecessor.
 std::vector<Vec2> cusps_of(const std::vector<Waypoint>& w) {
   std::vector<Vec2> out;
-  for (std::size_t i = 1; i + 1 < w.size(); ++i) {
-    if (w[i].mode == w[i + 1].mode && w[i].mode != Mode::spin && w[i].direction != w[i + 1].direction &&
-        w[i].s != w[0].s)
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    if (w[i - 1].mode == w[i].mode && w[i].mode != Mode::spin && w[i - 1].direction != w[i].direction)
       out.push_back(w[i].pose.position());
   }
   return out;
@@ -522,6 +529,7 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
             kBaselineColour + "\" stroke-width=\"2.2\" stroke-dasharray=\"7 4\" stroke-linejoin=\"round\"/>");
     draw_cusps(svg, f, cusps_of(w), kBaselineColour);
     legend.push_back({LegendItem::Kind::dashed, kBaselineColour, options.baseline_label + " (ackermann only)"});
+    legend.push_back({LegendItem::Kind::row_break, "", ""});
   }
 
   bool any_cusp = base && base->success && !cusps_of(base->path.waypoints).empty();
@@ -543,7 +551,8 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
     for (std::size_t i = 0; i < w.size(); ++i) {
       if (i + 1 < w.size() && w[i + 1].mode == w[i].mode) continue;
       const Mode m = w[i].mode;
-      if (std::find(used.begin(), used.end(), m) == used.end()) used.push_back(m);
+      const bool travels = w[i].s > w[first].s;  // a mode only stood in (e.g. left at the start) is not listed
+      if (travels && std::find(used.begin(), used.end(), m) == used.end()) used.push_back(m);
       const std::string colour(mode_colour(m));
       std::string d = m == Mode::spin ? spin_arc_d(f, w[first].pose.position(), w[first].pose.theta,
                                                     yaw_travelled(w, first, i), 0.45 * robot.inscribed_radius())
@@ -565,6 +574,7 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
       if (std::find(used.begin(), used.end(), m) != used.end())
         legend.push_back({LegendItem::Kind::line, std::string(mode_colour(m)), std::string(mode_name(m))});
     if (multimodal.path.metrics.switches > 0) legend.push_back({LegendItem::Kind::switch_marker, kInk, "mode switch"});
+    legend.push_back({LegendItem::Kind::row_break, "", ""});
   } else {
     const WheelStates start_wheels = robot.inverse_kinematics(scenario.start_mode, 0.0, 0.0);
     draw_footprint(svg, f, robot, scenario.start, start_wheels, kInk, 0.0);
@@ -578,7 +588,7 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
   svg.add("</g>");
 
   if (any_cusp) legend.push_back({LegendItem::Kind::cusp, kInk, "reversal"});
-  legend.push_back({LegendItem::Kind::footprint, std::string(mode_colour(Mode::ackermann)),
+  legend.push_back({LegendItem::Kind::footprint, "#777777",
                     options.footprint_spacing > 0 ? "footprint (every " + metres_text(options.footprint_spacing) + ")"
                                                   : "footprint"});
   legend.push_back({LegendItem::Kind::arrow, kInk, "start / goal"});
@@ -616,7 +626,7 @@ WheelStates wheels_on(const Robot& robot, const MotionPiece& piece, double s) {
 
 std::string curve_title(const ModalCurve& c) {
   std::string out(mode_name(c.mode));
-  if (c.exists && !c.word.empty()) out += "  " + c.word;
+  if (c.exists && !c.word.empty() && c.word != out) out += "  " + c.word;
   return out;
 }
 
@@ -639,7 +649,7 @@ void draw_curve(Svg& svg, const Frame& f, const Robot& robot, const ModalCurve& 
     if (footprint_spacing > 0) {
       for (double s = std::max(0.0, last + footprint_spacing - travelled); s < p.length() - 1e-9; s += footprint_spacing) {
         if (travelled + s < 1e-9) continue;  // the start is drawn separately
-        draw_footprint(svg, f, robot, p.pose_at(s), wheels_on(robot, p, s), colour, 0.08);
+        draw_footprint(svg, f, robot, p.pose_at(s), wheels_on(robot, p, s), colour, 0.06);
         last = travelled + s;
       }
     }
@@ -760,9 +770,6 @@ std::string curves_svg(const std::vector<ModalCurve>& curves, const Pose& from, 
       for (const ModalCurve& c : curves) draw_curve(svg, f, robot, c, options.footprint_spacing);
     } else if (!curves.empty()) {
       draw_curve(svg, f, robot, curves[k], options.footprint_spacing);
-      if (!curves[k].exists)
-        svg.text(f.px(0.5 * (x0 + x1)), f.py(y1) + 18, "no curve of this mode connects the poses", kSmallSize,
-                 "text-anchor=\"middle\" fill=\"#777777\"");
     }
     const double arrow = 0.9 * robot.params().length;
     draw_arrow(svg, f, from, arrow, kInk, "start");
@@ -776,10 +783,10 @@ std::string curves_svg(const std::vector<ModalCurve>& curves, const Pose& from, 
       legend.push_back({LegendItem::Kind::line, std::string(mode_colour(m)), std::string(mode_name(m))});
   if (any_reverse) legend.push_back({LegendItem::Kind::dashed, kInk, "reverse"});
   if (any_cusp) legend.push_back({LegendItem::Kind::cusp, kInk, "cusp"});
-  legend.push_back({LegendItem::Kind::footprint, std::string(mode_colour(Mode::ackermann)),
+  legend.push_back({LegendItem::Kind::footprint, "#777777",
                     options.footprint_spacing > 0 ? "footprint (every " + metres_text(options.footprint_spacing) + ")"
                                                   : "footprint"});
-  legend.push_back({LegendItem::Kind::arrow, kInk, "start / goal (dashed)"});
+  legend.push_back({LegendItem::Kind::arrow, kInk, "start / goal"});
 
   const double below = top + header + rows * (panel_h + header + 30) - header - 30 + 30;
   const double bar = draw_scale_bar(svg, kMargin + 30, below + 20, ppm);

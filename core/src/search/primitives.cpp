@@ -49,10 +49,8 @@ bool piece_is_free(const World& world, const MotionPiece& piece) {
   const double sweep = (piece.translates ? piece.length() : 0.0) +
                        std::abs(piece.yaw_rate * piece.length()) * world.robot().circumscribed_radius();
   const FootprintChecker& footprint = world.footprint();
-  // No point of the footprint moves farther than `sweep`: with more clearance than the circumscribed
-  // radius plus that at the start, the whole piece is free.
-  const Pose& s = piece.start;
-  if (footprint.distance_field().clearance(s.x, s.y) > footprint.circumscribed_radius() + sweep) return true;
+  // No point of the footprint moves farther than `sweep` during the piece.
+  if (footprint.certainly_free_within(piece.start, sweep)) return true;
   const int checks = std::max(1, static_cast<int>(std::ceil(sweep / world.map().resolution() - 1e-9)));
   for (int k = 1; k <= checks; ++k)
     if (!footprint.is_free(piece.pose_at(piece.length() * k / checks))) return false;

@@ -33,7 +33,7 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
 
 struct CurveFigureOptions {
   bool overlay = false;            ///< all curves in one panel instead of one panel each, side by side
-  double footprint_spacing = 0.5;  ///< footprint every this much arc length [m]; ≤ 0: only at the ends
+  double footprint_spacing = 1.0;  ///< footprint every this much arc length [m]; ≤ 0: only at the ends
   double pixels_per_metre = 0.0;   ///< 0: each panel about 320 px on its longer side
 };
 

@@ -1,0 +1,135 @@
+// npm run bench:wasm [-- --repeat N] [SCENARIO.json …]
+// Native against WebAssembly planning time, side by side in one run, for the paper scenarios (scenarios/env*.json;
+// every scenario when there are none yet). A benchmark, not a test: it prints a table and exits 0.
+//
+//   native search    `quadsteer bench --json` multimodal.median_ms: steady_clock around HybridAStar::plan()
+//   WASM search      the same clock around the same call inside the module (the result's metrics.time_ms)
+//   WASM plan()      performance.now() in Node around the JS plan() call: also parsing the scenario, building
+//                    the World (distance field, footprints) and the result JSON, and JSON.parse in JS
+//
+// Samples are taken in alternating rounds (native, WASM, native, …) so both see the same machine load; WASM
+// is warmed up first (V8 compiles WebAssembly in tiers). Needs `bash scripts/build.sh native` and `… wasm`.
+import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import { createRequire } from 'node:module';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const require = createRequire(import.meta.url);
+const { loadQuadsteer } = require(path.join(root, 'wasm', 'node.js'));
+
+const ROUNDS = 3;
+const WARMUP = 3;
+
+function parseArgs(argv) {
+  const out = { repeat: 15, files: [] };
+  for (let i = 0; i < argv.length; i++) {
+    if (argv[i] === '--repeat') {
+      out.repeat = Number(argv[++i]);
+      if (!Number.isInteger(out.repeat) || out.repeat < 1) fail('--repeat: must be a positive integer');
+    } else if (argv[i] === '--help' || argv[i] === '-h') {
+      console.log('usage: node scripts/bench-wasm.mjs [--repeat N] [SCENARIO.json …]');
+      process.exit(0);
+    } else {
+      out.files.push(argv[i]);
+    }
+  }
+  return out;
+}
+
+function fail(message) {
+  console.error(`bench-wasm: ${message}`);
+  process.exit(2);
+}
+
+function scenarioFiles(given) {
+  if (given.length) return { files: given.map((f) => path.relative(root, path.resolve(f))), note: '' };
+  const all = fs.readdirSync(path.join(root, 'scenarios')).filter((f) => f.endsWith('.json')).sort();
+  const paper = all.filter((f) => f.startsWith('env'));
+  const chosen = paper.length ? paper : all;
+  const note = paper.length ? '' : 'no paper scenarios (scenarios/env*.json) yet: benchmarking every scenario\n';
+  return { files: chosen.map((f) => path.join('scenarios', f)), note };
+}
+
+const median = (v) => {
+  const s = [...v].sort((a, b) => a - b);
+  const n = s.length;
+  return n % 2 ? s[(n - 1) / 2] : (s[n / 2 - 1] + s[n / 2]) / 2;
+};
+const ms = (v) => (v < 10 ? v.toFixed(2) : v.toFixed(1));
+
+function nativeRound(cli, file, repeat) {
+  const run = spawnSync(cli, ['bench', '--json', '--repeat', String(repeat), file], {
+    cwd: root,
+    encoding: 'utf8',
+    maxBuffer: 64 << 20,
+  });
+  if (run.status !== 0) fail(`${cli} bench ${file} failed (${run.status}): ${run.stderr.trim()}`);
+  const mm = JSON.parse(run.stdout).scenarios[0].multimodal;
+  return { times: mm.times_ms, expansions: mm.expansions, success: mm.success };
+}
+
+function wasmRound(qs, text, file, repeat) {
+  const wall = [], search = [];
+  let last;
+  for (let i = 0; i < repeat; i++) {
+    const t0 = performance.now();
+    last = qs.plan(text, undefined, { file });
+    wall.push(performance.now() - t0);
+    search.push(last.metrics.time_ms);
+  }
+  return { wall, search, expansions: last.metrics.expansions, success: last.success };
+}
+
+async function main() {
+  const args = parseArgs(process.argv.slice(2));
+  const cli = process.env.QUADSTEER_CLI || path.join(root, 'build', 'native', 'quadsteer');
+  if (!fs.existsSync(cli)) fail(`${cli} not found: run \`bash scripts/build.sh native\``);
+  if (!fs.existsSync(path.join(root, 'web', 'wasm', 'quadsteer.wasm')))
+    fail('web/wasm/quadsteer.wasm not found: run `bash scripts/build.sh wasm`');
+  const qs = await loadQuadsteer({ root });
+  const { files, note } = scenarioFiles(args.files);
+  const perRound = Math.max(1, Math.ceil(args.repeat / ROUNDS));
+
+  const rows = [];
+  for (const file of files) {
+    const text = fs.readFileSync(path.join(root, file), 'utf8');
+    for (let i = 0; i < WARMUP; i++) qs.plan(text, undefined, { file });
+    const native = [], wall = [], search = [];
+    let nativeInfo, wasmInfo;
+    for (let r = 0; r < ROUNDS; r++) {
+      nativeInfo = nativeRound(cli, file, perRound);
+      native.push(...nativeInfo.times);
+      wasmInfo = wasmRound(qs, text, file, perRound);
+      wall.push(...wasmInfo.wall);
+      search.push(...wasmInfo.search);
+    }
+    const same = nativeInfo.expansions === wasmInfo.expansions && nativeInfo.success === wasmInfo.success;
+    rows.push({
+      name: path.basename(file, '.json'),
+      expansions: same ? String(wasmInfo.expansions) : `${nativeInfo.expansions} ≠ ${wasmInfo.expansions} (WASM)`,
+      native: median(native),
+      search: median(search),
+      wall: median(wall),
+    });
+  }
+
+  const samples = perRound * ROUNDS;
+  console.log(`${note}quadsteer ${qs.version()}: native (build/native) against WASM (web/wasm) in Node ${process.version}, ` +
+              `median of ${samples} plans each\n`);
+  console.log('| scenario | expansions | native search [ms] | WASM search [ms] | WASM/native | WASM plan() [ms] | plan()/native |');
+  console.log('|:---|---:|---:|---:|---:|---:|---:|');
+  for (const r of rows) {
+    console.log(`| ${r.name} | ${r.expansions} | ${ms(r.native)} | ${ms(r.search)} | ${(r.search / r.native).toFixed(2)} | ` +
+                `${ms(r.wall)} | ${(r.wall / r.native).toFixed(2)} |`);
+  }
+  console.log('\nsearch: steady_clock around HybridAStar::plan() (native: `quadsteer bench`; WASM: the result\'s ' +
+              'metrics.time_ms). plan(): performance.now() around the JS call, which also parses the scenario, ' +
+              'builds the World and the result JSON. Target WASM/native ≤ 1.5.');
+}
+
+main().catch((e) => {
+  console.error(e);
+  process.exit(1);
+});

@@ -1,0 +1,85 @@
+// The rest of the JS API against the CLI: version(), curve() = `quadsteer curve --json`, wheelStates(), traces.
+import assert from 'node:assert/strict';
+import { test } from 'node:test';
+
+import { assertClose, qs, readText, runCli, scenarioFiles, smallScenario } from './helpers.mjs';
+
+test('version() is the CLI version', () => {
+  const native = runCli(['--version']);
+  assert.equal(native.status, 0);
+  assert.equal(native.stdout.trim(), `quadsteer ${qs.version()}`);
+});
+
+const POSES = [
+  [[0, 0, 0], [2, 1, 0.5]],
+  [[1, 2, 0.3], [1, 0.5, 0.3]],
+  [[0, 0, 0.4], [0, 0, -2.5]],
+];
+
+test('curve(mode | "all", from, to) = quadsteer curve --json', () => {
+  for (const [from, to] of POSES) {
+    for (const mode of ['all', 'ackermann', 'lateral', 'parallel', 'spin']) {
+      const native = runCli(['curve', '--json', '--mode', mode, '--from', from.join(','), '--to', to.join(',')]);
+      assert.equal(native.status, 0, native.stderr);
+      const wasm = qs.curve(mode, from, to);
+      assertClose(wasm, JSON.parse(native.stdout), { where: `curve ${mode} ${from} → ${to}` });
+      assert.equal(Array.isArray(wasm), mode === 'all');
+      // {x, y, theta} poses are the same as [x, y, theta].
+      const obj = ([x, y, theta]) => ({ x, y, theta });
+      assert.deepEqual(qs.curve(mode, obj(from), obj(to)), wasm);
+    }
+  }
+});
+
+test('curve(…, scenarioJson) uses that robot and weights, as quadsteer curve --scenario', () => {
+  const file = scenarioFiles[0];
+  const [from, to] = POSES[0];
+  const native = runCli(['curve', '--json', '--scenario', file, '--from', from.join(','), '--to', to.join(',')]);
+  assert.equal(native.status, 0, native.stderr);
+  assertClose(qs.curve('all', from, to, readText(file)), JSON.parse(native.stdout));
+});
+
+test('wheelStates(mode, v, phi) gives the four wheels FL, FR, RL, RR', () => {
+  const straight = qs.wheelStates('ackermann', 1.5, 0);
+  assert.equal(straight.length, 4);
+  for (const w of straight) assertClose(w, { angle: 0, speed: 1.5 }, { tol: 0 });
+
+  // Turning left: the front wheels steer left, the rear ones (counter-steered) right; the outer (right) wheels
+  // roll faster.
+  const [fl, fr, rl, rr] = qs.wheelStates('ackermann', 1, 0.3);
+  assert.ok(fl.angle > 0 && fr.angle > 0 && rl.angle < 0 && rr.angle < 0);
+  assert.ok(fr.speed > fl.speed && rr.speed > rl.speed);
+
+  // Parallel: every wheel at the travel direction with the same speed.
+  for (const w of qs.wheelStates('parallel', 0.8, 0.7)) assertClose(w, { angle: 0.7, speed: 0.8 }, { tol: 1e-15 });
+
+  // The robot comes from a scenario when given: a wider track changes the lateral mode's wheel angles.
+  const wide = JSON.parse(smallScenario);
+  wide.robot = { track: 0.6, width: 0.7 };
+  assert.notDeepEqual(qs.wheelStates('lateral', 1, 0.3, JSON.stringify(wide)), qs.wheelStates('lateral', 1, 0.3));
+});
+
+test('planWithTrace(): nodes {x, y, theta, mode, parent}, at most planner.trace_limit of them', () => {
+  const file = scenarioFiles[0];
+  const full = qs.planWithTrace(readText(file), undefined, { file });
+  assert.ok(full.trace.length > 0);
+  full.trace.forEach((n, i) => {
+    assert.deepEqual(Object.keys(n).sort(), ['mode', 'parent', 'theta', 'x', 'y']);
+    assert.ok(n.parent < i, 'parents come first');
+  });
+  assert.equal(full.trace[0].parent, -1);
+  const capped = qs.planWithTrace(readText(file), { trace_limit: 3 }, { file });
+  assert.equal(capped.trace.length, Math.min(3, full.trace.length));
+  assert.equal(capped.metrics.expansions, full.metrics.expansions, 'the cap limits recording, not the search');
+});
+
+test('results are plain JS values (no embind objects)', () => {
+  const r = qs.plan(smallScenario);
+  assert.equal(Object.getPrototypeOf(r), Object.prototype);
+  assert.deepEqual(structuredClone(r.waypoints), r.waypoints, 'structured-cloneable, as posted from a worker');
+  assert.deepEqual(Object.keys(r).sort(), [
+    'format_version', 'label', 'metrics', 'modes', 'reason', 'scenario', 'segments', 'success', 'warnings',
+    'waypointArray', 'waypoints',
+  ]);
+  assert.equal(r.label, 'multi-modal');
+});
