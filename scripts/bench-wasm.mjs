@@ -86,9 +86,10 @@ async function main() {
   const args = parseArgs(process.argv.slice(2));
   const cli = process.env.QUADSTEER_CLI || path.join(root, 'build', 'native', 'quadsteer');
   if (!fs.existsSync(cli)) fail(`${cli} not found: run \`bash scripts/build.sh native\``);
-  if (!fs.existsSync(path.join(root, 'web', 'wasm', 'quadsteer.wasm')))
-    fail('web/wasm/quadsteer.wasm not found: run `bash scripts/build.sh wasm`');
-  const qs = await loadQuadsteer({ root });
+  const wasmDir = process.env.QUADSTEER_WASM_DIR || path.join(root, 'web', 'wasm');
+  if (!fs.existsSync(path.join(wasmDir, 'quadsteer.wasm')))
+    fail(`${path.join(wasmDir, 'quadsteer.wasm')} not found: run \`bash scripts/build.sh wasm\``);
+  const qs = await loadQuadsteer({ root, dir: process.env.QUADSTEER_WASM_DIR });
   const { files, note } = scenarioFiles(args.files);
   const perRound = Math.max(1, Math.ceil(args.repeat / ROUNDS));
 

@@ -29,6 +29,7 @@ target_compile_options(quadsteer_core PUBLIC -fwasm-exceptions)
 target_link_options(quadsteer_core INTERFACE -fwasm-exceptions)
 
 # --- the module -----------------------------------------------------------------------------------------
+set(QUADSTEER_WASM_OUTPUT_DIR ${CMAKE_SOURCE_DIR}/web/wasm CACHE PATH "where quadsteer.js and quadsteer.wasm go")
 add_executable(quadsteer_wasm bindings.cpp)
 target_link_libraries(quadsteer_wasm PRIVATE quadsteer_io)
 target_link_options(quadsteer_wasm PRIVATE
@@ -50,4 +51,4 @@ set_target_properties(quadsteer_wasm PROPERTIES
   CXX_LINKER_LAUNCHER "${CMAKE_COMMAND};-E;env;NODE_PATH=${QUADSTEER_EMSCRIPTEN_NODE_PATH}"
   OUTPUT_NAME quadsteer
   SUFFIX ".js"
-  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_SOURCE_DIR}/web/wasm)
+  RUNTIME_OUTPUT_DIRECTORY ${QUADSTEER_WASM_OUTPUT_DIR})

@@ -15,7 +15,7 @@ const require = createRequire(import.meta.url);
 const { loadQuadsteer } = require(path.join(root, 'wasm', 'node.js'));
 
 /** The module, with the repository mounted as its working directory (map.image paths resolve as in the CLI). */
-export const qs = await loadQuadsteer({ root });
+export const qs = await loadQuadsteer({ root, dir: process.env.QUADSTEER_WASM_DIR });
 
 /** Every scenario file, relative to the repository (as the CLI is given it). */
 export const scenarioFiles = fs

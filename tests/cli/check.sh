@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# quadsteer check: valid scenarios, a start in collision (exit 3), bad input naming file and JSON path (exit 2).
+# Usage: check.sh QUADSTEER_BINARY SOURCE_DIR
+set -euo pipefail
+Q="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
+SRC="$(cd "$2" && pwd)"
+TMP="$(mktemp -d)"
+trap 'rm -rf "$TMP"' EXIT
+cd "$TMP"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$Q" check "$SRC"/scenarios/*.json > out.txt || fail "a shipped scenario does not check: $(cat out.txt)"
+grep -q 'env1-s1' out.txt || fail "env1-s1 missing from the output"
+grep -q '400 x 400 cells (20.00 m x 20.00 m at 0.050 m)' out.txt || fail "map size line"
+! grep -q 'IN COLLISION' out.txt || fail "a shipped start or goal is in collision"
+
+cat > blocked.json <<'JSON'
+{"map": {"width": 6, "height": 4, "obstacles": [{"type": "circle", "x": 1.2, "y": 2.0, "r": 0.3}]},
+ "start": {"x": 1.0, "y": 2.0, "theta": 0}, "goal": {"x": 5.0, "y": 2.0, "theta": 0}}
+JSON
+rc=0; "$Q" check blocked.json > out.txt || rc=$?
+[[ "$rc" == 3 ]] || fail "start in collision: exit $rc, expected 3"
+grep -q 'start (1.000, 2.000, 0.0000 rad) ackermann: IN COLLISION' out.txt || fail "collision line: $(cat out.txt)"
+grep -q 'goal  (5.000, 2.000, 0.0000 rad): free' out.txt || fail "goal line: $(cat out.txt)"
+grep -q '120 x 80 cells' out.txt || fail "default resolution 0.05: $(cat out.txt)"
+
+printf '{"map":{"width":5,"height":5,"resolution":-1,"obstacles":[{"type":"circle","x":1,"y":1,"r":0}]},"start":{"x":1,"y":1,"theta":0},"goal":{"x":4,"y":4,"theta":0}}' > bad.json
+rc=0; "$Q" check bad.json 2> err.txt || rc=$?
+[[ "$rc" == 2 ]] || fail "bad input: exit $rc, expected 2"
+grep -q '^error: bad.json: map.resolution: must be > 0' err.txt || fail "resolution message: $(cat err.txt)"
+grep -q '^error: bad.json: map.obstacles\[0\].r: ' err.txt || fail "radius message: $(cat err.txt)"
+rc=0; "$Q" check missing.json 2> err.txt || rc=$?
+[[ "$rc" == 2 ]] && grep -q 'missing.json' err.txt || fail "unreadable file: rc=$rc $(cat err.txt)"
+rc=0; "$Q" check 2> /dev/null || rc=$?
+[[ "$rc" == 2 ]] || fail "no argument: exit $rc"
+"$Q" check --help | grep -q 'usage: quadsteer check' || fail "--help"
+"$Q" --help | grep -q 'subcommands:' || fail "top-level --help"
+echo "check CLI: all checks passed"
