@@ -1,19 +1,7 @@
 #!/usr/bin/env bash
 # quadsteer bench: a Markdown row per scenario, the JSON form, argument errors.
 # Usage: bench.sh QUADSTEER_BINARY SOURCE_DIR
-set -euo pipefail
-Q="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"  # absolute: the tests run in a temp dir
-TMP="$(mktemp -d)"
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP"
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-expect_exit() {
-  local want="$1"; shift
-  local got=0
-  "$@" >out.txt 2>err.txt || got=$?
-  [[ "$got" == "$want" ]] || { cat out.txt err.txt >&2; fail "exit $got, expected $want: $*"; }
-}
+source "$(dirname "$0")/common.bash" "$@"
 
 mkdir set
 cat > set/a-open.json <<'JSON'

@@ -1,13 +1,7 @@
 #!/usr/bin/env bash
 # quadsteer check: valid scenarios, a start in collision (exit 3), bad input naming file and JSON path (exit 2).
 # Usage: check.sh QUADSTEER_BINARY SOURCE_DIR
-set -euo pipefail
-Q="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
-SRC="$(cd "$2" && pwd)"
-TMP="$(mktemp -d)"
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/common.bash" "$@"
 
 "$Q" check "$SRC"/scenarios/*.json > out.txt || fail "a shipped scenario does not check: $(cat out.txt)"
 grep -q 'env1-s1' out.txt || fail "env1-s1 missing from the output"

@@ -1,12 +1,7 @@
 #!/usr/bin/env bash
 # quadsteer curve: the --batch line protocol and the per-mode curves (--json, --svg, errors).
 # Usage: curve.sh QUADSTEER_BINARY SOURCE_DIR
-set -euo pipefail
-Q="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
-TMP="$(mktemp -d)"
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/common.bash" "$@"
 
 # One answer per non-blank line, in order; closed forms: straight 3 m; quarter turn πR/2 (R = 2);
 # half circle (0,0,0)→(0,2R,π) = πR (R = 1); identical poses: the empty path '-'.

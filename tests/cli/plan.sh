@@ -1,20 +1,8 @@
 #!/usr/bin/env bash
 # quadsteer plan: exit codes 0/2/3, the --out JSON keys (docs/result-format.md), CSV rows, SVG, overrides.
 # Usage: plan.sh QUADSTEER_BINARY SOURCE_DIR
-set -euo pipefail
-Q="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"  # absolute: the tests run in a temp dir
-TMP="$(mktemp -d)"
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP"
+source "$(dirname "$0")/common.bash" "$@"
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
-# expect_exit CODE CMD…: runs CMD, keeps stdout in out.txt and stderr in err.txt, checks the exit code.
-expect_exit() {
-  local want="$1"; shift
-  local got=0
-  "$@" >out.txt 2>err.txt || got=$?
-  [[ "$got" == "$want" ]] || { cat out.txt err.txt >&2; fail "exit $got, expected $want: $*"; }
-}
 # js EXPR…: evaluates each EXPR with `j` = the parsed result.json (one node process) and fails unless all are truthy.
 js() {
   node -e '
