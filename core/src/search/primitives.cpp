@@ -52,7 +52,9 @@ bool piece_is_free(const World& world, const MotionPiece& piece) {
   // No point of the footprint moves farther than `sweep` during the piece.
   if (footprint.certainly_free_within(piece.start, sweep)) return true;
   const int checks = std::max(1, static_cast<int>(std::ceil(sweep / world.map().resolution() - 1e-9)));
-  for (int k = 1; k <= checks; ++k)
+  // The end first: a step into an obstacle usually collides there, and is then rejected in one check.
+  if (!footprint.is_free(piece.end())) return false;
+  for (int k = 1; k < checks; ++k)
     if (!footprint.is_free(piece.pose_at(piece.length() * k / checks))) return false;
   return true;
 }
