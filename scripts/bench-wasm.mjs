@@ -1,14 +1,16 @@
 // npm run bench:wasm [-- --repeat N] [SCENARIO.json …]
 // Native against WebAssembly planning time, side by side in one run, for the paper scenarios (scenarios/env*.json;
-// every scenario when there are none yet). A benchmark, not a test: it prints a table and exits 0.
+// every scenario when there are none). A benchmark, not a test: it prints a Markdown table and exits 0.
 //
-//   native search    `quadsteer bench --json` multimodal.median_ms: steady_clock around HybridAStar::plan()
-//   WASM search      the same clock around the same call inside the module (the result's metrics.time_ms)
-//   WASM plan()      performance.now() in Node around the JS plan() call: also parsing the scenario, building
-//                    the World (distance field, footprints) and the result JSON, and JSON.parse in JS
+//   search       steady_clock around HybridAStar::plan(): native from `quadsteer bench --json --repeat N`
+//                (multimodal.times_ms), WASM from the same clock around the same call inside the module
+//                (result.metrics.time_ms). Same code, same work: this is the ratio the target is about.
+//   WASM plan()  performance.now() in Node around the whole JS plan() call: parsing the scenario, building the
+//                World (distance field, footprint tables), the search, writing the result JSON and JSON.parse.
+//                `quadsteer bench` does not time that work natively (a spawned CLI would add process start-up).
 //
-// Samples are taken in alternating rounds (native, WASM, native, …) so both see the same machine load; WASM
-// is warmed up first (V8 compiles WebAssembly in tiers). Needs `bash scripts/build.sh native` and `… wasm`.
+// Samples are taken in alternating rounds (native, WASM, native, …) so both see the same machine load; WASM is
+// warmed up first (V8 compiles WebAssembly in tiers). Needs `bash scripts/build.sh native` and `… wasm`.
 import { spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
@@ -19,17 +21,22 @@ const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const require = createRequire(import.meta.url);
 const { loadQuadsteer } = require(path.join(root, 'wasm', 'node.js'));
 
-const ROUNDS = 3;
-const WARMUP = 3;
+const ROUNDS = 5;
+const WARMUP = 5;
+
+function fail(message) {
+  console.error(`bench-wasm: ${message}`);
+  process.exit(2);
+}
 
 function parseArgs(argv) {
-  const out = { repeat: 15, files: [] };
+  const out = { repeat: 30, files: [] };
   for (let i = 0; i < argv.length; i++) {
     if (argv[i] === '--repeat') {
       out.repeat = Number(argv[++i]);
       if (!Number.isInteger(out.repeat) || out.repeat < 1) fail('--repeat: must be a positive integer');
     } else if (argv[i] === '--help' || argv[i] === '-h') {
-      console.log('usage: node scripts/bench-wasm.mjs [--repeat N] [SCENARIO.json …]');
+      console.log('usage: npm run bench:wasm [-- --repeat N] [SCENARIO.json …]  (default: scenarios/env*.json, 30)');
       process.exit(0);
     } else {
       out.files.push(argv[i]);
@@ -38,18 +45,12 @@ function parseArgs(argv) {
   return out;
 }
 
-function fail(message) {
-  console.error(`bench-wasm: ${message}`);
-  process.exit(2);
-}
-
 function scenarioFiles(given) {
   if (given.length) return { files: given.map((f) => path.relative(root, path.resolve(f))), note: '' };
   const all = fs.readdirSync(path.join(root, 'scenarios')).filter((f) => f.endsWith('.json')).sort();
   const paper = all.filter((f) => f.startsWith('env'));
-  const chosen = paper.length ? paper : all;
-  const note = paper.length ? '' : 'no paper scenarios (scenarios/env*.json) yet: benchmarking every scenario\n';
-  return { files: chosen.map((f) => path.join('scenarios', f)), note };
+  const note = paper.length ? '' : 'no paper scenarios (scenarios/env*.json): benchmarking every scenario\n';
+  return { files: (paper.length ? paper : all).map((f) => path.join('scenarios', f)), note };
 }
 
 const median = (v) => {
@@ -67,7 +68,7 @@ function nativeRound(cli, file, repeat) {
   });
   if (run.status !== 0) fail(`${cli} bench ${file} failed (${run.status}): ${run.stderr.trim()}`);
   const mm = JSON.parse(run.stdout).scenarios[0].multimodal;
-  return { times: mm.times_ms, expansions: mm.expansions, success: mm.success };
+  return { search: mm.times_ms, expansions: mm.expansions, success: mm.success };
 }
 
 function wasmRound(qs, text, file, repeat) {
@@ -89,7 +90,7 @@ async function main() {
   const wasmDir = process.env.QUADSTEER_WASM_DIR || path.join(root, 'web', 'wasm');
   if (!fs.existsSync(path.join(wasmDir, 'quadsteer.wasm')))
     fail(`${path.join(wasmDir, 'quadsteer.wasm')} not found: run \`bash scripts/build.sh wasm\``);
-  const qs = await loadQuadsteer({ root, dir: process.env.QUADSTEER_WASM_DIR });
+  const qs = await loadQuadsteer({ root, dir: wasmDir });
   const { files, note } = scenarioFiles(args.files);
   const perRound = Math.max(1, Math.ceil(args.repeat / ROUNDS));
 
@@ -97,37 +98,37 @@ async function main() {
   for (const file of files) {
     const text = fs.readFileSync(path.join(root, file), 'utf8');
     for (let i = 0; i < WARMUP; i++) qs.plan(text, undefined, { file });
-    const native = [], wall = [], search = [];
-    let nativeInfo, wasmInfo;
+    const native = [], search = [], wall = [];
+    let n, w;
     for (let r = 0; r < ROUNDS; r++) {
-      nativeInfo = nativeRound(cli, file, perRound);
-      native.push(...nativeInfo.times);
-      wasmInfo = wasmRound(qs, text, file, perRound);
-      wall.push(...wasmInfo.wall);
-      search.push(...wasmInfo.search);
+      n = nativeRound(cli, file, perRound);
+      native.push(...n.search);
+      w = wasmRound(qs, text, file, perRound);
+      search.push(...w.search);
+      wall.push(...w.wall);
     }
-    const same = nativeInfo.expansions === wasmInfo.expansions && nativeInfo.success === wasmInfo.success;
+    const same = n.expansions === w.expansions && n.success === w.success;
     rows.push({
       name: path.basename(file, '.json'),
-      expansions: same ? String(wasmInfo.expansions) : `${nativeInfo.expansions} ≠ ${wasmInfo.expansions} (WASM)`,
+      expansions: same ? String(w.expansions) : `${n.expansions} ≠ ${w.expansions} (WASM)`,
       native: median(native),
       search: median(search),
       wall: median(wall),
     });
   }
 
-  const samples = perRound * ROUNDS;
-  console.log(`${note}quadsteer ${qs.version()}: native (build/native) against WASM (web/wasm) in Node ${process.version}, ` +
-              `median of ${samples} plans each\n`);
-  console.log('| scenario | expansions | native search [ms] | WASM search [ms] | WASM/native | WASM plan() [ms] | plan()/native |');
-  console.log('|:---|---:|---:|---:|---:|---:|---:|');
+  console.log(`${note}quadsteer ${qs.version()}, Node ${process.version}: median of ${perRound * ROUNDS} plans each, ` +
+              `in ${ROUNDS} alternating rounds\n`);
+  console.log('| scenario | expansions | native search [ms] | WASM search [ms] | WASM/native | WASM plan() [ms] |');
+  console.log('|:---|---:|---:|---:|---:|---:|');
   for (const r of rows) {
-    console.log(`| ${r.name} | ${r.expansions} | ${ms(r.native)} | ${ms(r.search)} | ${(r.search / r.native).toFixed(2)} | ` +
-                `${ms(r.wall)} | ${(r.wall / r.native).toFixed(2)} |`);
+    console.log(`| ${r.name} | ${r.expansions} | ${ms(r.native)} | ${ms(r.search)} | ` +
+                `${(r.search / r.native).toFixed(2)} | ${ms(r.wall)} |`);
   }
-  console.log('\nsearch: steady_clock around HybridAStar::plan() (native: `quadsteer bench`; WASM: the result\'s ' +
-              'metrics.time_ms). plan(): performance.now() around the JS call, which also parses the scenario, ' +
-              'builds the World and the result JSON. Target WASM/native ≤ 1.5.');
+  const geo = Math.exp(rows.reduce((s, r) => s + Math.log(r.search / r.native), 0) / rows.length);
+  console.log('\nsearch: steady_clock around HybridAStar::plan() (native: `quadsteer bench`; WASM: metrics.time_ms); ' +
+              `geometric mean WASM/native ${geo.toFixed(2)} (target ≤ 1.5).\nWASM plan(): performance.now() ` +
+              'around the JS call — also parsing, the World, the result JSON and JSON.parse.');
 }
 
 main().catch((e) => {

@@ -5,3 +5,13 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/bootstrap.sh
 bash scripts/build.sh native
 ctest --test-dir build/native --output-on-failure -j"$(nproc 2>/dev/null || echo 2)"
+
+# The WebAssembly module and its JS API: built after the native CLI, whose results the Node tests compare
+# against (they run build/native/quadsteer themselves, in this run). QUADSTEER_SKIP_WASM=1 skips this part, as
+# it skips installing emscripten in scripts/bootstrap.sh.
+if [ "${QUADSTEER_SKIP_WASM:-0}" = 1 ]; then
+  echo "test: QUADSTEER_SKIP_WASM=1, skipping the WebAssembly build and tests/node"
+else
+  bash scripts/build.sh wasm
+  node --test tests/node/
+fi

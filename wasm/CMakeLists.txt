@@ -1,6 +1,5 @@
 # The WebAssembly module (embind): web/wasm/quadsteer.js + web/wasm/quadsteer.wasm, one artifact for Node and
 # the browser's Web Worker. Build: scripts/build.sh wasm. Every flag and the reason for it: docs/wasm.md.
-cmake_minimum_required(VERSION 3.20)
 
 # --- header-only dependencies, without find_package (it cannot see the host's packages under emcmake) ------
 # Eigen's folder holds only Eigen. nlohmann's lives in /usr/include next to glibc's headers, which must not
@@ -42,8 +41,8 @@ target_link_options(quadsteer_wasm PRIVATE
   -sEXPORTED_RUNTIME_METHODS=FS
   -sNODEJS_CATCH_EXIT=0             # do not install process-wide handlers in the host's Node process
   -sNODEJS_CATCH_REJECTION=0
-  $<$<CONFIG:Release>:-O3 -sASSERTIONS=0>
-  $<$<CONFIG:Debug>:-O0 -g -sASSERTIONS=2>)
+  "$<$<CONFIG:Release>:-O3;-sASSERTIONS=0>"
+  "$<$<CONFIG:Debug>:-O0;-g;-sASSERTIONS=2>")
 # Debian's emscripten runs its JS optimiser with Node and finds acorn only through NODE_PATH: set it for the
 # link step, so `cmake --build build/wasm` works from any shell.
 set(QUADSTEER_EMSCRIPTEN_NODE_PATH /usr/share/nodejs CACHE PATH "NODE_PATH for emscripten's JS tools")

@@ -48,8 +48,13 @@ bool absent(const val& v) { return v.isUndefined() || v.isNull(); }
 /// "NaN", "the string \"x\"", "an object", … for messages about JS arguments.
 std::string describe(const val& v) {
   if (v.isNull()) return "null";
+  if (v.isUndefined()) return "undefined";
   const std::string type = v.typeOf().as<std::string>();
-  if (type == "string") return "the string \"" + v.as<std::string>() + "\"";
+  if (type == "string") {
+    std::string text = v.as<std::string>();
+    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    return "the string \"" + text + "\"";
+  }
   if (type == "number" || type == "boolean" || type == "bigint") return val::global("String")(v).as<std::string>();
   if (v.isArray()) return "an array";
   if (type == "object") return "an object";
@@ -102,7 +107,9 @@ std::vector<Mode> modes_argument(const val& v, bool allow_all) {
 
 /// A JS value as JSON data, as JSON.stringify would write it (undefined members left out), but keeping
 /// NaN and ±Infinity as numbers so the planner-key rules report them as "must be a finite number".
-json to_json(const val& v, const std::string& path) {
+json to_json(const val& v, const std::string& path, int depth = 0) {
+  constexpr int kMaxDepth = 32;  // also stops at cycles, which JSON cannot express
+  if (depth > kMaxDepth) throw InputError({{kOverridesLabel, path, "nested too deeply (a cycle?)"}});
   if (absent(v)) return nullptr;
   const std::string type = v.typeOf().as<std::string>();
   if (type == "boolean") return v.as<bool>();
@@ -115,14 +122,14 @@ json to_json(const val& v, const std::string& path) {
   if (v.isArray()) {
     json out = json::array();
     const int n = v["length"].as<int>();
-    for (int i = 0; i < n; ++i) out.push_back(to_json(v[i], path + "[" + std::to_string(i) + "]"));
+    for (int i = 0; i < n; ++i) out.push_back(to_json(v[i], path + "[" + std::to_string(i) + "]", depth + 1));
     return out;
   }
   if (type == "object") {
     json out = json::object();
     for (const std::string& key : emscripten::vecFromJSArray<std::string>(val::global("Object").call<val>("keys", v))) {
       const val member = v[key];
-      if (!member.isUndefined()) out[key] = to_json(member, path.empty() ? key : path + "." + key);
+      if (!member.isUndefined()) out[key] = to_json(member, path.empty() ? key : path + "." + key, depth + 1);
     }
     return out;
   }

@@ -83,3 +83,11 @@ test('results are plain JS values (no embind objects)', () => {
   ]);
   assert.equal(r.label, 'multi-modal');
 });
+
+test('the Release module stays under 1 MiB', async () => {
+  const { statSync } = await import('node:fs');
+  const { join } = await import('node:path');
+  const { root } = await import('./helpers.mjs');
+  const size = statSync(join(process.env.QUADSTEER_WASM_DIR || join(root, 'web', 'wasm'), 'quadsteer.wasm')).size;
+  assert.ok(size < 1 << 20, `quadsteer.wasm is ${size} bytes`);
+});

@@ -84,10 +84,11 @@ test('bad overrides: Error naming the key, labelled "overrides"', () => {
     // The start mode must stay enabled: a consistency problem of the scenario as planned.
     [{ modes: ['lateral'] }, /^scenario: start\.mode: /],
     [[1, 2], /^overrides: /],
+    [(() => { const o = {}; o.self = o; return o; })(), /^overrides: self\.self.*: nested too deeply/],
   ];
   for (const [overrides, pattern] of cases) {
     assert.throws(() => qs.plan(smallScenario, overrides), (e) => e instanceof Error && pattern.test(e.message),
-                  JSON.stringify(overrides));
+                  String(pattern));
     assertStillPlans();
   }
   // An unknown key is a warning, as in a scenario's "planner" section.
@@ -98,10 +99,14 @@ test('bad overrides: Error naming the key, labelled "overrides"', () => {
 
 test('bad arguments of curve() and wheelStates(): Error naming the argument', () => {
   const cases = [
-    [() => qs.curve('hover', [0, 0, 0], [1, 0, 0]), "mode: unknown mode 'hover' (ackermann, lateral, parallel, spin or all)"],
+    [
+      () => qs.curve('hover', [0, 0, 0], [1, 0, 0]),
+      "mode: unknown mode 'hover' (ackermann, lateral, parallel, spin or all)",
+    ],
     [() => qs.curve('lateral', [0, 0, 0], { x: 1, y: 0, theta: NaN }), 'to.theta: must be a finite number, got NaN'],
     [() => qs.curve('lateral', [0, 0], [1, 0, 0]), 'from: must be [x, y, theta], got an array of 2 values'],
     [() => qs.curve('all', '0,0,0', [1, 0, 0]), 'from: must be {x, y, theta} or [x, y, theta], got the string "0,0,0"'],
+    [() => qs.curve('all', undefined, [1, 0, 0]), 'from: must be {x, y, theta} or [x, y, theta], got undefined'],
     [() => qs.curve('all', [0, 0, 0], [1, 0, 0], '{"map"'), /^scenario: invalid JSON at line 1/],
     [() => qs.wheelStates('all', 1, 0), "mode: unknown mode 'all' (ackermann, lateral, parallel or spin)"],
     [() => qs.wheelStates('ackermann', NaN, 0), 'v: must be a finite number, got NaN'],
@@ -111,8 +116,8 @@ test('bad arguments of curve() and wheelStates(): Error naming the argument', ()
     [() => qs.validateScenario({}), 'jsonText: must be a string (JSON text), got an object'],
   ];
   for (const [call, message] of cases) {
-    assert.throws(call, (e) => e instanceof Error && (message instanceof RegExp ? message.test(e.message) : e.message === message),
-                  String(message));
+    const matches = (text) => (message instanceof RegExp ? message.test(text) : text === message);
+    assert.throws(call, (e) => e instanceof Error && matches(e.message), String(message));
     assertStillPlans();
   }
 });
@@ -127,6 +132,7 @@ test('validateScenario() never throws for bad content and reports warnings of a 
   for (const text of ['', 'null', '{', '{"map": 3}', '"text"']) {
     const r = qs.validateScenario(text);
     assert.equal(r.ok, false, text);
-    assert.ok(r.errors.length > 0 && r.errors.every((i) => typeof i.message === 'string' && typeof i.path === 'string'));
+    assert.ok(r.errors.length > 0);
+    assert.ok(r.errors.every((i) => typeof i.message === 'string' && typeof i.path === 'string'));
   }
 });

@@ -7,7 +7,8 @@ import { qs, smallScenario } from './helpers.mjs';
 
 function snapshot() {
   const m = qs.memoryStats();
-  return { buffer: qs.HEAP8.buffer.byteLength, heapSize: m.heapSize, inUse: m.mallocInUse, handles: qs.count_emval_handles() };
+  const handles = qs.count_emval_handles();  // embind's live JS-value handles
+  return { buffer: qs.HEAP8.buffer.byteLength, heapSize: m.heapSize, inUse: m.mallocInUse, handles };
 }
 
 function assertNoGrowth(after, before, what) {
