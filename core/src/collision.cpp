@@ -35,8 +35,11 @@ struct FootprintChecker::SweepShape {
   Vec2 left, bottom, right, top;
   double slope_left_bottom, slope_bottom_right, slope_left_top, slope_top_right;
 
-  SweepShape(const Pose& pose, double half_length, double half_width) {
-    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  SweepShape(const Pose& pose, double half_length, double half_width)
+      : SweepShape(pose, std::cos(pose.theta), std::sin(pose.theta), half_length, half_width) {}
+
+  /// With the heading's cosine and sine already at hand.
+  SweepShape(const Pose& pose, double c, double s, double half_length, double half_width) {
     const Vec2 centre{pose.x, pose.y};
     const Vec2 along{c * half_length, s * half_length};
     const Vec2 across{-s * half_width, c * half_width};
@@ -149,15 +152,17 @@ bool FootprintChecker::is_free(const Pose& pose) const {
         std::min(std::min(pose.x - x0_, x1_ - pose.x), std::min(pose.y - y0_, y1_ - pose.y));
     if (to_border > grown_circumscribed_) return true;
   }
-  if (disc_cover_free(pose, 0.0)) return true;
-  return exact_is_free(pose);
+  // Both remaining tests need the heading's cosine and sine: computed once (trigonometry is a large share
+  // of the search's time, more so in WebAssembly).
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  if (disc_cover_free(pose, c, s, 0.0)) return true;
+  return exact_is_free(pose, c, s);
 }
 
-bool FootprintChecker::disc_cover_free(const Pose& pose, double extra_clearance) const {
+bool FootprintChecker::disc_cover_free(const Pose& pose, double c, double s, double extra_clearance) const {
   // Free poses near walls are the search's common case: a few distance-field lookups settle most of them
   // before the exact column sweep. clearance() is a lower bound on the distance to every occupied square
   // and to the map border, so a disc with more clearance than its radius is free.
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   const double piece = 2.0 * (half_length_ + margin_) / disc_count_;
   for (int k = 0; k < disc_count_; ++k) {
     const double along = -(half_length_ + margin_) + piece * (k + 0.5);
@@ -177,8 +182,8 @@ bool FootprintChecker::inside_map(const Pose& pose) const {
   return shape.left.x() > x0_ && shape.right.x() < x1_ && shape.bottom.y() > y0_ && shape.top.y() < y1_;
 }
 
-bool FootprintChecker::exact_is_free(const Pose& pose) const {
-  const SweepShape shape(pose, half_length_ + margin_, half_width_ + margin_);
+bool FootprintChecker::exact_is_free(const Pose& pose, double c, double s) const {
+  const SweepShape shape(pose, c, s, half_length_ + margin_, half_width_ + margin_);
   const double x_min = shape.left.x(), x_max = shape.right.x();
   if (!(x_min > x0_ && x_max < x1_ && shape.bottom.y() > y0_ && shape.top.y() < y1_)) return false;
   const int col_lo = static_cast<int>((x_min - x0_) * inverse_resolution_);

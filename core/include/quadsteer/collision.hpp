@@ -40,7 +40,7 @@ class FootprintChecker {
   /// `sweep` metres of the footprint at `pose` (every point moved at most that far) is free. False means
   /// "not known": check the poses one by one.
   bool certainly_free_within(const Pose& pose, double sweep) const {
-    return std::isfinite(pose.theta) && disc_cover_free(pose, sweep);
+    return std::isfinite(pose.theta) && disc_cover_free(pose, std::cos(pose.theta), std::sin(pose.theta), sweep);
   }
 
   /// The footprint at a pose, and its corners (counter-clockwise from front-right, OrientedRect order).
@@ -63,7 +63,7 @@ class FootprintChecker {
   enum class QuickAnswer : std::uint64_t { exact_test = 0, free_if_inside_map = 1, collision = 2 };
 
   QuickAnswer quick_answer(int col, int row) const;
-  bool exact_is_free(const Pose& pose) const;
+  bool exact_is_free(const Pose& pose, double c, double s) const;
   bool column_blocked(int col, double y_lo, double y_hi) const;
   bool any_occupied_in_column(int col, int row_lo, int row_hi) const;
   void build_quick_answers();
@@ -79,7 +79,7 @@ class FootprintChecker {
   // disc_radius_ about its centre: all discs clear ⇒ the rectangle is clear (disc_cover_free).
   int disc_count_ = 1;
   double disc_radius_ = 0.0;
-  bool disc_cover_free(const Pose& pose, double extra_clearance) const;
+  bool disc_cover_free(const Pose& pose, double c, double s, double extra_clearance) const;
 
   // Map geometry, copied for the hot path.
   double x0_, y0_, x1_, y1_, resolution_, inverse_resolution_;
