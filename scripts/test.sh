@@ -15,3 +15,13 @@ else
   bash scripts/build.sh wasm
   node --test tests/node/
 fi
+
+# The browser demo end to end (tests/e2e/, docs/web.md): the presets generated into web/scenarios/, then
+# Debian's Chromium driven by playwright-core against scripts/serve.mjs. Needs the WebAssembly build above;
+# QUADSTEER_SKIP_BROWSER=1 skips it, as it skips installing chromium in scripts/bootstrap.sh.
+if [ "${QUADSTEER_SKIP_WASM:-0}" = 1 ] || [ "${QUADSTEER_SKIP_BROWSER:-0}" = 1 ]; then
+  echo "test: skipping the browser tests (tests/e2e) with QUADSTEER_SKIP_WASM or QUADSTEER_SKIP_BROWSER"
+else
+  node scripts/build-web.mjs
+  node --test tests/e2e/
+fi

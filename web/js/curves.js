@@ -1,0 +1,153 @@
+// The curve explorer (paper Fig. 3): every mode's analytic curve between two draggable poses, as the planner
+// computes it (WASM curve("all", from, to, scenario), through the worker); reverse pieces dashed.
+import { MODE_COLORS, MODES } from './config.js';
+import { escapeHtml } from './metrics.js';
+import { arrow, drawRobot, robotOf } from './robot-draw.js';
+import { Viewport, niceStep } from './viewport.js';
+
+export class CurveExplorer {
+  /** curves(from, to) → Promise<array of curve JSON>; getDoc() → scenario document. */
+  constructor(root, curves, getDoc) {
+    this.root = root;
+    this.curves = curves;
+    this.getDoc = getDoc;
+    this.canvas = root.querySelector('canvas');
+    this.ctx = this.canvas.getContext('2d');
+    this.vp = new Viewport(this.canvas);
+    this.table = root.querySelector('#curve-table');
+    this.poses = { from: { x: 1.2, y: 1.2, theta: 0 }, to: { x: 4.6, y: 2.6, theta: 0 } };
+    this.hidden = new Set();
+    this.result = null;
+    this.error = '';
+    this.inflight = false;
+    this.again = false;
+    let drag = null;
+    this.canvas.addEventListener('pointerdown', (e) => {
+      const [px, py] = this.local(e);
+      drag = this.hit(px, py);
+      if (drag) this.canvas.setPointerCapture(e.pointerId);
+    });
+    this.canvas.addEventListener('pointermove', (e) => {
+      const [px, py] = this.local(e);
+      if (!drag) { const h = this.hit(px, py); this.canvas.style.cursor = h ? (h.part === 'heading' ? 'crosshair' : 'grab') : 'default'; return; }
+      const [x, y] = this.vp.toWorld(px, py);
+      const p = this.poses[drag.name];
+      if (drag.part === 'heading') p.theta = Math.atan2(y - p.y, x - p.x);
+      else { p.x = x; p.y = y; }
+      this.update();
+    });
+    this.canvas.addEventListener('pointerup', () => (drag = null));
+    root.querySelector('#curve-swap').addEventListener('click', () => {
+      [this.poses.from, this.poses.to] = [this.poses.to, this.poses.from];
+      this.update();
+    });
+    root.querySelector('#curve-align').addEventListener('click', () => { this.poses.to.theta = this.poses.from.theta; this.update(); });
+    new ResizeObserver(() => { if (this.vp.resize()) this.draw(); }).observe(this.canvas);
+  }
+
+  local(e) { const r = this.canvas.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; }
+
+  handle(p) { return [p.x + 0.8 * Math.cos(p.theta), p.y + 0.8 * Math.sin(p.theta)]; }
+
+  hit(px, py) {
+    for (const name of ['to', 'from']) {
+      const p = this.poses[name];
+      const [hx, hy] = this.vp.toScreen(...this.handle(p));
+      if (Math.hypot(px - hx, py - hy) < 10) return { name, part: 'heading' };
+      const [sx, sy] = this.vp.toScreen(p.x, p.y);
+      if (Math.hypot(px - sx, py - sy) < 0.45 * this.vp.scale) return { name, part: 'move' };
+    }
+    return null;
+  }
+
+  async update() {
+    if (this.inflight) { this.again = true; this.draw(); return; }
+    this.inflight = true;
+    try {
+      const { from, to } = this.poses;
+      this.result = await this.curves([from.x, from.y, from.theta], [to.x, to.y, to.theta]);
+      this.error = '';
+    } catch (e) {
+      if (e.name !== 'CancelledError') { this.result = null; this.error = e.message; }
+    }
+    this.inflight = false;
+    this.draw();
+    this.renderTable();
+    if (this.again) { this.again = false; this.update(); }
+  }
+
+  draw() {
+    const vp = this.vp, ctx = this.ctx;
+    vp.resize();
+    vp.fit(-0.5, -0.5, 7, 4.5, 12);
+    vp.screenTransform(ctx);
+    ctx.fillStyle = '#fff';
+    ctx.fillRect(0, 0, vp.width, vp.height);
+    vp.worldTransform(ctx);
+    const { x0, y0, x1, y1 } = vp.visible();
+    const step = niceStep(40 / vp.scale);
+    ctx.beginPath();
+    for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) { ctx.moveTo(x, y0); ctx.lineTo(x, y1); }
+    for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) { ctx.moveTo(x0, y); ctx.lineTo(x1, y); }
+    ctx.strokeStyle = '#eef0f4';
+    ctx.lineWidth = vp.px(1);
+    ctx.stroke();
+    const robot = robotOf(this.getDoc());
+    for (const c of this.result || []) {
+      if (!c.exists || this.hidden.has(c.mode) || c.waypoints.length < 2) continue;
+      const color = MODE_COLORS[c.mode];
+      // footprints with wheels every ~0.6 m
+      let next = 0;
+      ctx.globalAlpha = 0.3;
+      for (const w of c.waypoints) if (w.s >= next) { drawRobot(ctx, w, robot, { color, fill: 0, wheels: w.wheels, px: vp.px(1), lineWidth: 0.8 }); next = w.s + 1.0; }
+      ctx.globalAlpha = 1;
+      for (let i = 0; i + 1 < c.waypoints.length; i++) {
+        const a = c.waypoints[i], b = c.waypoints[i + 1];
+        ctx.beginPath();
+        ctx.moveTo(a.x, a.y);
+        ctx.lineTo(b.x, b.y);
+        ctx.strokeStyle = color;
+        ctx.lineWidth = vp.px(3);
+        ctx.setLineDash(a.direction < 0 ? [vp.px(6), vp.px(4)] : []);
+        ctx.stroke();
+      }
+      ctx.setLineDash([]);
+    }
+    for (const [name, color] of [['from', '#0f766e'], ['to', '#b45309']]) {
+      const p = this.poses[name];
+      drawRobot(ctx, p, robot, { color, fill: 0.15, px: vp.px(1), lineWidth: 2, dashed: name === 'to' });
+      const [hx, hy] = this.handle(p);
+      arrow(ctx, p.x, p.y, hx, hy, vp.px(1), color, 2);
+      ctx.beginPath();
+      ctx.arc(hx, hy, vp.px(5), 0, 2 * Math.PI);
+      ctx.fillStyle = '#fff';
+      ctx.fill();
+      ctx.strokeStyle = color;
+      ctx.lineWidth = vp.px(2);
+      ctx.stroke();
+    }
+    vp.screenTransform(ctx);
+    ctx.font = '12px system-ui, sans-serif';
+    ctx.fillStyle = '#4b5563';
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'top';
+    ctx.fillText('Drag a robot to move it, its round handle to turn it. Dashed: reverse.', 10, 8);
+    if (this.error) { ctx.fillStyle = '#b91c1c'; ctx.fillText(this.error, 10, 26); }
+  }
+
+  renderTable() {
+    const rows = (this.result || []).map((c) => {
+      const on = !this.hidden.has(c.mode);
+      const info = c.exists ? `<td>${escapeHtml(c.word || '')}</td><td>${c.length.toFixed(3)}</td><td>${c.cost.toFixed(3)}</td>`
+        : `<td colspan="3" class="muted">no curve${c.mode === 'parallel' ? ' (headings differ)' : c.mode === 'spin' ? ' (positions differ)' : ''}</td>`;
+      return `<tr data-mode="${c.mode}"><td><label><input type="checkbox" ${on ? 'checked' : ''} data-mode="${c.mode}"><span class="swatch" style="background:${MODE_COLORS[c.mode]}"></span>${c.mode}</label></td>${info}</tr>`;
+    }).join('');
+    this.table.innerHTML = `<thead><tr><th>mode</th><th>word</th><th>length [m]</th><th>cost</th></tr></thead><tbody>${rows}</tbody>`;
+    this.table.querySelectorAll('input[type=checkbox]').forEach((cb) => cb.addEventListener('change', () => {
+      if (cb.checked) this.hidden.delete(cb.dataset.mode); else this.hidden.add(cb.dataset.mode);
+      this.draw();
+    }));
+  }
+}
+
+export { MODES };

@@ -1,0 +1,219 @@
+// The parameter panels: map, start and goal, modes, robot (Table I), weights (Table II), planner. Each field shows
+// its unit and default; a value is checked locally, then in the scenario by the module's validateScenario
+// (through the worker), and refused at the field with the message when either says no.
+import { DEG, MODES, PLANNER_FIELDS, ROBOT_FIELDS, WEIGHT_FIELDS, checkField } from './config.js';
+
+export function getPath(obj, path) {
+  return path.split('.').reduce((o, k) => (o == null ? undefined : o[k]), obj);
+}
+
+export function setPath(obj, path, value) {
+  const keys = path.split('.');
+  let o = obj;
+  for (const k of keys.slice(0, -1)) o = o[k] ?? (o[k] = {});
+  if (value === undefined) delete o[keys[keys.length - 1]];
+  else o[keys[keys.length - 1]] = value;
+}
+
+const fmt = (v) => (typeof v === 'number' ? String(+v.toPrecision(10)) : String(v));
+
+const MAP_FIELDS = [
+  { key: 'width', label: 'Width', unit: 'm', gt: 0, path: 'map.width' },
+  { key: 'height', label: 'Height', unit: 'm', gt: 0, path: 'map.height' },
+  { key: 'resolution', label: 'Resolution', unit: 'm', gt: 0, def: 0.05, path: 'map.resolution' },
+];
+const poseFields = (name) => [
+  { key: 'x', label: 'x', unit: 'm', path: `${name}.x` },
+  { key: 'y', label: 'y', unit: 'm', path: `${name}.y` },
+  { key: 'theta', label: 'θ', unit: '°', path: `${name}.theta`, scale: DEG },
+];
+
+export class ParamForms {
+  /** validate(text) → Promise<{ok, errors, warnings}> */
+  constructor(root, state, validate) {
+    this.root = root;
+    this.state = state;
+    this.validate = validate;
+    this.inputs = new Map(); // path → {field, input, msg}
+    this.build();
+  }
+
+  build() {
+    const q = (sel) => this.root.querySelector(sel);
+    this.fields(q('#fields-map'), MAP_FIELDS);
+    this.fields(q('#fields-start'), poseFields('start'));
+    this.fields(q('#fields-goal'), poseFields('goal'));
+    this.fields(q('#fields-robot'), ROBOT_FIELDS.map((f) => ({ ...f, path: `robot.${f.key}` })));
+    this.fields(q('#fields-weights'), WEIGHT_FIELDS.map((f) => ({ ...f, path: `planner.${f.key}` })));
+    this.fields(q('#fields-planner'), PLANNER_FIELDS.map((f) => ({ ...f, path: `planner.${f.key}` })));
+    // mode selectors for start and goal
+    for (const name of ['start', 'goal']) {
+      const sel = q(`#${name}-mode`);
+      const msg = sel.parentElement.querySelector('.msg') || sel.parentElement.appendChild(el('div', 'msg'));
+      this.inputs.set(`${name}.mode`, { field: { path: `${name}.mode` }, input: sel, msg });
+      sel.addEventListener('change', () => this.commit(`${name}.mode`, sel.value || undefined, sel));
+    }
+    // mode checkboxes
+    const box = q('#fields-modes');
+    const msg = el('div', 'msg');
+    for (const m of MODES) {
+      const label = el('label', `mode-check mode-${m}`);
+      const cb = el('input');
+      cb.type = 'checkbox';
+      cb.value = m;
+      cb.id = `mode-${m}`;
+      label.append(cb, el('span', 'swatch'), document.createTextNode(m));
+      box.append(label);
+      cb.addEventListener('change', () => {
+        const modes = MODES.filter((k) => box.querySelector(`#mode-${k}`).checked);
+        this.commit('planner.modes', modes, cb);
+      });
+    }
+    box.append(msg);
+    this.inputs.set('planner.modes', { field: { path: 'planner.modes' }, input: box, msg });
+  }
+
+  fields(container, list) {
+    for (const f of list) {
+      const row = el('div', 'field');
+      const label = el('label');
+      const id = 'f-' + f.path.replace(/\./g, '-');
+      label.htmlFor = id;
+      label.textContent = f.label;
+      if (f.tip) label.title = f.tip;
+      let input;
+      if (f.kind === 'select') {
+        input = el('select');
+        for (const o of f.options) input.append(new Option(o, o));
+      } else {
+        input = el('input');
+        input.type = 'text';
+        input.inputMode = 'decimal';
+        input.autocomplete = 'off';
+        input.spellcheck = false;
+      }
+      input.id = id;
+      input.dataset.path = f.path;
+      const unit = el('span', 'unit');
+      unit.textContent = f.unit || '';
+      const def = el('span', 'default');
+      if (f.def !== undefined) {
+        def.textContent = `default ${fmt(f.def)}`;
+        def.title = 'click to reset to the default';
+        def.addEventListener('click', () => { input.value = fmt(f.def); this.commitField(f, input); });
+      }
+      const msg = el('div', 'msg');
+      row.append(label, input, unit, def, msg);
+      container.append(row);
+      this.inputs.set(f.path, { field: f, input, msg });
+      input.addEventListener('change', () => this.commitField(f, input));
+      input.addEventListener('keydown', (e) => { if (e.key === 'Enter') { e.preventDefault(); this.commitField(f, input); } });
+      input.addEventListener('input', () => {
+        const err = checkField(f, input.value);
+        this.mark(f.path, err);
+      });
+    }
+  }
+
+  commitField(f, input) {
+    const raw = input.value.trim();
+    const err = checkField(f, raw);
+    if (err) return this.mark(f.path, err);
+    let value;
+    if (f.kind === 'select') value = raw;
+    else if (raw === '') value = f.def === undefined ? NaN : undefined;
+    else value = Number(raw) * (f.scale || 1);
+    if (Number.isNaN(value)) return this.mark(f.path, 'required');
+    if (f.def !== undefined && (value === f.def || value === undefined)) value = undefined; // the default: leave the key out
+    this.commit(f.path, value, input);
+  }
+
+  /** Sets path = value if the module accepts the scenario so changed; otherwise shows why at the field. */
+  async commit(path, value, input) {
+    const apply = (d) => {
+      if (path === 'planner.modes' && value.length === 3 && ['ackermann', 'lateral', 'parallel'].every((m) => value.includes(m)) && d.planner) delete d.planner.modes;
+      else setPath(d, path, value);
+    };
+    if (path === 'planner.modes' && value.length === 0) return this.mark(path, 'enable at least one mode');
+    const text = this.state.candidateText(apply);
+    if (text === this.state.toText()) { this.mark(path, ''); this.refresh(path); return; } // nothing changes
+    let report;
+    try {
+      report = await this.validate(text);
+    } catch (e) {
+      return this.mark(path, e.message);
+    }
+    if (!report.ok) {
+      const own = report.errors.filter((e) => e.path === path || e.path.startsWith(path + '[') || e.path.startsWith(path + '.'));
+      const shown = (own.length ? own : report.errors).map((e) => (own.length ? e.message : `${e.path}: ${e.message}`));
+      this.mark(path, `refused: ${shown.join('; ')}`);
+      this.refresh(path);
+      return;
+    }
+    this.mark(path, '');
+    if (path.startsWith('map.') && ['width', 'height', 'resolution'].includes(path.slice(4))) {
+      this.state.setMapGeometry({ [path.slice(4)]: value ?? 0.05 });
+    } else {
+      this.state.edit(apply, 'param');
+    }
+  }
+
+  mark(path, message) {
+    const item = this.inputs.get(path);
+    if (!item) return;
+    item.msg.textContent = message;
+    item.input.classList.toggle('invalid', !!message);
+    item.input.setAttribute('aria-invalid', message ? 'true' : 'false');
+  }
+
+  /** Clears the marks that showErrors placed (a refused value keeps its message until the field is edited). */
+  clearMarks() {
+    for (const p of this.scenarioMarks || []) this.mark(p, '');
+    this.scenarioMarks = new Set();
+  }
+
+  /** Places the module's errors (a scenario that came in whole: URL, import) next to their fields; returns the rest. */
+  showErrors(errors) {
+    const rest = [];
+    for (const e of errors) {
+      const path = [...this.inputs.keys()].find((p) => e.path === p || e.path.startsWith(p + '[') || e.path.startsWith(p + '.'));
+      if (path) { this.mark(path, e.message); (this.scenarioMarks ||= new Set()).add(path); }
+      else rest.push(e);
+    }
+    return rest;
+  }
+
+  /** Shows the state's values (all fields, or one path restored after a refusal). */
+  refresh(only = null) {
+    const doc = this.state.doc;
+    const modes = this.state.modes;
+    for (const [path, { field, input }] of this.inputs) {
+      if (only && path !== only) continue;
+      if (path === 'planner.modes') {
+        for (const m of MODES) input.querySelector(`#mode-${m}`).checked = modes.includes(m);
+        continue;
+      }
+      if (path === 'start.mode' || path === 'goal.mode') {
+        const cur = getPath(doc, path) || (path === 'start.mode' ? 'ackermann' : '');
+        input.replaceChildren();
+        if (path === 'goal.mode') input.append(new Option('any mode', ''));
+        for (const m of MODES) if (modes.includes(m) || m === cur) input.append(new Option(m, m));
+        input.value = cur;
+        continue;
+      }
+      if (document.activeElement === input && !only) continue;
+      let v = getPath(doc, path);
+      if (v === undefined) v = field.def;
+      if (v === undefined) { input.value = ''; continue; }
+      input.value = typeof v === 'number' ? fmt(field.scale ? +(v / field.scale).toFixed(2) : v) : v;
+      const row = input.closest('.field');
+      if (row) row.classList.toggle('changed', field.def !== undefined && getPath(doc, path) !== undefined && getPath(doc, path) !== field.def);
+    }
+  }
+}
+
+function el(tag, cls) {
+  const e = document.createElement(tag);
+  if (cls) e.className = cls;
+  return e;
+}

@@ -1,0 +1,207 @@
+// The kinematics playground (paper Fig. 1 and the wheel equations): pick a mode, drag the steering input, and see
+// the four wheels turn to their own angles as the planner computes them (WASM wheelStates, through the worker),
+// the instantaneous centre of rotation, each wheel's speed arrow and the body motion that results (paper eq. 2).
+import { DEG, MODE_COLORS, WHEEL_NAMES } from './config.js';
+import { arrow, drawRobot, robotOf, wheelOffsets } from './robot-draw.js';
+import { Viewport, niceStep } from './viewport.js';
+
+/** Body twist from the four wheel states, paper eq. 2 in the body frame: {vx, vy, omega}. */
+export function bodyTwist(wheels, robot) {
+  const off = wheelOffsets(robot);
+  let vx = 0, vy = 0, omega = 0;
+  wheels.forEach((w, i) => {
+    const [xi, yi] = off[i];
+    vx += (w.speed * Math.cos(w.angle)) / 4;
+    vy += (w.speed * Math.sin(w.angle)) / 4;
+    omega += (w.speed * (-yi * Math.cos(w.angle) + xi * Math.sin(w.angle))) / (4 * xi * xi + 4 * yi * yi);
+  });
+  return { vx, vy, omega };
+}
+
+const EQUATIONS = {
+  ackermann: 'cot φ₁ = −cot φ₃ = cot φ − W/L;  cot φ₂ = −cot φ₄ = cot φ + W/L;  v₁ = v₃ = v·tan φ / sin φ₁;  v₂ = v₄ = v·tan φ / sin φ₂',
+  lateral: 'Ackermann with the right side as forward: L and W exchange roles; the centre moves perpendicular to the heading',
+  parallel: 'φᵢ = φ (the travel direction) and vᵢ = v for every wheel: pure translation, the heading never changes',
+  spin: 'φ₁ = φ₄ = −atan(L/W),  φ₂ = φ₃ = atan(L/W);  v₂ = v₄ = −v₁ = −v₃ = v: every wheel tangent to the circle through the four; turns in place',
+};
+
+export class KinematicsPlayground {
+  /** wheelStates(mode, v, phi) → Promise<4 × {angle, speed}>; getDoc() → the scenario document (robot). */
+  constructor(root, wheelStates, getDoc) {
+    this.root = root;
+    this.wheelStates = wheelStates;
+    this.getDoc = getDoc;
+    this.canvas = root.querySelector('canvas');
+    this.ctx = this.canvas.getContext('2d');
+    this.vp = new Viewport(this.canvas);
+    this.mode = 'ackermann';
+    this.phi = 15 * DEG;
+    this.v = 1;
+    this.wheels = null;
+    this.error = '';
+    this.slider = root.querySelector('#kin-phi');
+    this.speed = root.querySelector('#kin-v');
+    this.readout = root.querySelector('#kin-readout');
+    root.querySelectorAll('input[name=kin-mode]').forEach((r) => r.addEventListener('change', () => { this.setMode(r.value); }));
+    this.slider.addEventListener('input', () => { this.phi = Number(this.slider.value) * DEG; this.update(); });
+    this.speed.addEventListener('input', () => { this.v = Number(this.speed.value); this.update(); });
+    let drag = false;
+    this.canvas.addEventListener('pointerdown', (e) => { drag = true; this.canvas.setPointerCapture(e.pointerId); this.dragTo(e); });
+    this.canvas.addEventListener('pointermove', (e) => drag && this.dragTo(e));
+    this.canvas.addEventListener('pointerup', () => (drag = false));
+    new ResizeObserver(() => { if (this.vp.resize()) this.draw(); }).observe(this.canvas);
+    this.inflight = false;
+    this.again = false;
+    this.setMode('ackermann', false);
+  }
+
+  phiRange() {
+    const robot = robotOf(this.getDoc());
+    if (this.mode === 'parallel') return 180;
+    if (this.mode === 'spin') return 0;
+    return robot.max_steer_deg;
+  }
+
+  /** update: ask the planner for the wheels now (not while the tab is hidden at start-up). */
+  setMode(mode, update = true) {
+    this.mode = mode;
+    const r = this.phiRange();
+    this.slider.min = -r; this.slider.max = r; this.slider.step = 0.5;
+    this.slider.disabled = mode === 'spin';
+    this.phi = Math.max(-r * DEG, Math.min(r * DEG, this.phi));
+    if (mode === 'spin') this.phi = 0;
+    this.slider.value = this.phi / DEG;
+    this.root.querySelector('#kin-eq').textContent = EQUATIONS[mode];
+    if (update) this.update();
+  }
+
+  /** Dragging on the canvas steers: the pointer's direction from the mode's virtual axle sets φ. */
+  dragTo(e) {
+    const r = this.canvas.getBoundingClientRect();
+    const [x, y] = this.vp.toWorld(e.clientX - r.left, e.clientY - r.top);
+    const robot = robotOf(this.getDoc());
+    let phi;
+    if (this.mode === 'ackermann') phi = Math.atan2(y, x - robot.wheelbase / 2);
+    else if (this.mode === 'lateral') phi = Math.atan2(y + robot.track / 2, x) + Math.PI / 2;
+    else if (this.mode === 'parallel') phi = Math.atan2(y, x);
+    else { this.v = x >= 0 ? Math.abs(this.v) || 1 : -(Math.abs(this.v) || 1); this.speed.value = this.v; this.update(); return; }
+    phi = Math.atan2(Math.sin(phi), Math.cos(phi));
+    if (this.mode !== 'parallel') {
+      // a pointer behind the axle means reverse steering: fold it to the front half-plane
+      if (phi > Math.PI / 2) phi -= Math.PI; else if (phi < -Math.PI / 2) phi += Math.PI;
+    }
+    const lim = this.phiRange() * DEG;
+    this.phi = Math.max(-lim, Math.min(lim, phi));
+    this.slider.value = (this.phi / DEG).toFixed(1);
+    this.update();
+  }
+
+  async update() {
+    if (this.inflight) { this.again = true; return; }
+    this.inflight = true;
+    try {
+      this.wheels = await this.wheelStates(this.mode, this.v, this.phi);
+      this.error = '';
+    } catch (e) {
+      if (e.name !== 'CancelledError') { this.wheels = null; this.error = e.message; }
+    }
+    this.inflight = false;
+    this.draw();
+    if (this.again) { this.again = false; this.update(); }
+  }
+
+  draw() {
+    const vp = this.vp, ctx = this.ctx;
+    vp.resize();
+    const robot = robotOf(this.getDoc());
+    const span = Math.max(robot.length, robot.width) * 3.2;
+    vp.fit(-span / 2, -span / 2 * 0.75, span / 2, span / 2 * 0.75, 10);
+    vp.screenTransform(ctx);
+    ctx.fillStyle = '#fff';
+    ctx.fillRect(0, 0, vp.width, vp.height);
+    // grid
+    vp.worldTransform(ctx);
+    const { x0, y0, x1, y1 } = vp.visible();
+    const step = niceStep(40 / vp.scale);
+    ctx.beginPath();
+    for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) { ctx.moveTo(x, y0); ctx.lineTo(x, y1); }
+    for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) { ctx.moveTo(x0, y); ctx.lineTo(x1, y); }
+    ctx.strokeStyle = '#eef0f4';
+    ctx.lineWidth = vp.px(1);
+    ctx.stroke();
+    const color = MODE_COLORS[this.mode];
+    if (!this.wheels) {
+      drawRobot(ctx, { x: 0, y: 0, theta: 0 }, robot, { color, px: vp.px(1) });
+      this.readout.textContent = this.error || 'computing…';
+      return;
+    }
+    const tw = bodyTwist(this.wheels, robot);
+    // the body's motion over the next second: ghost footprints along the arc
+    const poseAt = (t) => {
+      if (Math.abs(tw.omega) < 1e-9) return { x: tw.vx * t, y: tw.vy * t, theta: 0 };
+      const th = tw.omega * t;
+      return { x: (tw.vx * Math.sin(th) - tw.vy * (1 - Math.cos(th))) / tw.omega,
+        y: (tw.vx * (1 - Math.cos(th)) + tw.vy * Math.sin(th)) / tw.omega, theta: th };
+    };
+    ctx.globalAlpha = 0.35;
+    for (const t of [0.4, 0.8, 1.2]) drawRobot(ctx, poseAt(t * Math.sign(this.v || 1)), robot, { color, fill: 0, px: vp.px(1), lineWidth: 1, dashed: true });
+    ctx.globalAlpha = 1;
+    ctx.beginPath();
+    for (let i = 0; i <= 60; i++) { const p = poseAt((1.5 * i) / 60 * Math.sign(this.v || 1)); if (i) ctx.lineTo(p.x, p.y); else ctx.moveTo(p.x, p.y); }
+    ctx.strokeStyle = color;
+    ctx.lineWidth = vp.px(2);
+    ctx.setLineDash([vp.px(6), vp.px(4)]);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    // ICR and the axle lines through it
+    const off = wheelOffsets(robot);
+    let icr = null;
+    if (Math.abs(tw.omega) > 1e-9) {
+      icr = [-tw.vy / tw.omega, tw.vx / tw.omega];
+      ctx.strokeStyle = '#9aa3b2';
+      ctx.lineWidth = vp.px(1);
+      ctx.setLineDash([vp.px(3), vp.px(3)]);
+      ctx.beginPath();
+      off.forEach(([wx, wy]) => { ctx.moveTo(wx, wy); ctx.lineTo(icr[0], icr[1]); });
+      ctx.moveTo(0, 0); ctx.lineTo(icr[0], icr[1]);
+      ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.beginPath();
+      ctx.arc(icr[0], icr[1], vp.px(5), 0, 2 * Math.PI);
+      ctx.fillStyle = '#111';
+      ctx.fill();
+    }
+    drawRobot(ctx, { x: 0, y: 0, theta: 0 }, robot, { color, fill: 0.2, wheels: this.wheels, px: vp.px(1), lineWidth: 2,
+      arrows: robot.length * 0.5, arrowColor: '#e07b00' });
+    // centre velocity
+    arrow(ctx, 0, 0, tw.vx * robot.length * 0.5, tw.vy * robot.length * 0.5, vp.px(1), '#111', 2);
+    // labels
+    vp.screenTransform(ctx);
+    ctx.font = '600 12px system-ui, sans-serif';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    off.forEach(([wx, wy], i) => {
+      const [sx, sy] = vp.toScreen(wx * 1.45, wy * 1.6);
+      ctx.fillStyle = '#333';
+      ctx.fillText(WHEEL_NAMES[i], sx, sy);
+    });
+    if (icr) {
+      const [sx, sy] = vp.toScreen(icr[0], icr[1]);
+      if (sx > 0 && sx < vp.width && sy > 0 && sy < vp.height) { ctx.textAlign = 'left'; ctx.fillStyle = '#111'; ctx.fillText('ICR', sx + 8, sy - 8); }
+      else { ctx.textAlign = 'left'; ctx.fillStyle = '#6b7280'; ctx.fillText(`ICR off-screen at (${icr[0].toFixed(2)}, ${icr[1].toFixed(2)}) m`, 10, vp.height - 14); }
+    }
+    this.renderReadout(tw, icr);
+  }
+
+  renderReadout(tw, icr) {
+    const rows = this.wheels.map((w, i) => `<tr><th>${WHEEL_NAMES[i]}</th><td data-wheel="${i}" data-angle="${w.angle}">${(w.angle / DEG).toFixed(2)}°</td><td>${w.speed.toFixed(3)}</td></tr>`).join('');
+    const R = icr ? Math.hypot(icr[0], icr[1]) : Infinity;
+    this.readout.innerHTML = `<table class="kv"><thead><tr><th>wheel</th><th>angle φᵢ</th><th>speed vᵢ [m/s]</th></tr></thead><tbody>${rows}</tbody></table>
+      <table class="kv"><tbody>
+      <tr><th>input φ</th><td>${(this.phi / DEG).toFixed(1)}°</td></tr><tr><th>v</th><td>${this.v.toFixed(2)} m/s</td></tr>
+      <tr><th>ẋ (body)</th><td>${tw.vx.toFixed(3)} m/s</td></tr><tr><th>ẏ (body)</th><td>${tw.vy.toFixed(3)} m/s</td></tr>
+      <tr><th>θ̇</th><td>${(tw.omega / DEG).toFixed(1)} °/s</td></tr>
+      <tr><th>ICR</th><td>${icr ? `(${icr[0].toFixed(3)}, ${icr[1].toFixed(3)}) m` : 'at infinity'}</td></tr>
+      <tr><th>radius</th><td>${Number.isFinite(R) ? R.toFixed(3) + ' m' : '∞'}</td></tr></tbody></table>`;
+  }
+}

@@ -1,0 +1,558 @@
+// Wires the page together: the scenario state, the three workers (multi-modal plan, baseline plan, tools), the
+// map views and editor, the player and plots, the forms, the teaching tabs, files and the URL hash.
+import { animationTarget, buildScene } from './scene.js';
+import { BASELINE_COLOR, DEG, FAILURE_MESSAGES, MODE_COLORS, WHEEL_NAMES } from './config.js';
+import { CurveExplorer } from './curves.js';
+import { TOOLS, WorldEditor } from './editor.js';
+import { download, pathToCsv, pickFile } from './files.js';
+import { ParamForms } from './forms.js';
+import { KinematicsPlayground } from './kinematics.js';
+import { renderMetrics, escapeHtml } from './metrics.js';
+import { PlanRunner } from './planning.js';
+import { WheelPlots } from './plots.js';
+import { PrimitivesView } from './primitives.js';
+import { Player, buildTimeline, sampleAt } from './animation.js';
+import { gridOf } from './raster.js';
+import { rasterImage } from './render.js';
+import { robotOf } from './robot-draw.js';
+import { ScenarioState, blankScenario } from './state.js';
+import { decodeHash, encodeHash } from './url-hash.js';
+import { WheelView } from './wheel-view.js';
+import { WorldView } from './world-view.js';
+import { PlannerWorker } from './worker-client.js';
+
+const $ = (sel) => document.querySelector(sel);
+const DEFAULT_PRESET = 'env1-s1';
+
+// ---- state and workers ------------------------------------------------------------------------------------
+const state = new ScenarioState();
+const workers = { multi: new PlannerWorker('multi'), baseline: new PlannerWorker('baseline'), tools: new PlannerWorker('tools', { lazy: true }) };
+const app = {
+  state, workers,
+  plans: { multi: null, baseline: null }, // {result, job, ms, timeline}
+  rows: { multi: { state: 'idle' }, baseline: { state: 'idle' } },
+  gen: 0,
+  planCount: 0,
+  ui: { compare: 'overlay', trace: false, footprints: false, arrows: false, animate: 'multi', tab: 'plan' },
+  perf: { firstPlanDrawnMs: null, replans: [] },
+  presets: [],
+  currentPreset: '',
+  version: null,
+  errors: [],
+};
+window.quadsteerDemo = app;
+
+/** A scenario carrying only the robot and the curve weights: for curve() and wheelStates(), which read no map. */
+function robotScenarioText() {
+  const d = state.doc, p = d.planner || {};
+  const planner = {};
+  for (const k of ['reverse_penalty', 'steer_penalty', 'steer_change_penalty', 'direction_change_penalty', 'parallel_heading_tolerance_deg'])
+    if (p[k] !== undefined) planner[k] = p[k];
+  return JSON.stringify({ map: { width: 10, height: 10 }, start: { x: 1, y: 1, theta: 0 }, goal: { x: 2, y: 2, theta: 0 }, robot: d.robot || {}, planner });
+}
+
+/** The baseline's scenario: the same problem, the paper's Hybrid A* (modes ["ackermann"], as `plan --baseline`). */
+function baselineText() {
+  const d = state.toDoc();
+  d.planner = { ...(d.planner || {}), modes: ['ackermann'] };
+  d.start = { ...d.start, mode: 'ackermann' };
+  if (d.goal.mode) d.goal = { ...d.goal, mode: 'ackermann' };
+  return JSON.stringify(d);
+}
+
+const validate = (text) => workers.tools.call('validate', text);
+
+// ---- views ------------------------------------------------------------------------------------------------
+let raster = null, rasterKey = '';
+function rasterFor() {
+  const cells = state.cells;
+  if (!cells || !cells.some((v) => v)) return null;
+  const g = gridOf(state.doc.map);
+  const key = `${state.rasterVersion}:${g.cols}x${g.rows}`;
+  if (key !== rasterKey) { raster = rasterImage(cells, g); rasterKey = key; }
+  return raster;
+}
+
+const mainView = new WorldView($('#map'), () => buildScene(app, 'main', rasterFor()));
+const baseView = new WorldView($('#map-base'), () => buildScene(app, 'base', rasterFor()));
+mainView.linked = [baseView];
+baseView.linked = [mainView];
+const editor = new WorldEditor(mainView, state);
+mainView.overlays.push((ctx, vp) => editor.drawOverlay(ctx, vp));
+const baseEditor = new WorldEditor(baseView, state);
+baseView.overlays.push((ctx, vp) => baseEditor.drawOverlay(ctx, vp));
+const editors = [editor, baseEditor];
+const plots = new WheelPlots($('#plots'), (t) => player.seek(t));
+const forms = new ParamForms($('#sidebar'), state, validate);
+const player = new Player(onFrame);
+const wheelView = new WheelView($('#wheel-view'));
+
+function invalidateViews() { mainView.invalidateScene(); baseView.invalidateScene(); }
+
+// ---- planning -----------------------------------------------------------------------------------------------
+const runners = {
+  multi: new PlanRunner(workers.multi, { onDone: (j, a, o) => planDone('multi', j, a, o), onFail: (j, e) => planFailed('multi', j, e), onBusy: busyChanged }),
+  baseline: new PlanRunner(workers.baseline, { onDone: (j, a, o) => planDone('baseline', j, a, o), onFail: (j, e) => planFailed('baseline', j, e), onBusy: busyChanged }),
+};
+
+let replanTimer = 0, pendingEditAt = 0, baselineTimer = 0;
+function submitBaseline() {
+  clearTimeout(baselineTimer);
+  if (app.baselineJob) runners.baseline.submit(app.baselineJob);
+  app.baselineJob = null;
+}
+function scheduleReplan(delay) {
+  if (!pendingEditAt) pendingEditAt = performance.now();
+  clearTimeout(replanTimer);
+  replanTimer = setTimeout(replan, delay);
+}
+
+function replan() {
+  clearTimeout(replanTimer);
+  const gen = ++app.gen;
+  const editAt = pendingEditAt || performance.now();
+  pendingEditAt = 0;
+  const submittedAt = performance.now();
+  const text = state.toText();
+  app.rows.multi = { state: 'pending' };
+  app.rows.baseline = { state: 'pending' };
+  runners.multi.submit({ gen, editAt, submittedAt, op: 'plan', args: [{ text, trace: app.ui.trace }] });
+  // The baseline starts when the multi-modal plan has answered (or after a moment): on two cores the plan the
+  // user looks at first should not share its core with the baseline's.
+  const baseJob = { gen, editAt, submittedAt, op: 'plan', args: [{ text: baselineText() }] };
+  clearTimeout(baselineTimer);
+  app.baselineJob = baseJob;
+  baselineTimer = setTimeout(submitBaseline, 300);
+  setStatus('busy', 'planning…');
+  updateMetrics();
+}
+
+function planDone(kind, job, { result, ms }, { stale } = {}) {
+  if (!app.perf[`first-answer-${kind}`]) mark(`first-answer-${kind}`);
+  if (kind === 'multi' && app.baselineJob && app.baselineJob.gen === job.gen) submitBaseline();
+  if (result.invalid) {
+    app.plans[kind] = null;
+    app.rows[kind] = { state: 'invalid', error: 'invalid scenario' };
+    if (kind === 'multi') showInvalid(result.errors);
+  } else {
+    const timeline = result.success ? buildTimeline(result.waypoints, state.doc) : null;
+    app.plans[kind] = { result, job, ms, timeline };
+    app.rows[kind] = { state: 'done', result };
+    if (kind === 'multi') multiArrived(job, stale);
+    else if (app.ui.animate === 'baseline' || app.ui.compare === 'side') resetAnimation();
+  }
+  updateMetrics();
+  invalidateViews();
+}
+
+function multiArrived(job, stale) {
+  app.planCount++;
+  $('#message').classList.remove('bad');
+  const r = app.plans.multi.result;
+  if (r.success) { $('#message').textContent = ''; hideBanner(); }
+  else showFailure(r.reason);
+  forms.clearMarks();
+  resetAnimation();
+  requestAnimationFrame(() => {
+    const now = performance.now();
+    if (app.perf.firstPlanDrawnMs === null && r.success) {
+      app.perf.firstPlanDrawnMs = now;
+      performance.mark('quadsteer:first-plan-drawn');
+      setTimeout(() => workers.tools.ensure(), 0); // the tools worker (forms, teaching tabs) loads after
+    }
+    app.perf.replans.push({ gen: job.gen, editToDrawMs: now - job.editAt, submitToDrawMs: now - job.submittedAt,
+      workerMs: app.plans.multi && app.plans.multi.ms, plannerMs: r.metrics.time_ms, stale: !!stale });
+    if (app.perf.replans.length > 50) app.perf.replans.shift();
+  });
+}
+
+function planFailed(kind, job, e) {
+  if (kind === 'multi' && app.baselineJob && app.baselineJob.gen === job.gen) submitBaseline();
+  app.plans[kind] = null;
+  const cancelled = e.name === 'CancelledError';
+  app.rows[kind] = { state: cancelled ? 'cancelled' : 'error', error: cancelled ? 'cancelled' : e.message };
+  if (kind === 'multi') {
+    if (cancelled) { $('#message').textContent = 'Planning cancelled. Edit the scenario or press Re-plan to try again.'; }
+    else { $('#message').textContent = e.message; $('#message').classList.add('bad'); }
+    resetAnimation();
+  }
+  updateMetrics();
+  invalidateViews();
+}
+
+function showInvalid(errors) {
+  const rest = forms.showErrors(errors);
+  const msg = $('#message');
+  msg.classList.add('bad');
+  msg.innerHTML = 'The scenario is invalid:<br>' + errors.map((e) => `<code>${escapeHtml(e.path || '(top)')}</code>: ${escapeHtml(e.message)}`).join('<br>');
+  msg.dataset.reason = 'invalid';
+  showBanner(rest.length ? `Invalid scenario: ${rest[0].path}: ${rest[0].message}` : 'Invalid scenario: see the marked fields.');
+  resetAnimation();
+}
+
+function showFailure(reason) {
+  const text = FAILURE_MESSAGES[reason] || reason;
+  const msg = $('#message');
+  msg.classList.add('bad');
+  msg.textContent = text;
+  msg.dataset.reason = reason;
+  showBanner(text, reason);
+}
+
+function showBanner(text, reason = '') {
+  const b = $('#banner');
+  b.textContent = text;
+  b.dataset.reason = reason;
+  b.hidden = false;
+}
+function hideBanner() { $('#banner').hidden = true; $('#message').dataset.reason = ''; }
+
+function finalStatus() {
+  const m = app.plans.multi;
+  if (app.rows.multi.state === 'invalid') return setStatus('bad', 'invalid scenario');
+  if (app.rows.multi.state === 'cancelled') return setStatus('', 'cancelled');
+  if (app.rows.multi.state === 'error') return setStatus('bad', 'planner error');
+  if (!m) return setStatus('', 'idle');
+  if (m.result.success) setStatus('ok', `planned · ${m.result.metrics.time_ms.toFixed(0)} ms`);
+  else setStatus('bad', m.result.reason.replace(/_/g, ' '));
+}
+
+function setStatus(kind, text) {
+  const s = $('#plan-status');
+  s.className = 'status ' + kind;
+  s.textContent = text;
+}
+
+let busyTimer = 0;
+function busyChanged() {
+  const busy = runners.multi.busy || runners.baseline.busy;
+  clearTimeout(busyTimer);
+  if (busy) busyTimer = setTimeout(() => { if (runners.multi.busy || runners.baseline.busy) $('#btn-cancel').hidden = false; }, 250);
+  else { $('#btn-cancel').hidden = true; finalStatus(); }
+}
+
+function updateMetrics() {
+  renderMetrics($('#metrics'), [
+    { key: 'baseline', label: 'Hybrid A*', ...app.rows.baseline },
+    { key: 'multi', label: 'Multi-modal', ...app.rows.multi },
+  ], `Scenario ${state.doc.name || 'untitled'}`);
+}
+
+// ---- animation ----------------------------------------------------------------------------------------------
+function resetAnimation() {
+  const target = animationTarget(app);
+  const wasPlaying = player.playing;
+  player.pause();
+  const duration = target ? target.timeline.duration : 0;
+  player.setDuration(duration);
+  plots.setPath(target ? target.result.waypoints : null, target ? target.timeline : null);
+  player.seek(0);
+  if (target && (wasPlaying || app.autoplay !== false)) player.play();
+}
+
+function onFrame(t) {
+  app.t = t;
+  const target = animationTarget(app);
+  const btn = $('#btn-play');
+  btn.textContent = player.playing ? '❚❚' : '▶';
+  btn.setAttribute('aria-label', player.playing ? 'Pause' : 'Play');
+  const scrub = $('#scrubber');
+  scrub.value = player.duration > 0 ? Math.round((t / player.duration) * 1000) : 0;
+  $('#time').textContent = `${t.toFixed(1)} / ${player.duration.toFixed(1)} s`;
+  plots.setTime(t);
+  mainView.invalidateOverlay();
+  baseView.invalidateOverlay();
+  if (!target) { wheelView.draw(null); $('#now').innerHTML = ''; $('#wheel-readout').innerHTML = '<p class="muted">No path to animate yet.</p>'; return; }
+  const s = sampleAt(target.result.waypoints, target.timeline, t);
+  app.sample = s;
+  wheelView.draw(s, state.doc);
+  const pill = (m) => `<span class="pill" style="background:${MODE_COLORS[m]}">${m}</span>`;
+  $('#now').innerHTML = s.switching ? `${pill(s.switching.from)} → ${pill(s.switching.to)} switching` :
+    `${pill(s.mode)} ${s.direction < 0 ? 'reverse' : 'forward'} · s = ${s.s.toFixed(2)} m`;
+  const rows = s.wheels.map((w, i) => `<tr><th>${WHEEL_NAMES[i]}</th><td class="wheel-angle" data-wheel="${i}" data-angle="${w.angle}">${(w.angle / DEG).toFixed(1)}°</td><td class="wheel-speed">${w.speed.toFixed(2)}</td></tr>`).join('');
+  $('#wheel-readout').innerHTML = `<div>${s.switching ? pill(s.switching.from) + ' → ' + pill(s.switching.to) : pill(s.mode)}
+    <span class="muted">waypoint ${s.k + 1} of ${target.result.waypoints.length}</span></div>
+    <table class="kv"><tbody><tr><th>x, y</th><td>${s.x.toFixed(2)}, ${s.y.toFixed(2)} m</td></tr><tr><th>θ</th><td>${(s.theta / DEG).toFixed(1)}°</td></tr>
+    <tr><th>input φ</th><td>${(s.steer / DEG).toFixed(1)}°</td></tr></tbody></table>
+    <table class="kv" id="wheel-table"><thead><tr><th>wheel</th><th>angle</th><th>speed [m/s]</th></tr></thead><tbody>${rows}</tbody></table>`;
+}
+
+// ---- state changes ------------------------------------------------------------------------------------------
+let lastMapKey = '';
+state.addEventListener('change', (e) => {
+  const kind = e.detail.kind;
+  (app.changeLog ||= []).push(`${kind}@${Math.round(performance.now())}`); // for tests and debugging
+  if (app.changeLog.length > 50) app.changeLog.shift();
+  invalidateViews();
+  if (kind === 'preview-paint') return;
+  forms.refresh();
+  $('#btn-undo').disabled = !state.undoStack.length;
+  $('#btn-redo').disabled = !state.redoStack.length;
+  updateSwitchCost();
+  const m = state.doc.map, mapKey = `${m.width}x${m.height}@${(m.origin || [0, 0]).join(',')}`;
+  if (mapKey !== lastMapKey || kind === 'load') { lastMapKey = mapKey; mainView.fitMap(); }
+  if (kind !== 'load') { app.currentPreset = ''; $('#preset').value = ''; }
+  scheduleHash();
+  scheduleReplan(kind === 'load' ? 0 : kind === 'preview' ? 40 : 150);
+  refreshTeachingViews();
+});
+
+function updateSwitchCost() {
+  const r = robotOf(state.doc);
+  const c = r.v_ref * r.t_switch + (r.v_ref * r.v_ref) / r.a_max;
+  $('#switch-cost').textContent = `Mode switch cost C_switch = v_ref·t_switch + v_ref²/a_max = ${c.toFixed(3)} (from the robot's parameters).`;
+}
+
+// ---- URL hash -----------------------------------------------------------------------------------------------
+let hashTimer = 0;
+function scheduleHash() {
+  clearTimeout(hashTimer);
+  hashTimer = setTimeout(async () => {
+    const hash = app.currentPreset && !state.undoStack.length ? `#preset=${encodeURIComponent(app.currentPreset)}`
+      : await encodeHash({ scenario: state.toDoc(), ui: app.ui });
+    if (hash !== location.hash) history.replaceState(null, '', hash);
+  }, 300);
+}
+
+async function loadFromHash() {
+  let decoded;
+  try {
+    decoded = await decodeHash(location.hash);
+  } catch (e) {
+    toast(`This link could not be read (${e.message}); showing the default preset.`);
+  }
+  if (decoded && decoded.preset) return loadPreset(decoded.preset);
+  if (decoded && decoded.scenario) {
+    if (decoded.ui) applyUi(decoded.ui);
+    state.load(decoded.scenario, { keepHistory: false });
+    return true;
+  }
+  return loadPreset(app.presets.some((p) => p.name === DEFAULT_PRESET) ? DEFAULT_PRESET : (app.presets[0] || {}).name);
+}
+
+function applyUi(ui) {
+  Object.assign(app.ui, ui);
+  $('#compare').value = app.ui.compare;
+  $('#show-trace').checked = !!app.ui.trace;
+  $('#show-footprints').checked = !!app.ui.footprints;
+  $('#show-arrows').checked = !!app.ui.arrows;
+  $('#animate-which').value = app.ui.animate;
+  layoutCompare();
+}
+
+// ---- presets, files -----------------------------------------------------------------------------------------
+async function loadPresetIndex() {
+  try {
+    const res = await fetch('scenarios/index.json');
+    if (!res.ok) throw new Error(`HTTP ${res.status}`);
+    const index = await res.json();
+    app.presets = index.presets;
+    const sel = $('#preset');
+    for (const p of index.presets) sel.append(new Option(p.name, p.name));
+    sel.title = index.skipped.length ? `Not offered: ${index.skipped.map((s) => `${s.file} (${s.reason})`).join('; ')}` : '';
+  } catch (e) {
+    toast(`No presets (scenarios/index.json: ${e.message}); run npm start to generate them.`);
+  }
+}
+
+async function loadPreset(name) {
+  const p = app.presets.find((q) => q.name === name);
+  if (!p) { if (!state.doc) state.load(blankScenario(), { keepHistory: false }); return false; }
+  const doc = await (await fetch(`scenarios/${p.file}`)).json();
+  app.currentPreset = name;
+  state.load(doc, { keepHistory: state.undoStack.length > 0 || app.planCount > 0 });
+  app.currentPreset = name;
+  $('#preset').value = name;
+  $('#preset').title = p.description;
+  scheduleHash();
+  return true;
+}
+
+async function importScenario() {
+  const text = await pickFile();
+  if (text === null) return;
+  let doc;
+  try { doc = JSON.parse(text); } catch (e) { return toast(`Not JSON: ${e.message}`); }
+  if (doc && doc.map && doc.map.image !== undefined)
+    return toast('This scenario reads a ROS map image (map.image), which a browser cannot open. Export it with the map embedded (map.raster) first.');
+  const report = await validate(text);
+  if (!report.ok) {
+    const m = $('#message');
+    m.classList.add('bad');
+    m.innerHTML = 'Not imported, the scenario is invalid:<br>' + report.errors.map((e) => `<code>${escapeHtml(e.path)}</code>: ${escapeHtml(e.message)}`).join('<br>');
+    return;
+  }
+  state.load(doc);
+  if (report.warnings.length) toast(report.warnings.map((w) => `${w.path}: ${w.message}`).join(' · '));
+}
+
+async function downloadPng() {
+  const name = state.doc.name || 'quadsteer';
+  if (app.ui.compare !== 'side') return download(`${name}.png`, await mainView.toBlob());
+  mainView.draw(); baseView.draw();
+  const a = baseView.canvas, b = mainView.canvas;
+  const c = document.createElement('canvas');
+  c.width = a.width + b.width;
+  c.height = Math.max(a.height, b.height);
+  const ctx = c.getContext('2d');
+  ctx.drawImage(a, 0, 0);
+  ctx.drawImage(b, a.width, 0);
+  c.toBlob((blob) => download(`${name}.png`, blob), 'image/png');
+}
+
+function downloadCsv() {
+  const target = animationTarget(app);
+  if (!target) return toast('No path yet: nothing to download.');
+  download(`${state.doc.name || 'path'}-${target.kind}.csv`, pathToCsv(target.result.waypoints), 'text/csv');
+}
+
+let toastTimer = 0;
+function toast(text) {
+  const t = $('#toast');
+  t.textContent = text;
+  t.hidden = false;
+  clearTimeout(toastTimer);
+  toastTimer = setTimeout(() => (t.hidden = true), 4500);
+}
+
+// ---- teaching tabs ------------------------------------------------------------------------------------------
+const kin = new KinematicsPlayground($('#tab-kinematics'), (mode, v, phi) => workers.tools.call('wheelStates', mode, v, phi, robotScenarioText()), () => state.doc);
+const curves = new CurveExplorer($('#tab-curves'), (from, to) => workers.tools.call('curve', 'all', from, to, robotScenarioText()), () => state.doc);
+const prims = new PrimitivesView($('#tab-primitives'), () => state.doc);
+
+function refreshTeachingViews() {
+  if (app.ui.tab === 'kinematics') kin.setMode(kin.mode);
+  else if (app.ui.tab === 'curves') curves.update();
+  else if (app.ui.tab === 'primitives') prims.draw();
+}
+
+function showTab(tab) {
+  app.ui.tab = tab;
+  document.querySelectorAll('.tabs button').forEach((b) => { b.classList.toggle('active', b.dataset.tab === tab); b.setAttribute('aria-selected', b.dataset.tab === tab); });
+  document.querySelectorAll('.tab-panel').forEach((p) => p.classList.toggle('active', p.id === `tab-${tab}`));
+  document.querySelector('.layout').classList.toggle('teaching', tab !== 'plan');
+  refreshTeachingViews();
+  if (tab === 'plan') invalidateViews();
+}
+
+// ---- controls -----------------------------------------------------------------------------------------------
+const TOOL_HINTS = {
+  move: 'Drag the start or goal robot to move it, its round handle to turn it; drag the map to pan, wheel to zoom.',
+  brush: 'Paint obstacle cells. The plan updates when you release.',
+  erase: 'Erase obstacle cells; shapes you touch are turned into cells first.',
+  rect: 'Drag a rectangle (snapped to the map resolution).',
+  polygon: 'Click the vertices; double-click, Enter or a click on the first vertex closes it; Esc cancels.',
+  start: 'Click to place the start; drag to set its heading.',
+  goal: 'Click to place the goal; drag to set its heading.',
+};
+function setTool(tool) {
+  editors.forEach((ed) => ed.setTool(tool));
+  document.querySelectorAll('.tools button').forEach((b) => b.classList.toggle('active', b.dataset.tool === tool));
+  $('#tool-hint').textContent = TOOL_HINTS[tool];
+  $('.brush-row').style.display = tool === 'brush' || tool === 'erase' ? '' : 'none';
+}
+
+function layoutCompare() {
+  const side = app.ui.compare === 'side';
+  $('#map-base').hidden = !side;
+  requestAnimationFrame(() => { mainView.fitMap(); });
+  resetAnimation();
+  invalidateViews();
+}
+
+document.querySelectorAll('.tools button').forEach((b) => b.addEventListener('click', () => setTool(b.dataset.tool)));
+$('#brush-size').addEventListener('input', (e) => {
+  editors.forEach((ed) => (ed.brushRadius = Number(e.target.value)));
+  $('#brush-size-value').textContent = `${Number(e.target.value).toFixed(2)} m`;
+});
+$('#btn-undo').addEventListener('click', () => state.undo());
+$('#btn-redo').addEventListener('click', () => state.redo());
+$('#btn-clear').addEventListener('click', () => state.edit((d, st) => { d.map.obstacles = []; st.cells = null; st.rasterVersion++; }, 'clear'));
+$('#btn-fit').addEventListener('click', () => mainView.fitMap());
+$('#btn-new').addEventListener('click', () => state.load(blankScenario()));
+$('#btn-import').addEventListener('click', importScenario);
+$('#btn-export').addEventListener('click', () => download(`${state.doc.name || 'scenario'}.json`, state.toText(true) + '\n', 'application/json'));
+$('#btn-link').addEventListener('click', async () => {
+  clearTimeout(hashTimer);
+  const hash = await encodeHash({ scenario: state.toDoc(), ui: app.ui });
+  history.replaceState(null, '', hash);
+  try { await navigator.clipboard.writeText(location.href); toast('Link copied: it reproduces this scenario and view.'); }
+  catch { toast('The link is in the address bar.'); }
+});
+$('#btn-csv').addEventListener('click', downloadCsv);
+$('#btn-png').addEventListener('click', downloadPng);
+$('#btn-cancel').addEventListener('click', () => {
+  if (app.baselineJob) { app.baselineJob = null; app.rows.baseline = { state: 'cancelled', error: 'cancelled' }; }
+  clearTimeout(baselineTimer);
+  runners.multi.cancel();
+  runners.baseline.cancel();
+  updateMetrics();
+});
+$('#preset').addEventListener('change', (e) => e.target.value && loadPreset(e.target.value));
+$('#compare').addEventListener('change', (e) => { app.ui.compare = e.target.value; layoutCompare(); scheduleHash(); });
+$('#show-trace').addEventListener('change', (e) => { app.ui.trace = e.target.checked; scheduleHash(); replan(); });
+$('#show-footprints').addEventListener('change', (e) => { app.ui.footprints = e.target.checked; invalidateViews(); scheduleHash(); });
+$('#show-arrows').addEventListener('change', (e) => { app.ui.arrows = e.target.checked; mainView.invalidateOverlay(); scheduleHash(); });
+$('#animate-which').addEventListener('change', (e) => { app.ui.animate = e.target.value; resetAnimation(); scheduleHash(); });
+$('#btn-play').addEventListener('click', () => player.toggle());
+$('#scrubber').addEventListener('input', (e) => { player.pause(); player.seek((Number(e.target.value) / 1000) * player.duration); });
+$('#speed').addEventListener('change', (e) => (player.speed = Number(e.target.value)));
+document.querySelectorAll('.tabs button').forEach((b) => b.addEventListener('click', () => showTab(b.dataset.tab)));
+window.addEventListener('hashchange', () => loadFromHash());
+
+const SPEEDS = [0.25, 0.5, 1, 2, 4];
+document.addEventListener('keydown', (e) => {
+  const t = e.target;
+  if (t instanceof HTMLInputElement && t.type !== 'range' && t.type !== 'checkbox' && t.type !== 'radio') return;
+  if (t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement) return;
+  if (editors.some((ed) => ed.key(e))) { e.preventDefault(); return; }
+  const ctrl = e.ctrlKey || e.metaKey;
+  if (ctrl && e.key.toLowerCase() === 'z') { e.preventDefault(); if (e.shiftKey) state.redo(); else state.undo(); return; }
+  if (ctrl && e.key.toLowerCase() === 'y') { e.preventDefault(); state.redo(); return; }
+  if (ctrl || e.altKey) return;
+  const step = e.shiftKey ? 1 : 0.1;
+  switch (e.key) {
+    case ' ': e.preventDefault(); player.toggle(); return;
+    case 'ArrowRight': e.preventDefault(); player.pause(); player.seek(player.t + step); return;
+    case 'ArrowLeft': e.preventDefault(); player.pause(); player.seek(player.t - step); return;
+    case 'ArrowUp': case 'ArrowDown': {
+      e.preventDefault();
+      const i = SPEEDS.indexOf(player.speed);
+      player.speed = SPEEDS[Math.max(0, Math.min(SPEEDS.length - 1, (i < 0 ? 2 : i) + (e.key === 'ArrowUp' ? 1 : -1)))];
+      $('#speed').value = String(player.speed);
+      toast(`Speed ${player.speed}×`);
+      return;
+    }
+    case 'Home': player.pause(); player.seek(0); return;
+    case 'End': player.pause(); player.seek(player.duration); return;
+    case 'f': case 'F': mainView.fitMap(); return;
+  }
+  const tool = { v: 'move', b: 'brush', e: 'erase', r: 'rect', p: 'polygon', s: 'start', g: 'goal' }[e.key.toLowerCase()];
+  if (tool && TOOLS.includes(tool)) setTool(tool);
+});
+
+// ---- start --------------------------------------------------------------------------------------------------
+function mark(name) {
+  performance.mark(`quadsteer:${name}`);
+  app.perf[name] = performance.now();
+}
+
+async function start() {
+  mark('main-start');
+  for (const k of ['multi', 'baseline']) workers[k].ready.then(() => mark(`worker-ready-${k}`), () => {});
+  setTool('move');
+  updateMetrics();
+  onFrame(0);
+  workers.multi.ready.then((v) => { app.version = v; }, (e) => {
+    setStatus('bad', 'planner unavailable');
+    showBanner(`${e.message}. Build it with \`npm run build:wasm\` (or \`npm start\`).`);
+  });
+  await loadPresetIndex();
+  mark('presets-indexed');
+  await loadFromHash();
+  mark('scenario-loaded');
+}
+app.ready = start();
+app.replan = replan;
+app.player = player;
+app.views = { main: mainView, base: baseView };

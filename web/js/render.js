@@ -1,0 +1,287 @@
+// Draws the world: metric grid with axis labels, obstacles (exact shapes and raster cells), paths coloured by
+// mode, the search tree, start/goal markers, the scale bar and the legend. Pure drawing: state comes in.
+import { BASELINE_COLOR, MODE_COLORS } from './config.js';
+import { gridOf } from './raster.js';
+import { arrow, drawRobot, robotOf } from './robot-draw.js';
+import { niceStep } from './viewport.js';
+
+const OBSTACLE_FILL = '#3d4451';
+const FONT = '11px system-ui, -apple-system, "Segoe UI", sans-serif';
+
+export function drawBackground(ctx, vp, map) {
+  vp.screenTransform(ctx);
+  ctx.fillStyle = '#e9ecf1';
+  ctx.fillRect(0, 0, vp.width, vp.height);
+  vp.worldTransform(ctx);
+  const [ox, oy] = map.origin || [0, 0];
+  ctx.fillStyle = '#fff';
+  ctx.fillRect(ox, oy, map.width, map.height);
+}
+
+export function drawGrid(ctx, vp, map) {
+  const [ox, oy] = map.origin || [0, 0];
+  const step = niceStep(48 / vp.scale), major = step * 5;
+  vp.worldTransform(ctx);
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(ox, oy, map.width, map.height);
+  ctx.clip();
+  for (const [s, color] of [[step, '#eef0f4'], [major, '#d9dde5']]) {
+    ctx.beginPath();
+    for (let x = Math.ceil(ox / s) * s; x <= ox + map.width + 1e-9; x += s) { ctx.moveTo(x, oy); ctx.lineTo(x, oy + map.height); }
+    for (let y = Math.ceil(oy / s) * s; y <= oy + map.height + 1e-9; y += s) { ctx.moveTo(ox, y); ctx.lineTo(ox + map.width, y); }
+    ctx.strokeStyle = color;
+    ctx.lineWidth = vp.px(1);
+    ctx.stroke();
+  }
+  ctx.restore();
+  // axis labels in metres along the bottom and left edges of the map
+  vp.screenTransform(ctx);
+  ctx.font = FONT;
+  ctx.fillStyle = '#6b7280';
+  const lab = niceStep(70 / vp.scale);
+  const digits = lab < 1 ? 1 : 0;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'top';
+  const [, bottom] = vp.toScreen(0, oy);
+  for (let x = Math.ceil(ox / lab) * lab; x <= ox + map.width + 1e-9; x += lab) {
+    const [sx] = vp.toScreen(x, 0);
+    ctx.fillText(x.toFixed(digits), sx, Math.min(bottom + 3, vp.height - 14));
+  }
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'middle';
+  const [left] = vp.toScreen(ox, 0);
+  for (let y = Math.ceil(oy / lab) * lab; y <= oy + map.height + 1e-9; y += lab) {
+    const [, sy] = vp.toScreen(0, y);
+    ctx.fillText(y.toFixed(digits), Math.max(left - 4, 22), sy);
+  }
+}
+
+/** An offscreen canvas, one pixel per raster cell, occupied cells opaque. */
+export function rasterImage(cells, g) {
+  const c = document.createElement('canvas');
+  c.width = g.cols;
+  c.height = g.rows;
+  const cx = c.getContext('2d');
+  const img = cx.createImageData(g.cols, g.rows);
+  const data = new Uint32Array(img.data.buffer);
+  const on = 0xff51443d; // OBSTACLE_FILL as little-endian ABGR
+  for (let r = 0; r < g.rows; r++) {
+    const src = r * g.cols, dst = (g.rows - 1 - r) * g.cols; // row 0 is at the bottom
+    for (let col = 0; col < g.cols; col++) if (cells[src + col]) data[dst + col] = on;
+  }
+  cx.putImageData(img, 0, 0);
+  return c;
+}
+
+export function drawObstacles(ctx, vp, map, raster) {
+  vp.worldTransform(ctx);
+  if (raster) {
+    const g = gridOf(map);
+    ctx.save();
+    ctx.imageSmoothingEnabled = false;
+    // the image's top row is the map's top: flip back the world transform's y for drawImage
+    ctx.translate(g.ox, g.oy + g.rows * g.res);
+    ctx.scale(g.res, -g.res);
+    ctx.drawImage(raster, 0, 0);
+    ctx.restore();
+  }
+  ctx.fillStyle = OBSTACLE_FILL;
+  ctx.beginPath();
+  for (const o of map.obstacles || []) obstaclePath(ctx, o);
+  ctx.fill('nonzero');
+  // the map border is a wall
+  const [ox, oy] = map.origin || [0, 0];
+  ctx.strokeStyle = '#1f2430';
+  ctx.lineWidth = vp.px(2);
+  ctx.strokeRect(ox, oy, map.width, map.height);
+}
+
+export function obstaclePath(ctx, o) {
+  if (o.type === 'rect') ctx.rect(o.x, o.y, o.w, o.h);
+  else if (o.type === 'circle') { ctx.moveTo(o.x + o.r, o.y); ctx.arc(o.x, o.y, o.r, 0, 2 * Math.PI); }
+  else if (o.type === 'polygon' && o.points.length) {
+    ctx.moveTo(o.points[0][0], o.points[0][1]);
+    for (const [x, y] of o.points.slice(1)) ctx.lineTo(x, y);
+    ctx.closePath();
+  }
+}
+
+/** The expanded nodes (planWithTrace), each an edge from its parent, coloured by mode. */
+export function drawTrace(ctx, vp, trace) {
+  vp.worldTransform(ctx);
+  ctx.lineWidth = vp.px(1);
+  ctx.globalAlpha = 0.45;
+  for (const mode of Object.keys(MODE_COLORS)) {
+    ctx.strokeStyle = MODE_COLORS[mode];
+    ctx.fillStyle = MODE_COLORS[mode];
+    ctx.beginPath();
+    const r = vp.px(1.6);
+    for (const n of trace) {
+      if (n.mode !== mode) continue;
+      if (n.parent >= 0) {
+        const p = trace[n.parent];
+        ctx.moveTo(p.x, p.y);
+        ctx.lineTo(n.x, n.y);
+      }
+      ctx.moveTo(n.x + r, n.y);
+      ctx.arc(n.x, n.y, r, 0, 2 * Math.PI);
+    }
+    ctx.stroke();
+  }
+  ctx.globalAlpha = 1;
+}
+
+/**
+ * A planned path: runs of one mode and direction as polylines (reverse dashed), switch markers (white circles)
+ * and cusp markers (diamonds). opts: color (one colour for all, e.g. the baseline), width, footprints (every
+ * `footprints` metres), robot.
+ */
+export function drawPath(ctx, vp, waypoints, opts = {}) {
+  if (!waypoints || waypoints.length < 2) return;
+  vp.worldTransform(ctx);
+  const width = opts.width ?? 3;
+  ctx.lineCap = 'round';
+  ctx.lineJoin = 'round';
+  if (opts.footprints && opts.robot) {
+    let next = 0;
+    for (const w of waypoints) {
+      if (w.s + 1e-9 >= next) {
+        drawRobot(ctx, w, opts.robot, { color: opts.color || MODE_COLORS[w.mode], fill: 0, px: vp.px(1), lineWidth: 0.8 });
+        next = w.s + opts.footprints;
+      }
+    }
+  }
+  let i = 0;
+  while (i < waypoints.length - 1) {
+    const a = waypoints[i];
+    let j = i + 1;
+    while (j < waypoints.length - 1 && waypoints[j].mode === a.mode && waypoints[j].direction === a.direction) j++;
+    ctx.beginPath();
+    ctx.moveTo(a.x, a.y);
+    for (let k = i + 1; k <= j; k++) ctx.lineTo(waypoints[k].x, waypoints[k].y);
+    ctx.strokeStyle = opts.color || MODE_COLORS[a.mode] || '#000';
+    ctx.lineWidth = vp.px(width);
+    ctx.setLineDash(a.direction < 0 ? [vp.px(7), vp.px(5)] : opts.dash ? opts.dash.map((d) => vp.px(d)) : []);
+    ctx.stroke();
+    i = j;
+  }
+  ctx.setLineDash([]);
+  if (opts.markers === false) return;
+  for (let k = 1; k < waypoints.length; k++) {
+    const p = waypoints[k - 1], w = waypoints[k];
+    if (p.mode !== w.mode) {
+      ctx.beginPath();
+      ctx.arc(w.x, w.y, vp.px(5), 0, 2 * Math.PI);
+      ctx.fillStyle = '#fff';
+      ctx.fill();
+      ctx.lineWidth = vp.px(2);
+      ctx.strokeStyle = MODE_COLORS[w.mode];
+      ctx.stroke();
+    } else if (p.direction !== w.direction) {
+      const r = vp.px(5);
+      ctx.beginPath();
+      ctx.moveTo(w.x, w.y + r); ctx.lineTo(w.x + r, w.y); ctx.lineTo(w.x, w.y - r); ctx.lineTo(w.x - r, w.y); ctx.closePath();
+      ctx.fillStyle = '#fff';
+      ctx.fill();
+      ctx.lineWidth = vp.px(1.5);
+      ctx.strokeStyle = opts.color || MODE_COLORS[w.mode];
+      ctx.stroke();
+    }
+  }
+}
+
+/** Start (solid) and goal (dashed) footprints with heading arrows and labels. */
+export function drawPoses(ctx, vp, doc, highlight = null) {
+  const robot = robotOf(doc);
+  vp.worldTransform(ctx);
+  const items = [['start', doc.start, '#0f766e'], ['goal', doc.goal, '#b45309']];
+  for (const [name, p, color] of items) {
+    if (!p) continue;
+    drawRobot(ctx, p, robot, { color, fill: 0.12, px: vp.px(1), dashed: name === 'goal', lineWidth: highlight === name ? 3 : 1.8 });
+    const len = Math.max(robot.length * 0.9, vp.px(34));
+    arrow(ctx, p.x, p.y, p.x + len * Math.cos(p.theta), p.y + len * Math.sin(p.theta), vp.px(1), color, 2.2, 9);
+    ctx.beginPath();
+    ctx.arc(p.x + len * Math.cos(p.theta), p.y + len * Math.sin(p.theta), vp.px(highlight === name + '-heading' ? 7 : 4.5), 0, 2 * Math.PI);
+    ctx.fillStyle = '#fff';
+    ctx.fill();
+    ctx.strokeStyle = color;
+    ctx.lineWidth = vp.px(2);
+    ctx.stroke();
+  }
+  vp.screenTransform(ctx);
+  ctx.font = '600 11px system-ui, sans-serif';
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'bottom';
+  for (const [name, p, color] of items) {
+    if (!p) continue;
+    const [sx, sy] = vp.toScreen(p.x, p.y);
+    const off = (Math.max(robot.length, robot.width) / 2) * vp.scale + 6;
+    const label = name === 'start' ? `start · ${p.mode || 'ackermann'}` : `goal${p.mode ? ' · ' + p.mode : ''}`;
+    ctx.lineWidth = 3;
+    ctx.strokeStyle = 'rgba(255,255,255,0.9)';
+    ctx.strokeText(label, sx, sy - off);
+    ctx.fillStyle = color;
+    ctx.fillText(label, sx, sy - off);
+  }
+}
+
+export function drawScaleBar(ctx, vp) {
+  vp.screenTransform(ctx);
+  const metres = niceStep(110 / vp.scale), len = metres * vp.scale;
+  const x = vp.width - len - 18, y = vp.height - 22;
+  ctx.fillStyle = 'rgba(255,255,255,0.85)';
+  ctx.fillRect(x - 8, y - 17, len + 16, 28);
+  ctx.strokeStyle = '#111';
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.moveTo(x, y - 4); ctx.lineTo(x, y); ctx.lineTo(x + len, y); ctx.lineTo(x + len, y - 4);
+  ctx.stroke();
+  ctx.font = FONT;
+  ctx.fillStyle = '#111';
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'bottom';
+  ctx.fillText(metres >= 1 ? `${metres} m` : `${Math.round(metres * 100)} cm`, x + len / 2, y - 4);
+}
+
+/** Mode colours, the baseline, and the markers; at the top left of the canvas. */
+export function drawLegend(ctx, vp, modes, withBaseline) {
+  vp.screenTransform(ctx);
+  ctx.font = FONT;
+  const items = modes.map((m) => [m, MODE_COLORS[m], []]);
+  if (withBaseline) items.push(['baseline (Hybrid A*)', BASELINE_COLOR, [6, 4]]);
+  items.push(['reverse', '#555', [7, 5]]);
+  let x = 10;
+  const y = 12;
+  const widths = items.map(([t]) => ctx.measureText(t).width + 34);
+  const total = widths.reduce((a, b) => a + b, 0) + 10;
+  ctx.fillStyle = 'rgba(255,255,255,0.88)';
+  ctx.fillRect(6, 4, total, 20);
+  items.forEach(([text, color, dash], i) => {
+    ctx.strokeStyle = color;
+    ctx.lineWidth = 3;
+    ctx.setLineDash(dash);
+    ctx.beginPath();
+    ctx.moveTo(x + 2, y + 2);
+    ctx.lineTo(x + 22, y + 2);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.fillStyle = '#222';
+    ctx.textAlign = 'left';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(text, x + 26, y + 2);
+    x += widths[i];
+  });
+}
+
+export function drawTitle(ctx, vp, text, color = '#111', top = 4) {
+  vp.screenTransform(ctx);
+  ctx.font = '600 12px system-ui, sans-serif';
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'top';
+  const w = ctx.measureText(text).width;
+  ctx.fillStyle = 'rgba(255,255,255,0.88)';
+  ctx.fillRect(vp.width - w - 16, top, w + 12, 20);
+  ctx.fillStyle = color;
+  ctx.fillText(text, vp.width - 10, top + 4);
+}

@@ -1,0 +1,130 @@
+// The scenario being edited — a document in the scenario file format (docs/scenario-format.md) — with the brush
+// raster kept as cells, and an undo/redo history of snapshots. Everything the planner sees comes from toText().
+import { decodeRuns, encodeRuns, gridOf, resample } from './raster.js';
+
+const HISTORY_LIMIT = 200;
+
+export function blankScenario() {
+  return {
+    name: 'untitled',
+    map: { width: 12, height: 8, resolution: 0.05, obstacles: [] },
+    start: { x: 1.5, y: 1.5, theta: 0, mode: 'ackermann' },
+    goal: { x: 10, y: 6, theta: Math.PI / 2 },
+    planner: { modes: ['ackermann', 'lateral', 'parallel'] },
+  };
+}
+
+/** Leaves out empty optional sections, so equal scenarios have equal text. */
+function tidy(d) {
+  if (d.robot && !Object.keys(d.robot).length) delete d.robot;
+  if (d.planner && !Object.keys(d.planner).length) delete d.planner;
+  if (!d.description) delete d.description;
+  return d;
+}
+
+export class ScenarioState extends EventTarget {
+  constructor() {
+    super();
+    this.undoStack = [];
+    this.redoStack = [];
+    this.load(blankScenario(), { keepHistory: false });
+  }
+
+  /** Replaces the whole scenario (a preset, an import, the URL). Clears nothing of the history unless asked. */
+  load(doc, { keepHistory = true } = {}) {
+    if (keepHistory && this.doc) this.pushUndo();
+    else if (!keepHistory) { this.undoStack = []; this.redoStack = []; }
+    this.setDoc(doc);
+    this.changed('load');
+  }
+
+  setDoc(doc) {
+    const d = structuredClone(doc);
+    d.map = d.map || {};
+    d.map.obstacles = d.map.obstacles || [];
+    d.robot = d.robot || {};
+    d.planner = d.planner || {};
+    this.cells = null;
+    if (d.map.raster) {
+      const { cols, rows, runs } = d.map.raster;
+      this.cells = decodeRuns(runs, cols, rows);
+      delete d.map.raster;
+    }
+    this.doc = d;
+    this.rasterVersion = (this.rasterVersion || 0) + 1;
+  }
+
+  get grid() { return gridOf(this.doc.map); }
+
+  /** The brush raster, created (empty) on first use, matching the map's grid. */
+  ensureCells() {
+    const g = this.grid;
+    if (!this.cells || this.cells.length !== g.cols * g.rows) this.cells = new Uint8Array(g.cols * g.rows);
+    return this.cells;
+  }
+
+  /** The scenario document, with the raster embedded as runs (only when some cell is set). */
+  toDoc() {
+    const d = structuredClone(this.doc);
+    if (this.cells && this.cells.some((v) => v)) {
+      const g = this.grid;
+      d.map.raster = { cols: g.cols, rows: g.rows, runs: encodeRuns(this.cells) };
+    }
+    return tidy(d);
+  }
+
+  toText(pretty = false) { return JSON.stringify(this.toDoc(), null, pretty ? 2 : undefined); }
+
+  snapshot() { return this.toText(); }
+
+  pushUndo() {
+    this.undoStack.push(this.snapshot());
+    if (this.undoStack.length > HISTORY_LIMIT) this.undoStack.shift();
+    this.redoStack = [];
+  }
+
+  /** One undoable edit: fn(doc, state) mutates the document. */
+  edit(fn, kind = 'edit') {
+    this.pushUndo();
+    fn(this.doc, this);
+    this.changed(kind);
+  }
+
+  /** Changes the map extent or resolution, carrying the raster over to the new grid. */
+  setMapGeometry(patch) {
+    const before = this.grid;
+    this.edit((d) => {
+      Object.assign(d.map, patch);
+      if (this.cells) this.cells = resample(this.cells, before, this.grid);
+      this.rasterVersion++;
+    }, 'map');
+  }
+
+  undo() {
+    if (!this.undoStack.length) return false;
+    this.redoStack.push(this.snapshot());
+    this.setDoc(JSON.parse(this.undoStack.pop()));
+    this.changed('undo');
+    return true;
+  }
+
+  redo() {
+    if (!this.redoStack.length) return false;
+    this.undoStack.push(this.snapshot());
+    this.setDoc(JSON.parse(this.redoStack.pop()));
+    this.changed('redo');
+    return true;
+  }
+
+  changed(kind) { this.dispatchEvent(new CustomEvent('change', { detail: { kind } })); }
+
+  /** The text with a field replaced, for validating a value before it is accepted. */
+  candidateText(mutate) {
+    const d = this.toDoc();
+    mutate(d);
+    return JSON.stringify(tidy(d));
+  }
+
+  /** The enabled modes (planner.modes or the default). */
+  get modes() { return this.doc.planner.modes || ['ackermann', 'lateral', 'parallel']; }
+}

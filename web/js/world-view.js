@@ -1,0 +1,101 @@
+// One map canvas: a cached scene layer (grid, obstacles, search tree, paths, poses, legend, scale bar) redrawn
+// only when something in it changes, and per frame the tool overlay and the animated robot on top.
+import { drawBackground, drawGrid, drawLegend, drawObstacles, drawPath, drawPoses, drawScaleBar, drawTitle, drawTrace } from './render.js';
+import { drawRobot, robotOf } from './robot-draw.js';
+import { MODE_COLORS } from './config.js';
+import { Viewport } from './viewport.js';
+
+export class WorldView {
+  /** getScene() → {doc, raster, trace, paths: [{waypoints, color, dash, width, footprints}], legend, baseline, title, titleColor, robot: {pose, wheels, color}} */
+  constructor(canvas, getScene) {
+    this.canvas = canvas;
+    this.ctx = canvas.getContext('2d');
+    this.getScene = getScene;
+    this.vp = new Viewport(canvas);
+    this.layer = document.createElement('canvas');
+    this.layerCtx = this.layer.getContext('2d');
+    this.sceneDirty = true;
+    this.frameQueued = false;
+    this.overlays = [];
+    this.linked = [];
+    this.fitted = false;
+    new ResizeObserver(() => {
+      if (this.vp.resize()) {
+        if (!this.fitted) this.fitMap();
+        this.invalidateScene();
+      }
+    }).observe(canvas);
+  }
+
+  fitMap() {
+    const s = this.getScene();
+    if (!s || !s.doc) return;
+    const m = s.doc.map, [ox, oy] = m.origin || [0, 0];
+    this.vp.resize();
+    this.vp.fit(ox, oy, ox + m.width, oy + m.height, 30);
+    this.fitted = true;
+    this.syncLinked();
+    this.invalidateScene();
+  }
+
+  zoomAt(px, py, f) { this.vp.zoomAt(px, py, f); this.syncLinked(); this.invalidateScene(); }
+  pan(dx, dy) { this.vp.pan(dx, dy); this.syncLinked(); this.invalidateScene(); }
+
+  syncLinked() {
+    for (const v of this.linked) {
+      v.vp.resize();
+      Object.assign(v.vp, { scale: this.vp.scale, ox: this.vp.ox, oy: this.vp.oy });
+      v.invalidateScene();
+    }
+  }
+
+  invalidateScene() { this.sceneDirty = true; this.queue(); }
+  invalidateOverlay() { this.queue(); }
+
+  queue() {
+    if (this.frameQueued) return;
+    this.frameQueued = true;
+    requestAnimationFrame(() => { this.frameQueued = false; this.draw(); });
+  }
+
+  drawScene(s) {
+    const vp = this.vp, L = this.layer, ctx = this.layerCtx;
+    if (L.width !== this.canvas.width || L.height !== this.canvas.height) { L.width = this.canvas.width; L.height = this.canvas.height; }
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, L.width, L.height);
+    drawBackground(ctx, vp, s.doc.map);
+    drawGrid(ctx, vp, s.doc.map);
+    if (s.trace && s.trace.length) drawTrace(ctx, vp, s.trace);
+    drawObstacles(ctx, vp, s.doc.map, s.raster);
+    const robot = robotOf(s.doc);
+    for (const p of s.paths || []) drawPath(ctx, vp, p.waypoints, { ...p, robot });
+    drawPoses(ctx, vp, s.doc, s.highlight);
+    drawLegend(ctx, vp, s.legend || [], s.baseline);
+    if (s.title) drawTitle(ctx, vp, s.title, s.titleColor, 28); // below the legend
+    drawScaleBar(ctx, vp);
+  }
+
+  draw() {
+    const s = this.getScene();
+    if (!s || !s.doc) return;
+    this.vp.resize();
+    if (this.sceneDirty) { this.drawScene(s); this.sceneDirty = false; }
+    const ctx = this.ctx;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    ctx.drawImage(this.layer, 0, 0);
+    for (const o of this.overlays) o(ctx, this.vp);
+    if (s.robot) {
+      this.vp.worldTransform(ctx);
+      const r = s.robot;
+      drawRobot(ctx, r.pose, robotOf(s.doc), { color: r.color || MODE_COLORS[r.pose.mode], fill: 0.35, wheels: r.wheels,
+        px: this.vp.px(1), lineWidth: 2, arrows: r.arrows || 0 });
+    }
+  }
+
+  /** The canvas as drawn now, as a PNG blob. */
+  toBlob() {
+    this.draw();
+    return new Promise((resolve) => this.canvas.toBlob(resolve, 'image/png'));
+  }
+}
