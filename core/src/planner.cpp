@@ -30,6 +30,7 @@ std::string_view reason_name(FailureReason reason) {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kInitialNodes = 8192;
 
 bool contains(const std::vector<Mode>& modes, Mode m) { return std::find(modes.begin(), modes.end(), m) != modes.end(); }
 
@@ -77,6 +78,11 @@ class Search {
 
   PlanResult run() {
     if (auto failure = endpoint_failure()) return finish(*failure);
+    // Growing these one reallocation at a time is a measurable share of a short plan (more so in WebAssembly).
+    nodes_.reserve(kInitialNodes);
+    std::vector<OpenEntry> heap_storage;
+    heap_storage.reserve(kInitialNodes);
+    open_ = decltype(open_)(std::greater<OpenEntry>(), std::move(heap_storage));
     push_start();
     while (!open_.empty()) {
       if (out_of_budget()) return finish(FailureReason::budget_exhausted);
