@@ -50,7 +50,7 @@ ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal) : g
   const int g = grid.index_of(goal);
   if (g >= 0) {
     distance_[g] = 0.0;
-    buckets_.push_back({g});
+    buckets_[0].push_back(g);
   }
 }
 
@@ -67,10 +67,11 @@ void ObstacleDistance::settle_until(int target) {
   static constexpr double kStep[8] = {1, 1, 1, 1, kSqrt2, kSqrt2, kSqrt2, kSqrt2};
   const int cols = grid_.cols(), rows = grid_.rows();
   const double cell = grid_.cell_size();
-  while (current_bucket_ < buckets_.size() && !settled_[target]) {
-    std::vector<int> bucket = std::move(buckets_[current_bucket_]);
-    buckets_[current_bucket_].clear();
-    for (int i : bucket) {
+  auto live = [this] { return !buckets_[0].empty() || !buckets_[1].empty() || !buckets_[2].empty(); };
+  while (!settled_[target] && live()) {
+    std::vector<int>& bucket = buckets_[current_bucket_ % 3];
+    for (std::size_t j = 0; j < bucket.size(); ++j) {  // pushes go to the other two buckets, never this one
+      const int i = bucket[j];
       if (settled_[i]) continue;
       settled_[i] = 1;
       const int c = i % cols, r = i / cols;
@@ -83,13 +84,13 @@ void ObstacleDistance::settle_until(int target) {
         const double nd = d + kStep[k];
         if (nd * cell < distance_[n]) {
           distance_[n] = nd * cell;
-          // Edges are ≥ 1 cell, so the neighbour belongs to a later bucket; the max guards rounding at k+1.
-          const auto b = std::max(static_cast<std::size_t>(nd), current_bucket_ + 1);
-          if (b >= buckets_.size()) buckets_.resize(b + 1);
-          buckets_[b].push_back(n);
+          // d ∈ [k, k+1) and a step of 1 or √2 give k+1 or k+2; the clamp guards rounding at the boundaries.
+          const std::size_t b = std::min(std::max(static_cast<std::size_t>(nd), current_bucket_ + 1), current_bucket_ + 2);
+          buckets_[b % 3].push_back(n);
         }
       }
     }
+    bucket.clear();
     ++current_bucket_;
   }
   settled_[target] = 1;  // if the buckets ran out first, the target is unreachable and stays +inf

@@ -5,6 +5,7 @@
 // only as far as queries reach). Why the admissible terms never overestimate: docs/planner.md.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -55,7 +56,9 @@ class ObstacleDistance {
   const CentreGrid& grid_;
   std::vector<double> distance_;
   std::vector<std::uint8_t> settled_;
-  std::vector<std::vector<int>> buckets_;  ///< bucket k holds cells whose tentative distance is in [k, k+1) cells
+  /// Bucket k holds cells whose tentative distance is in [k, k+1) cells. Edges are 1 or √2 cells, so a cell
+  /// settled from bucket k lands in k+1 or k+2: three buckets in a ring, reused, are all that is ever live.
+  std::array<std::vector<int>, 3> buckets_;
   std::size_t current_bucket_ = 0;
 };
 

@@ -16,7 +16,7 @@ class CellTable {
     bool closed = false;
   };
 
-  explicit CellTable(std::size_t expected = 1 << 14) { slots_.resize(round_up(expected * 2)); }
+  explicit CellTable(std::size_t expected = 1 << 11) { slots_.resize(round_up(expected * 2)); }
 
   /// The entry for `key`, created (open, g = +inf) if absent. The reference is valid until the next call.
   Entry& at(std::uint64_t key) {
