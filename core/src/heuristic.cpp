@@ -58,7 +58,7 @@ double ObstacleDistance::operator()(const Vec2& p) {
   const int i = grid_.index_of(p);
   if (i < 0) return kInf;
   if (!settled_[i]) settle_until(i);
-  return distance_[i];
+  return distance_[i] * grid_.cell_size();  // kept in cells while settling
 }
 
 void ObstacleDistance::settle_until(int target) {
@@ -66,7 +66,6 @@ void ObstacleDistance::settle_until(int target) {
   static constexpr int kDr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   static constexpr double kStep[8] = {1, 1, 1, 1, kSqrt2, kSqrt2, kSqrt2, kSqrt2};
   const int cols = grid_.cols(), rows = grid_.rows();
-  const double cell = grid_.cell_size();
   auto live = [this] { return !buckets_[0].empty() || !buckets_[1].empty() || !buckets_[2].empty(); };
   while (!settled_[target] && live()) {
     std::vector<int>& bucket = buckets_[current_bucket_ % 3];
@@ -75,15 +74,15 @@ void ObstacleDistance::settle_until(int target) {
       if (settled_[i]) continue;
       settled_[i] = 1;
       const int c = i % cols, r = i / cols;
-      const double d = distance_[i] / cell;  // in cells
+      const double d = distance_[i];
       for (int k = 0; k < 8; ++k) {
         const int nc = c + kDc[k], nr = r + kDr[k];
         if (nc < 0 || nr < 0 || nc >= cols || nr >= rows) continue;
         const int n = nr * cols + nc;
         if (grid_.blocked(n) || settled_[n]) continue;
         const double nd = d + kStep[k];
-        if (nd * cell < distance_[n]) {
-          distance_[n] = nd * cell;
+        if (nd < distance_[n]) {
+          distance_[n] = nd;
           // d ∈ [k, k+1) and a step of 1 or √2 give k+1 or k+2; the clamp guards rounding at the boundaries.
           const std::size_t b = std::min(std::max(static_cast<std::size_t>(nd), current_bucket_ + 1), current_bucket_ + 2);
           buckets_[b % 3].push_back(n);

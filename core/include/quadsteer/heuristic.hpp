@@ -54,7 +54,7 @@ class ObstacleDistance {
   void settle_until(int index);
 
   const CentreGrid& grid_;
-  std::vector<double> distance_;
+  std::vector<double> distance_;  ///< in cells (× cell size on the way out)
   std::vector<std::uint8_t> settled_;
   /// Bucket k holds cells whose tentative distance is in [k, k+1) cells. Edges are 1 or √2 cells, so a cell
   /// settled from bucket k lands in k+1 or k+2: three buckets in a ring, reused, are all that is ever live.
