@@ -2,8 +2,8 @@
 // Generates the demo's scenario presets (docs/web.md): every scenarios/*.json is checked with the WebAssembly
 // module's validateScenario and copied to web/scenarios/, and web/scenarios/index.json lists them — generated,
 // never kept by hand. A scenario whose map comes from a ROS map_server image (map.image) cannot be read by the
-// page (the browser has no file system for the YAML and the PGM): it is embedded as a self-contained scenario
-// (map.raster) when the module offers a scenario export, and skipped with the reason in index.json otherwise.
+// page (the browser has no file system for the YAML and the PGM): the module's exportScenario embeds it as a
+// self-contained scenario (map.raster).
 //   node scripts/build-web.mjs            (needs web/wasm/quadsteer.{js,wasm}: npm run build:wasm)
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
@@ -27,14 +27,10 @@ qs.FS.mkdirTree(root);
 qs.FS.mount(qs.FS.filesystems.NODEFS, { root }, root);
 qs.FS.chdir(root);
 
-/** The module's scenario export, if this build has one (name per docs/js-api.md). */
-const exportScenario = ['exportScenario', 'scenarioToJson', 'exportScenarioJson'].map((n) => qs[n]).find(Boolean);
-
 fs.rmSync(outDir, { recursive: true, force: true });
 fs.mkdirSync(outDir, { recursive: true });
 
 const presets = [];
-const skipped = [];
 let failed = false;
 for (const file of fs.readdirSync(srcDir).filter((f) => f.endsWith('.json')).sort()) {
   const rel = `scenarios/${file}`;
@@ -48,15 +44,7 @@ for (const file of fs.readdirSync(srcDir).filter((f) => f.endsWith('.json')).sor
   let doc = JSON.parse(text);
   let embedded = false;
   if (doc.map && doc.map.image !== undefined) {
-    if (!exportScenario) {
-      const reason = 'its map is a ROS map_server image (map.image), which the browser cannot read, and this ' +
-        'WebAssembly build has no scenario export to embed it as map.raster';
-      skipped.push({ file, reason });
-      console.log(`build-web: skipped ${rel}: ${reason}`);
-      continue;
-    }
-    const exported = exportScenario(text, { file: rel });
-    doc = typeof exported === 'string' ? JSON.parse(exported) : exported;
+    doc = JSON.parse(qs.exportScenario(text, { file: rel }));
     embedded = true;
   }
   const name = doc.name || path.basename(file, '.json');
@@ -67,7 +55,7 @@ for (const file of fs.readdirSync(srcDir).filter((f) => f.endsWith('.json')).sor
 // Paper scenarios first (env…), then the demos, each group by name.
 presets.sort((a, b) => (a.name.startsWith('env') === b.name.startsWith('env') ? a.name.localeCompare(b.name)
   : a.name.startsWith('env') ? -1 : 1));
-const index = { generated_by: 'scripts/build-web.mjs', wasm_version: qs.version(), presets, skipped };
+const index = { generated_by: 'scripts/build-web.mjs', wasm_version: qs.version(), presets };
 fs.writeFileSync(path.join(outDir, 'index.json'), JSON.stringify(index, null, 2) + '\n');
-console.log(`build-web: ${presets.length} presets in web/scenarios/ (${skipped.length} skipped)`);
+console.log(`build-web: ${presets.length} presets in web/scenarios/`);
 process.exit(failed ? 1 : 0);

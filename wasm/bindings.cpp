@@ -269,6 +269,16 @@ val wheel_states(const val& mode, const val& v, const val& phi, const val& scena
   });
 }
 
+/// The scenario in the documented format with every default filled in (io::scenario_to_json): a map from a
+/// ROS map_server image comes back embedded as map.raster, so the browser can use it without the image file.
+val export_scenario(const val& text, const val& options) {
+  return guarded([&] {
+    const Source source = source_argument(options);
+    const io::ScenarioLoad load = io::parse_scenario(text_argument(text, "jsonText"), source.label, source.base_dir);
+    return val(io::scenario_to_json(load.scenario).dump());
+  });
+}
+
 /// For leak checks: the WebAssembly memory's size and the allocator's totals, in bytes.
 val memory_stats() {
   const struct mallinfo m = mallinfo();
@@ -282,6 +292,7 @@ val memory_stats() {
 // embind dispatches on the number of arguments, so each optional trailing argument is one more overload.
 val none() { return val::undefined(); }
 val validate_1(const val& t) { return validate_scenario(t, none()); }
+val export_1(const val& t) { return export_scenario(t, none()); }
 val plan_1(const val& t) { return plan_scenario(t, none(), none(), false); }
 val plan_2(const val& t, const val& o) { return plan_scenario(t, o, none(), false); }
 val plan_3(const val& t, const val& o, const val& opt) { return plan_scenario(t, o, opt, false); }
@@ -308,5 +319,7 @@ EMSCRIPTEN_BINDINGS(quadsteer) {
   function("curve", &curve);
   function("wheelStates", &wheels_3);
   function("wheelStates", &wheel_states);
+  function("exportScenario", &export_1);
+  function("exportScenario", &export_scenario);
   function("memoryStats", &memory_stats);
 }

@@ -244,6 +244,21 @@ test('performance: load to first drawn plan of Env1-S1, and re-plan after an edi
   assert.ok(perf.firstPlanDrawnMs > 0);
 });
 
+test('the ROS-map preset, embedded as map.raster, plans in the page as the module plans it', async () => {
+  const before = await page.evaluate(() => window.quadsteerDemo.gen);
+  await page.selectOption('#preset', 'demo-rosmap');
+  const plan = await waitForPlan(page, before);
+  assert.equal(plan.success, true, `demo-rosmap: ${plan.reason}`);
+  const text = fs.readFileSync(path.join(root, 'web', 'scenarios', 'demo-rosmap.json'), 'utf8');
+  assert.ok(JSON.parse(text).map.raster, 'the preset carries its map as map.raster');
+  const expected = qs.plan(text);
+  assert.ok(Math.abs(plan.metrics.cost - expected.metrics.cost) <= 1e-9, `page ${plan.metrics.cost} vs module ${expected.metrics.cost}`);
+  // a new scenario clears every field's message: earlier refusals were about the previous one
+  const messages = await page.$$eval('.msg', (ms) => ms.map((m) => m.textContent).filter(Boolean));
+  assert.deepEqual(messages, []);
+  await shot(page, '09-rosmap-preset');
+});
+
 test('no console errors, page errors or unhandled rejections', () => {
   assert.deepEqual(browser.problems, []);
 });

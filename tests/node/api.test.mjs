@@ -91,3 +91,20 @@ test('the Release module stays under 1 MiB', async () => {
   const size = statSync(join(process.env.QUADSTEER_WASM_DIR || join(root, 'web', 'wasm'), 'quadsteer.wasm')).size;
   assert.ok(size < 1 << 20, `quadsteer.wasm is ${size} bytes`);
 });
+
+test('exportScenario() embeds a ROS map image as map.raster and plans exactly like the original', () => {
+  const file = 'scenarios/demo-rosmap.json';
+  const text = readText(file);
+  const exported = qs.exportScenario(text, { file });
+  const doc = JSON.parse(exported);
+  assert.equal(doc.map.image, undefined);
+  assert.ok(doc.map.raster && doc.map.raster.cols > 0 && doc.map.raster.rows > 0, 'map.raster embedded');
+  assert.equal(qs.validateScenario(exported).ok, true);
+  const original = qs.plan(text, undefined, { file });
+  const fromExport = qs.plan(exported);
+  assert.equal(original.success, true);
+  assert.equal(fromExport.expansions ?? fromExport.metrics.expansions, original.metrics.expansions);
+  assertClose(fromExport.metrics.cost, original.metrics.cost, { where: 'cost' });
+  assertClose(fromExport.metrics.length, original.metrics.length, { where: 'length' });
+  assert.throws(() => qs.exportScenario('{"map": 3}'), (e) => e instanceof Error && /map/.test(e.message));
+});

@@ -166,6 +166,12 @@ export class ParamForms {
     item.input.setAttribute('aria-invalid', message ? 'true' : 'false');
   }
 
+  /** Clears every field's message: a whole new scenario came in, so earlier refusals no longer apply. */
+  clearAllMarks() {
+    for (const path of this.inputs.keys()) this.mark(path, '');
+    this.scenarioMarks = new Set();
+  }
+
   /** Clears the marks that showErrors placed (a refused value keeps its message until the field is edited). */
   clearMarks() {
     for (const p of this.scenarioMarks || []) this.mark(p, '');

@@ -285,6 +285,7 @@ state.addEventListener('change', (e) => {
   if (app.changeLog.length > 50) app.changeLog.shift();
   invalidateViews();
   if (kind === 'preview-paint') return;
+  if (kind === 'load') forms.clearAllMarks();
   forms.refresh();
   $('#btn-undo').disabled = !state.undoStack.length;
   $('#btn-redo').disabled = !state.redoStack.length;
@@ -349,7 +350,6 @@ async function loadPresetIndex() {
     app.presets = index.presets;
     const sel = $('#preset');
     for (const p of index.presets) sel.append(new Option(p.name, p.name));
-    sel.title = index.skipped.length ? `Not offered: ${index.skipped.map((s) => `${s.file} (${s.reason})`).join('; ')}` : '';
   } catch (e) {
     toast(`No presets (scenarios/index.json: ${e.message}); run npm start to generate them.`);
   }
