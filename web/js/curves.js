@@ -3,7 +3,7 @@
 import { MODE_COLORS, MODES } from './config.js';
 import { escapeHtml } from './metrics.js';
 import { arrow, drawRobot, robotOf } from './robot-draw.js';
-import { Viewport, niceStep } from './viewport.js';
+import { Viewport, paintPlainGrid } from './viewport.js';
 
 export class CurveExplorer {
   /** curves(from, to) → Promise<array of curve JSON>; getDoc() → scenario document. */
@@ -80,18 +80,7 @@ export class CurveExplorer {
     const vp = this.vp, ctx = this.ctx;
     vp.resize();
     vp.fit(-0.5, -0.5, 7, 4.5, 12);
-    vp.screenTransform(ctx);
-    ctx.fillStyle = '#fff';
-    ctx.fillRect(0, 0, vp.width, vp.height);
-    vp.worldTransform(ctx);
-    const { x0, y0, x1, y1 } = vp.visible();
-    const step = niceStep(40 / vp.scale);
-    ctx.beginPath();
-    for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) { ctx.moveTo(x, y0); ctx.lineTo(x, y1); }
-    for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) { ctx.moveTo(x0, y); ctx.lineTo(x1, y); }
-    ctx.strokeStyle = '#eef0f4';
-    ctx.lineWidth = vp.px(1);
-    ctx.stroke();
+    paintPlainGrid(vp, ctx);
     const robot = robotOf(this.getDoc());
     for (const c of this.result || []) {
       if (!c.exists || this.hidden.has(c.mode) || c.waypoints.length < 2) continue;

@@ -3,7 +3,7 @@
 // the instantaneous centre of rotation, each wheel's speed arrow and the body motion that results (paper eq. 2).
 import { DEG, MODE_COLORS, WHEEL_NAMES } from './config.js';
 import { arrow, drawRobot, robotOf, wheelOffsets } from './robot-draw.js';
-import { Viewport, niceStep } from './viewport.js';
+import { Viewport, paintPlainGrid } from './viewport.js';
 
 /** Body twist from the four wheel states, paper eq. 2 in the body frame: {vx, vy, omega}. */
 export function bodyTwist(wheels, robot) {
@@ -116,19 +116,7 @@ export class KinematicsPlayground {
     const robot = robotOf(this.getDoc());
     const span = Math.max(robot.length, robot.width) * 3.2;
     vp.fit(-span / 2, -span / 2 * 0.75, span / 2, span / 2 * 0.75, 10);
-    vp.screenTransform(ctx);
-    ctx.fillStyle = '#fff';
-    ctx.fillRect(0, 0, vp.width, vp.height);
-    // grid
-    vp.worldTransform(ctx);
-    const { x0, y0, x1, y1 } = vp.visible();
-    const step = niceStep(40 / vp.scale);
-    ctx.beginPath();
-    for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) { ctx.moveTo(x, y0); ctx.lineTo(x, y1); }
-    for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) { ctx.moveTo(x0, y); ctx.lineTo(x1, y); }
-    ctx.strokeStyle = '#eef0f4';
-    ctx.lineWidth = vp.px(1);
-    ctx.stroke();
+    paintPlainGrid(vp, ctx);
     const color = MODE_COLORS[this.mode];
     if (!this.wheels) {
       drawRobot(ctx, { x: 0, y: 0, theta: 0 }, robot, { color, px: vp.px(1) });

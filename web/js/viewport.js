@@ -63,3 +63,20 @@ export function niceStep(target) {
   const m = target / p;
   return (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p;
 }
+
+/** White background and a light metric grid (lines about 40 px apart) for the teaching views; leaves the context
+ * in the viewport's world transform. */
+export function paintPlainGrid(vp, ctx) {
+  vp.screenTransform(ctx);
+  ctx.fillStyle = '#fff';
+  ctx.fillRect(0, 0, vp.width, vp.height);
+  vp.worldTransform(ctx);
+  const { x0, y0, x1, y1 } = vp.visible();
+  const step = niceStep(40 / vp.scale);
+  ctx.beginPath();
+  for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) { ctx.moveTo(x, y0); ctx.lineTo(x, y1); }
+  for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) { ctx.moveTo(x0, y); ctx.lineTo(x1, y); }
+  ctx.strokeStyle = '#eef0f4';
+  ctx.lineWidth = vp.px(1);
+  ctx.stroke();
+}
