@@ -2,7 +2,7 @@
 // computes it (WASM curve("all", from, to, scenario), through the worker); reverse pieces dashed.
 import { MODE_COLORS, MODES } from './config.js';
 import { escapeHtml } from './metrics.js';
-import { arrow, drawRobot, robotOf } from './robot-draw.js';
+import { arrow, drawRobot, headingHandle, robotOf } from './robot-draw.js';
 import { Viewport, paintPlainGrid } from './viewport.js';
 
 export class CurveExplorer {
@@ -107,13 +107,7 @@ export class CurveExplorer {
       drawRobot(ctx, p, robot, { color, fill: 0.15, px: vp.px(1), lineWidth: 2, dashed: name === 'to' });
       const [hx, hy] = this.handle(p);
       arrow(ctx, p.x, p.y, hx, hy, vp.px(1), color, 2);
-      ctx.beginPath();
-      ctx.arc(hx, hy, vp.px(5), 0, 2 * Math.PI);
-      ctx.fillStyle = '#fff';
-      ctx.fill();
-      ctx.strokeStyle = color;
-      ctx.lineWidth = vp.px(2);
-      ctx.stroke();
+      headingHandle(ctx, hx, hy, 5, vp.px(1), color);
     }
     vp.screenTransform(ctx);
     ctx.font = '12px system-ui, sans-serif';

@@ -2,7 +2,7 @@
 // linked to the scrubber: a cursor at the current time, and clicking or dragging seeks.
 import { MODE_COLORS, WHEEL_NAMES } from './config.js';
 import { angleDiff } from './animation.js';
-import { niceStep } from './viewport.js';
+import { fitCanvasToCss, niceStep } from './viewport.js';
 
 export const WHEEL_COLORS = ['#ff7f0e', '#17becf', '#8c564b', '#e377c2'];
 const PAD = { l: 54, r: 12, t: 8, b: 22 };
@@ -37,10 +37,7 @@ export class WheelPlots {
 
   draw() {
     const c = this.canvas, ctx = this.ctx;
-    const r = c.getBoundingClientRect();
-    const dpr = window.devicePixelRatio || 1;
-    const W = Math.max(1, Math.round(r.width)), H = Math.max(1, Math.round(r.height));
-    if (c.width !== Math.round(W * dpr) || c.height !== Math.round(H * dpr)) { c.width = Math.round(W * dpr); c.height = Math.round(H * dpr); }
+    const { W, H, dpr } = fitCanvasToCss(c);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, W, H);
     ctx.font = '11px system-ui, sans-serif';

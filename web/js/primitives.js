@@ -8,7 +8,7 @@
 // Deeper levels repeat the expansion from each end pose (intra-modal only), to show how the tree grows.
 import { DEG, MODE_COLORS, MODES } from './config.js';
 import { drawRobot, robotOf } from './robot-draw.js';
-import { Viewport } from './viewport.js';
+import { Viewport, fitCanvasToCss } from './viewport.js';
 
 const PLANNER_DEFAULTS = { steer_samples: 5, parallel_directions: 16, spin_step_deg: 5 };
 
@@ -90,10 +90,7 @@ export class PrimitivesView {
 
   draw() {
     const c = this.canvas, ctx = this.ctx;
-    const r = c.getBoundingClientRect();
-    const dpr = window.devicePixelRatio || 1;
-    const W = Math.max(1, Math.round(r.width)), H = Math.max(1, Math.round(r.height));
-    if (c.width !== Math.round(W * dpr) || c.height !== Math.round(H * dpr)) { c.width = Math.round(W * dpr); c.height = Math.round(H * dpr); }
+    const { W, H, dpr } = fitCanvasToCss(c);
     if (W < 80 || H < 80) return; // hidden tab
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.fillStyle = '#fff';

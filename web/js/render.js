@@ -2,7 +2,7 @@
 // mode, the search tree, start/goal markers, the scale bar and the legend. Pure drawing: state comes in.
 import { BASELINE_COLOR, MODE_COLORS } from './config.js';
 import { gridOf } from './raster.js';
-import { arrow, drawRobot, robotOf } from './robot-draw.js';
+import { arrow, drawRobot, headingHandle, robotOf } from './robot-draw.js';
 import { niceStep } from './viewport.js';
 
 const OBSTACLE_FILL = '#3d4451';
@@ -200,14 +200,9 @@ export function drawPoses(ctx, vp, doc, highlight = null) {
     if (!p) continue;
     drawRobot(ctx, p, robot, { color, fill: 0.12, px: vp.px(1), dashed: name === 'goal', lineWidth: highlight === name ? 3 : 1.8 });
     const len = Math.max(robot.length * 0.9, vp.px(34));
-    arrow(ctx, p.x, p.y, p.x + len * Math.cos(p.theta), p.y + len * Math.sin(p.theta), vp.px(1), color, 2.2, 9);
-    ctx.beginPath();
-    ctx.arc(p.x + len * Math.cos(p.theta), p.y + len * Math.sin(p.theta), vp.px(highlight === name + '-heading' ? 7 : 4.5), 0, 2 * Math.PI);
-    ctx.fillStyle = '#fff';
-    ctx.fill();
-    ctx.strokeStyle = color;
-    ctx.lineWidth = vp.px(2);
-    ctx.stroke();
+    const hx = p.x + len * Math.cos(p.theta), hy = p.y + len * Math.sin(p.theta);
+    arrow(ctx, p.x, p.y, hx, hy, vp.px(1), color, 2.2, 9);
+    headingHandle(ctx, hx, hy, highlight === name + '-heading' ? 7 : 4.5, vp.px(1), color);
   }
   vp.screenTransform(ctx);
   ctx.font = '600 11px system-ui, sans-serif';

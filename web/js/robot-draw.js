@@ -93,3 +93,14 @@ export function arrow(ctx, x0, y0, x1, y1, px, color, width = 1.5, head = 7) {
   ctx.fill();
   ctx.restore();
 }
+
+/** The round handle at the tip of a heading arrow: a white disc with a rim of `color`, radius in screen px. */
+export function headingHandle(ctx, x, y, radiusPx, px, color) {
+  ctx.beginPath();
+  ctx.arc(x, y, radiusPx * px, 0, 2 * Math.PI);
+  ctx.fillStyle = '#fff';
+  ctx.fill();
+  ctx.strokeStyle = color;
+  ctx.lineWidth = 2 * px;
+  ctx.stroke();
+}

@@ -80,3 +80,15 @@ export function paintPlainGrid(vp, ctx) {
   ctx.lineWidth = vp.px(1);
   ctx.stroke();
 }
+
+/** Sizes a canvas's backing store to its CSS box at the device pixel ratio; returns the CSS size {W, H}. */
+export function fitCanvasToCss(canvas) {
+  const r = canvas.getBoundingClientRect();
+  const dpr = window.devicePixelRatio || 1;
+  const W = Math.max(1, Math.round(r.width)), H = Math.max(1, Math.round(r.height));
+  if (canvas.width !== Math.round(W * dpr) || canvas.height !== Math.round(H * dpr)) {
+    canvas.width = Math.round(W * dpr);
+    canvas.height = Math.round(H * dpr);
+  }
+  return { W, H, dpr };
+}
