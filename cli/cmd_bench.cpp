@@ -1,7 +1,6 @@
 // quadsteer bench: the paper's Table III over a set of scenarios — baseline Hybrid A* (ackermann only)
 // against the multi-modal planner, plus the multi-modal planner with mode_selection "all" and "heuristic".
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -11,12 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "quadsteer/benchmark.hpp"
 #include "quadsteer/planner.hpp"
 #include "quadsteer/world.hpp"
 
 namespace quadsteer::cli {
-
-// Defined in cmd_plan.cpp.
 
 namespace {
 
@@ -36,24 +34,12 @@ struct ScenarioBench {
   Run baseline, multimodal, all, heuristic;
 };
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 Run run(const Scenario& s, const World& world, int repeat) {
   const HybridAStar planner(world, s.planner);
-  const PlanRequest request{s.start, s.start_mode, s.goal, s.goal_mode, false};
+  TimedPlans timed = time_plans(planner, {s.start, s.start_mode, s.goal, s.goal_mode, false}, repeat);
   Run out;
-  for (int i = 0; i < repeat; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    PlanResult r = planner.plan(request);
-    const auto t1 = std::chrono::steady_clock::now();
-    out.times_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    if (i == 0) out.result = std::move(r);
-  }
+  out.result = std::move(timed.first);
+  out.times_ms = std::move(timed.times_ms);
   out.median_ms = median(out.times_ms);
   return out;
 }

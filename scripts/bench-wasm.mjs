@@ -2,9 +2,10 @@
 // Native against WebAssembly planning time, side by side in one run, for the paper scenarios (scenarios/env*.json;
 // every scenario when there are none). A benchmark, not a test: it prints a Markdown table and exits 0.
 //
-//   search       steady_clock around HybridAStar::plan(): native from `quadsteer bench --json --repeat N`
-//                (multimodal.times_ms), WASM from the same clock around the same call inside the module
-//                (result.metrics.time_ms). Same code, same work: this is the ratio the target is about.
+//   search       steady_clock around each HybridAStar::plan() call, timed by the same C++ loop (time_plans in
+//                core/benchmark.hpp) over one world built once: native through `quadsteer bench --json --repeat N`
+//                (multimodal.times_ms), WASM through the module's benchmarkPlan(). Same code, same work, same
+//                measurement: this is the ratio the target is about.
 //   WASM plan()  performance.now() in Node around the whole JS plan() call: parsing the scenario, building the
 //                World (distance field, footprint tables), the search, writing the result JSON and JSON.parse.
 //                `quadsteer bench` does not time that work natively (a spawned CLI would add process start-up).
@@ -21,7 +22,7 @@ const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const require = createRequire(import.meta.url);
 const { loadQuadsteer } = require(path.join(root, 'wasm', 'node.js'));
 
-const ROUNDS = 5;
+const ROUNDS = 10;
 const WARMUP = 5;
 
 function fail(message) {
@@ -30,13 +31,13 @@ function fail(message) {
 }
 
 function parseArgs(argv) {
-  const out = { repeat: 30, files: [] };
+  const out = { repeat: 50, files: [] };
   for (let i = 0; i < argv.length; i++) {
     if (argv[i] === '--repeat') {
       out.repeat = Number(argv[++i]);
       if (!Number.isInteger(out.repeat) || out.repeat < 1) fail('--repeat: must be a positive integer');
     } else if (argv[i] === '--help' || argv[i] === '-h') {
-      console.log('usage: npm run bench:wasm [-- --repeat N] [SCENARIO.json …]  (default: scenarios/env*.json, 30)');
+      console.log('usage: npm run bench:wasm [-- --repeat N] [SCENARIO.json …]  (default: scenarios/env*.json, 50)');
       process.exit(0);
     } else {
       out.files.push(argv[i]);
@@ -72,15 +73,14 @@ function nativeRound(cli, file, repeat) {
 }
 
 function wasmRound(qs, text, file, repeat) {
-  const wall = [], search = [];
-  let last;
+  const timed = qs.benchmarkPlan(text, repeat, undefined, { file });
+  const wall = [];
   for (let i = 0; i < repeat; i++) {
     const t0 = performance.now();
-    last = qs.plan(text, undefined, { file });
+    qs.plan(text, undefined, { file });
     wall.push(performance.now() - t0);
-    search.push(last.metrics.time_ms);
   }
-  return { wall, search, expansions: last.metrics.expansions, success: last.success };
+  return { wall, search: timed.times_ms, expansions: timed.expansions, success: timed.success };
 }
 
 async function main() {
@@ -94,41 +94,50 @@ async function main() {
   const { files, note } = scenarioFiles(args.files);
   const perRound = Math.max(1, Math.ceil(args.repeat / ROUNDS));
 
-  const rows = [];
-  for (const file of files) {
-    const text = fs.readFileSync(path.join(root, file), 'utf8');
-    for (let i = 0; i < WARMUP; i++) qs.plan(text, undefined, { file });
-    const native = [], search = [], wall = [];
-    let n, w;
-    for (let r = 0; r < ROUNDS; r++) {
-      n = nativeRound(cli, file, perRound);
-      native.push(...n.search);
-      w = wasmRound(qs, text, file, perRound);
-      search.push(...w.search);
-      wall.push(...w.wall);
+  const cases = files.map((file) => ({
+    file,
+    name: path.basename(file, '.json'),
+    text: fs.readFileSync(path.join(root, file), 'utf8'),
+    native: [], search: [], wall: [], ratios: [],
+  }));
+  for (const c of cases) for (let i = 0; i < WARMUP; i++) qs.plan(c.text, undefined, { file: c.file });
+  // Rounds outermost: every scenario is sampled natively and in WASM within seconds of each other, again and
+  // again, so a change in the machine's load moves both sides of each round's ratio alike.
+  for (let r = 0; r < ROUNDS; r++) {
+    for (const c of cases) {
+      c.n = nativeRound(cli, c.file, perRound);
+      c.w = wasmRound(qs, c.text, c.file, perRound);
+      c.native.push(...c.n.search);
+      c.search.push(...c.w.search);
+      c.wall.push(...c.w.wall);
+      c.ratios.push(median(c.w.search) / median(c.n.search));
     }
-    const same = n.expansions === w.expansions && n.success === w.success;
-    rows.push({
-      name: path.basename(file, '.json'),
-      expansions: same ? String(w.expansions) : `${n.expansions} ≠ ${w.expansions} (WASM)`,
-      native: median(native),
-      search: median(search),
-      wall: median(wall),
-    });
   }
+  const rows = cases.map((c) => ({
+    name: c.name,
+    expansions: c.n.expansions === c.w.expansions && c.n.success === c.w.success
+      ? String(c.w.expansions) : `${c.n.expansions} ≠ ${c.w.expansions} (WASM)`,
+    native: median(c.native),
+    search: median(c.search),
+    ratio: median(c.ratios),
+    wall: median(c.wall),
+  }));
 
-  console.log(`${note}quadsteer ${qs.version()}, Node ${process.version}: median of ${perRound * ROUNDS} plans each, ` +
-              `in ${ROUNDS} alternating rounds\n`);
+  console.log(`${note}quadsteer ${qs.version()}, Node ${process.version}: ${perRound * ROUNDS} plans per scenario and ` +
+              `side, in ${ROUNDS} alternating rounds of ${perRound}; times are medians of all plans, WASM/native the ` +
+              'median of the rounds\' ratios\n');
   console.log('| scenario | expansions | native search [ms] | WASM search [ms] | WASM/native | WASM plan() [ms] |');
   console.log('|:---|---:|---:|---:|---:|---:|');
   for (const r of rows) {
     console.log(`| ${r.name} | ${r.expansions} | ${ms(r.native)} | ${ms(r.search)} | ` +
-                `${(r.search / r.native).toFixed(2)} | ${ms(r.wall)} |`);
+                `${r.ratio.toFixed(2)} | ${ms(r.wall)} |`);
   }
-  const geo = Math.exp(rows.reduce((s, r) => s + Math.log(r.search / r.native), 0) / rows.length);
-  console.log('\nsearch: steady_clock around HybridAStar::plan() (native: `quadsteer bench`; WASM: metrics.time_ms); ' +
-              `geometric mean WASM/native ${geo.toFixed(2)} (target ≤ 1.5).\nWASM plan(): performance.now() ` +
-              'around the JS call — also parsing, the World, the result JSON and JSON.parse.');
+  const geo = Math.exp(rows.reduce((s, r) => s + Math.log(r.ratio), 0) / rows.length);
+  const worst = Math.max(...rows.map((r) => r.ratio));
+  console.log('\nsearch: steady_clock around HybridAStar::plan(), one world, plans timed one by one by the same C++ loop ' +
+              '(native: `quadsteer bench`; WASM: benchmarkPlan()); ' +
+              `WASM/native geometric mean ${geo.toFixed(2)}, worst ${worst.toFixed(2)} (target ≤ 1.5 on every scenario).\n` +
+              'WASM plan(): performance.now() around the JS call — also parsing, the World, the result JSON and JSON.parse.');
 }
 
 main().catch((e) => {

@@ -24,7 +24,7 @@ add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED GLOBAL)
 set_target_properties(nlohmann_json::nlohmann_json PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${nlohmann_dir})
 
 # --- native WebAssembly exceptions, in every object and at the link ------------------------------------
-target_compile_options(quadsteer_core PUBLIC -fwasm-exceptions)
+target_compile_options(quadsteer_core PUBLIC -fwasm-exceptions -msimd128)
 target_link_options(quadsteer_core INTERFACE -fwasm-exceptions)
 
 # --- the module -----------------------------------------------------------------------------------------

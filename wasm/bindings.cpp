@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "quadsteer/benchmark.hpp"
 #include "quadsteer/curves/modal_curve.hpp"
 #include "quadsteer/errors.hpp"
 #include "quadsteer/io/curve_json.hpp"
@@ -217,15 +218,21 @@ val validate_scenario(const val& text, const val& options) {
   });
 }
 
+/// The scenario of plan() and benchmarkPlan(): parsed, with the overrides applied and checked again.
+io::ScenarioLoad scenario_argument(const val& text, const val& overrides, const val& options) {
+  const Source source = source_argument(options);
+  io::ScenarioLoad load = io::parse_scenario(text_argument(text, "jsonText"), source.label, source.base_dir);
+  if (!absent(overrides)) {
+    io::apply_planner_overrides(load.scenario.planner, to_json(overrides, ""), kOverridesLabel, load.warnings);
+    io::check_scenario(load.scenario, source.label);
+  }
+  return load;
+}
+
 val plan_scenario(const val& text, const val& overrides, const val& options, bool trace) {
   return guarded([&] {
-    const Source source = source_argument(options);
-    io::ScenarioLoad load = io::parse_scenario(text_argument(text, "jsonText"), source.label, source.base_dir);
-    Scenario& s = load.scenario;
-    if (!absent(overrides)) {
-      io::apply_planner_overrides(s.planner, to_json(overrides, ""), kOverridesLabel, load.warnings);
-      io::check_scenario(s, source.label);
-    }
+    io::ScenarioLoad load = scenario_argument(text, overrides, options);
+    const Scenario& s = load.scenario;
     const World world(s.map, s.robot);
     const HybridAStar planner(world, s.planner);
     const PlanResult result = planner.plan({s.start, s.start_mode, s.goal, s.goal_mode, trace});
@@ -236,6 +243,29 @@ val plan_scenario(const val& text, const val& overrides, const val& options, boo
     for (const Waypoint& w : result.path.waypoints) xyt.insert(xyt.end(), {w.pose.x, w.pose.y, w.pose.theta});
     out.set("waypointArray", val::global("Float64Array").new_(emscripten::typed_memory_view(xyt.size(), xyt.data())));
     out.set("warnings", issues_val(load.warnings));
+    return out;
+  });
+}
+
+/// The planning time of a scenario as `quadsteer bench` measures it, through the same loop (time_plans): the
+/// world built once, then `repeat` plans timed one by one. No result JSON: only what a benchmark reports.
+val benchmark_plan(const val& text, const val& repeat_arg, const val& overrides, const val& options) {
+  return guarded([&] {
+    const double repeat = number_argument(repeat_arg, "repeat");
+    if (repeat < 1 || repeat > 100000 || std::floor(repeat) != repeat)
+      argument_error("repeat", "must be a whole number from 1 to 100000, got " + describe(repeat_arg));
+    const io::ScenarioLoad load = scenario_argument(text, overrides, options);
+    const Scenario& s = load.scenario;
+    const World world(s.map, s.robot);
+    const HybridAStar planner(world, s.planner);
+    const TimedPlans timed =
+        time_plans(planner, {s.start, s.start_mode, s.goal, s.goal_mode, false}, static_cast<int>(repeat));
+    val out = val::object();
+    out.set("success", timed.first.success);
+    out.set("reason", std::string(reason_name(timed.first.reason)));
+    out.set("expansions", timed.first.expansions);
+    out.set("times_ms", val::array(timed.times_ms));
+    out.set("median_ms", median(timed.times_ms));
     return out;
   });
 }
@@ -299,6 +329,9 @@ val plan_3(const val& t, const val& o, const val& opt) { return plan_scenario(t,
 val trace_1(const val& t) { return plan_scenario(t, none(), none(), true); }
 val trace_2(const val& t, const val& o) { return plan_scenario(t, o, none(), true); }
 val trace_3(const val& t, const val& o, const val& opt) { return plan_scenario(t, o, opt, true); }
+val bench_2(const val& t, const val& r) { return benchmark_plan(t, r, none(), none()); }
+val bench_3(const val& t, const val& r, const val& o) { return benchmark_plan(t, r, o, none()); }
+val bench_4(const val& t, const val& r, const val& o, const val& opt) { return benchmark_plan(t, r, o, opt); }
 val curve_3(const val& m, const val& a, const val& b) { return curve(m, a, b, none()); }
 val wheels_3(const val& m, const val& v, const val& phi) { return wheel_states(m, v, phi, none()); }
 
@@ -315,6 +348,9 @@ EMSCRIPTEN_BINDINGS(quadsteer) {
   function("planWithTrace", &trace_1);
   function("planWithTrace", &trace_2);
   function("planWithTrace", &trace_3);
+  function("benchmarkPlan", &bench_2);
+  function("benchmarkPlan", &bench_3);
+  function("benchmarkPlan", &bench_4);
   function("curve", &curve_3);
   function("curve", &curve);
   function("wheelStates", &wheels_3);

@@ -6,7 +6,10 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+
+#include "quadsteer/branchless.hpp"
 
 namespace quadsteer {
 
@@ -36,7 +39,9 @@ struct FootprintChecker::SweepShape {
   double slope_left_bottom, slope_bottom_right, slope_left_top, slope_top_right;
 
   SweepShape(const Pose& pose, double half_length, double half_width)
-      : SweepShape(pose, std::cos(pose.theta), std::sin(pose.theta), half_length, half_width) {}
+      : SweepShape(OrientedPose::of(pose), half_length, half_width) {}
+  SweepShape(const OrientedPose& p, double half_length, double half_width)
+      : SweepShape(p.pose, p.cos_theta, p.sin_theta, half_length, half_width) {}
 
   /// With the heading's cosine and sine already at hand.
   SweepShape(const Pose& pose, double c, double s, double half_length, double half_width) {
@@ -139,7 +144,7 @@ OrientedRect FootprintChecker::footprint(const Pose& pose) const {
   return {Vec2{pose.x, pose.y}, pose.theta, half_length_, half_width_};
 }
 
-bool FootprintChecker::is_free(const Pose& pose) const {
+std::optional<bool> FootprintChecker::quick_verdict(const Pose& pose) const {
   // The rectangle contains its centre, so the centre must be strictly inside the map (also rejects NaN).
   if (!(pose.x > x0_ && pose.x < x1_ && pose.y > y0_ && pose.y < y1_ && std::isfinite(pose.theta)))
     return false;
@@ -149,20 +154,34 @@ bool FootprintChecker::is_free(const Pose& pose) const {
   if (quick == QuickAnswer::collision) return false;
   if (quick == QuickAnswer::free_if_inside_map) {
     const double to_border =
-        std::min(std::min(pose.x - x0_, x1_ - pose.x), std::min(pose.y - y0_, y1_ - pose.y));
+        min_of(min_of(pose.x - x0_, x1_ - pose.x), min_of(pose.y - y0_, y1_ - pose.y));
     if (to_border > grown_circumscribed_) return true;
   }
-  // Both remaining tests need the heading's cosine and sine: computed once (trigonometry is a large share
-  // of the search's time, more so in WebAssembly).
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  if (disc_cover_free(pose, c, s, 0.0)) return true;
-  return exact_is_free(pose, c, s);
+  return std::nullopt;
 }
 
-bool FootprintChecker::disc_cover_free(const Pose& pose, double c, double s, double extra_clearance) const {
+bool FootprintChecker::is_free(const Pose& pose) const {
+  if (const std::optional<bool> verdict = quick_verdict(pose)) return *verdict;
+  // Only the remaining tests need the heading's cosine and sine (trigonometry is a large share of the
+  // search's time, more so in WebAssembly).
+  return is_free_near_walls(OrientedPose::of(pose));
+}
+
+bool FootprintChecker::is_free(const OrientedPose& pose) const {
+  if (const std::optional<bool> verdict = quick_verdict(pose.pose)) return *verdict;
+  return is_free_near_walls(pose);
+}
+
+bool FootprintChecker::is_free_near_walls(const OrientedPose& pose) const {
+  return disc_cover_free(pose, 0.0) || exact_is_free(pose);
+}
+
+bool FootprintChecker::disc_cover_free(const OrientedPose& oriented, double extra_clearance) const {
   // Free poses near walls are the search's common case: a few distance-field lookups settle most of them
   // before the exact column sweep. clearance() is a lower bound on the distance to every occupied square
   // and to the map border, so a disc with more clearance than its radius is free.
+  const Pose& pose = oriented.pose;
+  const double c = oriented.cos_theta, s = oriented.sin_theta;
   const double piece = 2.0 * (half_length_ + margin_) / disc_count_;
   for (int k = 0; k < disc_count_; ++k) {
     const double along = -(half_length_ + margin_) + piece * (k + 0.5);
@@ -182,8 +201,8 @@ bool FootprintChecker::inside_map(const Pose& pose) const {
   return shape.left.x() > x0_ && shape.right.x() < x1_ && shape.bottom.y() > y0_ && shape.top.y() < y1_;
 }
 
-bool FootprintChecker::exact_is_free(const Pose& pose, double c, double s) const {
-  const SweepShape shape(pose, c, s, half_length_ + margin_, half_width_ + margin_);
+bool FootprintChecker::exact_is_free(const OrientedPose& pose) const {
+  const SweepShape shape(pose, half_length_ + margin_, half_width_ + margin_);
   const double x_min = shape.left.x(), x_max = shape.right.x();
   if (!(x_min > x0_ && x_max < x1_ && shape.bottom.y() > y0_ && shape.top.y() < y1_)) return false;
   const int col_lo = static_cast<int>((x_min - x0_) * inverse_resolution_);
@@ -193,14 +212,14 @@ bool FootprintChecker::exact_is_free(const Pose& pose, double c, double s) const
   // Walk the grid lines left to right; each line's chain values serve the columns on both sides.
   double xa = x_min, lower_a = shape.lower(xa), upper_a = shape.upper(xa);
   for (int col = col_lo; col <= col_hi; ++col) {
-    const double xb = col == col_hi ? x_max : std::min(std::max(x0_ + (col + 1) * resolution_, x_min), x_max);
+    const double xb = col == col_hi ? x_max : min_of(max_of(x0_ + (col + 1) * resolution_, x_min), x_max);
     const double lower_b = shape.lower(xb), upper_b = shape.upper(xb);
     // Within [xa, xb] the lower chain is convex and the upper concave: the extremes are at the ends or at
     // the bottom/top corner.
     const bool has_bottom = shape.bottom.x() >= xa && shape.bottom.x() <= xb;
     const bool has_top = shape.top.x() >= xa && shape.top.x() <= xb;
-    const double y_lo = has_bottom ? shape.bottom.y() : std::min(lower_a, lower_b);
-    const double y_hi = has_top ? shape.top.y() : std::max(upper_a, upper_b);
+    const double y_lo = has_bottom ? shape.bottom.y() : min_of(lower_a, lower_b);
+    const double y_hi = has_top ? shape.top.y() : max_of(upper_a, upper_b);
     if (column_blocked(col, y_lo, y_hi)) return false;
     xa = xb;
     lower_a = lower_b;

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "quadsteer/branchless.hpp"
+
 namespace quadsteer {
 
 namespace {
@@ -122,8 +124,8 @@ double DistanceField::distance_at(int col, int row) const {
 }
 
 double DistanceField::clearance(double x, double y) const {
-  const double to_border = std::min(std::min(x - origin_.x(), origin_.x() + width_ - x),
-                                    std::min(y - origin_.y(), origin_.y() + height_ - y));
+  const double to_border = min_of(min_of(x - origin_.x(), origin_.x() + width_ - x),
+                                  min_of(y - origin_.y(), origin_.y() + height_ - y));
   if (!(to_border > 0.0)) return 0.0;  // outside, on the border, or NaN
   // Any cell gives a valid bound (triangle inequality), so clamping a border point into the grid is safe.
   const int col = std::min(static_cast<int>((x - origin_.x()) / resolution_), cols_ - 1);
@@ -131,7 +133,7 @@ double DistanceField::clearance(double x, double y) const {
   const Vec2 centre{origin_.x() + (col + 0.5) * resolution_, origin_.y() + (row + 0.5) * resolution_};
   const double offset = (Vec2{x, y} - centre).norm();
   const double to_obstacle = distance_at(col, row) - offset - resolution_ * std::sqrt(0.5);
-  return std::max(0.0, std::min(to_obstacle, to_border));
+  return max_of(0.0, min_of(to_obstacle, to_border));
 }
 
 }  // namespace quadsteer

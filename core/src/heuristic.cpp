@@ -29,70 +29,90 @@ CentreGrid::CentreGrid(const World& world, double cell_size) : cell_(cell_size),
   rows_ = std::max(1, static_cast<int>(std::ceil(map.height() / cell_ - 1e-9)));
   // A valid centre p has clearance > r_in, and p lies within the half-diagonal of its cell's centre.
   const double keep_out = world.robot().inscribed_radius() - cell_ * kSqrt2 / 2;
-  blocked_.assign(static_cast<std::size_t>(cols_) * rows_, 0);
+  blocked_.assign(static_cast<std::size_t>(stride()) * (rows_ + 2), 1);
   for (int r = 0; r < rows_; ++r)
     for (int c = 0; c < cols_; ++c) {
       const Vec2 centre = origin_ + Vec2((c + 0.5) * cell_, (r + 0.5) * cell_);
-      blocked_[static_cast<std::size_t>(r) * cols_ + c] = clearance_upper_bound(world, centre) <= keep_out;
+      blocked_[static_cast<std::size_t>(r + 1) * stride() + c + 1] = clearance_upper_bound(world, centre) <= keep_out;
     }
 }
 
 int CentreGrid::index_of(const Vec2& p) const {
   const double fc = std::floor((p.x() - origin_.x()) / cell_), fr = std::floor((p.y() - origin_.y()) / cell_);
   if (!(fc >= 0 && fr >= 0 && fc < cols_ && fr < rows_)) return -1;
-  return static_cast<int>(fr) * cols_ + static_cast<int>(fc);
+  return (static_cast<int>(fr) + 1) * stride() + static_cast<int>(fc) + 1;
 }
 
-ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal) : grid_(grid) {
-  const std::size_t n = static_cast<std::size_t>(grid.cols()) * grid.rows();
-  distance_.assign(n, kInf);
-  settled_.assign(n, 0);
+ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal)
+    : grid_(grid),
+      neighbour_offsets_{1, -1, grid.stride(), -grid.stride(), grid.stride() + 1, -grid.stride() + 1,
+                         grid.stride() - 1, -grid.stride() - 1},
+      distance_(grid.blocked().size(), kInf),
+      state_(grid.blocked()) {
   const int g = grid.index_of(goal);
   if (g >= 0) {
     distance_[g] = 0.0;
-    buckets_[0].push_back(g);
+    bucket_cells_[0].push_back(g);
+    bucket_sizes_[0] = 1;
   }
 }
 
 double ObstacleDistance::operator()(const Vec2& p) {
   const int i = grid_.index_of(p);
-  if (i < 0) return kInf;
-  if (!settled_[i]) settle_until(i);
+  if (i < 0 || state_[i] == kBlocked) return kInf;  // the search never enters a blocked cell
+  if (state_[i] != kSettled) settle_until(i);
   return distance_[i] * grid_.cell_size();  // kept in cells while settling
 }
 
+namespace {
+
+/// Room for `count` cells in a bucket's storage, growing it geometrically.
+int* room_for(std::vector<int>& cells, std::size_t count) {
+  if (cells.size() < count) cells.resize(std::max(count, 2 * cells.size()));
+  return cells.data();
+}
+
+}  // namespace
+
 void ObstacleDistance::settle_until(int target) {
-  static constexpr int kDc[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static constexpr int kDr[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   static constexpr double kStep[8] = {1, 1, 1, 1, kSqrt2, kSqrt2, kSqrt2, kSqrt2};
-  const int cols = grid_.cols(), rows = grid_.rows();
-  auto live = [this] { return !buckets_[0].empty() || !buckets_[1].empty() || !buckets_[2].empty(); };
-  while (!settled_[target] && live()) {
-    std::vector<int>& bucket = buckets_[current_bucket_ % 3];
-    for (std::size_t j = 0; j < bucket.size(); ++j) {  // pushes go to the other two buckets, never this one
-      const int i = bucket[j];
-      if (settled_[i]) continue;
-      settled_[i] = 1;
-      const int c = i % cols, r = i / cols;
-      const double d = distance_[i];
+  // Locals, not members: the byte stores into `state` may alias anything, so the compiler would otherwise
+  // reload members after each of them (V8 does not recover from that as a native CPU's store forwarding does).
+  std::uint8_t* const state = state_.data();
+  double* const distance = distance_.data();
+  const std::array<int, 8> offsets = neighbour_offsets_;
+  while (state[target] != kSettled && (bucket_sizes_[0] | bucket_sizes_[1] | bucket_sizes_[2]) != 0) {
+    const std::size_t now = current_bucket_ % 3, near = (current_bucket_ + 1) % 3, far = (current_bucket_ + 2) % 3;
+    // d ∈ [k, k+1) and a step of 1 or √2 give k+1 or k+2 (rounding at the boundaries included): the bucket
+    // of a tentative distance nd is k+2 exactly when nd ≥ k+2.
+    const double far_from = static_cast<double>(current_bucket_ + 2);
+    const int* const cells = bucket_cells_[now].data();
+    const std::size_t now_size = bucket_sizes_[now];
+    std::size_t near_size = bucket_sizes_[near], far_size = bucket_sizes_[far];
+    for (std::size_t j = 0; j < now_size; ++j) {  // pushes go to the other two buckets, never this one
+      const int i = cells[j];
+      if (state[i] == kSettled) continue;
+      state[i] = kSettled;
+      const double d = distance[i];
+      int* const near_cells = room_for(bucket_cells_[near], near_size + 8);
+      int* const far_cells = room_for(bucket_cells_[far], far_size + 8);
       for (int k = 0; k < 8; ++k) {
-        const int nc = c + kDc[k], nr = r + kDr[k];
-        if (nc < 0 || nr < 0 || nc >= cols || nr >= rows) continue;
-        const int n = nr * cols + nc;
-        if (grid_.blocked(n) || settled_[n]) continue;
+        const int n = i + offsets[k];
+        if (state[n] != kOpen) continue;  // settled, blocked, or the ring around the grid
         const double nd = d + kStep[k];
-        if (nd < distance_[n]) {
-          distance_[n] = nd;
-          // d ∈ [k, k+1) and a step of 1 or √2 give k+1 or k+2; the clamp guards rounding at the boundaries.
-          const std::size_t b = std::min(std::max(static_cast<std::size_t>(nd), current_bucket_ + 1), current_bucket_ + 2);
-          buckets_[b % 3].push_back(n);
+        if (nd < distance[n]) {
+          distance[n] = nd;
+          if (nd < far_from) near_cells[near_size++] = n;
+          else far_cells[far_size++] = n;
         }
       }
     }
-    bucket.clear();
+    bucket_sizes_[now] = 0;
+    bucket_sizes_[near] = near_size;
+    bucket_sizes_[far] = far_size;
     ++current_bucket_;
   }
-  settled_[target] = 1;  // if the buckets ran out first, the target is unreachable and stays +inf
+  state[target] = kSettled;  // if the buckets ran out first, the target is unreachable and stays +inf
 }
 
 Heuristic::Heuristic(const World& world, const PlannerConfig& config, const ModalConnector& curves,

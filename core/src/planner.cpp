@@ -29,7 +29,6 @@ std::string_view reason_name(FailureReason reason) {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kInitialNodes = 8192;
 
 bool contains(const std::vector<Mode>& modes, Mode m) { return std::find(modes.begin(), modes.end(), m) != modes.end(); }
@@ -64,17 +63,18 @@ struct Connection {
 /// One run of the search: all per-plan state, so the planner object itself stays const and reusable.
 class Search {
  public:
-  Search(const World& world, const PlannerConfig& config, const CentreGrid& centres, const PlanRequest& request)
+  Search(const World& world, const PlannerConfig& config, const CentreGrid& centres, const PlanRequest& request,
+         std::chrono::steady_clock::time_point started)
       : world_(world),
         config_(config),
         request_(request),
         curves_(world.robot(), config.weights, config.parallel_heading_tolerance),
-        primitives_(world.robot(), config),
+        primitives_(world, config),
         heuristic_(world, config, curves_, centres, request.goal, request.goal_mode),
         origin_(world.map().origin()),
         heuristic_weight_(config.heuristic == HeuristicKind::admissible ? 1.0 : config.heuristic_weight),
         bins_y_(static_cast<std::uint64_t>(std::ceil(world.map().height() / config.xy_resolution)) + 2),
-        started_(std::chrono::steady_clock::now()) {}
+        started_(started) {}
 
   PlanResult run() {
     if (auto failure = endpoint_failure()) return finish(*failure);
@@ -172,18 +172,19 @@ class Search {
 
   // --- expansion --------------------------------------------------------------------------------
   void expand_intra_modal(int n) {
-    primitives_.expand(nodes_[n].mode, nodes_[n].pose, nodes_[n].last_motion, steps_);
-    for (const MotionPiece& step : steps_) {
+    const OrientedPose from = OrientedPose::of(nodes_[n].pose);
+    primitives_.expand(nodes_[n].mode, nodes_[n].last_motion, steps_);
+    for (const Primitive* step : steps_) {
       const Node& parent = nodes_[n];
       Node child;
-      child.pose = step.end();
+      child.pose = step->end_from(from).pose;
       child.mode = parent.mode;
-      child.g = parent.g + curves_.cost_model().piece_cost(step, parent.last_motion);
+      child.piece = step->placed_at(from);
+      child.g = parent.g + curves_.cost_model().piece_cost(child.piece, parent.last_motion);
       child.parent = n;
-      child.last_motion = step.motion;
-      child.piece = step;
+      child.last_motion = child.piece.motion;
       if (!worth_pushing(child)) continue;
-      if (!piece_is_free(world_, step)) continue;
+      if (!step_is_free(world_.footprint(), *step, from)) continue;
       push(std::move(child));
     }
   }
@@ -300,7 +301,6 @@ class Search {
     result.reason = reason;
     result.expansions = expansions_;
     result.trace = std::move(trace_);
-    result.time_ms = elapsed_ms();
     return result;
   }
 
@@ -318,7 +318,7 @@ class Search {
   std::vector<Node> nodes_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<OpenEntry>> open_;
   CellTable cells_;
-  std::vector<MotionPiece> steps_;
+  std::vector<const Primitive*> steps_;
   std::vector<TraceNode> trace_;
   int expansions_ = 0;
   unsigned budget_checks_ = 0;
@@ -341,8 +341,11 @@ PlanResult HybridAStar::plan(const PlanRequest& request) const {
     throw std::invalid_argument("start.mode: '" + std::string(mode_name(request.start_mode)) + "' is not enabled");
   if (request.goal_mode && !contains(config_.modes, *request.goal_mode))
     throw std::invalid_argument("goal.mode: '" + std::string(mode_name(*request.goal_mode)) + "' is not enabled");
-  Search search(world_, config_, centres_, request);
-  return search.run();
+  const auto started = std::chrono::steady_clock::now();
+  Search search(world_, config_, centres_, request, started);
+  PlanResult result = search.run();
+  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  return result;
 }
 
 }  // namespace quadsteer

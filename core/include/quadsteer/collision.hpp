@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "quadsteer/distance_field.hpp"
@@ -32,6 +33,9 @@ class FootprintChecker {
   /// Whether the footprint at `pose` is free (see the class comment). Any pose may be asked about: far
   /// outside the map, or with a non-finite coordinate or heading, it is never free.
   bool is_free(const Pose& pose) const;
+  /// The same with the heading's cosine and sine already at hand (they must be those of pose.theta, to
+  /// rounding): the search places its samples by rotation instead of trigonometry.
+  bool is_free(const OrientedPose& pose) const;
 
   /// Whether the footprint (grown by the contact margin) lies strictly inside the map rectangle.
   bool inside_map(const Pose& pose) const;
@@ -39,8 +43,8 @@ class FootprintChecker {
   /// A conservative shortcut for checking a motion: true only if every pose whose footprint lies within
   /// `sweep` metres of the footprint at `pose` (every point moved at most that far) is free. False means
   /// "not known": check the poses one by one.
-  bool certainly_free_within(const Pose& pose, double sweep) const {
-    return std::isfinite(pose.theta) && disc_cover_free(pose, std::cos(pose.theta), std::sin(pose.theta), sweep);
+  bool certainly_free_within(const OrientedPose& pose, double sweep) const {
+    return std::isfinite(pose.pose.theta) && disc_cover_free(pose, sweep);
   }
 
   /// The footprint at a pose, and its corners (counter-clockwise from front-right, OrientedRect order).
@@ -63,7 +67,10 @@ class FootprintChecker {
   enum class QuickAnswer : std::uint64_t { exact_test = 0, free_if_inside_map = 1, collision = 2 };
 
   QuickAnswer quick_answer(int col, int row) const;
-  bool exact_is_free(const Pose& pose, double c, double s) const;
+  /// Free or not from the map bounds and the quick table alone; nullopt when the pose is near walls.
+  std::optional<bool> quick_verdict(const Pose& pose) const;
+  bool is_free_near_walls(const OrientedPose& pose) const;
+  bool exact_is_free(const OrientedPose& pose) const;
   bool column_blocked(int col, double y_lo, double y_hi) const;
   bool any_occupied_in_column(int col, int row_lo, int row_hi) const;
   void build_quick_answers();
@@ -79,7 +86,7 @@ class FootprintChecker {
   // disc_radius_ about its centre: all discs clear ⇒ the rectangle is clear (disc_cover_free).
   int disc_count_ = 1;
   double disc_radius_ = 0.0;
-  bool disc_cover_free(const Pose& pose, double c, double s, double extra_clearance) const;
+  bool disc_cover_free(const OrientedPose& pose, double extra_clearance) const;
 
   // Map geometry, copied for the hot path.
   double x0_, y0_, x1_, y1_, resolution_, inverse_resolution_;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <math.h>  // ::sincos
 
 namespace quadsteer {
 
@@ -17,10 +18,27 @@ constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 
 /// Wraps an angle into (-π, π].
 inline double normalize_angle(double a) {
-  a = std::fmod(a, kTwoPi);
+  const double magnitude = std::fabs(a);
+  if (magnitude >= kTwoPi) {
+    // fmod is exact, and for 2π ≤ |a| < 4π so is |a| − 2π (Sterbenz's lemma): the same value and sign of zero
+    // without the library call, which WebAssembly's libm does bit by bit.
+    a = magnitude < 2.0 * kTwoPi ? std::copysign(magnitude - kTwoPi, a) : std::fmod(a, kTwoPi);
+  }
   if (a <= -kPi) a += kTwoPi;
   if (a > kPi) a -= kTwoPi;
   return a;
+}
+
+/// The sine and cosine of one angle with one argument reduction: the same values as std::sin and std::cos.
+/// GCC merges those two calls into sincos by itself; clang for WebAssembly does not. sincos is a GNU
+/// extension that glibc and musl (Emscripten's libc) both declare under _GNU_SOURCE, which g++ and em++ define.
+inline void sin_cos(double a, double& sine, double& cosine) {
+#if defined(_GNU_SOURCE)
+  ::sincos(a, &sine, &cosine);
+#else
+  sine = std::sin(a);
+  cosine = std::cos(a);
+#endif
 }
 
 /// The signed smallest rotation taking angle `from` to angle `to`, in (-π, π].
@@ -38,15 +56,44 @@ struct Pose {
 /// Expresses `p` (world frame) in the frame of `origin`.
 inline Pose to_local(const Pose& origin, const Pose& p) {
   const double dx = p.x - origin.x, dy = p.y - origin.y;
-  const double c = std::cos(origin.theta), s = std::sin(origin.theta);
+  double s, c;
+  sin_cos(origin.theta, s, c);
   return {c * dx + s * dy, -s * dx + c * dy, normalize_angle(p.theta - origin.theta)};
 }
 
 /// Expresses `local` (frame of `origin`) in the world frame.
 inline Pose to_world(const Pose& origin, const Pose& local) {
-  const double c = std::cos(origin.theta), s = std::sin(origin.theta);
+  double s, c;
+  sin_cos(origin.theta, s, c);
   return {origin.x + c * local.x - s * local.y, origin.y + s * local.x + c * local.y,
           normalize_angle(origin.theta + local.theta)};
 }
+
+/// A pose with the cosine and sine of its heading. Poses given relative to it are placed by rotation and
+/// the angle-addition formulas, so a search node's motion primitives cost one sincos per node, not one per
+/// sampled pose.
+struct OrientedPose {
+  Pose pose;
+  double cos_theta = 1.0;
+  double sin_theta = 0.0;
+
+  OrientedPose() = default;
+  /// `cosine` and `sine` must be those of p.theta (to rounding).
+  OrientedPose(const Pose& p, double cosine, double sine) : pose(p), cos_theta(cosine), sin_theta(sine) {}
+  static OrientedPose of(const Pose& p) {
+    double s, c;
+    sin_cos(p.theta, s, c);
+    return {p, c, s};
+  }
+
+  /// `local` (an OrientedPose in this pose's frame) in the world frame; the heading is normalized.
+  OrientedPose place(const OrientedPose& local) const {
+    const double c = cos_theta, s = sin_theta;
+    const Pose& l = local.pose;
+    return {{pose.x + c * l.x - s * l.y, pose.y + s * l.x + c * l.y, normalize_angle(pose.theta + l.theta)},
+            c * local.cos_theta - s * local.sin_theta,
+            s * local.cos_theta + c * local.sin_theta};
+  }
+};
 
 }  // namespace quadsteer

@@ -19,6 +19,8 @@ namespace quadsteer {
 /// The cells of side `cell_size` that could hold the robot's centre: a cell is blocked only when no valid
 /// centre can lie in it (an upper bound of its centre's clearance is at most the inscribed radius minus the
 /// cell's half-diagonal). Depends on the world only, so a planner builds it once for all its plans.
+/// Cells are stored row by row with a ring of blocked cells around the grid (a row is stride() = cols + 2
+/// long), so the eight neighbours of any grid cell are at fixed offsets and inside the array.
 class CentreGrid {
  public:
   CentreGrid(const World& world, double cell_size);
@@ -27,8 +29,10 @@ class CentreGrid {
   const Vec2& origin() const { return origin_; }
   int cols() const { return cols_; }
   int rows() const { return rows_; }
-  bool blocked(int index) const { return blocked_[index] != 0; }
-  /// Row-major index of the cell holding `p`, or −1 outside the grid.
+  int stride() const { return cols_ + 2; }
+  /// 1 for a blocked cell or the surrounding ring, 0 for a cell that may hold a centre; bordered layout.
+  const std::vector<std::uint8_t>& blocked() const { return blocked_; }
+  /// Bordered-layout index of the grid cell holding `p`, or −1 outside the grid.
   int index_of(const Vec2& p) const;
 
  private:
@@ -51,14 +55,21 @@ class ObstacleDistance {
   double cell_size() const { return grid_.cell_size(); }
 
  private:
+  enum CellState : std::uint8_t { kOpen = 0, kBlocked = 1, kSettled = 2 };
+
   void settle_until(int index);
 
   const CentreGrid& grid_;
-  std::vector<double> distance_;  ///< in cells (× cell size on the way out)
-  std::vector<std::uint8_t> settled_;
+  std::array<int, 8> neighbour_offsets_;  ///< the 4 straight neighbours, then the 4 diagonal ones
+  std::vector<double> distance_;          ///< in cells (× cell size on the way out); bordered layout
+  std::vector<std::uint8_t> state_;       ///< CellState per cell, starting as a copy of grid.blocked()
   /// Bucket k holds cells whose tentative distance is in [k, k+1) cells. Edges are 1 or √2 cells, so a cell
   /// settled from bucket k lands in k+1 or k+2: three buckets in a ring, reused, are all that is ever live.
-  std::array<std::vector<int>, 3> buckets_;
+  /// Each bucket is bucket_sizes_[b] cells of bucket_cells_[b], whose size() is only its capacity: cells are
+  /// appended through a raw pointer with the count in a local (std::vector::push_back reloads its bounds
+  /// after every byte store, which V8 does not optimise away — the loop ran 2× slower in WebAssembly).
+  std::array<std::vector<int>, 3> bucket_cells_;
+  std::array<std::size_t, 3> bucket_sizes_{};
   std::size_t current_bucket_ = 0;
 };
 

@@ -29,7 +29,7 @@ struct PlanResult {
   FailureReason reason = FailureReason::none;
   Path path;           ///< the path when successful
   int expansions = 0;  ///< nodes taken from the open list and expanded
-  double time_ms = 0.0;
+  double time_ms = 0.0;  ///< wall time of the whole plan() call: set-up, search and the path [ms]
   std::vector<TraceNode> trace;  ///< expanded nodes in order (only when requested, capped by trace_limit)
 };
 

@@ -5,53 +5,86 @@
 
 namespace quadsteer {
 
-MotionPrimitives::MotionPrimitives(const Robot& robot, const PlannerConfig& config)
-    : robot_(robot),
-      step_(robot.step_length()),
-      max_direction_change_(robot.params().max_steer_rate * robot.params().dt),
-      spin_step_(config.spin_step) {
+namespace {
+
+/// How far any point of the footprint can move during a piece: the centre's travel plus the rotation
+/// swept at the circumscribed radius.
+double sweep_of(const MotionPiece& piece, double circumscribed_radius) {
+  return (piece.translates ? piece.length() : 0.0) + std::abs(piece.yaw_rate * piece.length()) * circumscribed_radius;
+}
+
+/// The number of poses checked along a piece so that no footprint point moves more than `resolution`
+/// between two of them (the start excluded, the end included).
+int checks_for(double sweep, double resolution) {
+  return std::max(1, static_cast<int>(std::ceil(sweep / resolution - 1e-9)));
+}
+
+}  // namespace
+
+MotionPiece Primitive::placed_at(const OrientedPose& node) const {
+  MotionPiece piece = local;
+  piece.start = node.pose;
+  piece.course = normalize_angle(node.pose.theta + local.course);
+  return piece;
+}
+
+MotionPrimitives::MotionPrimitives(const World& world, const PlannerConfig& config)
+    : resolution_(world.map().resolution()),
+      circumscribed_radius_(world.robot().circumscribed_radius()),
+      max_direction_change_(world.robot().params().max_steer_rate * world.robot().params().dt) {
+  const Robot& robot = world.robot();
+  const Pose origin;
+  const double step = robot.step_length();
   const double phi_max = robot.params().max_steer;
   const int n = config.steer_samples;
-  for (int i = 0; i < n; ++i) steer_angles_.push_back(n == 1 ? 0.0 : -phi_max + 2.0 * phi_max * i / (n - 1));
-  for (int k = 0; k < config.parallel_directions; ++k)
-    parallel_directions_.push_back(normalize_angle(kTwoPi * k / config.parallel_directions));
+  for (Mode mode : {Mode::ackermann, Mode::lateral})
+    for (int direction : {1, -1})
+      for (int i = 0; i < n; ++i) {
+        const double phi = n == 1 ? 0.0 : -phi_max + 2.0 * phi_max * i / (n - 1);
+        by_mode_[static_cast<int>(mode)].push_back(make(MotionPiece::steered(robot, mode, origin, direction, phi, step)));
+      }
+  for (int k = 0; k < config.parallel_directions; ++k) {
+    const double psi = normalize_angle(kTwoPi * k / config.parallel_directions);
+    by_mode_[static_cast<int>(Mode::parallel)].push_back(make(MotionPiece::parallel(origin, psi, 0.0, step)));
+  }
+  for (double yaw : {config.spin_step, -config.spin_step})
+    by_mode_[static_cast<int>(Mode::spin)].push_back(make(MotionPiece::spin(robot, origin, yaw)));
 }
 
-void MotionPrimitives::expand(Mode mode, const Pose& pose, const std::optional<Motion>& previous,
-                              std::vector<MotionPiece>& out) const {
+Primitive MotionPrimitives::make(const MotionPiece& local) const {
+  Primitive p;
+  p.local = local;
+  p.sweep = sweep_of(local, circumscribed_radius_);
+  const int checks = checks_for(p.sweep, resolution_);
+  p.checks.push_back(OrientedPose::of(local.end()));
+  for (int k = 1; k < checks; ++k) p.checks.push_back(OrientedPose::of(local.pose_at(local.length() * k / checks)));
+  return p;
+}
+
+void MotionPrimitives::expand(Mode mode, const std::optional<Motion>& previous,
+                              std::vector<const Primitive*>& out) const {
   out.clear();
-  switch (mode) {
-    case Mode::ackermann:
-    case Mode::lateral: steered(mode, pose, out); break;
-    case Mode::parallel: parallel(pose, previous, out); break;
-    case Mode::spin:
-      out.push_back(MotionPiece::spin(robot_, pose, spin_step_));
-      out.push_back(MotionPiece::spin(robot_, pose, -spin_step_));
-      break;
+  const bool rolling = mode == Mode::parallel && previous && previous->mode == Mode::parallel;
+  for (const Primitive& p : by_mode_[static_cast<int>(mode)]) {
+    if (rolling && std::abs(angle_difference(p.local.motion.steer, previous->steer)) > max_direction_change_ + 1e-9)
+      continue;
+    out.push_back(&p);
   }
 }
 
-void MotionPrimitives::steered(Mode mode, const Pose& pose, std::vector<MotionPiece>& out) const {
-  for (int direction : {1, -1})
-    for (double phi : steer_angles_) out.push_back(MotionPiece::steered(robot_, mode, pose, direction, phi, step_));
-}
-
-void MotionPrimitives::parallel(const Pose& pose, const std::optional<Motion>& previous,
-                                std::vector<MotionPiece>& out) const {
-  const bool rolling = previous && previous->mode == Mode::parallel;
-  for (double psi : parallel_directions_) {
-    if (rolling && std::abs(angle_difference(psi, previous->steer)) > max_direction_change_ + 1e-9) continue;
-    out.push_back(MotionPiece::parallel(pose, psi, 0.0, step_));
-  }
+bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node) {
+  // No point of the footprint moves farther than `sweep` during the step.
+  if (footprint.certainly_free_within(node, step.sweep)) return true;
+  for (const OrientedPose& check : step.checks)
+    if (!footprint.is_free(node.place(check))) return false;
+  return true;
 }
 
 bool piece_is_free(const World& world, const MotionPiece& piece) {
-  const double sweep = (piece.translates ? piece.length() : 0.0) +
-                       std::abs(piece.yaw_rate * piece.length()) * world.robot().circumscribed_radius();
+  const double sweep = sweep_of(piece, world.robot().circumscribed_radius());
   const FootprintChecker& footprint = world.footprint();
-  // No point of the footprint moves farther than `sweep` during the piece.
-  if (footprint.certainly_free_within(piece.start, sweep)) return true;
-  const int checks = std::max(1, static_cast<int>(std::ceil(sweep / world.map().resolution() - 1e-9)));
+  if (footprint.certainly_free_within(OrientedPose::of(piece.start), sweep)) return true;
+  const int checks = checks_for(sweep, world.map().resolution());
   // The end first: a step into an obstacle usually collides there, and is then rejected in one check.
   if (!footprint.is_free(piece.end())) return false;
   for (int k = 1; k < checks; ++k)

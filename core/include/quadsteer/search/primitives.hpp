@@ -1,7 +1,11 @@
 // Intra-modal motion primitives (paper, "Multi-Modal State Representation", Fig. 2): the Δs = v_ref·Δt
 // steps each mode can take from a node, and the footprint check along a step.
+// A step does not depend on where its node is, only on the mode (and, for parallel, on the direction the
+// wheels already roll in): each is built once per search in the frame of a node at the origin, with the
+// poses that check it, and placed at a node by rotation (OrientedPose::place) — one sincos per node.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -11,26 +15,41 @@
 
 namespace quadsteer {
 
+/// One step in the frame of the node it leaves.
+struct Primitive {
+  MotionPiece local;  ///< the step from the origin pose (0, 0, 0)
+  /// The poses to check, relative to the node: the end first (a step into an obstacle usually collides
+  /// there), then the samples between, spaced as piece_is_free spaces them.
+  std::vector<OrientedPose> checks;
+  double sweep = 0.0;  ///< no point of the footprint moves farther than this during the step [m]
+
+  /// The step from `node`, as the path records it.
+  MotionPiece placed_at(const OrientedPose& node) const;
+  /// Where the step ends from `node`.
+  OrientedPose end_from(const OrientedPose& node) const { return node.place(checks.front()); }
+};
+
 class MotionPrimitives {
  public:
-  MotionPrimitives(const Robot& robot, const PlannerConfig& config);
+  /// The samples along each step are spaced by the world's map resolution.
+  MotionPrimitives(const World& world, const PlannerConfig& config);
 
-  /// The steps of `mode` from `pose`; `previous` is the motion that arrived there in the same mode
+  /// The steps of `mode` from a node; `previous` is the motion that arrived there in the same mode
   /// (parallel limits its direction change per step to φ̇max·Δt), nullopt at rest.
-  void expand(Mode mode, const Pose& pose, const std::optional<Motion>& previous,
-              std::vector<MotionPiece>& out) const;
+  void expand(Mode mode, const std::optional<Motion>& previous, std::vector<const Primitive*>& out) const;
 
  private:
-  void steered(Mode mode, const Pose& pose, std::vector<MotionPiece>& out) const;
-  void parallel(const Pose& pose, const std::optional<Motion>& previous, std::vector<MotionPiece>& out) const;
+  Primitive make(const MotionPiece& local) const;
 
-  Robot robot_;
-  double step_;
-  std::vector<double> steer_angles_;
-  std::vector<double> parallel_directions_;
+  double resolution_;
+  double circumscribed_radius_;
   double max_direction_change_;
-  double spin_step_;
+  std::array<std::vector<Primitive>, kModeCount> by_mode_;
 };
+
+/// Whether the footprint stays free along `step` placed at `node`: the same test as piece_is_free on
+/// step.placed_at(node), without trigonometry. The node's own pose is assumed checked already.
+bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node);
 
 /// Whether the footprint stays free along a piece, sampled so that no point of the footprint moves
 /// more than the map resolution between two checks. The piece's start is assumed checked already.

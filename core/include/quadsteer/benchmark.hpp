@@ -1,0 +1,23 @@
+// Timing the planner: one loop shared by `quadsteer bench` and the WebAssembly module's benchmarkPlan(),
+// so native and WASM figures come from the same code doing the same work (docs/wasm.md, "Performance").
+#pragma once
+
+#include <vector>
+
+#include "quadsteer/planner.hpp"
+
+namespace quadsteer {
+
+struct TimedPlans {
+  PlanResult first;              ///< the first run's result (the search is deterministic)
+  std::vector<double> times_ms;  ///< steady_clock time around each plan() call [ms]
+};
+
+/// Plans `request` `repeat` (≥ 1) times with one planner, as a robot re-planning in a known map does: the
+/// world's tables and the planner's heuristic grid are built once, outside the timed calls.
+TimedPlans time_plans(const HybridAStar& planner, const PlanRequest& request, int repeat);
+
+/// The median of `values` (the mean of the middle two for an even count); 0 when empty.
+double median(std::vector<double> values);
+
+}  // namespace quadsteer
