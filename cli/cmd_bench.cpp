@@ -126,7 +126,7 @@ void print_markdown(const std::vector<ScenarioBench>& benches, int repeat) {
   std::cout << "\nHybrid A*: ackermann only. Multi-modal: each scenario's planner settings; \"all\" and \"heuristic\": "
                "the same with that planner.mode_selection. Times: median of "
             << repeat << (repeat == 1 ? " run" : " runs")
-            << " around plan(). A failed plan shows its reason in place of the length.\n";
+            << " around plan(), after one untimed warm-up plan. A failed plan shows its reason in place of the length.\n";
   std::cout.flush();
 }
 
@@ -209,7 +209,7 @@ Command bench_command() {
            "reversals, expansions and the median planning time as a Markdown table (or JSON). Default: every\n"
            "*.json in scenarios/. Exit 0 when the bench ran (failed plans are rows with their reason), 2 on\n"
            "bad input.",
-           {{"repeat", "N", "plan each configuration N times and report the median time (default 5)"},
+           {{"repeat", "N", "plan each configuration N times (after one untimed warm-up) and report the median time (default 5)"},
             {"json", "", "print the results as JSON instead of a Markdown table"}},
            0,
            -1},

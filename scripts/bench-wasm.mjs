@@ -83,8 +83,32 @@ function wasmRound(qs, text, file, repeat) {
   return { wall, search: timed.times_ms, expansions: timed.expansions, success: timed.success };
 }
 
+/**
+ * Runs this benchmark again pinned to one CPU (Linux `taskset`), native child processes included, and exits
+ * with its status; returns the CPU when this process is that pinned run, null when pinning is unavailable. On
+ * a shared machine the CPUs see different loads from other tenants: with the native process on one and Node
+ * on the other, the same build measured WASM/native 1.3 to 2.0 from run to run; pinned, 1.25 to 1.5.
+ */
+function pinToOneCpu() {
+  if (process.env.QUADSTEER_BENCH_CPU) return process.env.QUADSTEER_BENCH_CPU;
+  const probe = spawnSync('taskset', ['-pc', String(process.pid)], { encoding: 'utf8' });
+  const list = probe.status === 0 && /list:\s*(\S+)/.exec(probe.stdout);
+  if (!list) return null;
+  const cpus = list[1].split(',').flatMap((part) => {
+    const [a, b = a] = part.split('-').map(Number);
+    return Array.from({ length: b - a + 1 }, (_, i) => a + i);
+  });
+  const cpu = String(cpus[cpus.length - 1]);
+  const run = spawnSync('taskset', ['-c', cpu, process.execPath, ...process.argv.slice(1)], {
+    stdio: 'inherit',
+    env: { ...process.env, QUADSTEER_BENCH_CPU: cpu },
+  });
+  process.exit(run.status ?? 1);
+}
+
 async function main() {
   const args = parseArgs(process.argv.slice(2));
+  const cpu = pinToOneCpu();
   const cli = process.env.QUADSTEER_CLI || path.join(root, 'build', 'native', 'quadsteer');
   if (!fs.existsSync(cli)) fail(`${cli} not found: run \`bash scripts/build.sh native\``);
   const wasmDir = process.env.QUADSTEER_WASM_DIR || path.join(root, 'web', 'wasm');
@@ -125,7 +149,7 @@ async function main() {
 
   console.log(`${note}quadsteer ${qs.version()}, Node ${process.version}: ${perRound * ROUNDS} plans per scenario and ` +
               `side, in ${ROUNDS} alternating rounds of ${perRound}; times are medians of all plans, WASM/native the ` +
-              'median of the rounds\' ratios\n');
+              `median of the rounds' ratios; ${cpu === null ? 'not pinned (no taskset)' : `both pinned to CPU ${cpu}`}\n`);
   console.log('| scenario | expansions | native search [ms] | WASM search [ms] | WASM/native | WASM plan() [ms] |');
   console.log('|:---|---:|---:|---:|---:|---:|');
   for (const r of rows) {

@@ -8,6 +8,7 @@ namespace quadsteer {
 
 TimedPlans time_plans(const HybridAStar& planner, const PlanRequest& request, int repeat) {
   if (repeat < 1) throw std::invalid_argument("repeat: must be at least 1");
+  planner.plan(request);  // warm-up, untimed
   TimedPlans out;
   out.times_ms.reserve(static_cast<std::size_t>(repeat));
   for (int i = 0; i < repeat; ++i) {

@@ -11,7 +11,6 @@
 #include "quadsteer/curves/modal_curve.hpp"
 #include "quadsteer/heuristic.hpp"
 #include "quadsteer/search/cell_table.hpp"
-#include "quadsteer/search/primitives.hpp"
 
 namespace quadsteer {
 
@@ -63,13 +62,13 @@ struct Connection {
 /// One run of the search: all per-plan state, so the planner object itself stays const and reusable.
 class Search {
  public:
-  Search(const World& world, const PlannerConfig& config, const CentreGrid& centres, const PlanRequest& request,
-         std::chrono::steady_clock::time_point started)
+  Search(const World& world, const PlannerConfig& config, const CentreGrid& centres,
+         const MotionPrimitives& primitives, const PlanRequest& request, std::chrono::steady_clock::time_point started)
       : world_(world),
         config_(config),
         request_(request),
         curves_(world.robot(), config.weights, config.parallel_heading_tolerance),
-        primitives_(world, config),
+        primitives_(primitives),
         heuristic_(world, config, curves_, centres, request.goal, request.goal_mode),
         origin_(world.map().origin()),
         heuristic_weight_(config.heuristic == HeuristicKind::admissible ? 1.0 : config.heuristic_weight),
@@ -308,7 +307,7 @@ class Search {
   const PlannerConfig& config_;
   const PlanRequest& request_;
   ModalConnector curves_;
-  MotionPrimitives primitives_;
+  const MotionPrimitives& primitives_;
   Heuristic heuristic_;
   Vec2 origin_;
   double heuristic_weight_;
@@ -329,11 +328,14 @@ class Search {
 }  // namespace
 
 HybridAStar::HybridAStar(const World& world, const PlannerConfig& config)
-    : world_(world), config_(config), centres_(world, config.xy_resolution > 0 ? config.xy_resolution : 1.0) {
-  if (config_.modes.empty()) throw std::invalid_argument("planner.modes: must enable at least one mode");
-  if (!(config_.xy_resolution > 0) || config_.theta_bins < 1 || config_.steer_samples < 1 ||
-      config_.parallel_directions < 1 || !(config_.spin_step > 0))
+    : world_(world), config_(valid(config)), centres_(world, config.xy_resolution), primitives_(world, config) {}
+
+const PlannerConfig& HybridAStar::valid(const PlannerConfig& config) {
+  if (config.modes.empty()) throw std::invalid_argument("planner.modes: must enable at least one mode");
+  if (!(config.xy_resolution > 0) || config.theta_bins < 1 || config.steer_samples < 1 ||
+      config.parallel_directions < 1 || !(config.spin_step > 0))
     throw std::invalid_argument("planner: discretization must be positive");
+  return config;
 }
 
 PlanResult HybridAStar::plan(const PlanRequest& request) const {
@@ -342,7 +344,7 @@ PlanResult HybridAStar::plan(const PlanRequest& request) const {
   if (request.goal_mode && !contains(config_.modes, *request.goal_mode))
     throw std::invalid_argument("goal.mode: '" + std::string(mode_name(*request.goal_mode)) + "' is not enabled");
   const auto started = std::chrono::steady_clock::now();
-  Search search(world_, config_, centres_, request, started);
+  Search search(world_, config_, centres_, primitives_, request, started);
   PlanResult result = search.run();
   result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   return result;

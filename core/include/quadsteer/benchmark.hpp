@@ -9,12 +9,14 @@
 namespace quadsteer {
 
 struct TimedPlans {
-  PlanResult first;              ///< the first run's result (the search is deterministic)
+  PlanResult first;              ///< the first timed run's result (the search is deterministic)
   std::vector<double> times_ms;  ///< steady_clock time around each plan() call [ms]
 };
 
 /// Plans `request` `repeat` (≥ 1) times with one planner, as a robot re-planning in a known map does: the
-/// world's tables and the planner's heuristic grid are built once, outside the timed calls.
+/// world's tables and the planner's heuristic grid are built once, outside the timed calls. One untimed plan
+/// goes first: the first plan after building a world runs on cold caches (and, natively, page-faults its
+/// fresh memory), 1.5–3× slower than the ones after it.
 TimedPlans time_plans(const HybridAStar& planner, const PlanRequest& request, int repeat);
 
 /// The median of `values` (the mean of the middle two for an even count); 0 when empty.

@@ -9,6 +9,7 @@
 #include "quadsteer/heuristic.hpp"
 #include "quadsteer/path.hpp"
 #include "quadsteer/planner_config.hpp"
+#include "quadsteer/search/primitives.hpp"
 #include "quadsteer/world.hpp"
 
 namespace quadsteer {
@@ -52,9 +53,13 @@ class HybridAStar {
   const World& world() const { return world_; }
 
  private:
+  /// `config`, or std::invalid_argument when it is unusable (checked before the members below are built).
+  static const PlannerConfig& valid(const PlannerConfig& config);
+
   const World& world_;
   PlannerConfig config_;
-  CentreGrid centres_;  ///< the 2-D heuristic's grid, shared by every plan
+  CentreGrid centres_;            ///< the 2-D heuristic's grid, shared by every plan
+  MotionPrimitives primitives_;  ///< the steps of every mode with their collision samples, shared likewise
 };
 
 }  // namespace quadsteer
