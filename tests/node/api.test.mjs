@@ -108,3 +108,29 @@ test('exportScenario() embeds a ROS map image as map.raster and plans exactly li
   assertClose(fromExport.metrics.length, original.metrics.length, { where: 'length' });
   assert.throws(() => qs.exportScenario('{"map": 3}'), (e) => e instanceof Error && /map/.test(e.message));
 });
+
+test('benchmarkPlan(jsonText, repeat): the timing loop of quadsteer bench, on the module', () => {
+  const file = 'scenarios/env2-s2.json';
+  const text = readText(file);
+  const timed = qs.benchmarkPlan(text, 6, undefined, { file });
+  const planned = qs.plan(text, undefined, { file });
+  const native = JSON.parse(runCli(['bench', '--json', '--repeat', '1', file]).stdout).scenarios[0].multimodal;
+  assert.equal(timed.success, true);
+  assert.equal(timed.reason, 'none');
+  assert.equal(timed.expansions, planned.metrics.expansions);
+  assert.equal(timed.expansions, native.expansions);
+  assert.equal(timed.times_ms.length, 6);
+  for (const t of timed.times_ms) assert.ok(Number.isFinite(t) && t > 0, `time ${t}`);
+  const sorted = [...timed.times_ms].sort((a, b) => a - b);
+  assert.equal(timed.median_ms, (sorted[2] + sorted[3]) / 2);
+  // Overrides apply as in plan(): the Ackermann-only baseline expands as the CLI's baseline does.
+  const baseline = qs.benchmarkPlan(text, 1, { modes: ['ackermann'] }, { file });
+  assert.equal(baseline.expansions, JSON.parse(runCli(['bench', '--json', '--repeat', '1', file]).stdout)
+    .scenarios[0].baseline.expansions);
+  for (const bad of [0, 1.5, -3, NaN, '5', 100001]) {
+    assert.throws(() => qs.benchmarkPlan(text, bad), (e) => e instanceof Error && /^repeat: /.test(e.message),
+      `repeat ${String(bad)}`);
+  }
+  assert.throws(() => qs.benchmarkPlan('{', 2), (e) => e instanceof Error && /^scenario: /.test(e.message));
+  assert.equal(qs.benchmarkPlan(text, 1).success, true);  // usable after the errors
+});

@@ -1,0 +1,196 @@
+// The motion-primitive table and the arithmetic it rests on: primitives placed at a node by rotation must
+// be the same steps, checked at the same poses, as MotionPiece's closed-form integration gives; the
+// library-call-free angle helpers must give the library's values bit for bit; the shared timing loop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
+#include "quadsteer/benchmark.hpp"
+#include "quadsteer/planner.hpp"
+#include "quadsteer/search/primitives.hpp"
+
+using namespace quadsteer;
+
+namespace {
+
+/// 12 m × 12 m with a ring of walls and 25 random boxes: most random poses are near something.
+MapSpec cluttered_map(unsigned seed) {
+  MapSpec spec;
+  spec.width = spec.height = 12.0;
+  spec.resolution = 0.05;
+  spec.obstacles = {RectObstacle{0, 0, 12, 0.2}, RectObstacle{0, 11.8, 12, 0.2}, RectObstacle{0, 0, 0.2, 12},
+                    RectObstacle{11.8, 0, 0.2, 12}};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> where(0.5, 11.0), size(0.1, 1.2);
+  for (int i = 0; i < 25; ++i) spec.obstacles.push_back(RectObstacle{where(rng), where(rng), size(rng), size(rng)});
+  return spec;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+/// The reference normalize_angle: fmod, then one wrap.
+double normalize_by_fmod(double a) {
+  a = std::fmod(a, kTwoPi);
+  if (a <= -kPi) a += kTwoPi;
+  if (a > kPi) a -= kTwoPi;
+  return a;
+}
+
+}  // namespace
+
+TEST(NormalizeAngle, EqualsTheFmodDefinitionBitForBit) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> wide(-30.0, 30.0);
+  std::vector<double> angles{0.0, -0.0, kPi, -kPi, kTwoPi, -kTwoPi, 2 * kTwoPi, -2 * kTwoPi, 3 * kPi, -3 * kPi,
+                             std::nextafter(kTwoPi, 0.0), std::nextafter(kTwoPi, 10.0),
+                             std::nextafter(2 * kTwoPi, 0.0), -std::nextafter(2 * kTwoPi, 0.0), 1e300, -1e-300};
+  for (int i = 0; i < 200000; ++i) angles.push_back(wide(rng));
+  for (double a : angles) ASSERT_TRUE(same_bits(normalize_angle(a), normalize_by_fmod(a))) << a;
+  EXPECT_TRUE(std::isnan(normalize_angle(std::numeric_limits<double>::quiet_NaN())));
+  EXPECT_TRUE(std::isnan(normalize_angle(std::numeric_limits<double>::infinity())));
+}
+
+TEST(SinCos, GivesTheValuesOfSinAndCos) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> a(-20.0, 20.0);
+  for (int i = 0; i < 100000; ++i) {
+    const double x = a(rng);
+    double s, c;
+    sin_cos(x, s, c);
+    ASSERT_TRUE(same_bits(s, std::sin(x)) && same_bits(c, std::cos(x))) << x;
+  }
+}
+
+TEST(OrientedPose, PlaceAgreesWithToWorld) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-5.0, 5.0), a(-kPi, kPi);
+  for (int i = 0; i < 10000; ++i) {
+    const Pose origin{u(rng), u(rng), a(rng)}, local{u(rng), u(rng), a(rng)};
+    const OrientedPose placed = OrientedPose::of(origin).place(OrientedPose::of(local));
+    const Pose expected = to_world(origin, local);
+    ASSERT_NEAR(placed.pose.x, expected.x, 1e-12);
+    ASSERT_NEAR(placed.pose.y, expected.y, 1e-12);
+    ASSERT_NEAR(angle_difference(placed.pose.theta, expected.theta), 0.0, 1e-12);
+    ASSERT_NEAR(placed.cos_theta, std::cos(expected.theta), 1e-12);
+    ASSERT_NEAR(placed.sin_theta, std::sin(expected.theta), 1e-12);
+  }
+}
+
+TEST(MotionPrimitives, PlacedStepsAreTheClosedFormSteps) {
+  const World world(cluttered_map(1), RobotParams{});
+  PlannerConfig config;
+  const MotionPrimitives primitives(world, config);
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(1.0, 11.0), a(-kPi, kPi);
+  std::vector<const Primitive*> steps;
+  int compared = 0;
+  for (int i = 0; i < 300; ++i) {
+    const OrientedPose node = OrientedPose::of({u(rng), u(rng), a(rng)});
+    for (Mode mode : kAllModes) {
+      primitives.expand(mode, std::nullopt, steps);
+      for (const Primitive* step : steps) {
+        // The same step built directly at the node, as the planner built it before the table existed.
+        const MotionPiece direct = [&] {
+          const Motion& m = step->local.motion;
+          switch (mode) {
+            case Mode::ackermann:
+            case Mode::lateral: return MotionPiece::steered(world.robot(), mode, node.pose, m.direction, m.steer, m.length);
+            case Mode::parallel: return MotionPiece::parallel(node.pose, m.steer, 0.0, m.length);
+            case Mode::spin: return MotionPiece::spin(world.robot(), node.pose, step->local.yaw_rate * m.length);
+          }
+          return MotionPiece{};
+        }();
+        const MotionPiece placed = step->placed_at(node);
+        const int n = static_cast<int>(step->checks.size());
+        for (int k = 0; k < n; ++k) {
+          // checks[0] is the end, checks[k] the k-th of n equally spaced samples.
+          const double s = k == 0 ? direct.length() : direct.length() * k / n;
+          const Pose want = direct.pose_at(s), got = node.place(step->checks[k]).pose;
+          ASSERT_NEAR(got.x, want.x, 1e-12);
+          ASSERT_NEAR(got.y, want.y, 1e-12);
+          ASSERT_NEAR(angle_difference(got.theta, want.theta), 0.0, 1e-12);
+          const Pose from_piece = placed.pose_at(s);
+          ASSERT_NEAR(from_piece.x, want.x, 1e-12);
+          ASSERT_NEAR(from_piece.y, want.y, 1e-12);
+          ++compared;
+        }
+        // The sampling is piece_is_free's: no footprint point moves more than a cell between two checks.
+        EXPECT_LE(step->sweep / n, world.map().resolution() + 1e-12);
+        EXPECT_EQ(placed.motion.mode, direct.motion.mode);
+        EXPECT_EQ(placed.motion.direction, direct.motion.direction);
+        EXPECT_DOUBLE_EQ(placed.motion.steer, direct.motion.steer);
+        EXPECT_NEAR(angle_difference(placed.course, direct.course), 0.0, 1e-12);
+      }
+    }
+  }
+  EXPECT_GT(compared, 50000);  // 300 nodes × 42 steps × their samples
+}
+
+TEST(MotionPrimitives, StepIsFreeAgreesWithPieceIsFreeOnRandomNodes) {
+  const World world(cluttered_map(2), RobotParams{});
+  PlannerConfig config;
+  const MotionPrimitives primitives(world, config);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.3, 11.7), a(-kPi, kPi);
+  std::vector<const Primitive*> steps;
+  int free_steps = 0, blocked_steps = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const OrientedPose node = OrientedPose::of({u(rng), u(rng), a(rng)});
+    if (!world.footprint().is_free(node.pose)) continue;
+    for (Mode mode : kAllModes) {
+      primitives.expand(mode, std::nullopt, steps);
+      for (const Primitive* step : steps) {
+        const bool by_table = step_is_free(world.footprint(), *step, node);
+        ASSERT_EQ(by_table, piece_is_free(world, step->placed_at(node))) << node.pose.x << " " << node.pose.y;
+        (by_table ? free_steps : blocked_steps)++;
+      }
+    }
+  }
+  // Both outcomes were exercised many times.
+  EXPECT_GT(free_steps, 10000);
+  EXPECT_GT(blocked_steps, 1000);
+}
+
+TEST(MotionPrimitives, ParallelKeepsOnlyDirectionsWithinTheSteerRateOfThePreviousOne) {
+  const World world(cluttered_map(3), RobotParams{});
+  PlannerConfig config;
+  const MotionPrimitives primitives(world, config);
+  std::vector<const Primitive*> steps;
+  primitives.expand(Mode::parallel, std::nullopt, steps);
+  EXPECT_EQ(static_cast<int>(steps.size()), config.parallel_directions);
+  const double limit = RobotParams{}.max_steer_rate * RobotParams{}.dt;
+  const Motion previous{Mode::parallel, 1, 0.3, 0.1};
+  primitives.expand(Mode::parallel, previous, steps);
+  int expected = 0;
+  for (int k = 0; k < config.parallel_directions; ++k)
+    expected += std::abs(angle_difference(normalize_angle(kTwoPi * k / config.parallel_directions), 0.3)) <= limit + 1e-9;
+  EXPECT_EQ(static_cast<int>(steps.size()), expected);
+  for (const Primitive* p : steps) EXPECT_LE(std::abs(angle_difference(p->local.motion.steer, 0.3)), limit + 1e-9);
+  primitives.expand(Mode::spin, std::nullopt, steps);
+  EXPECT_EQ(steps.size(), 2u);
+}
+
+TEST(TimePlans, TimesEachPlanAndKeepsTheFirstResult) {
+  MapSpec map;
+  map.width = map.height = 10.0;
+  const World world(map, RobotParams{});
+  const HybridAStar planner(world, PlannerConfig{});
+  const PlanRequest request{{2, 2, 0}, Mode::ackermann, {7, 5, 1.0}, std::nullopt, false};
+  const TimedPlans timed = time_plans(planner, request, 7);
+  ASSERT_EQ(timed.times_ms.size(), 7u);
+  for (double t : timed.times_ms) EXPECT_TRUE(std::isfinite(t) && t > 0.0);
+  const PlanResult direct = planner.plan(request);
+  ASSERT_TRUE(timed.first.success);
+  EXPECT_EQ(timed.first.expansions, direct.expansions);
+  EXPECT_EQ(timed.first.path.metrics.cost, direct.path.metrics.cost);
+  EXPECT_THROW(time_plans(planner, request, 0), std::invalid_argument);
+}
+
+TEST(Median, OddEvenAndEmpty) {
+  EXPECT_EQ(median({3.0, 1.0, 2.0}), 2.0);
+  EXPECT_EQ(median({4.0, 1.0, 3.0, 2.0}), 2.5);
+  EXPECT_EQ(median({}), 0.0);
+}
