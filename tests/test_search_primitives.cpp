@@ -29,6 +29,15 @@ MapSpec cluttered_map(unsigned seed) {
   return spec;
 }
 
+/// `count` random node poses: positions uniform in [lo, hi]², headings in [−π, π).
+std::vector<OrientedPose> random_nodes(int count, unsigned seed, double lo, double hi) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(lo, hi), a(-kPi, kPi);
+  std::vector<OrientedPose> nodes;
+  for (int i = 0; i < count; ++i) nodes.push_back(OrientedPose::of({u(rng), u(rng), a(rng)}));
+  return nodes;
+}
+
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 /// The reference normalize_angle: fmod, then one wrap.
@@ -83,12 +92,9 @@ TEST(MotionPrimitives, PlacedStepsAreTheClosedFormSteps) {
   const World world(cluttered_map(1), RobotParams{});
   PlannerConfig config;
   const MotionPrimitives primitives(world, config);
-  std::mt19937 rng(6);
-  std::uniform_real_distribution<double> u(1.0, 11.0), a(-kPi, kPi);
   std::vector<const Primitive*> steps;
   int compared = 0;
-  for (int i = 0; i < 300; ++i) {
-    const OrientedPose node = OrientedPose::of({u(rng), u(rng), a(rng)});
+  for (const OrientedPose& node : random_nodes(300, 6, 1.0, 11.0)) {
     for (Mode mode : kAllModes) {
       primitives.expand(mode, std::nullopt, steps);
       for (const Primitive* step : steps) {
@@ -133,12 +139,9 @@ TEST(MotionPrimitives, StepIsFreeAgreesWithPieceIsFreeOnRandomNodes) {
   const World world(cluttered_map(2), RobotParams{});
   PlannerConfig config;
   const MotionPrimitives primitives(world, config);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(0.3, 11.7), a(-kPi, kPi);
   std::vector<const Primitive*> steps;
   int free_steps = 0, blocked_steps = 0;
-  for (int i = 0; i < 4000; ++i) {
-    const OrientedPose node = OrientedPose::of({u(rng), u(rng), a(rng)});
+  for (const OrientedPose& node : random_nodes(4000, 7, 0.3, 11.7)) {
     if (!world.footprint().is_free(node.pose)) continue;
     for (Mode mode : kAllModes) {
       primitives.expand(mode, std::nullopt, steps);
@@ -162,12 +165,12 @@ TEST(MotionPrimitives, ParallelKeepsOnlyDirectionsWithinTheSteerRateOfThePreviou
   primitives.expand(Mode::parallel, std::nullopt, steps);
   EXPECT_EQ(static_cast<int>(steps.size()), config.parallel_directions);
   const double limit = RobotParams{}.max_steer_rate * RobotParams{}.dt;
+  ASSERT_NEAR(rad_to_deg(limit), 72.0, 1e-9);  // Table I: 360°/s × 0.2 s
+  // Rolling at 0.3 rad (17.2°), the 16 directions k·22.5° within 72° of it are −45°, −22.5°, 0°, 22.5°, 45°
+  // and 67.5° (90° is 72.8° away, −67.5° is 84.7° away).
   const Motion previous{Mode::parallel, 1, 0.3, 0.1};
   primitives.expand(Mode::parallel, previous, steps);
-  int expected = 0;
-  for (int k = 0; k < config.parallel_directions; ++k)
-    expected += std::abs(angle_difference(normalize_angle(kTwoPi * k / config.parallel_directions), 0.3)) <= limit + 1e-9;
-  EXPECT_EQ(static_cast<int>(steps.size()), expected);
+  EXPECT_EQ(steps.size(), 6u);
   for (const Primitive* p : steps) EXPECT_LE(std::abs(angle_difference(p->local.motion.steer, 0.3)), limit + 1e-9);
   primitives.expand(Mode::spin, std::nullopt, steps);
   EXPECT_EQ(steps.size(), 2u);

@@ -40,11 +40,10 @@ struct FootprintChecker::SweepShape {
 
   SweepShape(const Pose& pose, double half_length, double half_width)
       : SweepShape(OrientedPose::of(pose), half_length, half_width) {}
-  SweepShape(const OrientedPose& p, double half_length, double half_width)
-      : SweepShape(p.pose, p.cos_theta, p.sin_theta, half_length, half_width) {}
-
   /// With the heading's cosine and sine already at hand.
-  SweepShape(const Pose& pose, double c, double s, double half_length, double half_width) {
+  SweepShape(const OrientedPose& oriented, double half_length, double half_width) {
+    const Pose& pose = oriented.pose;
+    const double c = oriented.cos_theta, s = oriented.sin_theta;
     const Vec2 centre{pose.x, pose.y};
     const Vec2 along{c * half_length, s * half_length};
     const Vec2 across{-s * half_width, c * half_width};

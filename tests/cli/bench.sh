@@ -4,20 +4,8 @@
 source "$(dirname "$0")/common.bash" "$@"
 
 mkdir set
-cat > set/a-open.json <<'JSON'
-{"name": "bench-open", "map": {"width": 6, "height": 4, "resolution": 0.1,
-  "obstacles": [{"type": "rect", "x": 2.8, "y": 0, "w": 0.4, "h": 1.2}]},
- "start": {"x": 1.0, "y": 2.0, "theta": 0}, "goal": {"x": 4.6, "y": 1.2, "theta": 0}}
-JSON
-cat > set/b-walled.json <<'JSON'
-{"name": "bench-walled", "map": {"width": 6, "height": 4, "resolution": 0.1,
-  "obstacles": [{"type": "rect", "x": 3.4, "y": 1.0, "w": 2.2, "h": 0.2},
-                {"type": "rect", "x": 3.4, "y": 2.8, "w": 2.2, "h": 0.2},
-                {"type": "rect", "x": 3.4, "y": 1.0, "w": 0.2, "h": 2.0},
-                {"type": "rect", "x": 5.4, "y": 1.0, "w": 0.2, "h": 2.0}]},
- "start": {"x": 1.0, "y": 2.0, "theta": 0}, "goal": {"x": 4.5, "y": 2.0, "theta": 0},
- "planner": {"xy_resolution": 0.2, "theta_bins": 36, "mode_selection": "all"}}
-JSON
+open_scenario bench-open > set/a-open.json
+walled_scenario bench-walled '{"xy_resolution": 0.2, "theta_bins": 36, "mode_selection": "all"}' > set/b-walled.json
 echo "not a scenario" > set/notes.txt  # ignored: only *.json files are read from a directory
 
 # --- Markdown table: header, rule, one row per scenario ------------------------------------------

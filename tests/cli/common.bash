@@ -16,3 +16,26 @@ expect_exit() {
   "$@" >out.txt 2>err.txt || got=$?
   [[ "$got" == "$want" ]] || { cat out.txt err.txt >&2; fail "exit $got, expected $want: $*"; }
 }
+
+# The small scenarios the CLI tests plan, 6 m × 4 m at 0.1 m, written to stdout.
+# open_scenario NAME: a free path past one block.
+open_scenario() {
+  cat <<JSON
+{"name": "$1", "map": {"width": 6, "height": 4, "resolution": 0.1,
+  "obstacles": [{"type": "rect", "x": 2.8, "y": 0, "w": 0.4, "h": 1.2}]},
+ "start": {"x": 1.0, "y": 2.0, "theta": 0}, "goal": {"x": 4.6, "y": 1.2, "theta": 0}}
+JSON
+}
+# walled_scenario NAME PLANNER: the goal in a closed box of walls (valid, free, unreachable); PLANNER is the
+# scenario's "planner" object.
+walled_scenario() {
+  cat <<JSON
+{"name": "$1", "map": {"width": 6, "height": 4, "resolution": 0.1,
+  "obstacles": [{"type": "rect", "x": 3.4, "y": 1.0, "w": 2.2, "h": 0.2},
+                {"type": "rect", "x": 3.4, "y": 2.8, "w": 2.2, "h": 0.2},
+                {"type": "rect", "x": 3.4, "y": 1.0, "w": 0.2, "h": 2.0},
+                {"type": "rect", "x": 5.4, "y": 1.0, "w": 0.2, "h": 2.0}]},
+ "start": {"x": 1.0, "y": 2.0, "theta": 0}, "goal": {"x": 4.5, "y": 2.0, "theta": 0},
+ "planner": $2}
+JSON
+}

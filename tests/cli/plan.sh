@@ -11,21 +11,8 @@ js() {
   ' "$@" || fail "result.json check"
 }
 
-cat > open.json <<'JSON'
-{"name": "tiny-open", "map": {"width": 6, "height": 4, "resolution": 0.1,
-  "obstacles": [{"type": "rect", "x": 2.8, "y": 0, "w": 0.4, "h": 1.2}]},
- "start": {"x": 1.0, "y": 2.0, "theta": 0}, "goal": {"x": 4.6, "y": 1.2, "theta": 0}}
-JSON
-# The goal lies in a closed box of walls: valid, free, unreachable.
-cat > walled.json <<'JSON'
-{"name": "tiny-walled", "map": {"width": 6, "height": 4, "resolution": 0.1,
-  "obstacles": [{"type": "rect", "x": 3.4, "y": 1.0, "w": 2.2, "h": 0.2},
-                {"type": "rect", "x": 3.4, "y": 2.8, "w": 2.2, "h": 0.2},
-                {"type": "rect", "x": 3.4, "y": 1.0, "w": 0.2, "h": 2.0},
-                {"type": "rect", "x": 5.4, "y": 1.0, "w": 0.2, "h": 2.0}]},
- "start": {"x": 1.0, "y": 2.0, "theta": 0}, "goal": {"x": 4.5, "y": 2.0, "theta": 0},
- "planner": {"xy_resolution": 0.2, "theta_bins": 36}}
-JSON
+open_scenario tiny-open > open.json
+walled_scenario tiny-walled '{"xy_resolution": 0.2, "theta_bins": 36}' > walled.json
 sed 's/"theta": 0}, "goal"/"theta": 0, "mode": "lateral"}, "goal"/' open.json > lateral-start.json
 
 # --- success: exit 0, one summary line, JSON/CSV/SVG written --------------------------------------

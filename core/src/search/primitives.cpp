@@ -19,6 +19,17 @@ int checks_for(double sweep, double resolution) {
   return std::max(1, static_cast<int>(std::ceil(sweep / resolution - 1e-9)));
 }
 
+/// A step with its sweep and the poses that check it (piece_is_free's sampling, relative to the origin).
+Primitive make_primitive(const MotionPiece& local, double circumscribed_radius, double resolution) {
+  Primitive p;
+  p.local = local;
+  p.sweep = sweep_of(local, circumscribed_radius);
+  const int checks = checks_for(p.sweep, resolution);
+  p.checks.push_back(OrientedPose::of(local.end()));
+  for (int k = 1; k < checks; ++k) p.checks.push_back(OrientedPose::of(local.pose_at(local.length() * k / checks)));
+  return p;
+}
+
 }  // namespace
 
 MotionPiece Primitive::placed_at(const OrientedPose& node) const {
@@ -29,10 +40,12 @@ MotionPiece Primitive::placed_at(const OrientedPose& node) const {
 }
 
 MotionPrimitives::MotionPrimitives(const World& world, const PlannerConfig& config)
-    : resolution_(world.map().resolution()),
-      circumscribed_radius_(world.robot().circumscribed_radius()),
-      max_direction_change_(world.robot().params().max_steer_rate * world.robot().params().dt) {
+    : max_direction_change_(world.robot().params().max_steer_rate * world.robot().params().dt) {
   const Robot& robot = world.robot();
+  auto add = [&](Mode mode, const MotionPiece& local) {
+    by_mode_[static_cast<int>(mode)].push_back(
+        make_primitive(local, robot.circumscribed_radius(), world.map().resolution()));
+  };
   const Pose origin;
   const double step = robot.step_length();
   const double phi_max = robot.params().max_steer;
@@ -41,24 +54,13 @@ MotionPrimitives::MotionPrimitives(const World& world, const PlannerConfig& conf
     for (int direction : {1, -1})
       for (int i = 0; i < n; ++i) {
         const double phi = n == 1 ? 0.0 : -phi_max + 2.0 * phi_max * i / (n - 1);
-        by_mode_[static_cast<int>(mode)].push_back(make(MotionPiece::steered(robot, mode, origin, direction, phi, step)));
+        add(mode, MotionPiece::steered(robot, mode, origin, direction, phi, step));
       }
   for (int k = 0; k < config.parallel_directions; ++k) {
     const double psi = normalize_angle(kTwoPi * k / config.parallel_directions);
-    by_mode_[static_cast<int>(Mode::parallel)].push_back(make(MotionPiece::parallel(origin, psi, 0.0, step)));
+    add(Mode::parallel, MotionPiece::parallel(origin, psi, 0.0, step));
   }
-  for (double yaw : {config.spin_step, -config.spin_step})
-    by_mode_[static_cast<int>(Mode::spin)].push_back(make(MotionPiece::spin(robot, origin, yaw)));
-}
-
-Primitive MotionPrimitives::make(const MotionPiece& local) const {
-  Primitive p;
-  p.local = local;
-  p.sweep = sweep_of(local, circumscribed_radius_);
-  const int checks = checks_for(p.sweep, resolution_);
-  p.checks.push_back(OrientedPose::of(local.end()));
-  for (int k = 1; k < checks; ++k) p.checks.push_back(OrientedPose::of(local.pose_at(local.length() * k / checks)));
-  return p;
+  for (double yaw : {config.spin_step, -config.spin_step}) add(Mode::spin, MotionPiece::spin(robot, origin, yaw));
 }
 
 void MotionPrimitives::expand(Mode mode, const std::optional<Motion>& previous,

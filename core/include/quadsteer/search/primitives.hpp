@@ -39,10 +39,6 @@ class MotionPrimitives {
   void expand(Mode mode, const std::optional<Motion>& previous, std::vector<const Primitive*>& out) const;
 
  private:
-  Primitive make(const MotionPiece& local) const;
-
-  double resolution_;
-  double circumscribed_radius_;
   double max_direction_change_;
   std::array<std::vector<Primitive>, kModeCount> by_mode_;
 };
