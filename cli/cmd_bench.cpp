@@ -36,7 +36,7 @@ struct ScenarioBench {
 
 Run run(const Scenario& s, const World& world, int repeat) {
   const HybridAStar planner(world, s.planner);
-  TimedPlans timed = time_plans(planner, {s.start, s.start_mode, s.goal, s.goal_mode, false}, repeat);
+  TimedPlans timed = time_plans(planner, plan_request(s), repeat);
   Run out;
   out.result = std::move(timed.first);
   out.times_ms = std::move(timed.times_ms);

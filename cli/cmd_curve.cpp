@@ -88,7 +88,7 @@ void print_curve_text(const ModalCurve& c) {
   const std::string name(mode_name(c.mode));
   if (!c.exists) {
     std::printf("%-10s no curve (%s)\n", name.c_str(),
-                c.mode == Mode::parallel ? "headings differ by more than the tolerance"
+                c.mode == Mode::parallel ? "headings differ: parallel keeps the heading"
                                          : "positions differ: spin turns in place only");
     return;
   }
@@ -115,7 +115,7 @@ int run_modal(const Args& args) {
   }
   const Pose from = parse_pose(args, "from"), to = parse_pose(args, "to");
   const Robot robot(robot_params);
-  const ModalConnector connector(robot, planner.weights, planner.parallel_heading_tolerance);
+  const ModalConnector connector(robot, planner.weights);
   std::vector<ModalCurve> curves;
   for (Mode m : modes) curves.push_back(connector.connect(m, from, to));
 

@@ -91,7 +91,7 @@ Scenario baseline_scenario(const Scenario& s) {
 PlanResult plan_scenario(const Scenario& s, bool trace) {
   const World world(s.map, s.robot);
   const HybridAStar planner(world, s.planner);
-  return planner.plan({s.start, s.start_mode, s.goal, s.goal_mode, trace});
+  return planner.plan(plan_request(s, trace));
 }
 
 std::string plan_summary(const Scenario& s, const PlanResult& r) {

@@ -26,6 +26,7 @@ Command check_command();
 Command curve_command();
 Command plan_command();
 Command bench_command();
+Command sweep_command();
 
 /// The scenario as the Ackermann-only baseline plans it (modes = [ackermann], start and goal modes ackermann).
 Scenario baseline_scenario(const Scenario& s);

@@ -18,7 +18,7 @@ const double kRadiusAckermann = 0.68 / (2 * std::tan(M_PI / 6));
 const double kRadiusLateral = 0.52 / (2 * std::tan(M_PI / 6));
 const double kSpinRadius = std::sqrt(0.68 * 0.68 + 0.52 * 0.52) / 2;
 
-ModalConnector connector(double tolerance_deg = 1.0) { return ModalConnector(kRobot, kTable2, deg_to_rad(tolerance_deg)); }
+ModalConnector connector() { return ModalConnector(kRobot, kTable2); }
 
 Pose random_pose(std::mt19937& rng) {
   std::uniform_real_distribution<double> xy(-4, 4), th(-M_PI, M_PI);
@@ -169,7 +169,9 @@ TEST(AckermannCurve, EverySampleMovesAlongItsHeadingWithBoundedCurvature) {
 
 TEST(ParallelCurve, FromRestIsTheStraightTranslationAndKeepsTheHeading) {
   const ModalConnector conn = connector();
-  const ModalCurve c = conn.connect(Mode::parallel, {1, 1, 0.4}, {4, 5, 0.4 + deg_to_rad(0.5)});
+  const double tolerance = deg_to_rad(1.0);  // a goal that accepts headings within 1°
+  const ModalCurve c =
+      conn.connect(Mode::parallel, {1, 1, 0.4}, {4, 5, 0.4 + deg_to_rad(0.5)}, std::nullopt, CurveChoice::shortest, tolerance);
   ASSERT_TRUE(c.exists);
   EXPECT_NEAR(c.length, 5.0, 1e-12);
   EXPECT_NEAR(c.cost, 5.0, 1e-12);
@@ -177,8 +179,12 @@ TEST(ParallelCurve, FromRestIsTheStraightTranslationAndKeepsTheHeading) {
   for_each_small_step(c, [](const Pose& a, const Pose& b, const MotionPiece&) { EXPECT_EQ(a.theta, 0.4); EXPECT_EQ(b.theta, 0.4); });
   EXPECT_NEAR(c.end().x, 4, 1e-12);
   EXPECT_NEAR(c.end().y, 5, 1e-12);
-  EXPECT_FALSE(conn.connect(Mode::parallel, {1, 1, 0.4}, {4, 5, 0.4 + deg_to_rad(1.5)}).exists);
-  EXPECT_TRUE(std::isinf(conn.length(Mode::parallel, {1, 1, 0.4}, {4, 5, 0.4 + deg_to_rad(1.5)})));
+  EXPECT_FALSE(conn.connect(Mode::parallel, {1, 1, 0.4}, {4, 5, 0.4 + deg_to_rad(1.5)}, std::nullopt,
+                            CurveChoice::shortest, tolerance).exists);
+  EXPECT_TRUE(std::isinf(conn.length(Mode::parallel, {1, 1, 0.4}, {4, 5, 0.4 + deg_to_rad(1.5)}, tolerance)));
+  // Without a tolerance the headings must agree: parallel never turns.
+  EXPECT_FALSE(conn.connect(Mode::parallel, {1, 1, 0.4}, {4, 5, 0.4 + 1e-6}).exists);
+  EXPECT_TRUE(conn.connect(Mode::parallel, {1, 1, 0.4}, {4, 5, 0.4}).exists);
 }
 
 TEST(ParallelCurve, RollingWheelsTurnThenGoStraightOnTheShortestSide) {

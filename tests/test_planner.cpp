@@ -7,141 +7,25 @@
 #include <random>
 #include <string>
 
+#include "planner_checks.hpp"
 #include "quadsteer/heuristic.hpp"
 #include "quadsteer/io/scenario_json.hpp"
 #include "quadsteer/planner.hpp"
 
 using namespace quadsteer;
+using namespace quadsteer::testing;
 
 namespace {
-
-MapSpec empty_map(double w, double h) {
-  MapSpec spec;
-  spec.width = w;
-  spec.height = h;
-  spec.resolution = 0.05;
-  return spec;
-}
 
 PlanResult plan_in(const World& world, PlannerConfig cfg, const Pose& start, const Pose& goal,
                    std::optional<Mode> goal_mode = std::nullopt) {
   HybridAStar planner(world, cfg);
-  return planner.plan({start, cfg.modes.front(), goal, goal_mode, false});
+  return planner.plan({start, cfg.modes.front(), Goal{goal, goal_mode, {}}, false});
 }
 
 PlannerConfig baseline_config(PlannerConfig cfg = {}) {
   cfg.modes = {Mode::ackermann};
   return cfg;
-}
-
-/// The robot rectangle at a pose does not touch any obstacle's exact shape and lies inside the map.
-void expect_footprint_free(const Scenario& s, const Pose& p, const std::string& where) {
-  const OrientedRect rect{{p.x, p.y}, p.theta, s.robot.length / 2, s.robot.width / 2};
-  for (const Vec2& c : rect.corners()) {
-    ASSERT_GE(c.x(), s.map.origin.x()) << where;
-    ASSERT_LE(c.x(), s.map.origin.x() + s.map.width) << where;
-    ASSERT_GE(c.y(), s.map.origin.y()) << where;
-    ASSERT_LE(c.y(), s.map.origin.y() + s.map.height) << where;
-  }
-  for (std::size_t i = 0; i < s.map.obstacles.size(); ++i)
-    ASSERT_FALSE(intersects(rect, s.map.obstacles[i])) << where << " hits obstacle " << i;
-}
-
-/// Consecutive waypoints obey their mode's kinematics; a switch keeps the pose.
-void expect_kinematically_feasible(const Path& path, const Robot& robot) {
-  const auto& w = path.waypoints;
-  for (std::size_t i = 1; i < w.size(); ++i) {
-    const Pose& a = w[i - 1].pose;
-    const Pose& b = w[i].pose;
-    const double dx = b.x - a.x, dy = b.y - a.y, chord = std::hypot(dx, dy);
-    const double dtheta = angle_difference(b.theta, a.theta);
-    const std::string at = "waypoint " + std::to_string(i);
-    if (w[i].mode != w[i - 1].mode) {  // a mode switch happens in place
-      EXPECT_EQ(chord, 0.0) << at;
-      EXPECT_EQ(dtheta, 0.0) << at;
-      continue;
-    }
-    const Mode m = w[i - 1].mode;
-    const double mid = a.theta + 0.5 * dtheta;  // chord direction of a circular arc
-    const double along = dx * std::cos(mid) + dy * std::sin(mid);
-    const double across = -dx * std::sin(mid) + dy * std::cos(mid);
-    switch (m) {
-      case Mode::ackermann:
-      case Mode::lateral: {
-        EXPECT_NEAR(m == Mode::ackermann ? across : along, 0.0, 1e-9) << at << " slips";
-        const double radius = 1.0 / robot.max_curvature(m);
-        EXPECT_LE(std::abs(dtheta), 2 * std::asin(std::min(1.0, chord / (2 * radius))) + 1e-9) << at << " too sharp";
-        break;
-      }
-      case Mode::parallel: EXPECT_EQ(b.theta, a.theta) << at << " parallel turned"; break;
-      case Mode::spin: EXPECT_LT(chord, 1e-12) << at << " spin moved"; break;
-    }
-  }
-}
-
-/// The paper's g(n) recomputed from the dense waypoints alone: each interval holds the input of its first
-/// waypoint, charged per Δs of travel; junction terms where the input changes; switch costs.
-double cost_from_waypoints(const Path& path, const Robot& robot, const CostWeights& c) {
-  const auto& w = path.waypoints;
-  const double ds = robot.step_length();
-  double cost = 0.0;
-  bool moved = false;
-  int previous_interval = -1;  // index of the previous motion interval's first waypoint, in the same mode
-  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
-    if (w[i + 1].mode != w[i].mode) {
-      cost += robot.switch_cost(!moved);
-      previous_interval = -1;
-      continue;
-    }
-    const double len = w[i + 1].s - w[i].s;
-    if (len <= 0) continue;
-    const Waypoint& in = w[i];
-    double per_step = 0.0;
-    if (in.mode == Mode::ackermann && in.direction < 0) per_step += c.reverse;
-    if (in.mode == Mode::ackermann || in.mode == Mode::lateral) per_step += c.steer * std::abs(in.steer);
-    cost += len + per_step * len / ds;
-    if (previous_interval >= 0) {
-      const Waypoint& before = w[previous_interval];
-      const double change = in.mode == Mode::parallel ? std::abs(angle_difference(in.steer, before.steer))
-                                                      : std::abs(in.steer - before.steer);
-      cost += c.steer_change * change;
-      if (in.mode != Mode::spin && in.direction != before.direction) cost += c.direction_change;
-    }
-    previous_interval = static_cast<int>(i);
-    moved = true;
-  }
-  return cost;
-}
-
-void expect_valid_path(const Scenario& s, const PlanResult& r, const PlannerConfig& cfg) {
-  ASSERT_TRUE(r.success) << s.name << ": " << reason_name(r.reason);
-  const Path& path = r.path;
-  ASSERT_GE(path.waypoints.size(), 2u);
-  const Pose& first = path.waypoints.front().pose;
-  const Pose& last = path.waypoints.back().pose;
-  EXPECT_NEAR(first.x, s.start.x, 1e-6);
-  EXPECT_NEAR(first.y, s.start.y, 1e-6);
-  EXPECT_NEAR(angle_difference(first.theta, s.start.theta), 0.0, 1e-6);
-  EXPECT_NEAR(last.x, s.goal.x, 1e-6);
-  EXPECT_NEAR(last.y, s.goal.y, 1e-6);
-  // A parallel finish keeps its heading: it may differ from the goal's by the parallel tolerance.
-  const double heading_tolerance = path.waypoints.back().mode == Mode::parallel ? cfg.parallel_heading_tolerance + 1e-9 : 1e-6;
-  EXPECT_LE(std::abs(angle_difference(last.theta, s.goal.theta)), heading_tolerance);
-  if (s.goal_mode) EXPECT_EQ(path.waypoints.back().mode, *s.goal_mode);
-  for (std::size_t i = 0; i < path.waypoints.size(); ++i)
-    expect_footprint_free(s, path.waypoints[i].pose, s.name + " waypoint " + std::to_string(i));
-  for (std::size_t i = 1; i < path.waypoints.size(); ++i) {
-    const double travelled = path.waypoints[i].s - path.waypoints[i - 1].s;
-    EXPECT_LE(travelled, 0.05 + 1e-9);
-    EXPECT_GE(travelled, 0.0);
-  }
-  const Robot robot(s.robot);
-  expect_kinematically_feasible(path, robot);
-  EXPECT_NEAR(cost_from_waypoints(path, robot, cfg.weights), path.metrics.cost, 1e-6);
-  double segment_length = 0.0;
-  for (const PathSegment& seg : path.segments) segment_length += seg.length;
-  EXPECT_NEAR(segment_length, path.metrics.length, 1e-9);
-  EXPECT_NEAR(path.waypoints.back().s, path.metrics.length, 1e-9);
 }
 
 Scenario scenario_on(MapSpec map, Pose start, Pose goal, std::vector<Mode> modes) {
@@ -257,7 +141,12 @@ TEST(Planner, TinyBudgetIsReportedAsExhausted) {
   cfg.max_expansions = 5;
   const PlanResult r = plan_in(world, cfg, {2, 2, 0}, {10, 2, M_PI});
   EXPECT_EQ(r.reason, FailureReason::budget_exhausted);
-  EXPECT_EQ(r.expansions, 5);
+  // The budget is per search: the ackermann seed and the multi-modal search expand 5 nodes each.
+  ASSERT_TRUE(r.seed.has_value());
+  EXPECT_EQ(r.seed->expansions, 5);
+  EXPECT_EQ(r.search.expansions, 5);
+  EXPECT_EQ(r.expansions, 10);
+  EXPECT_EQ(r.stopped_by(), StopCause::expansions);
 }
 
 TEST(Planner, SameInputGivesTheSameOutput) {
@@ -284,9 +173,9 @@ TEST(Planner, TraceRecordsExpandedNodesWithParentsUpToTheLimit) {
   PlannerConfig cfg;
   cfg.trace_limit = 50;
   HybridAStar planner(world, cfg);
-  const PlanResult r = planner.plan({{2, 2, 0}, Mode::ackermann, {10, 2, M_PI / 2}, std::nullopt, true});
+  const PlanResult r = planner.plan({{2, 2, 0}, Mode::ackermann, Goal{{10, 2, M_PI / 2}, std::nullopt, {}}, true});
   ASSERT_TRUE(r.success);
-  EXPECT_EQ(r.trace.size(), std::min<std::size_t>(50, r.expansions));
+  EXPECT_EQ(r.trace.size(), std::min<std::size_t>(50, r.search.expansions));  // the main search's nodes
   EXPECT_EQ(r.trace.front().parent, -1);
   for (std::size_t i = 1; i < r.trace.size(); ++i) EXPECT_LT(r.trace[i].parent, static_cast<int>(i));
 }
@@ -294,7 +183,7 @@ TEST(Planner, TraceRecordsExpandedNodesWithParentsUpToTheLimit) {
 TEST(ObstacleDistance, EqualsTheOctileDistanceOnAnEmptyMap) {
   const World world(empty_map(6, 4), RobotParams{});
   const CentreGrid grid(world, 0.1);
-  ObstacleDistance d(grid, {0.55, 0.45});  // goal cell (5, 4)
+  ObstacleDistance d(grid, {0.55, 0.45}, 0.0);  // goal cell (5, 4)
   for (int c = 4; c < 56; c += 7)
     for (int r = 4; r < 36; r += 5) {
       const int dc = std::abs(c - 5), dr = std::abs(r - 4);
@@ -303,65 +192,170 @@ TEST(ObstacleDistance, EqualsTheOctileDistanceOnAnEmptyMap) {
     }
 }
 
-TEST(Heuristic, AdmissibleNeverExceedsTheCostOfAFeasibleCurve) {
-  const World world(empty_map(30, 30), RobotParams{});
+TEST(ObstacleDistance, FromAGoalRegionIsTheOctileDistanceToItsNearestCell) {
+  const World world(empty_map(6, 4), RobotParams{});
+  const CentreGrid grid(world, 0.1);
+  const Vec2 goal{3.02, 1.97};
+  const double radius = 0.5;
+  ObstacleDistance d(grid, goal, radius);
+  // The sources by the documented rule: cells whose centre lies within the radius plus half a diagonal.
+  std::vector<std::pair<int, int>> sources;
+  for (int c = 0; c < 60; ++c)
+    for (int r = 0; r < 40; ++r)
+      if ((Vec2((c + 0.5) * 0.1, (r + 0.5) * 0.1) - goal).norm() <= radius + 0.1 * std::sqrt(2.0) / 2) sources.push_back({c, r});
+  ASSERT_GT(sources.size(), 70u);
+  for (int c = 6; c < 54; c += 3)  // away from the border, whose cells cannot hold the robot's centre
+    for (int r = 6; r < 34; r += 3) {
+      double nearest = 1e9;
+      for (const auto& [sc, sr] : sources) {
+        const int dc = std::abs(c - sc), dr = std::abs(r - sr);
+        nearest = std::min(nearest, 0.1 * (std::max(dc, dr) - std::min(dc, dr)) + 0.1 * std::sqrt(2.0) * std::min(dc, dr));
+      }
+      EXPECT_NEAR(d({(c + 0.5) * 0.1, (r + 0.5) * 0.1}), nearest, 1e-9) << c << "," << r;
+    }
+}
+
+namespace {
+
+/// A heuristic for `goal` over an empty 30 m map, with everything it refers to kept alive.
+struct HeuristicOnEmptyMap {
+  explicit HeuristicOnEmptyMap(PlannerConfig cfg, Goal goal_)
+      : config(std::move(cfg)),
+        world(empty_map(30, 30), RobotParams{}),
+        curves(world.robot(), config.weights),
+        grid(world, config.xy_resolution),
+        goal(goal_),
+        distance(grid, goal.pose.position(), goal.tolerance.xy),
+        h(world, config, config.heuristic, config.modes, curves, distance, goal) {}
+  PlannerConfig config;
+  World world;
+  ModalConnector curves;
+  CentreGrid grid;
+  Goal goal;
+  ObstacleDistance distance;
+  Heuristic h;
+};
+
+PlannerConfig every_mode() {
   PlannerConfig cfg;
-  cfg.heuristic = HeuristicKind::admissible;
   cfg.modes = {Mode::ackermann, Mode::lateral, Mode::parallel, Mode::spin};
-  const ModalConnector curves(world.robot(), cfg.weights, cfg.parallel_heading_tolerance);
-  const Pose goal{15, 15, 0.3};
-  const CentreGrid grid(world, cfg.xy_resolution);
-  Heuristic h(world, cfg, curves, grid, goal, std::nullopt);
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> xy(8, 22), th(-M_PI, M_PI);
-  for (int i = 0; i < 2000; ++i) {
-    const Pose p{xy(rng), xy(rng), th(rng)};
-    for (Mode m : cfg.modes) {
-      const ModalCurve c = curves.connect(m, p, goal);
-      if (c.exists) EXPECT_LE(h(p, Mode::ackermann), c.cost + (m == Mode::ackermann ? 0.0 : 1.0) + 1e-9);
+  return cfg;
+}
+
+}  // namespace
+
+TEST(Heuristic, BoundNeverExceedsTheCostOfACurveOfAnyModeToTheGoal) {
+  for (const std::vector<Mode>& modes : {std::vector<Mode>{Mode::ackermann}, std::vector<Mode>{Mode::ackermann, Mode::lateral, Mode::parallel},
+                                         std::vector<Mode>{Mode::ackermann, Mode::lateral, Mode::parallel, Mode::spin}}) {
+    PlannerConfig cfg;
+    cfg.modes = modes;
+    for (const std::optional<Mode> goal_mode : {std::optional<Mode>{}, std::optional<Mode>{Mode::ackermann}}) {
+      HeuristicOnEmptyMap t(cfg, Goal{{15, 15, 0.3}, goal_mode, {}});
+      std::mt19937 rng(1);
+      std::uniform_real_distribution<double> xy(8, 22), th(-M_PI, M_PI);
+      int compared = 0;
+      for (int i = 0; i < 1500; ++i) {
+        const Pose p{xy(rng), xy(rng), th(rng)};
+        for (Mode at : modes)
+          for (Mode m : modes) {
+            std::vector<ModalCurve> curves;
+            t.curves.cheapest(m, p, t.goal.pose, std::nullopt, 0.0, 4, curves);
+            for (const ModalCurve& c : curves) {
+              double cost = c.cost + (m != at ? t.world.robot().switch_cost(false) : 0.0);
+              if (goal_mode && m != *goal_mode) cost += t.world.robot().switch_cost(false);
+              EXPECT_LE(t.h(p, at, false).bound, cost + 1e-9) << mode_name(at) << " → " << mode_name(m);
+              ++compared;
+            }
+          }
+      }
+      EXPECT_GT(compared, 1500);
     }
   }
 }
 
-TEST(Heuristic, PaperTakesTheCheapestModeCurvePlusItsSwitch) {
-  const World world(empty_map(30, 30), RobotParams{});
+TEST(Heuristic, BoundCountsTheSteeringAHeadingChangeCosts) {
+  // Turning in place by Δθ (no distance to cover): ackermann must drive at least R·Δθ and pay C_steer·φmax per
+  // Δs of it, so the bound is R·Δθ·(1 + C_steer·φmax/Δs) — well above the length-only R·Δθ.
   PlannerConfig cfg;
-  const ModalConnector curves(world.robot(), cfg.weights, cfg.parallel_heading_tolerance);
-  const Pose goal{15, 15, 0.0};
-  const CentreGrid grid(world, cfg.xy_resolution);
-  Heuristic h(world, cfg, curves, grid, goal, std::nullopt);
+  cfg.modes = {Mode::ackermann};
+  HeuristicOnEmptyMap t(cfg, Goal{{15, 15, 1.0}, std::nullopt, {}});
+  const double radius = 0.68 / (2 * std::tan(M_PI / 6));
+  const double expected = radius * 1.0 * (1 + (M_PI / 6) / 0.2);
+  EXPECT_NEAR(t.h({15, 15, 0.0}, Mode::ackermann, false).bound, expected, 1e-9);
+  // With spin enabled, turning in place costs the wheels' arc only.
+  HeuristicOnEmptyMap s(every_mode(), Goal{{15, 15, 1.0}, std::nullopt, {}});
+  EXPECT_NEAR(s.h({15, 15, 0.0}, Mode::spin, false).bound, 1.0 * std::hypot(0.68, 0.52) / 2, 1e-9);
+  // Parallel cannot turn: from parallel a switch must come first.
+  EXPECT_NEAR(s.h({15, 15, 0.0}, Mode::parallel, false).bound, 1.0 * std::hypot(0.68, 0.52) / 2 + 1.0, 1e-9);
+  EXPECT_NEAR(s.h({15, 15, 0.0}, Mode::parallel, true).bound, 1.0 * std::hypot(0.68, 0.52) / 2 + 0.75, 1e-9);
+}
+
+TEST(Heuristic, BoundRespectsGoalRegions) {
+  HeuristicOnEmptyMap any(every_mode(), Goal{{15, 15, 0.0}, std::nullopt, {0.0, 0.0, true}});
+  EXPECT_NEAR(any.h({12, 15, 2.0}, Mode::ackermann, false).bound, 3.0, 1e-9);  // no heading to reach
+  HeuristicOnEmptyMap disc(every_mode(), Goal{{15, 15, 0.0}, std::nullopt, {1.0, 0.0, false}});
+  EXPECT_NEAR(disc.h({12, 15, 0.0}, Mode::ackermann, false).bound, 2.0, 1e-9);  // 3 m, less the 1 m tolerance
+  EXPECT_NEAR(disc.h({15.5, 15, 0.0}, Mode::parallel, false).bound, 0.0, 1e-12);  // inside already
+  HeuristicOnEmptyMap arc(every_mode(), Goal{{15, 15, 0.0}, std::nullopt, {0.0, deg_to_rad(10), false}});
+  EXPECT_NEAR(arc.h({15, 15, deg_to_rad(10)}, Mode::parallel, false).bound, 0.0, 1e-12);  // at the region's edge
+}
+
+TEST(Heuristic, PaperOrdersByTheShortestCurveOfTheCheapestModePlusItsSwitch) {
+  PlannerConfig cfg;
+  HeuristicOnEmptyMap t(cfg, Goal{{15, 15, 0.0}, std::nullopt, {}});
   // 3 m straight to the left with the same heading: lateral reverses 3 m, parallel translates 3 m, and
   // ackermann needs a parallel-parking Reeds–Shepp path (R = 0.589 m).
   const Pose p{15, 12, 0.0};
-  const double rs_ackermann = rs::ReedsShepp(0.68 / (2 * std::tan(M_PI / 6))).distance(p, goal);
+  const double rs_ackermann = rs::ReedsShepp(0.68 / (2 * std::tan(M_PI / 6))).distance(p, t.goal.pose);
   EXPECT_GT(rs_ackermann, 3.0);
-  EXPECT_NEAR(h(p, Mode::ackermann), std::min(rs_ackermann, 3.0 + 1.0), 1e-9);
-  EXPECT_NEAR(h(p, Mode::parallel), 3.0, 1e-9);
-  EXPECT_NEAR(h(p, Mode::lateral), 3.0, 1e-9);
-  // Turned by 90°, parallel is out (heading) and lateral must turn: the 2-D term is just the distance.
+  EXPECT_NEAR(t.h(p, Mode::ackermann, false).order, std::min(rs_ackermann, 3.0 + 1.0), 1e-9);
+  EXPECT_NEAR(t.h(p, Mode::parallel, false).order, 3.0, 1e-9);
+  EXPECT_NEAR(t.h(p, Mode::lateral, false).order, 3.0, 1e-9);
+  // At the start a switch costs 0.75.
+  EXPECT_NEAR(t.h(p, Mode::ackermann, true).order, std::min(rs_ackermann, 3.0 + 0.75), 1e-9);
+  // Turned by 90°, parallel is out (heading) and lateral must turn.
   const Pose q{15, 12, M_PI / 2};
-  EXPECT_NEAR(h(q, Mode::lateral), std::min(rs::ReedsShepp(0.52 / (2 * std::tan(M_PI / 6))).distance(
-                                                {q.x, q.y, q.theta - M_PI / 2}, {goal.x, goal.y, goal.theta - M_PI / 2}),
-                                            1.0 + rs::ReedsShepp(0.68 / (2 * std::tan(M_PI / 6))).distance(q, goal)),
+  EXPECT_NEAR(t.h(q, Mode::lateral, false).order,
+              std::min(rs::ReedsShepp(0.52 / (2 * std::tan(M_PI / 6))).distance({q.x, q.y, q.theta - M_PI / 2},
+                                                                                {15, 15, -M_PI / 2}),
+                       1.0 + rs::ReedsShepp(0.68 / (2 * std::tan(M_PI / 6))).distance(q, t.goal.pose)),
               1e-9);
+}
+
+TEST(Heuristic, CostOrdersByTheCheapestCurvesCost) {
+  PlannerConfig cfg;
+  cfg.heuristic = HeuristicKind::cost;
+  HeuristicOnEmptyMap t(cfg, Goal{{15, 15, 0.0}, std::nullopt, {}});
+  const Pose p{13, 14, 0.5};
+  double expected = 1e9;
+  for (Mode m : cfg.modes) {
+    std::vector<ModalCurve> curves;
+    t.curves.cheapest(m, p, t.goal.pose, std::nullopt, 0.0, 1, curves);
+    for (const ModalCurve& c : curves) expected = std::min(expected, c.cost + (m == Mode::ackermann ? 0.0 : 1.0));
+  }
+  EXPECT_GT(expected, t.distance(p.position()));  // the curve term decides here, not h_2D
+  EXPECT_NEAR(t.h(p, Mode::ackermann, false).order, expected, 1e-9);
 }
 
 class PaperScenario : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(PaperScenario, BothPlannersSucceedAndMultiModalIsCheaperAndNoLonger) {
+// The planner minimises cost, not length: the multi-modal path is strictly cheaper, but it may be a little longer
+// (env2-s1: a parallel slide into the slot, 10.5 m for cost 11.5, against the baseline's 10.0 m for 18.3).
+TEST_P(PaperScenario, BothPlannersSucceedEndExactlyAndMultiModalIsCheaper) {
   const std::string file = std::string(QUADSTEER_SOURCE_DIR) + "/scenarios/" + GetParam() + ".json";
   const Scenario s = io::load_scenario_file(file).scenario;
   const World world(s.map, s.robot);
   const PlannerConfig base_cfg = baseline_config(s.planner);
   HybridAStar multi_planner(world, s.planner), base_planner(world, base_cfg);
-  const PlanResult multi = multi_planner.plan({s.start, s.start_mode, s.goal, s.goal_mode, false});
-  const PlanResult base = base_planner.plan({s.start, Mode::ackermann, s.goal, std::nullopt, false});
-  expect_valid_path(s, multi, s.planner);
   Scenario s_base = s;
+  s_base.start_mode = Mode::ackermann;
   s_base.goal_mode.reset();
+  const PlanResult multi = multi_planner.plan(plan_request(s));
+  const PlanResult base = base_planner.plan(plan_request(s_base));
+  expect_valid_path(s, multi, s.planner);
   expect_valid_path(s_base, base, base_cfg);
   EXPECT_LT(multi.path.metrics.cost, base.path.metrics.cost);
-  EXPECT_LE(multi.path.metrics.length, base.path.metrics.length * 1.01);
+  EXPECT_EQ(multi.source, PathSource::search);
   EXPECT_GE(multi.path.metrics.switches, 1) << "the multi-modal plan should use more than one mode";
 }
 

@@ -455,6 +455,119 @@ TEST(ReedsShepp, PathsOfEveryWordNeverBeatTheSolverAndEachWordIsSometimesOptimal
   }
 }
 
+/// The planner-like price of a list of pieces, computed here from the pieces alone: per metre by kind and direction,
+/// per junction by |Δsteer| (left +1, straight 0, right −1) and by a change of direction.
+struct TestPrice {
+  double straight_forward, straight_reverse, arc_forward, arc_reverse, steer_change, direction_change;
+  double operator()(const std::vector<Piece>& pieces) const {
+    double cost = 0.0;
+    bool first = true;
+    double steer_before = 0.0;
+    bool reverse_before = false;
+    for (const Piece& p : pieces) {
+      if (std::fabs(p.length) < 1e-12) continue;
+      const bool reverse = p.length < 0, arc = p.kappa != 0.0;
+      const double steer = p.kappa > 0 ? 1.0 : p.kappa < 0 ? -1.0 : 0.0;
+      cost += std::fabs(p.length) * (arc ? (reverse ? arc_reverse : arc_forward) : (reverse ? straight_reverse : straight_forward));
+      if (!first) cost += steer_change * std::fabs(steer - steer_before) + (reverse != reverse_before ? direction_change : 0.0);
+      first = false;
+      steer_before = steer;
+      reverse_before = reverse;
+    }
+    return cost;
+  }
+  Pricing pricing() const {
+    Pricing p;
+    p.straight_forward = straight_forward;
+    p.straight_reverse = straight_reverse;
+    p.arc_forward = arc_forward;
+    p.arc_reverse = arc_reverse;
+    p.steer_change = steer_change;
+    p.direction_change = direction_change;
+    return p;
+  }
+};
+
+/// The planner's prices with Table I/II (Ackermann: R = 0.589 m, C_reverse 2, C_steer 1 per 0.2 m step at 30°).
+const TestPrice kAckermannPrice{1.0, 11.0, 1.0 + 0.5236 / 0.2, 11.0 + 0.5236 / 0.2, 0.5236, 1.0};
+
+std::vector<Piece> pieces_of(const Path& path, double radius) {
+  std::vector<Piece> pieces;
+  for (int i = 0; i < path.count; ++i) pieces.push_back({kappa_of(path.segments[i].steer, radius), path.segments[i].length});
+  return pieces;
+}
+
+TEST(ReedsSheppCheapest, UnderLengthPricingItIsTheShortestPath) {
+  for (const double radius : kRadii) {
+    const ReedsShepp rs(radius);
+    PoseSource source(81);
+    const TestPrice length_only{1, 1, 1, 1, 0, 0};
+    for (int i = 0; i < 2000; ++i) {
+      const Pose a = source.next(), b = source.next();
+      EXPECT_NEAR(rs.cheapest_cost(a, b, length_only.pricing()), rs.distance(a, b), 1e-9 * (1 + rs.distance(a, b)));
+    }
+  }
+}
+
+TEST(ReedsSheppCheapest, PathsReachTheGoalCostWhatTheyArePricedAndComeCheapestFirst) {
+  const double radius = 0.589;
+  const ReedsShepp rs(radius);
+  PoseSource source(82);
+  for (int i = 0; i < 2000; ++i) {
+    const Pose a = source.next(), b = source.next();
+    std::array<PricedPath, kMaxCheapest> out;
+    const int n = rs.cheapest(a, b, kAckermannPrice.pricing(), out.data(), kMaxCheapest);
+    ASSERT_GE(n, 1);
+    EXPECT_NEAR(out[0].cost, rs.cheapest_cost(a, b, kAckermannPrice.pricing()), 1e-9 * (1 + out[0].cost));
+    for (int k = 0; k < n; ++k) {
+      EXPECT_POSE_NEAR(drive_path(a, out[k].path, radius), b, kPoseTolerance);
+      EXPECT_NEAR(kAckermannPrice(pieces_of(out[k].path, radius)), out[k].cost, 1e-9 * (1 + out[k].cost));
+      if (k > 0) EXPECT_LE(out[k - 1].cost, out[k].cost);
+      if (k > 0) EXPECT_NE(out[k - 1].path.word() + std::to_string(out[k - 1].path.length),
+                           out[k].path.word() + std::to_string(out[k].path.length));
+    }
+  }
+}
+
+TEST(ReedsSheppCheapest, NoPathOfAnyWordIsCheaperAndTheCheapestIsOftenNotTheShortest) {
+  const double radius = 0.589;
+  const ReedsShepp rs(radius);
+  std::mt19937_64 rng(83);
+  const Pose start{0.3, -1.1, 0.7};
+  int beaten = 0, differs = 0, checked = 0;
+  double worst = 0.0;
+  for (const std::string& word : all_48_words()) {
+    for (int i = 0; i < 500; ++i) {
+      const std::vector<Piece> pieces = random_path_of_word(word, radius, rng);
+      const Pose goal = drive_pieces(start, pieces);
+      const double excess = rs.cheapest_cost(start, goal, kAckermannPrice.pricing()) - kAckermannPrice(pieces);
+      ++checked;
+      if (excess > 1e-9) ++beaten;
+      worst = std::max(worst, excess);
+      PricedPath cheapest;
+      rs.cheapest(start, goal, kAckermannPrice.pricing(), &cheapest, 1);
+      if (cheapest.path.length > rs.distance(start, goal) + 1e-6) ++differs;
+    }
+  }
+  EXPECT_EQ(beaten, 0) << "worst excess " << worst;
+  // Reversing costs 11 per metre here: the cheapest path is frequently a longer one that drives forward.
+  EXPECT_GT(differs, checked / 10);
+}
+
+TEST(ReedsSheppCheapest, TheArrivingMotionIsPricedAtTheFirstJunction) {
+  const double radius = 0.589;
+  const ReedsShepp rs(radius);
+  const Pose a{0, 0, 0}, b{3, 0, 0};  // straight ahead: the cheapest path is the 3 m line
+  Pricing p = kAckermannPrice.pricing();
+  EXPECT_NEAR(rs.cheapest_cost(a, b, p), 3.0, 1e-12);
+  p.has_previous = true;
+  p.previous_steer = 1.0;  // arriving at full left lock: straightening costs one unit of steer change
+  p.previous_direction = 1;
+  EXPECT_NEAR(rs.cheapest_cost(a, b, p), 3.0 + p.steer_change, 1e-12);
+  p.previous_direction = -1;  // arriving in reverse: plus a cusp
+  EXPECT_NEAR(rs.cheapest_cost(a, b, p), 3.0 + p.steer_change + p.direction_change, 1e-12);
+}
+
 /// Newton's method on the three signed lengths of a three-segment word so that it ends at `goal` from the
 /// origin; the Jacobian is exact: lengthening piece i moves the end like a rigid motion about the end of piece
 /// i (its tangent, plus a rotation at rate κ_i). Returns false if it does not converge.

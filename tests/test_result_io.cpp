@@ -1,6 +1,8 @@
 // Result output: JSON (docs/result-format.md), CSV, and the SVG figures, on a path built by hand.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -145,6 +147,62 @@ TEST(ResultJson, MetricsAreThePathsMetrics) {
   EXPECT_EQ(m["reversals"], 0);
   EXPECT_EQ(m["expansions"], 123);
   EXPECT_EQ(m["time_ms"].get<double>(), 4.56789);
+}
+
+TEST(ResultJson, CostTermsSumToTheCostOverallAndPerSegment) {
+  const PlanResult r = sample_result();
+  const json j = io::plan_result_to_json(r, sample_scenario());
+  auto total = [](const json& t) {
+    return t["length"].get<double>() + t["reverse"].get<double>() + t["steer"].get<double>() +
+           t["steer_change"].get<double>() + t["direction_change"].get<double>() + t["switch"].get<double>();
+  };
+  const json& terms = j["metrics"]["cost_terms"];
+  EXPECT_EQ(total(terms), j["metrics"]["cost"].get<double>());  // added in the documented order: exactly
+  EXPECT_DOUBLE_EQ(terms["length"].get<double>(), 1.3 + 0.7 + 0.9);
+  EXPECT_DOUBLE_EQ(terms["switch"].get<double>(), 2.0);  // two switches after moving, 1.0 each
+  EXPECT_EQ(terms["reverse"].get<double>(), 0.0);        // lateral "reverse" pays no C_reverse
+  // C_steer·|φ| per Δs: 20° over 1.3 m of Ackermann and 10° over 0.7 m of lateral.
+  EXPECT_NEAR(terms["steer"].get<double>(), deg_to_rad(20.0) * 1.3 / 0.2 + deg_to_rad(10.0) * 0.7 / 0.2, 1e-12);
+  double per_segment = 0.0;
+  for (const json& seg : j["segments"]) {
+    EXPECT_EQ(total(seg["cost_terms"]), seg["cost"].get<double>());
+    per_segment += seg["cost"].get<double>();
+  }
+  EXPECT_NEAR(per_segment, j["metrics"]["cost"].get<double>(), 1e-12);
+  EXPECT_EQ(j["segments"][0]["cost_terms"]["switch"].get<double>(), 0.0);  // a switch belongs to the segment it begins
+  EXPECT_EQ(j["segments"][1]["cost_terms"]["switch"].get<double>(), 1.0);
+}
+
+TEST(ResultJson, TheSearchesExplainHowThePathWasFound) {
+  PlanResult r = sample_result();
+  r.source = PathSource::seed;
+  r.first_cost = 12.5;
+  r.first_expansions = 40;
+  SearchReport seed;
+  seed.modes = {Mode::ackermann};
+  seed.expansions = 80;
+  seed.found = true;
+  seed.first_expansions = 40;
+  seed.first_cost = 12.5;
+  seed.best_cost = 11.0;
+  seed.stopped_by = StopCause::improvement;
+  seed.lower_bound = 7.5;
+  r.seed = seed;
+  r.search.modes = {Mode::ackermann, Mode::lateral};
+  r.search.expansions = 43;
+  r.search.converged = true;
+  r.search.lower_bound = std::numeric_limits<double>::infinity();
+  const json j = io::plan_result_to_json(r, sample_scenario());
+  EXPECT_EQ(j["metrics"]["produced_by"], "seed");
+  EXPECT_EQ(j["metrics"]["first_solution"], json({{"cost", 12.5}, {"expansions", 40}}));
+  EXPECT_EQ(j["metrics"]["stopped_by"], "improvement");  // the main search ended by itself; the seed did not
+  EXPECT_EQ(j["searches"]["seed"]["modes"], json({"ackermann"}));
+  EXPECT_EQ(j["searches"]["seed"]["best_cost"], 11.0);
+  EXPECT_EQ(j["searches"]["seed"]["lower_bound"], 7.5);
+  EXPECT_EQ(j["searches"]["main"]["found"], false);
+  EXPECT_FALSE(j["searches"]["main"].contains("first_solution"));
+  EXPECT_TRUE(j["searches"]["main"]["lower_bound"].is_null());  // nothing left to bound
+  EXPECT_EQ(j["searches"]["main"]["converged"], true);
 }
 
 TEST(ResultJson, SegmentsListModeDirectionAndLength) {
@@ -332,7 +390,7 @@ TEST(PlanSvg, FailedPlanStillDrawsTheMapWithTheReason) {
 }
 
 TEST(CurvesSvg, OnePanelPerCurveWithItsPieces) {
-  const ModalConnector connector(kRobot, CostWeights{}, deg_to_rad(1.0));
+  const ModalConnector connector(kRobot, CostWeights{});
   const Pose from{0, 0, 0}, to{2.0, 1.0, 0.0};
   std::vector<ModalCurve> curves;
   for (const Mode m : {Mode::ackermann, Mode::lateral, Mode::parallel, Mode::spin})

@@ -188,15 +188,65 @@ TEST(ScenarioDefaults, OptionalSectionsTakeTheStructDefaults) {
 TEST(ScenarioUnits, AnglesAreDegreesInJsonAndRadiansInTheStructs) {
   json j = json::parse(kMinimal);
   j["robot"] = {{"max_steer_deg", 45}, {"max_steer_rate_deg", 180}};
-  j["planner"] = {{"spin_step_deg", 90}, {"parallel_heading_tolerance_deg", 0}};
+  j["planner"] = {{"spin_step_deg", 90}};
+  j["goal"]["tolerance"] = {{"theta_deg", 45}};
   const Scenario s = parse_scenario(j.dump(), "", "").scenario;
   EXPECT_DOUBLE_EQ(s.robot.max_steer, kPi / 4);
   EXPECT_DOUBLE_EQ(s.robot.max_steer_rate, kPi);
   EXPECT_DOUBLE_EQ(s.planner.spin_step, kPi / 2);
-  EXPECT_EQ(s.planner.parallel_heading_tolerance, 0.0);
+  EXPECT_DOUBLE_EQ(s.goal_tolerance.heading, kPi / 4);
   // Table I's 30° is written back as 30, not 29.999999999999996.
   EXPECT_EQ(robot_to_json(RobotParams{})["max_steer_deg"].dump(), "30.0");
   EXPECT_EQ(robot_to_json(RobotParams{})["max_steer_rate_deg"].get<double>(), 360.0);
+}
+
+TEST(ScenarioGoal, ExactByDefault) {
+  const Scenario s = parse_scenario(kMinimal, "", "").scenario;
+  EXPECT_EQ(s.goal_tolerance.xy, 0.0);
+  EXPECT_EQ(s.goal_tolerance.heading, 0.0);
+  EXPECT_FALSE(s.goal_tolerance.any_heading);
+}
+
+TEST(ScenarioGoal, AnAbsentOrNullThetaAcceptsAnyHeading) {
+  for (const bool null_theta : {false, true}) {
+    json j = json::parse(kMinimal);
+    if (null_theta) j["goal"]["theta"] = nullptr;
+    else j["goal"].erase("theta");
+    const ScenarioLoad load = parse_scenario(j.dump(), "", "");
+    EXPECT_TRUE(load.scenario.goal_tolerance.any_heading);
+    EXPECT_TRUE(load.warnings.empty()) << all(load.warnings);
+    // Written back as null, and read back the same.
+    const json back = scenario_to_json(load.scenario);
+    EXPECT_TRUE(back["goal"]["theta"].is_null());
+    EXPECT_TRUE(parse_scenario(back.dump(), "", "").scenario.goal_tolerance.any_heading);
+  }
+}
+
+TEST(ScenarioGoal, ToleranceGivesARegionInMetresAndDegrees) {
+  json j = json::parse(kMinimal);
+  j["goal"]["tolerance"] = {{"xy", 1.0}, {"theta_deg", 15}};
+  const Scenario s = parse_scenario(j.dump(), "", "").scenario;
+  EXPECT_EQ(s.goal_tolerance.xy, 1.0);
+  EXPECT_DOUBLE_EQ(s.goal_tolerance.heading, deg_to_rad(15));
+  EXPECT_FALSE(s.goal_tolerance.any_heading);
+  EXPECT_EQ(scenario_to_json(s)["goal"]["tolerance"], json({{"xy", 1.0}, {"theta_deg", 15.0}}));
+  // A heading tolerance on a goal without a heading means nothing: a warning says so.
+  j["goal"]["theta"] = nullptr;
+  const ScenarioLoad any = parse_scenario(j.dump(), "", "");
+  EXPECT_TRUE(any.scenario.goal_tolerance.any_heading);
+  EXPECT_TRUE(has_issue(any.warnings, "goal.tolerance.theta_deg", "ignored: the goal has no theta")) << all(any.warnings);
+  j["goal"]["tolerance"] = {{"xy", 0.5}, {"heading", 3}};
+  EXPECT_TRUE(has_issue(parse_scenario(j.dump(), "", "").warnings, "goal.tolerance.heading", "unknown key"));
+}
+
+TEST(ScenarioGoal, TheRetiredParallelToleranceWarnsAndSaysWhatReplacedIt) {
+  json j = json::parse(kMinimal);
+  j["planner"] = {{"parallel_heading_tolerance_deg", 1.0}};
+  const ScenarioLoad load = parse_scenario(j.dump(), "", "");
+  EXPECT_TRUE(has_issue(load.warnings, "planner.parallel_heading_tolerance_deg", "goal.tolerance.theta_deg"))
+      << all(load.warnings);
+  EXPECT_EQ(load.warnings.size(), 1u);
+  EXPECT_FALSE(planner_to_json(load.scenario.planner).contains("parallel_heading_tolerance_deg"));
 }
 
 TEST(ScenarioUnits, IntegralFloatsAreAcceptedForIntegers) {
@@ -224,6 +274,7 @@ Scenario everything_set() {
   s.start_mode = Mode::lateral;
   s.goal = {3.3, 4.4, 2.9};
   s.goal_mode = Mode::parallel;
+  s.goal_tolerance = {0.35, deg_to_rad(12.5), false};
   RobotParams& r = s.robot;
   r.length = 1.2;
   r.width = 0.7;
@@ -244,7 +295,10 @@ Scenario everything_set() {
   p.theta_bins = 90;
   p.steer_samples = 7;
   p.parallel_directions = 24;
-  p.parallel_heading_tolerance = deg_to_rad(2.5);
+  p.single_mode_seed = false;
+  p.connection_curves = 2;
+  p.improvement_ratio = 0.25;
+  p.improvement_min_expansions = 77;
   p.spin_step = deg_to_rad(7.5);
   p.analytic_expansion_distance = 4.0;
   p.analytic_expansion_ratio = 2.5;
@@ -283,6 +337,8 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.start_mode, b.start_mode);
   EXPECT_EQ(std::tie(a.goal.x, a.goal.y, a.goal.theta), std::tie(b.goal.x, b.goal.y, b.goal.theta));
   EXPECT_EQ(a.goal_mode, b.goal_mode);
+  EXPECT_EQ(std::tie(a.goal_tolerance.xy, a.goal_tolerance.heading, a.goal_tolerance.any_heading),
+            std::tie(b.goal_tolerance.xy, b.goal_tolerance.heading, b.goal_tolerance.any_heading));
   const RobotParams &r = a.robot, &q = b.robot;
   EXPECT_EQ(std::tie(r.length, r.width, r.wheelbase, r.track, r.v_ref, r.dt, r.t_switch, r.a_max),
             std::tie(q.length, q.width, q.wheelbase, q.track, q.v_ref, q.dt, q.t_switch, q.a_max));
@@ -297,7 +353,9 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(p.xy_resolution, o.xy_resolution);
   EXPECT_EQ(std::tie(p.theta_bins, p.steer_samples, p.parallel_directions, p.max_expansions, p.trace_limit),
             std::tie(o.theta_bins, o.steer_samples, o.parallel_directions, o.max_expansions, o.trace_limit));
-  EXPECT_EQ(p.parallel_heading_tolerance, o.parallel_heading_tolerance);
+  EXPECT_EQ(std::tie(p.single_mode_seed, p.connection_curves, p.improvement_min_expansions),
+            std::tie(o.single_mode_seed, o.connection_curves, o.improvement_min_expansions));
+  EXPECT_EQ(p.improvement_ratio, o.improvement_ratio);
   EXPECT_EQ(p.spin_step, o.spin_step);
   EXPECT_EQ(p.analytic_expansion_distance, o.analytic_expansion_distance);
   EXPECT_EQ(p.analytic_expansion_ratio, o.analytic_expansion_ratio);
@@ -379,7 +437,7 @@ std::vector<BadCase> bad_cases() {
   return {
       {"missing field", patched([](json& j) { j["map"].erase("width"); }), "map.width", "missing (required)"},
       {"missing section", patched([](json& j) { j.erase("start"); }), "start", "missing (required)"},
-      {"missing theta", patched([](json& j) { j["goal"].erase("theta"); }), "goal.theta", "missing (required)"},
+      {"missing start theta", patched([](json& j) { j["start"].erase("theta"); }), "start.theta", "missing (required)"},
       {"wrong type", patched([](json& j) { j["map"]["width"] = "20 m"; }), "map.width",
        "must be a number, got the string \"20 m\""},
       {"boolean is not a number", patched([](json& j) { j["start"]["x"] = true; }), "start.x",
@@ -453,8 +511,22 @@ std::vector<BadCase> bad_cases() {
        "must be > 0"},
       {"spin step over 90", patched([](json& j) { j["planner"]["spin_step_deg"] = 91; }), "planner.spin_step_deg",
        "must be > 0 and ≤ 90"},
-      {"heading tolerance 180", patched([](json& j) { j["planner"]["parallel_heading_tolerance_deg"] = 180; }),
-       "planner.parallel_heading_tolerance_deg", "must be ≥ 0 and < 180"},
+      {"goal heading tolerance over 180", patched([](json& j) { j["goal"]["tolerance"] = {{"theta_deg", 181}}; }),
+       "goal.tolerance.theta_deg", "must be ≥ 0 and ≤ 180"},
+      {"negative goal position tolerance", patched([](json& j) { j["goal"]["tolerance"] = {{"xy", -0.1}}; }),
+       "goal.tolerance.xy", "must be ≥ 0"},
+      {"goal tolerance not an object", patched([](json& j) { j["goal"]["tolerance"] = 1.0; }), "goal.tolerance",
+       "must be an object"},
+      {"goal theta as text", patched([](json& j) { j["goal"]["theta"] = "north"; }), "goal.theta",
+       "must be a number"},
+      {"seed flag not a boolean", patched([](json& j) { j["planner"]["single_mode_seed"] = 1; }),
+       "planner.single_mode_seed", "must be true or false"},
+      {"five connection curves", patched([](json& j) { j["planner"]["connection_curves"] = 5; }),
+       "planner.connection_curves", "must be an integer from 1 to 4"},
+      {"negative improvement ratio", patched([](json& j) { j["planner"]["improvement_ratio"] = -1; }),
+       "planner.improvement_ratio", "must be ≥ 0"},
+      {"unknown heuristic", patched([](json& j) { j["planner"]["heuristic"] = "greedy"; }), "planner.heuristic",
+       "must be \"paper\", \"cost\" or \"admissible\""},
       {"xy_resolution too fine for the map", patched([](json& j) { j["planner"]["xy_resolution"] = 0.001; }),
        "planner.xy_resolution", "20000 × 20000 search cells"},
       {"max steer 90", patched([](json& j) { j["robot"]["max_steer_deg"] = 90; }), "robot.max_steer_deg",

@@ -181,7 +181,7 @@ TEST(TimePlans, TimesEachPlanAndKeepsTheFirstResult) {
   map.width = map.height = 10.0;
   const World world(map, RobotParams{});
   const HybridAStar planner(world, PlannerConfig{});
-  const PlanRequest request{{2, 2, 0}, Mode::ackermann, {7, 5, 1.0}, std::nullopt, false};
+  const PlanRequest request{{2, 2, 0}, Mode::ackermann, Goal{{7, 5, 1.0}, std::nullopt, {}}, false};
   const TimedPlans timed = time_plans(planner, request, 7);
   ASSERT_EQ(timed.times_ms.size(), 7u);
   for (double t : timed.times_ms) EXPECT_TRUE(std::isfinite(t) && t > 0.0);

@@ -235,7 +235,7 @@ val plan_scenario(const val& text, const val& overrides, const val& options, boo
     const Scenario& s = load.scenario;
     const World world(s.map, s.robot);
     const HybridAStar planner(world, s.planner);
-    const PlanResult result = planner.plan({s.start, s.start_mode, s.goal, s.goal_mode, trace});
+    const PlanResult result = planner.plan(plan_request(s, trace));
 
     val out = parse_json_text(io::plan_result_to_string(result, s, kPlanLabel, -1));
     std::vector<double> xyt;
@@ -259,7 +259,7 @@ val benchmark_plan(const val& text, const val& repeat_arg, const val& overrides,
     const World world(s.map, s.robot);
     const HybridAStar planner(world, s.planner);
     const TimedPlans timed =
-        time_plans(planner, {s.start, s.start_mode, s.goal, s.goal_mode, false}, static_cast<int>(repeat));
+        time_plans(planner, plan_request(s), static_cast<int>(repeat));
     val out = val::object();
     out.set("success", timed.first.success);
     out.set("reason", std::string(reason_name(timed.first.reason)));
@@ -276,7 +276,7 @@ val curve(const val& mode, const val& from_arg, const val& to_arg, const val& sc
     const Pose from = pose_argument(from_arg, "from"), to = pose_argument(to_arg, "to");
     const Scenario s = scenario_or_defaults(scenario_text);
     const Robot robot(s.robot);
-    const ModalConnector connector(robot, s.planner.weights, s.planner.parallel_heading_tolerance);
+    const ModalConnector connector(robot, s.planner.weights);
     json out = json::array();
     for (const Mode m : modes) out.push_back(io::modal_curve_to_json(connector.connect(m, from, to), from, connector));
     return parse_json_text((mode.as<std::string>() == "all" ? out : out[0]).dump());

@@ -43,18 +43,34 @@ int CentreGrid::index_of(const Vec2& p) const {
   return (static_cast<int>(fr) + 1) * stride() + static_cast<int>(fc) + 1;
 }
 
-ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal)
+ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal, double radius)
     : grid_(grid),
       neighbour_offsets_{1, -1, grid.stride(), -grid.stride(), grid.stride() + 1, -grid.stride() + 1,
                          grid.stride() - 1, -grid.stride() - 1},
       distance_(grid.blocked().size(), kInf),
       state_(grid.blocked()) {
   const int g = grid.index_of(goal);
-  if (g >= 0) {
-    distance_[g] = 0.0;
-    bucket_cells_[0].push_back(g);
-    bucket_sizes_[0] = 1;
-  }
+  if (g >= 0) add_source(g);  // even when blocked: the search never asks about a blocked cell itself
+  if (!(radius > 0)) return;
+  // The cells whose centres lie within `radius` + half a diagonal: any point within `radius` of the goal is in one.
+  const double cell = grid.cell_size(), reach = radius + cell * kSqrt2 / 2;
+  const Vec2 origin = grid.origin();
+  const int c0 = std::max(0, static_cast<int>(std::floor((goal.x() - reach - origin.x()) / cell)));
+  const int c1 = std::min(grid.cols() - 1, static_cast<int>(std::floor((goal.x() + reach - origin.x()) / cell)));
+  const int r0 = std::max(0, static_cast<int>(std::floor((goal.y() - reach - origin.y()) / cell)));
+  const int r1 = std::min(grid.rows() - 1, static_cast<int>(std::floor((goal.y() + reach - origin.y()) / cell)));
+  for (int r = r0; r <= r1; ++r)
+    for (int c = c0; c <= c1; ++c) {
+      const Vec2 centre = origin + Vec2((c + 0.5) * cell, (r + 0.5) * cell);
+      const int i = (r + 1) * grid.stride() + c + 1;
+      if ((centre - goal).norm() <= reach && state_[i] == kOpen && distance_[i] != 0.0) add_source(i);
+    }
+}
+
+void ObstacleDistance::add_source(int index) {
+  distance_[index] = 0.0;
+  bucket_cells_[0].push_back(index);
+  bucket_sizes_[0] = bucket_cells_[0].size();
 }
 
 double ObstacleDistance::operator()(const Vec2& p) {
@@ -115,54 +131,99 @@ void ObstacleDistance::settle_until(int target) {
   state[target] = kSettled;  // if the buckets ran out first, the target is unreachable and stays +inf
 }
 
-Heuristic::Heuristic(const World& world, const PlannerConfig& config, const ModalConnector& curves,
-                     const CentreGrid& centres, const Pose& goal, std::optional<Mode> goal_mode)
+Heuristic::Heuristic(const World& world, const PlannerConfig& config, HeuristicKind kind,
+                     const std::vector<Mode>& modes, const ModalConnector& curves, ObstacleDistance& obstacle_distance,
+                     const Goal& goal)
     : config_(config),
+      kind_(kind),
+      modes_(modes),
       curves_(curves),
+      robot_(world.robot()),
       goal_(goal),
-      goal_mode_(goal_mode),
-      switch_cost_(world.robot().switch_cost(false)),
-      obstacle_distance_(centres, goal.position()) {
-  min_turn_radius_ = kInf;
-  for (Mode m : config.modes) {
-    if (m == Mode::parallel) continue;  // parallel never turns the heading
-    const double per_radian =
-        m == Mode::spin ? world.robot().wheel_circle_radius() : 1.0 / world.robot().max_curvature(m);
-    min_turn_radius_ = std::min(min_turn_radius_, per_radian);
-  }
+      obstacle_distance_(obstacle_distance) {
+  for (Mode m : modes) enabled_[static_cast<int>(m)] = true;
+  steered_radius_ = kInf;
+  for (Mode m : {Mode::ackermann, Mode::lateral})
+    if (enabled(m)) steered_radius_ = std::min(steered_radius_, 1.0 / robot_.max_curvature(m));
+  // Turning by α at a steer angle φ takes α/κ(φ) metres and charges C_steer·|φ| per Δs of them: per radian,
+  // C_steer·|φ|/(κ(φ)·Δs) with κ = 2·tan|φ|/wheelbase. |φ|/tan|φ| falls as |φ| grows, so full lock is the
+  // cheapest way to turn: C_steer·φmax·R/Δs per radian, least for the smallest radius R.
+  steer_cost_per_rad_ = std::isfinite(steered_radius_)
+                            ? config.weights.steer * robot_.params().max_steer * steered_radius_ / robot_.step_length()
+                            : kInf;
+  spin_cost_per_rad_ = enabled(Mode::spin) ? robot_.wheel_circle_radius() : kInf;
 }
 
-double Heuristic::operator()(const Pose& pose, Mode mode) {
+Estimate Heuristic::operator()(const Pose& pose, Mode mode, bool at_start) {
   const double d2 = obstacle_distance_(pose.position());
-  return config_.heuristic == HeuristicKind::paper ? paper(pose, mode, d2) : admissible(pose, mode, d2);
+  const double bound = lower_bound(pose, mode, at_start, d2);
+  if (kind_ == HeuristicKind::admissible || !std::isfinite(bound)) return {bound, bound};
+  return {paper(pose, mode, at_start, d2), bound};
 }
 
-double Heuristic::paper(const Pose& pose, Mode mode, double obstacle_distance) const {
+double Heuristic::curve_estimate(Mode mode, const Pose& pose) const {
+  std::array<Pose, 3> targets;
+  const int n = goal_targets(goal_, pose, targets);
+  const double tolerance = goal_.tolerance.heading;
+  double best = kInf;
+  for (int i = 0; i < n; ++i)
+    best = std::min(best, kind_ == HeuristicKind::cost ? curves_.cheapest_cost(mode, pose, targets[i], tolerance)
+                                                                    : curves_.length(mode, pose, targets[i], tolerance));
+  return std::max(0.0, best - goal_.tolerance.xy);  // the curves aim at the centre of a goal region
+}
+
+double Heuristic::paper(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const {
   // max(h_2D, min_m' X_m'): as soon as one X_m' ≤ h_2D the result is h_2D, so the current mode (no switch
   // cost, the likeliest to be small) goes first and the remaining curves are skipped.
+  const double switch_here = robot_.switch_cost(at_start), switch_later = robot_.switch_cost(false);
   double best_curve = kInf;
   auto settles_it = [&](Mode m) {
-    double x = m == mode ? 0.0 : switch_cost_;
-    if (goal_mode_ && m != *goal_mode_) x += switch_cost_;
+    double x = m == mode ? 0.0 : switch_here;
+    if (goal_.mode && m != *goal_.mode) x += switch_later;
     if (x >= best_curve) return false;
-    best_curve = std::min(best_curve, x + curves_.length(m, pose, goal_));
+    best_curve = std::min(best_curve, x + curve_estimate(m, pose));
     return best_curve <= obstacle_distance;
   };
-  const bool mode_enabled = std::find(config_.modes.begin(), config_.modes.end(), mode) != config_.modes.end();
-  if (mode_enabled && settles_it(mode)) return obstacle_distance;
-  for (Mode m : config_.modes)
+  if (enabled(mode) && settles_it(mode)) return obstacle_distance;
+  for (Mode m : modes_)
     if (m != mode && settles_it(m)) return obstacle_distance;
   return std::max(obstacle_distance, best_curve);
 }
 
-double Heuristic::admissible(const Pose& pose, Mode mode, double obstacle_distance) const {
-  const double straight = std::hypot(goal_.x - pose.x, goal_.y - pose.y);
-  const double turn = std::abs(angle_difference(goal_.theta, pose.theta));
-  const double rotation = turn > 0 ? turn * min_turn_radius_ : 0.0;  // inf·0 guarded: parallel-only robots
+double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const {
+  if (!std::isfinite(obstacle_distance)) return kInf;
+  // Distance still to cover: straight, and around obstacles (h_2D ≤ √2·(length + cell), docs/planner.md).
   const double grid = std::max(0.0, obstacle_distance / kSqrt2 - obstacle_distance_.cell_size());
-  double h = std::max({grid, straight, rotation});
-  if (goal_mode_ && mode != *goal_mode_) h += switch_cost_;
-  return h;
+  const double distance = std::max(grid, goal_.position_residual(pose));
+  const double turn = goal_.heading_residual(pose.theta);
+  const bool must_move = distance > kGoalPositionSlack, must_turn = turn > kGoalHeadingSlack;
+  if (must_move && !(enabled(Mode::ackermann) || enabled(Mode::lateral) || enabled(Mode::parallel))) return kInf;
+
+  double motion = distance;
+  if (must_turn) {
+    // Turning α_s of the heading change in spin and the rest steered costs at least
+    // max(distance, R·(turn − α_s)) + C_steer-rate·(turn − α_s) + spin-rate·α_s; the minimum over α_s of this
+    // piecewise-linear function lies at α_s = 0, α_s = turn, or where R·(turn − α_s) = distance.
+    auto split = [&](double spun) {
+      const double steered = turn - spun;
+      const double steer_part = steered > 0 ? std::max(distance, steered_radius_ * steered) +
+                                                  steer_cost_per_rad_ * steered
+                                            : distance;
+      return steer_part + (spun > 0 ? spin_cost_per_rad_ * spun : 0.0);
+    };
+    motion = kInf;
+    if (std::isfinite(steered_radius_)) motion = split(0.0);
+    if (std::isfinite(spin_cost_per_rad_)) {
+      motion = std::min(motion, split(turn));
+      if (std::isfinite(steered_radius_) && distance < steered_radius_ * turn)
+        motion = std::min(motion, split(turn - distance / steered_radius_));
+    }
+    if (!std::isfinite(motion)) return kInf;  // no enabled mode can turn
+  }
+  // A switch that must still happen: parallel cannot turn, spin cannot move, the goal may ask for another mode.
+  const bool must_switch = (goal_.mode && mode != *goal_.mode) || (mode == Mode::parallel && must_turn) ||
+                           (mode == Mode::spin && must_move);
+  return motion + (must_switch ? robot_.switch_cost(at_start) : 0.0);
 }
 
 }  // namespace quadsteer

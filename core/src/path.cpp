@@ -30,12 +30,13 @@ int sample_count(const MotionPiece& piece, const WaypointSpacing& spacing) {
   return std::max(1, static_cast<int>(std::ceil(piece.length() / step - 1e-9)));
 }
 
+/// Starts a new segment for `m` after a switch or a change of mode or direction; otherwise extends the last.
 void add_segment(std::vector<PathSegment>& segments, const Motion& m, bool after_switch) {
   if (!segments.empty() && !after_switch && segments.back().mode == m.mode &&
       segments.back().direction == m.direction) {
     segments.back().length += m.length;
   } else {
-    segments.push_back({m.mode, m.direction, m.length});
+    segments.push_back({m.mode, m.direction, m.length, {}});
   }
 }
 
@@ -56,9 +57,14 @@ Path make_path(const Pose& start, Mode start_mode, std::vector<PathElement> elem
 
   std::optional<Motion> previous;  // the last motion in the current mode; reset by a switch
   bool moved = false, pending_switch = false;
+  CostTerms switch_terms;  // the pending switch's cost, for the segment it begins
   for (const PathElement& element : path.elements) {
     if (const auto* sw = std::get_if<ModeSwitch>(&element)) {
-      path.metrics.cost += cost.switch_cost(!moved);
+      if (pending_switch) {  // two switches in a row: the first begins an empty segment of its own
+        path.segments.push_back({at_rest.mode, 1, 0.0, switch_terms});
+        switch_terms = {};
+      }
+      switch_terms.mode_switch += cost.switch_cost(!moved);
       path.metrics.switches += 1;
       previous.reset();
       at_rest = path.waypoints.back();
@@ -71,8 +77,10 @@ Path make_path(const Pose& start, Mode start_mode, std::vector<PathElement> elem
     const MotionPiece& piece = std::get<MotionPiece>(element);
     if (previous && previous->direction != piece.motion.direction && piece.motion.mode != Mode::spin)
       path.metrics.reversals += 1;
-    path.metrics.cost += cost.piece_cost(piece, previous);
     add_segment(path.segments, piece.motion, pending_switch);
+    path.segments.back().cost_terms += switch_terms;
+    path.segments.back().cost_terms += cost.piece_terms(piece, previous);
+    switch_terms = {};
 
     // The piece's first waypoint stands where the path is: after a switch it is the second waypoint of
     // the switch pair; otherwise it replaces the previous end, showing the new input from there on.
@@ -89,7 +97,12 @@ Path make_path(const Pose& start, Mode start_mode, std::vector<PathElement> elem
     moved = moved || piece.length() > 0;
     pending_switch = false;
   }
-  if (pending_switch) path.waypoints.push_back(at_rest);  // the path ends with a switch in place
+  if (pending_switch) {  // the path ends with a switch in place
+    path.segments.push_back({at_rest.mode, 1, 0.0, switch_terms});
+    path.waypoints.push_back(at_rest);
+  }
+  for (const PathSegment& segment : path.segments) path.metrics.cost_terms += segment.cost_terms;
+  path.metrics.cost = path.metrics.cost_terms.total();
   return path;
 }
 

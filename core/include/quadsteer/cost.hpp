@@ -15,6 +15,20 @@
 
 namespace quadsteer {
 
+/// A cost split by the term of g(n) that charged it; total() is the cost.
+struct CostTerms {
+  double length = 0.0;            ///< Σ Δs: metres travelled (spin: the wheels' arc)
+  double reverse = 0.0;           ///< C_reverse per Δs driven in Ackermann reverse
+  double steer = 0.0;             ///< C_steer·|φ| per Δs
+  double steer_change = 0.0;      ///< C_steer-change·|Δφ|
+  double direction_change = 0.0;  ///< C_direction-change per cusp
+  double mode_switch = 0.0;       ///< C_switch per mode switch
+
+  /// The sum, always added in this order, so a reader that adds the terms in it gets the same number.
+  double total() const { return length + reverse + steer + steer_change + direction_change + mode_switch; }
+  CostTerms& operator+=(const CostTerms& o);
+};
+
 class CostModel {
  public:
   CostModel(const CostWeights& weights, const Robot& robot);
@@ -25,11 +39,14 @@ class CostModel {
   /// C_switch, with the acceleration part halved at the start node (the robot is already at rest).
   double switch_cost(bool at_start) const { return at_start ? start_switch_cost_ : switch_cost_; }
 
-  /// Cost of one motion piece following `previous` (nullopt at the start or right after a mode switch:
+  /// The terms of one motion piece following `previous` (nullopt at the start or right after a mode switch:
   /// the robot is at rest with its wheels re-oriented, so no steer-change or direction-change is charged).
   /// Length-proportional terms are charged per Δs of travel, so a search step of exactly Δs costs exactly
   /// the paper's per-step g(n) increment. A parallel arc also pays C_steer-change for its course turn.
-  double piece_cost(const MotionPiece& piece, const std::optional<Motion>& previous) const;
+  CostTerms piece_terms(const MotionPiece& piece, const std::optional<Motion>& previous) const;
+  double piece_cost(const MotionPiece& piece, const std::optional<Motion>& previous) const {
+    return piece_terms(piece, previous).total();
+  }
 
  private:
   CostWeights weights_;

@@ -1,8 +1,15 @@
-// The search heuristic (paper, "Cost and Heuristic Functions"):
-//   paper       h = max(h_2D, min_m' [h_curve(m') + C_switch·[m ≠ m']] + C_switch·[goal mode set, m' ≠ it])
-//   admissible  h = max(h_2D/√2 − r_xy, |Δp|, |Δθ|/κ_turn) + C_switch·[goal mode set, m ≠ it]
+// The search heuristics (paper, "Cost and Heuristic Functions"). Every node gets two values:
+//   order  what the search sorts by, one of
+//          paper       h = max(h_2D, min_m' [ℓ_curve(m') + C_switch·[m ≠ m']] + C_switch·[goal mode set, m' ≠ it])
+//                      with ℓ_curve the length of mode m''s shortest analytic curve to the goal (the paper's formula)
+//          cost        the same with the curve priced by the cost model (its cheapest Reeds–Shepp word)
+//          admissible  the bound below
+//   bound  an admissible lower bound on the cost of any remaining path, from the distance still to cover
+//          (straight and around obstacles), the heading still to turn priced at the cheapest turning rate, and
+//          the switches that must happen (derivation: docs/planner.md); the search prunes against the incumbent
+//          with it, whichever order it uses.
 // h_2D is a Dijkstra from the goal over a grid of xy_resolution cells, computed lazily (it settles cells
-// only as far as queries reach). Why the admissible terms never overestimate: docs/planner.md.
+// only as far as queries reach).
 #pragma once
 
 #include <array>
@@ -11,6 +18,7 @@
 #include <vector>
 
 #include "quadsteer/curves/modal_curve.hpp"
+#include "quadsteer/goal.hpp"
 #include "quadsteer/planner_config.hpp"
 #include "quadsteer/world.hpp"
 
@@ -42,21 +50,24 @@ class CentreGrid {
   std::vector<std::uint8_t> blocked_;
 };
 
-/// Obstacle-aware distance to the goal ignoring kinematics: an 8-connected Dijkstra from the goal cell
-/// over the unblocked cells of a CentreGrid, settled lazily as far as queries reach. Every edge is at least
-/// one cell long, so a bucket queue with one-cell-wide buckets (Dial's algorithm) is exact: no cell in a
+/// Obstacle-aware distance to the goal ignoring kinematics: an 8-connected Dijkstra from the goal region's
+/// cells over the unblocked cells of a CentreGrid, settled lazily as far as queries reach. Every edge is at
+/// least one cell long, so a bucket queue with one-cell-wide buckets (Dial's algorithm) is exact: no cell in a
 /// bucket can improve another in the same bucket, so each bucket is final when its turn comes.
 class ObstacleDistance {
  public:
-  ObstacleDistance(const CentreGrid& grid, const Vec2& goal);
+  /// The sources are the goal's cell and every unblocked cell whose centre lies within `radius` plus half a
+  /// cell diagonal of the goal: every cell that can hold the end of a path ending within `radius` of it.
+  ObstacleDistance(const CentreGrid& grid, const Vec2& goal, double radius);
 
-  /// Grid distance [m] from the cell holding `p` to the goal cell; +inf when unreachable.
+  /// Grid distance [m] from the cell holding `p` to the nearest source; +inf when unreachable.
   double operator()(const Vec2& p);
   double cell_size() const { return grid_.cell_size(); }
 
  private:
   enum CellState : std::uint8_t { kOpen = 0, kBlocked = 1, kSettled = 2 };
 
+  void add_source(int index);
   void settle_until(int index);
 
   const CentreGrid& grid_;
@@ -73,24 +84,42 @@ class ObstacleDistance {
   std::size_t current_bucket_ = 0;
 };
 
+/// A node's two heuristic values [cost].
+struct Estimate {
+  double order = 0.0;  ///< what the search orders by (before the heuristic weight)
+  double bound = 0.0;  ///< never more than the cost of any path from the node to the goal
+};
+
 class Heuristic {
  public:
-  Heuristic(const World& world, const PlannerConfig& config, const ModalConnector& curves,
-            const CentreGrid& centres, const Pose& goal, std::optional<Mode> goal_mode);
+  /// `modes` are the modes the search may use (a seed search uses fewer than the configuration).
+  /// `obstacle_distance` must be to `goal` (a plan's searches share it: it settles lazily, once).
+  Heuristic(const World& world, const PlannerConfig& config, HeuristicKind kind, const std::vector<Mode>& modes,
+            const ModalConnector& curves, ObstacleDistance& obstacle_distance, const Goal& goal);
 
-  double operator()(const Pose& pose, Mode mode);
+  /// `at_start`: the node is the start, where a switch costs less.
+  Estimate operator()(const Pose& pose, Mode mode, bool at_start);
+
+  /// The admissible bound alone for a pose whose grid distance is already known.
+  double lower_bound(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const;
 
  private:
-  double paper(const Pose& pose, Mode mode, double obstacle_distance) const;
-  double admissible(const Pose& pose, Mode mode, double obstacle_distance) const;
+  double paper(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const;
+  /// The curve term of mode `mode` to the goal: its shortest curve's length (paper) or cheapest curve's cost.
+  double curve_estimate(Mode mode, const Pose& pose) const;
+  bool enabled(Mode m) const { return enabled_[static_cast<int>(m)]; }
 
   const PlannerConfig& config_;
+  HeuristicKind kind_;
+  const std::vector<Mode>& modes_;
   const ModalConnector& curves_;
-  Pose goal_;
-  std::optional<Mode> goal_mode_;
-  double switch_cost_;
-  double min_turn_radius_;  ///< the least arc length per radian of heading change over the enabled modes
-  ObstacleDistance obstacle_distance_;
+  const Robot& robot_;
+  Goal goal_;
+  std::array<bool, kModeCount> enabled_{};
+  double steered_radius_;       ///< the smallest turning radius of the enabled steered modes [m] (+inf: none)
+  double steer_cost_per_rad_;   ///< the least C_steer cost per radian of heading change in a steered mode
+  double spin_cost_per_rad_;    ///< the cost per radian of spinning (+inf when spin is not enabled)
+  ObstacleDistance& obstacle_distance_;
 };
 
 }  // namespace quadsteer

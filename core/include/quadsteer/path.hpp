@@ -30,16 +30,19 @@ struct Waypoint {
   double s = 0.0;  ///< arc length travelled from the start [m]
 };
 
-/// A maximal stretch of one mode and one direction.
+/// A maximal stretch of one mode and one direction. A mode switch belongs to the segment it begins; a path
+/// that ends with a switch in place (to the goal's mode) ends with a segment of length 0 for it.
 struct PathSegment {
   Mode mode = Mode::ackermann;
   int direction = 1;
   double length = 0.0;
+  CostTerms cost_terms;  ///< what the segment (and the switch that begins it) costs
 };
 
 struct PathMetrics {
   double length = 0.0;
-  double cost = 0.0;
+  double cost = 0.0;      ///< cost_terms.total()
+  CostTerms cost_terms;   ///< the sum of the segments' terms
   int switches = 0;
   int reversals = 0;  ///< changes of direction within a mode (cusps)
 };

@@ -1,22 +1,47 @@
-// The multi-modal Hybrid A* planner (paper, "Methodology", Algorithm 1) over the 4-D state (x, y, θ, m).
-// The single-mode baseline is the same search with modes = [ackermann]: one search loop serves both.
+// The multi-modal Hybrid A* planner (paper, "Methodology", Algorithm 1) over the 4-D state (x, y, θ, m),
+// returning the cheapest path it can find rather than the first: every terminal connection is a candidate,
+// the cheapest is kept (the incumbent), and the search goes on until no open node can lead to a cheaper one
+// or an improvement budget is spent (docs/planner.md, "When the search stops"). With several modes the
+// start mode alone is searched first and its path seeds the incumbent, so enabling modes never returns a
+// costlier path than that single-mode search. The single-mode baseline is the same search with one mode.
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
+#include "quadsteer/goal.hpp"
 #include "quadsteer/heuristic.hpp"
 #include "quadsteer/path.hpp"
 #include "quadsteer/planner_config.hpp"
+#include "quadsteer/scenario.hpp"
 #include "quadsteer/search/primitives.hpp"
 #include "quadsteer/world.hpp"
 
 namespace quadsteer {
 
-enum class FailureReason { none, start_in_collision, goal_in_collision, out_of_map, no_path, budget_exhausted };
+enum class FailureReason {
+  none,
+  start_in_collision,
+  goal_in_collision,
+  out_of_map,
+  no_path,           ///< every reachable node was searched (below the incumbent bound, if any)
+  budget_exhausted,  ///< max_expansions or time_limit_ms ran out before any path was found
+  invalid_path,      ///< the path found failed the planner's own check (a defect: see PlanResult::message)
+};
 
 std::string_view reason_name(FailureReason reason);
+
+/// What ended a search that had not run out of nodes to expand.
+enum class StopCause {
+  none,         ///< nothing: the open list ran empty (every node that could lead to a cheaper path was expanded)
+  improvement,  ///< the improvement budget after the first path (planner.improvement_*)
+  expansions,   ///< planner.max_expansions
+  time,         ///< planner.time_limit_ms (the only cause that depends on the machine's speed)
+};
+
+std::string_view stop_name(StopCause cause);
 
 /// An expanded search node, for teaching views; `parent` indexes the same trace (−1 for the root).
 struct TraceNode {
@@ -25,22 +50,53 @@ struct TraceNode {
   int parent = -1;
 };
 
+/// What one search did. A plan runs one search, or two when it is seeded (PlanResult::seed).
+struct SearchReport {
+  std::vector<Mode> modes;  ///< the modes this search used
+  int expansions = 0;
+  bool found = false;         ///< it found a path of its own (cheaper than the seed's, for a seeded search)
+  int first_expansions = 0;   ///< expansions when it found its first path
+  double first_cost = 0.0;    ///< that path's cost (search cost, as g + connection)
+  double best_cost = 0.0;     ///< its cheapest path's cost
+  StopCause stopped_by = StopCause::none;
+  /// The search ended because no open node could lead to a path cheaper than the incumbent: within the
+  /// search's discretization (closed cells are final, as in every Hybrid A*) the incumbent is the cheapest.
+  bool converged = false;
+  /// No path this search could still have found costs less (the least g + bound over the open nodes at the
+  /// end, or the incumbent's cost when that is less). +inf when nothing was found and nothing is left.
+  double lower_bound = 0.0;
+};
+
+/// Which search produced the returned path.
+enum class PathSource { search, seed };
+
 struct PlanResult {
   bool success = false;
   FailureReason reason = FailureReason::none;
-  Path path;           ///< the path when successful
-  int expansions = 0;  ///< nodes taken from the open list and expanded
-  double time_ms = 0.0;  ///< wall time of the whole plan() call: set-up, search and the path [ms]
-  std::vector<TraceNode> trace;  ///< expanded nodes in order (only when requested, capped by trace_limit)
+  std::string message;  ///< for invalid_path: what the check found
+  Path path;            ///< the path when successful
+  PathSource source = PathSource::search;
+  SearchReport search;               ///< the search over every enabled mode
+  std::optional<SearchReport> seed;  ///< the start mode's search that seeded the incumbent, when one ran
+  int expansions = 0;                ///< nodes expanded by all of the plan's searches
+  int first_expansions = 0;          ///< expansions (over all searches) when the plan had its first path
+  double first_cost = 0.0;           ///< that first path's cost
+  double time_ms = 0.0;              ///< wall time of the whole plan() call: set-up, searches and the path [ms]
+  std::vector<TraceNode> trace;      ///< the main search's expanded nodes in order (only when requested)
+
+  /// The budget that stopped the main search, or the seed's when the main one ended by itself.
+  StopCause stopped_by() const;
 };
 
 struct PlanRequest {
   Pose start;
   Mode start_mode = Mode::ackermann;
-  Pose goal;
-  std::optional<Mode> goal_mode;  ///< when set, the path must end in this mode
+  Goal goal;
   bool record_trace = false;
 };
+
+/// The request a scenario describes.
+PlanRequest plan_request(const Scenario& scenario, bool record_trace = false);
 
 class HybridAStar {
  public:

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "quadsteer/goal.hpp"
 #include "quadsteer/grid_map.hpp"
 #include "quadsteer/planner_config.hpp"
 #include "quadsteer/robot.hpp"
@@ -17,8 +18,9 @@ struct Scenario {
   MapSpec map;
   Pose start;
   Mode start_mode = Mode::ackermann;
-  Pose goal;
+  Pose goal;                      ///< goal.theta is unused when goal_tolerance.any_heading
   std::optional<Mode> goal_mode;  ///< free when absent
+  GoalTolerance goal_tolerance;   ///< exact by default
   RobotParams robot;
   PlannerConfig planner;
 };

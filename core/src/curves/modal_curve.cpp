@@ -51,20 +51,68 @@ TurnThenStraight turn_then_straight(const Vec2& p0, double c0, const Vec2& p1, d
 
 Pose ModalCurve::end() const { return pieces.empty() ? Pose{} : pieces.back().end(); }
 
-ModalConnector::ModalConnector(const Robot& robot, const CostWeights& weights, double parallel_heading_tolerance)
+namespace {
+
+/// The cost model (cost.hpp) on a mode's minimum-radius arcs and straight lines, from rest.
+rs::Pricing pricing_of(Mode mode, const Robot& robot, const CostWeights& w) {
+  const double steps_per_metre = 1.0 / robot.step_length();
+  const double phi = robot.params().max_steer;
+  const double reverse = mode == Mode::ackermann ? w.reverse * steps_per_metre : 0.0;
+  const double steer = w.steer * phi * steps_per_metre;
+  rs::Pricing p;
+  p.straight_forward = 1.0;
+  p.straight_reverse = 1.0 + reverse;
+  p.arc_forward = 1.0 + steer;
+  p.arc_reverse = 1.0 + reverse + steer;
+  p.steer_change = w.steer_change * phi;
+  p.direction_change = w.direction_change;
+  return p;
+}
+
+}  // namespace
+
+ModalConnector::ModalConnector(const Robot& robot, const CostWeights& weights)
     : robot_(robot),
       cost_(weights, robot),
-      parallel_tolerance_(parallel_heading_tolerance),
       ackermann_rs_(1.0 / robot.max_curvature(Mode::ackermann)),
-      lateral_rs_(1.0 / robot.max_curvature(Mode::lateral)) {}
+      lateral_rs_(1.0 / robot.max_curvature(Mode::lateral)),
+      ackermann_pricing_(pricing_of(Mode::ackermann, robot, weights)),
+      lateral_pricing_(pricing_of(Mode::lateral, robot, weights)) {}
 
-ModalCurve ModalConnector::connect(Mode mode, const Pose& from, const Pose& to,
-                                   const std::optional<Motion>& previous) const {
+rs::Pricing ModalConnector::pricing(Mode mode, const std::optional<Motion>& previous) const {
+  rs::Pricing p = mode == Mode::lateral ? lateral_pricing_ : ackermann_pricing_;
+  if (previous && previous->mode == mode) {
+    p.has_previous = true;
+    p.previous_steer = previous->steer / robot_.params().max_steer;
+    p.previous_direction = previous->direction;
+  }
+  return p;
+}
+
+namespace {
+
+/// The pose in the frame a Reeds–Shepp solver of `mode` works in.
+Pose solver_frame(Mode mode, const Pose& p) { return mode == Mode::lateral ? to_lateral_frame(p) : p; }
+
+}  // namespace
+
+ModalCurve ModalConnector::connect(Mode mode, const Pose& from, const Pose& to, const std::optional<Motion>& previous,
+                                   CurveChoice choice, double heading_tolerance) const {
   ModalCurve curve;
   switch (mode) {
     case Mode::ackermann:
-    case Mode::lateral: curve = reeds_shepp_curve(mode, from, to); break;
-    case Mode::parallel: curve = parallel_curve(from, to, previous); break;
+    case Mode::lateral: {
+      const Pose a = solver_frame(mode, from), b = solver_frame(mode, to);
+      if (choice == CurveChoice::shortest) {
+        curve = reeds_shepp_curve(mode, from, solver(mode).shortest(a, b));
+      } else {
+        rs::PricedPath cheapest;
+        solver(mode).cheapest(a, b, pricing(mode, previous), &cheapest, 1);
+        curve = reeds_shepp_curve(mode, from, cheapest.path);
+      }
+      break;
+    }
+    case Mode::parallel: curve = parallel_curve(from, to, previous, heading_tolerance); break;
     case Mode::spin: curve = spin_curve(from, to); break;
   }
   curve.mode = mode;
@@ -72,12 +120,42 @@ ModalCurve ModalConnector::connect(Mode mode, const Pose& from, const Pose& to,
   return curve;
 }
 
-double ModalConnector::length(Mode mode, const Pose& from, const Pose& to) const {
+void ModalConnector::cheapest(Mode mode, const Pose& from, const Pose& to, const std::optional<Motion>& previous,
+                              double heading_tolerance, int count, std::vector<ModalCurve>& out) const {
+  if (mode == Mode::parallel || mode == Mode::spin) {
+    ModalCurve curve = connect(mode, from, to, previous, CurveChoice::cheapest, heading_tolerance);
+    if (curve.exists) out.push_back(std::move(curve));
+    return;
+  }
+  std::array<rs::PricedPath, rs::kMaxCheapest> paths;
+  const int n = solver(mode).cheapest(solver_frame(mode, from), solver_frame(mode, to), pricing(mode, previous),
+                                      paths.data(), count);
+  for (int i = 0; i < n; ++i) {
+    ModalCurve curve = reeds_shepp_curve(mode, from, paths[i].path);
+    curve.mode = mode;
+    finish(curve, previous);
+    out.push_back(std::move(curve));
+  }
+}
+
+double ModalConnector::cheapest_cost(Mode mode, const Pose& from, const Pose& to, double heading_tolerance) const {
   switch (mode) {
-    case Mode::ackermann: return ackermann_rs_.distance(from, to);
-    case Mode::lateral: return lateral_rs_.distance(to_lateral_frame(from), to_lateral_frame(to));
+    case Mode::ackermann:
+    case Mode::lateral:
+      return solver(mode).cheapest_cost(solver_frame(mode, from), solver_frame(mode, to),
+                                        mode == Mode::lateral ? lateral_pricing_ : ackermann_pricing_);
     case Mode::parallel:
-      if (std::abs(angle_difference(to.theta, from.theta)) > parallel_tolerance_) return kInf;
+    case Mode::spin: return length(mode, from, to, heading_tolerance);  // from rest, cost = length
+  }
+  return kInf;
+}
+
+double ModalConnector::length(Mode mode, const Pose& from, const Pose& to, double heading_tolerance) const {
+  switch (mode) {
+    case Mode::ackermann:
+    case Mode::lateral: return solver(mode).distance(solver_frame(mode, from), solver_frame(mode, to));
+    case Mode::parallel:
+      if (std::abs(angle_difference(to.theta, from.theta)) > heading_tolerance + kParallelHeadingSlack) return kInf;
       return std::hypot(to.x - from.x, to.y - from.y);
     case Mode::spin:
       if (std::hypot(to.x - from.x, to.y - from.y) > kSpinPositionTolerance) return kInf;
@@ -86,15 +164,11 @@ double ModalConnector::length(Mode mode, const Pose& from, const Pose& to) const
   return kInf;
 }
 
-ModalCurve ModalConnector::reeds_shepp_curve(Mode mode, const Pose& from, const Pose& to) const {
-  const bool lateral = mode == Mode::lateral;
-  const rs::ReedsShepp& solver = lateral ? lateral_rs_ : ackermann_rs_;
-  const rs::Path path = lateral ? solver.shortest(to_lateral_frame(from), to_lateral_frame(to))
-                                : solver.shortest(from, to);
+ModalCurve ModalConnector::reeds_shepp_curve(Mode mode, const Pose& from, const rs::Path& path) const {
   ModalCurve curve;
   curve.exists = true;
   curve.word = path.word();
-  const double kappa = 1.0 / solver.radius();
+  const double kappa = 1.0 / solver(mode).radius();
   Pose at = from;
   for (int i = 0; i < path.count; ++i) {
     const rs::Segment& seg = path.segments[i];
@@ -107,10 +181,10 @@ ModalCurve ModalConnector::reeds_shepp_curve(Mode mode, const Pose& from, const 
   return curve;
 }
 
-ModalCurve ModalConnector::parallel_curve(const Pose& from, const Pose& to,
-                                          const std::optional<Motion>& previous) const {
+ModalCurve ModalConnector::parallel_curve(const Pose& from, const Pose& to, const std::optional<Motion>& previous,
+                                          double heading_tolerance) const {
   ModalCurve curve;
-  if (std::abs(angle_difference(to.theta, from.theta)) > parallel_tolerance_) return curve;
+  if (std::abs(angle_difference(to.theta, from.theta)) > heading_tolerance + kParallelHeadingSlack) return curve;
   curve.exists = true;
   const Vec2 p0 = from.position(), p1 = to.position();
   const double distance = (p1 - p0).norm();

@@ -312,6 +312,96 @@ class KeepShortestLength {
   double best_total_ = std::numeric_limits<double>::infinity();
 };
 
+/// The price of a candidate under `p` (lengths in radius units, so `radius` converts them to metres). Negligible
+/// segments are skipped, as without_negligible_segments() drops them, so they add no junction.
+double price(const Candidate& c, const Pricing& p, double radius) {
+  const WordShape& shape = kShapes[static_cast<int>(c.word)];
+  double cost = 0.0;
+  bool has_before = p.has_previous;
+  double steer_before = p.previous_steer;
+  bool reverse_before = p.previous_direction < 0;
+  for (int i = 0; i < shape.count; ++i) {
+    const int from = c.symmetry.backwards ? shape.count - 1 - i : i;
+    const double length = c.symmetry.time_flip ? -c.lengths[from] : c.lengths[from];
+    const double magnitude = std::fabs(length);
+    if (magnitude <= kNegligible) continue;
+    const Steer steer = shape.steer[from];
+    double unit = steer == Steer::left ? 1.0 : steer == Steer::right ? -1.0 : 0.0;
+    if (c.symmetry.reflect) unit = -unit;
+    const bool reverse = std::signbit(length);
+    const double rate = unit == 0.0 ? (reverse ? p.straight_reverse : p.straight_forward)
+                                    : (reverse ? p.arc_reverse : p.arc_forward);
+    cost += magnitude * radius * rate;
+    if (has_before) {
+      cost += p.steer_change * std::fabs(unit - steer_before);
+      if (reverse != reverse_before) cost += p.direction_change;
+    }
+    has_before = true;
+    steer_before = unit;
+    reverse_before = reverse;
+  }
+  return cost;
+}
+
+/// The least rate per metre of a pricing: no path of total length ℓ costs less than ℓ times it.
+double least_rate(const Pricing& p) {
+  return std::max(0.0, std::min({p.straight_forward, p.straight_reverse, p.arc_forward, p.arc_reverse}));
+}
+
+/// Keeps the `capacity` cheapest candidates, cheapest first. Two formulas can give the same path (one word
+/// reached through two symmetries, or a degenerate segment): a candidate that matches a kept one in price and
+/// length is the same path and is dropped. Ties keep the first.
+class KeepCheapest {
+ public:
+  KeepCheapest(const Pricing& pricing, double radius, int capacity)
+      : pricing_(pricing), radius_(radius), least_rate_(least_rate(pricing) * radius), capacity_(capacity) {}
+
+  void operator()(const Candidate& c) {
+    const double length = total_length(c.lengths);
+    if (count_ == capacity_ && !(length * least_rate_ < kept_[count_ - 1].cost)) return;  // cannot be cheaper
+    const double cost = price(c, pricing_, radius_);
+    if (count_ == capacity_ && !(cost < kept_[count_ - 1].cost)) return;
+    for (int i = 0; i < count_; ++i)
+      if (std::fabs(kept_[i].cost - cost) <= 1e-9 * (1.0 + cost) && std::fabs(kept_[i].length - length) <= 1e-9)
+        return;
+    int at = count_ < capacity_ ? count_++ : count_ - 1;
+    for (; at > 0 && cost < kept_[at - 1].cost; --at) kept_[at] = kept_[at - 1];
+    kept_[at] = {cost, length, c};
+  }
+  int count() const { return count_; }
+  double cost(int i) const { return kept_[i].cost; }
+  const Candidate& candidate(int i) const { return kept_[i].candidate; }
+
+ private:
+  struct Kept {
+    double cost, length;
+    Candidate candidate;
+  };
+  const Pricing& pricing_;
+  double radius_;
+  double least_rate_;  // per unit of length in radius units
+  int capacity_;
+  int count_ = 0;
+  std::array<Kept, kMaxCheapest> kept_{};
+};
+
+/// cheapest_cost(): the least price only.
+class KeepLowestPrice {
+ public:
+  KeepLowestPrice(const Pricing& pricing, double radius)
+      : pricing_(pricing), radius_(radius), least_rate_(least_rate(pricing) * radius) {}
+  void operator()(const Candidate& c) {
+    if (total_length(c.lengths) * least_rate_ < best_) best_ = std::min(best_, price(c, pricing_, radius_));
+  }
+  double cost() const { return best_; }
+
+ private:
+  const Pricing& pricing_;
+  double radius_;
+  double least_rate_;
+  double best_ = std::numeric_limits<double>::infinity();
+};
+
 /// The search behind shortest() and distance(): the two direct images cost four square roots, four direction
 /// angles and up to four tangent turns; the other six images come from the identities above.
 template <class Keep>
@@ -462,6 +552,21 @@ double ReedsShepp::distance(const Pose& from, const Pose& to) const {
   KeepShortestLength keep;
   search(goal_in_start_frame(from, to, radius_), keep);
   return keep.total() * radius_;
+}
+
+int ReedsShepp::cheapest(const Pose& from, const Pose& to, const Pricing& pricing, PricedPath* out,
+                         int count) const {
+  KeepCheapest keep(pricing, radius_, std::clamp(count, 1, kMaxCheapest));
+  search(goal_in_start_frame(from, to, radius_), keep);
+  for (int i = 0; i < keep.count(); ++i)
+    out[i] = {scaled(without_negligible_segments(unscaled_path(keep.candidate(i))), radius_), keep.cost(i)};
+  return keep.count();
+}
+
+double ReedsShepp::cheapest_cost(const Pose& from, const Pose& to, const Pricing& pricing) const {
+  KeepLowestPrice keep(pricing, radius_);
+  search(goal_in_start_frame(from, to, radius_), keep);
+  return keep.cost();
 }
 
 std::vector<Path> ReedsShepp::all_candidates(const Pose& from, const Pose& to) const {

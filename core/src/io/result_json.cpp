@@ -19,16 +19,58 @@ json modes_json(const std::vector<Mode>& modes) {
   return out;
 }
 
+json cost_terms_json(const CostTerms& t) {
+  return {{"length", t.length},
+          {"reverse", t.reverse},
+          {"steer", t.steer},
+          {"steer_change", t.steer_change},
+          {"direction_change", t.direction_change},
+          {"switch", t.mode_switch}};
+}
+
+/// +inf (nothing left to bound) as null: JSON has no infinity.
+json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json search_json(const SearchReport& s) {
+  json j = {{"modes", modes_json(s.modes)},
+            {"expansions", s.expansions},
+            {"found", s.found},
+            {"stopped_by", std::string(stop_name(s.stopped_by))},
+            {"converged", s.converged},
+            {"lower_bound", finite_or_null(s.lower_bound)}};
+  if (s.found) {
+    j["first_solution"] = {{"cost", s.first_cost}, {"expansions", s.first_expansions}};
+    j["best_cost"] = s.best_cost;
+  }
+  return j;
+}
+
 json metrics_json(const PlanResult& r) {
   const PathMetrics& m = r.path.metrics;
-  return {{"length", m.length},   {"cost", m.cost},           {"switches", m.switches},
-          {"reversals", m.reversals}, {"expansions", r.expansions}, {"time_ms", r.time_ms}};
+  json j = {{"length", m.length},
+            {"cost", m.cost},
+            {"cost_terms", cost_terms_json(m.cost_terms)},
+            {"switches", m.switches},
+            {"reversals", m.reversals},
+            {"expansions", r.expansions},
+            {"time_ms", r.time_ms},
+            {"stopped_by", std::string(stop_name(r.stopped_by()))},
+            {"converged", r.search.converged}};
+  if (r.success) {
+    j["first_solution"] = {{"cost", r.first_cost}, {"expansions", r.first_expansions}};
+    j["produced_by"] = r.source == PathSource::seed ? "seed" : "search";
+  }
+  return j;
 }
 
 json segments_json(const Path& path) {
   json out = json::array();
   for (const PathSegment& s : path.segments)
-    out.push_back({{"mode", name_of(s.mode)}, {"direction", s.direction}, {"length", s.length}});
+    out.push_back({{"mode", name_of(s.mode)},
+                   {"direction", s.direction},
+                   {"length", s.length},
+                   {"cost", s.cost_terms.total()},
+                   {"cost_terms", cost_terms_json(s.cost_terms)}});
   return out;
 }
 
@@ -68,10 +110,13 @@ nlohmann::json plan_result_to_json(const PlanResult& result, const Scenario& sce
   j["format_version"] = kResultFormatVersion;
   j["success"] = result.success;
   j["reason"] = std::string(reason_name(result.reason));
+  if (!result.message.empty()) j["message"] = result.message;
   j["scenario"] = scenario.name;
   if (!label.empty()) j["label"] = label;
   j["modes"] = modes_json(scenario.planner.modes);
   j["metrics"] = metrics_json(result);
+  j["searches"] = {{"main", search_json(result.search)}};
+  if (result.seed) j["searches"]["seed"] = search_json(*result.seed);
   j["segments"] = segments_json(result.path);
   j["waypoints"] = waypoints_json(result.path);
   if (!result.trace.empty()) j["trace"] = trace_json(result.trace);

@@ -438,15 +438,15 @@ const PlannerReal kPlannerReals[] = {
     {"direction_change_penalty", [](PlannerConfig& c) -> double& { return c.weights.direction_change; },
      kNonNegative, false},
     {"heuristic_weight", [](PlannerConfig& c) -> double& { return c.heuristic_weight; }, {1.0, false}, false},
+    {"heuristic_weight_max", [](PlannerConfig& c) -> double& { return c.heuristic_weight_max; }, {1.0, false}, false},
     {"xy_resolution", [](PlannerConfig& c) -> double& { return c.xy_resolution; }, kPositive, false},
-    {"parallel_heading_tolerance_deg", [](PlannerConfig& c) -> double& { return c.parallel_heading_tolerance; },
-     {0.0, false, 180.0, true}, true},
     {"spin_step_deg", [](PlannerConfig& c) -> double& { return c.spin_step; }, {0.0, true, 90.0, false}, true},
     {"analytic_expansion_distance", [](PlannerConfig& c) -> double& { return c.analytic_expansion_distance; },
      kNonNegative, false},
     {"analytic_expansion_ratio", [](PlannerConfig& c) -> double& { return c.analytic_expansion_ratio; }, kPositive,
      false},
     {"time_limit_ms", [](PlannerConfig& c) -> double& { return c.time_limit_ms; }, kPositive, false},
+    {"improvement_ratio", [](PlannerConfig& c) -> double& { return c.improvement_ratio; }, kNonNegative, false},
 };
 
 struct PlannerInt {
@@ -459,6 +459,8 @@ const PlannerInt kPlannerInts[] = {
     {"theta_bins", [](PlannerConfig& c) -> int& { return c.theta_bins; }, 8, 3600},
     {"steer_samples", [](PlannerConfig& c) -> int& { return c.steer_samples; }, 1, 101},
     {"parallel_directions", [](PlannerConfig& c) -> int& { return c.parallel_directions; }, 4, 360},
+    {"connection_curves", [](PlannerConfig& c) -> int& { return c.connection_curves; }, 1, 4},
+    {"improvement_min_expansions", [](PlannerConfig& c) -> int& { return c.improvement_min_expansions; }, 0, INT_MAX},
     {"max_expansions", [](PlannerConfig& c) -> int& { return c.max_expansions; }, 1, INT_MAX},
     {"trace_limit", [](PlannerConfig& c) -> int& { return c.trace_limit; }, 0, INT_MAX},
 };
@@ -474,7 +476,7 @@ const std::vector<std::string>& robot_keys() {
 
 const std::vector<std::string>& planner_keys() {
   static const std::vector<std::string> keys = [] {
-    std::vector<std::string> k{"modes", "mode_selection", "heuristic"};
+    std::vector<std::string> k{"modes", "mode_selection", "heuristic", "single_mode_seed"};
     for (const PlannerReal& f : kPlannerReals) k.emplace_back(f.key);
     for (const PlannerInt& f : kPlannerInts) k.emplace_back(f.key);
     return k;
@@ -521,10 +523,24 @@ struct PlannerRead {
   bool xy_resolution_ok = false;
 };
 
+/// Keys that older files carry and that no longer mean anything, with what replaced them.
+const std::map<std::string, std::string>& retired_planner_keys() {
+  static const std::map<std::string, std::string> keys{
+      {"parallel_heading_tolerance_deg",
+       "no longer used (ignored): paths end at the goal heading exactly; to accept a heading range, give "
+       "goal.tolerance.theta_deg"}};
+  return keys;
+}
+
 PlannerRead read_planner(Reader& r, const json& j, const std::string& path, PlannerConfig& cfg) {
   PlannerRead result;
   if (!r.object(j, path)) return result;
-  r.unknown_keys(j, path, planner_keys());
+  std::vector<std::string> known = planner_keys();
+  for (const auto& [key, why] : retired_planner_keys()) {
+    if (j.contains(key)) r.warn(child(path, key), why);
+    known.push_back(key);
+  }
+  r.unknown_keys(j, path, known);
 
   std::size_t errors_before = r.errors.size();
   if (const json* v = r.member(j, path, "modes", false)) {
@@ -571,12 +587,20 @@ PlannerRead read_planner(Reader& r, const json& j, const std::string& path, Plan
     if (const auto s = r.string(*v, p)) {
       if (*s == "paper") {
         cfg.heuristic = HeuristicKind::paper;
+      } else if (*s == "cost") {
+        cfg.heuristic = HeuristicKind::cost;
       } else if (*s == "admissible") {
         cfg.heuristic = HeuristicKind::admissible;
       } else {
-        r.error(p, "must be \"paper\" or \"admissible\", got " + quote_text(*s));
+        r.error(p, "must be \"paper\", \"cost\" or \"admissible\", got " + quote_text(*s));
       }
     }
+  }
+
+  if (const json* v = r.member(j, path, "single_mode_seed", false)) {
+    const std::string p = child(path, "single_mode_seed");
+    if (v->is_boolean()) cfg.single_mode_seed = v->get<bool>();
+    else r.error(p, "must be true or false, got " + r.describe(*v, p));
   }
 
   for (const PlannerReal& f : kPlannerReals) {
@@ -909,6 +933,54 @@ bool read_pose(Reader& r, const json& j, const std::string& path, Pose& pose, st
   return r.errors.size() == errors_before;
 }
 
+/// The goal: a pose whose theta may be absent or null (any final heading), a mode, and a tolerance.
+bool read_goal(Reader& r, const json& j, Scenario& s, bool& mode_ok) {
+  mode_ok = false;
+  if (!r.object(j, "goal")) return false;
+  r.unknown_keys(j, "goal", {"x", "y", "theta", "mode", "tolerance"});
+  const std::size_t errors_before = r.errors.size();
+  auto field = [&](const char* key, double& out) {
+    if (const json* v = r.member(j, "goal", key, true)) {
+      if (const auto d = r.number(*v, child("goal", key))) out = *d;
+    }
+  };
+  field("x", s.goal.x);
+  field("y", s.goal.y);
+  s.goal_tolerance = GoalTolerance{};
+  const json* theta = r.member(j, "goal", "theta", false);
+  if (!theta || theta->is_null()) {
+    s.goal.theta = 0.0;
+    s.goal_tolerance.any_heading = true;
+  } else if (const auto d = r.number(*theta, "goal.theta")) {
+    s.goal.theta = *d;
+    if (std::abs(*d) > kTwoPi + 1e-9) {
+      r.warn("goal.theta", num(*d) + " is more than 2π: theta is in radians (" + num(*d) + "° would be " +
+                               num(deg_to_rad(*d)) + ")");
+    }
+  }
+  if (const json* t = r.member(j, "goal", "tolerance", false)) {
+    if (r.object(*t, "goal.tolerance")) {
+      r.unknown_keys(*t, "goal.tolerance", {"xy", "theta_deg"});
+      if (const json* v = r.member(*t, "goal.tolerance", "xy", false)) {
+        if (const auto d = r.number(*v, "goal.tolerance.xy", kNonNegative)) s.goal_tolerance.xy = *d;
+      }
+      if (const json* v = r.member(*t, "goal.tolerance", "theta_deg", false)) {
+        if (const auto d = r.number(*v, "goal.tolerance.theta_deg", {0.0, false, 180.0, false})) {
+          s.goal_tolerance.heading = deg_to_rad(*d);
+          if (s.goal_tolerance.any_heading)
+            r.warn("goal.tolerance.theta_deg", "ignored: the goal has no theta, so any heading is accepted");
+        }
+      }
+    }
+  }
+  mode_ok = true;
+  if (const json* v = r.member(j, "goal", "mode", false)) {
+    s.goal_mode = r.mode(*v, "goal.mode");
+    mode_ok = s.goal_mode.has_value();
+  }
+  return r.errors.size() == errors_before;
+}
+
 // --- consistency ------------------------------------------------------------------------------------
 
 struct PartsOk {
@@ -1029,7 +1101,7 @@ void read_document(Reader& r, std::string_view json_text_in, const std::string& 
 
   ok.goal = false;
   ok.goal_mode = false;
-  if (const json* v = r.member(doc, "", "goal", true)) ok.goal = read_pose(r, *v, "goal", s.goal, s.goal_mode, ok.goal_mode);
+  if (const json* v = r.member(doc, "", "goal", true)) ok.goal = read_goal(r, *v, s, ok.goal_mode);
 
   if (const json* v = r.member(doc, "", "robot", false)) read_robot(r, *v, "robot", s.robot);
 
@@ -1129,9 +1201,12 @@ nlohmann::json planner_to_json(const PlannerConfig& planner) {
   for (const Mode m : cfg.modes) modes.push_back(std::string(mode_name(m)));
   j["modes"] = modes;
   j["mode_selection"] = cfg.mode_selection == ModeSelection::all ? "all" : "heuristic";
-  j["heuristic"] = cfg.heuristic == HeuristicKind::admissible ? "admissible" : "paper";
+  j["heuristic"] = cfg.heuristic == HeuristicKind::admissible ? "admissible"
+                   : cfg.heuristic == HeuristicKind::cost     ? "cost"
+                                                              : "paper";
   for (const PlannerReal& f : kPlannerReals) j[f.key] = f.degrees ? degrees_for_json(f.ref(cfg)) : f.ref(cfg);
   for (const PlannerInt& f : kPlannerInts) j[f.key] = f.ref(cfg);
+  j["single_mode_seed"] = cfg.single_mode_seed;
   return j;
 }
 
@@ -1184,7 +1259,14 @@ nlohmann::json scenario_to_json(const Scenario& s) {
   start["mode"] = std::string(mode_name(s.start_mode));
   j["start"] = start;
   json goal = pose_to_json(s.goal);
+  if (s.goal_tolerance.any_heading) goal["theta"] = nullptr;
   if (s.goal_mode) goal["mode"] = std::string(mode_name(*s.goal_mode));
+  const GoalTolerance& tol = s.goal_tolerance;
+  if (tol.xy != 0.0 || (tol.heading != 0.0 && !tol.any_heading)) {
+    goal["tolerance"] = json::object();
+    if (tol.xy != 0.0) goal["tolerance"]["xy"] = tol.xy;
+    if (tol.heading != 0.0 && !tol.any_heading) goal["tolerance"]["theta_deg"] = degrees_for_json(tol.heading);
+  }
   j["goal"] = goal;
 
   j["robot"] = robot_to_json(s.robot);

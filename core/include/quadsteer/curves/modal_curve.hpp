@@ -2,9 +2,12 @@
 // of two poses within one motion mode, used as the heuristic and for the terminal connection.
 //   ackermann  Reeds–Shepp with κ = 2·tan(φmax)/L
 //   lateral    Reeds–Shepp in the frame θ − π/2 (the body's right side leads), κ = 2·tan(φmax)/W
-//   parallel   heading fixed; only within the heading tolerance; from rest a straight translation, with the
-//              wheels already rolling in direction ψ the shortest turn-then-straight path with κ = φ̇max/v_ref
+//   parallel   heading fixed; only when the headings agree (within a tolerance the caller gives); from rest a
+//              straight translation, with the wheels already rolling in direction ψ the shortest
+//              turn-then-straight path with κ = φ̇max/v_ref
 //   spin       rotation in place; only when the positions coincide; length = wheels' arc |Δθ|·√(L²+W²)/2
+// Each mode's curve comes in two flavours: the shortest (the paper's curve, shown by the curve explorer) and
+// the cheapest under the planner's cost model (what the heuristic prices and the terminal connection tries).
 // Conventions and their reasons: docs/curves.md.
 #pragma once
 
@@ -29,38 +32,58 @@ struct ModalCurve {
   Pose end() const;
 };
 
+/// Which of a mode's curves connect() builds.
+enum class CurveChoice {
+  shortest,  ///< the least length (the paper's Reeds–Shepp curve)
+  cheapest,  ///< the least cost under the cost model, the arriving motion's junction included
+};
+
 class ModalConnector {
  public:
   /// Position tolerance under which a spin connects two poses [m].
   static constexpr double kSpinPositionTolerance = 1e-6;
+  /// Headings this close count as equal for a parallel curve: rounding, not tolerance [rad].
+  static constexpr double kParallelHeadingSlack = 1e-9;
 
-  ModalConnector(const Robot& robot, const CostWeights& weights, double parallel_heading_tolerance);
+  ModalConnector(const Robot& robot, const CostWeights& weights);
 
-  /// The curve of `mode` from `from` to `to`. `previous` is the motion arriving at `from` in the same
+  /// One curve of `mode` from `from` to `to`. `previous` is the motion arriving at `from` in the same
   /// mode (steer-change and direction-change costs at the junction; parallel's rolling direction);
-  /// nullopt when the robot is at rest there (start, or right after a switch).
-  ModalCurve connect(Mode mode, const Pose& from, const Pose& to,
-                     const std::optional<Motion>& previous = std::nullopt) const;
+  /// nullopt when the robot is at rest there (start, or right after a switch). A parallel curve exists when
+  /// the headings differ by at most `heading_tolerance` (and ends with `from`'s heading).
+  ModalCurve connect(Mode mode, const Pose& from, const Pose& to, const std::optional<Motion>& previous = std::nullopt,
+                     CurveChoice choice = CurveChoice::shortest, double heading_tolerance = 0.0) const;
 
-  /// The curve's length only (fast; +inf when the mode cannot connect the poses). For parallel this is
-  /// the straight distance, a lower bound for any rolling direction.
-  double length(Mode mode, const Pose& from, const Pose& to) const;
+  /// Up to `count` (≤ rs::kMaxCheapest) of the mode's cheapest curves, cheapest first, appended to `out`: distinct
+  /// Reeds–Shepp words for ackermann and lateral, the one curve of parallel and spin.
+  void cheapest(Mode mode, const Pose& from, const Pose& to, const std::optional<Motion>& previous,
+                double heading_tolerance, int count, std::vector<ModalCurve>& out) const;
+
+  /// The cost of the cheapest curve from rest (fast; +inf when the mode cannot connect the poses). For
+  /// parallel this is the straight distance, a lower bound for any rolling direction.
+  double cheapest_cost(Mode mode, const Pose& from, const Pose& to, double heading_tolerance = 0.0) const;
+
+  /// The shortest curve's length only (fast; +inf when the mode cannot connect the poses).
+  double length(Mode mode, const Pose& from, const Pose& to, double heading_tolerance = 0.0) const;
 
   const Robot& robot() const { return robot_; }
   const CostModel& cost_model() const { return cost_; }
-  double parallel_heading_tolerance() const { return parallel_tolerance_; }
 
  private:
-  ModalCurve reeds_shepp_curve(Mode mode, const Pose& from, const Pose& to) const;
-  ModalCurve parallel_curve(const Pose& from, const Pose& to, const std::optional<Motion>& previous) const;
+  const rs::ReedsShepp& solver(Mode mode) const { return mode == Mode::lateral ? lateral_rs_ : ackermann_rs_; }
+  rs::Pricing pricing(Mode mode, const std::optional<Motion>& previous) const;
+  ModalCurve reeds_shepp_curve(Mode mode, const Pose& from, const rs::Path& path) const;
+  ModalCurve parallel_curve(const Pose& from, const Pose& to, const std::optional<Motion>& previous,
+                            double heading_tolerance) const;
   ModalCurve spin_curve(const Pose& from, const Pose& to) const;
   void finish(ModalCurve& curve, const std::optional<Motion>& previous) const;
 
   Robot robot_;
   CostModel cost_;
-  double parallel_tolerance_;
   rs::ReedsShepp ackermann_rs_;
   rs::ReedsShepp lateral_rs_;
+  rs::Pricing ackermann_pricing_;  ///< the cost model on the Reeds–Shepp arcs and lines, from rest
+  rs::Pricing lateral_pricing_;
 };
 
 /// The pose in the lateral mode's virtual frame (forward axis = the body's right side), and back.

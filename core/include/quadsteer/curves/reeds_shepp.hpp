@@ -39,6 +39,30 @@ struct Path {
 /// Reeds & Shepp's 48 words: CSC 8, CCC 12, CCCC 8, CCSC 16, CCSCC 4.
 inline constexpr int kWordCount = 48;
 
+/// A price for paths: a rate per metre by segment kind and direction, plus a price per junction for the change
+/// of steer (in units where left is +1, straight 0, right −1) and of direction. The planner's cost model
+/// (cost.hpp) is of this form for arcs of the minimum radius and straight lines, so the cheapest word under it
+/// is the cheapest Reeds–Shepp curve the planner can connect with — often not the shortest one.
+struct Pricing {
+  double straight_forward = 1.0, straight_reverse = 1.0;  ///< per metre
+  double arc_forward = 1.0, arc_reverse = 1.0;            ///< per metre
+  double steer_change = 0.0;                              ///< per unit of |Δsteer| at a junction
+  double direction_change = 0.0;                          ///< per cusp
+  /// The motion arriving at the start, priced at the first junction; none when the robot is at rest there.
+  bool has_previous = false;
+  double previous_steer = 0.0;  ///< in the units above: any value in [−1, 1]
+  int previous_direction = 1;
+};
+
+/// A path with its price.
+struct PricedPath {
+  Path path;
+  double cost = 0.0;
+};
+
+/// The most paths cheapest() returns.
+inline constexpr int kMaxCheapest = 4;
+
 class ReedsShepp {
  public:
   /// `turning_radius` > 0 and finite [m]; throws std::invalid_argument otherwise.
@@ -52,6 +76,14 @@ class ReedsShepp {
 
   /// shortest(from, to).length (bit for bit), without building the path.
   double distance(const Pose& from, const Pose& to) const;
+
+  /// The `count` (1 … kMaxCheapest) cheapest distinct paths under `pricing`, cheapest first, written to `out`;
+  /// returns how many there are (fewer when fewer distinct paths exist). Same search as shortest(): every
+  /// formula's exact solution is a candidate.
+  int cheapest(const Pose& from, const Pose& to, const Pricing& pricing, PricedPath* out, int count) const;
+
+  /// The price of cheapest()'s first path, without building it.
+  double cheapest_cost(const Pose& from, const Pose& to, const Pricing& pricing) const;
 
   /// For tests and teaching: for every word whose sign pattern the goal admits, that word's path, at most one
   /// per word (the shorter when two formulas give the same word). Built directly from each symmetric image of

@@ -14,7 +14,7 @@
 namespace quadsteer::io {
 
 /// Version of the result schema, written as "format_version"; bumped on incompatible changes.
-constexpr int kResultFormatVersion = 1;
+constexpr int kResultFormatVersion = 2;
 
 /// The result as JSON. `scenario` is the problem as planned: its name and planner.modes (after any
 /// override, e.g. modes = [ackermann] for the baseline) are recorded. `label` names the planner run

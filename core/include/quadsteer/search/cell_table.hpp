@@ -29,6 +29,12 @@ class CellTable {
     return e;
   }
 
+  /// The entry for `key`, or nullptr when the search never reached that cell (nothing is inserted).
+  const Entry* find(std::uint64_t key) const {
+    const Entry& e = slots_[find_slot(slots_, key)];
+    return e.key == kEmpty ? nullptr : &e;
+  }
+
   std::size_t size() const { return size_; }
 
  private:

@@ -1,0 +1,315 @@
+// quadsteer sweep: random problems nobody tuned for (core/random_problems.hpp), each planned by the
+// Ackermann-only baseline and the multi-modal planner (and, with --reference, the admissible heuristic with a
+// large budget), every path checked independently of the planner, and the comparison summarised.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "quadsteer/io/scenario_json.hpp"
+#include "quadsteer/obstacle.hpp"
+#include "quadsteer/planner.hpp"
+#include "quadsteer/random_problems.hpp"
+#include "quadsteer/world.hpp"
+
+namespace quadsteer::cli {
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+/// A planner's run on one problem, with what the independent check found.
+struct Outcome {
+  bool success = false;
+  std::string reason;
+  double cost = 0.0, length = 0.0, time_ms = 0.0;
+  int expansions = 0, switches = 0;
+  double first_cost = 0.0;
+  int first_expansions = 0;
+  bool from_seed = false, converged = false;
+  std::string stopped_by;
+  std::string check;  ///< what the independent check found wrong; empty when the path passed
+};
+
+struct Problem {
+  int index = 0;
+  std::string kind, name;
+  Outcome baseline, multimodal;
+  std::optional<Outcome> reference;
+};
+
+// ---- the independent check ------------------------------------------------------------------------
+
+/// The robot rectangle at `p` lies inside the map and touches no obstacle's exact shape.
+bool exactly_free(const Scenario& s, const Pose& p) {
+  const OrientedRect rect{{p.x, p.y}, p.theta, s.robot.length / 2, s.robot.width / 2};
+  const double x0 = s.map.origin.x(), y0 = s.map.origin.y();
+  for (const Vec2& c : rect.corners())
+    if (c.x() < x0 || c.x() > x0 + s.map.width || c.y() < y0 || c.y() > y0 + s.map.height) return false;
+  for (const Obstacle& o : s.map.obstacles)
+    if (intersects(rect, o)) return false;
+  return true;
+}
+
+/// Starts at the start, ends in the goal within 1e-6 m and 1e-6 rad (or inside its region), every waypoint
+/// collision-free against the exact obstacles, no gap between waypoints, the cost the sum of its terms.
+std::string independent_check(const Scenario& s, const Path& path) {
+  if (path.waypoints.size() < 2) return "fewer than two waypoints";
+  const Pose& first = path.waypoints.front().pose;
+  const Pose& last = path.waypoints.back().pose;
+  if (std::hypot(first.x - s.start.x, first.y - s.start.y) > 1e-9 ||
+      std::abs(angle_difference(first.theta, s.start.theta)) > 1e-9)
+    return "does not start at the start";
+  if (std::hypot(last.x - s.goal.x, last.y - s.goal.y) > s.goal_tolerance.xy + 1e-6) return "ends away from the goal";
+  if (!s.goal_tolerance.any_heading &&
+      std::abs(angle_difference(last.theta, s.goal.theta)) > s.goal_tolerance.heading + 1e-6)
+    return "ends off the goal heading by " + std::to_string(std::abs(angle_difference(last.theta, s.goal.theta))) + " rad";
+  for (std::size_t i = 0; i < path.waypoints.size(); ++i) {
+    const Waypoint& w = path.waypoints[i];
+    if (!exactly_free(s, w.pose)) return "waypoint " + std::to_string(i) + " collides";
+    if (i > 0 && !(w.s - path.waypoints[i - 1].s <= 0.05 + 1e-9 && w.s >= path.waypoints[i - 1].s))
+      return "waypoint " + std::to_string(i) + " jumps";
+  }
+  if (path.metrics.cost != path.metrics.cost_terms.total()) return "cost is not the sum of its terms";
+  return "";
+}
+
+Outcome run(const Scenario& s) {
+  const World world(s.map, s.robot);
+  const HybridAStar planner(world, s.planner);
+  const PlanResult r = planner.plan(plan_request(s));
+  Outcome o;
+  o.success = r.success;
+  o.reason = std::string(reason_name(r.reason));
+  o.time_ms = r.time_ms;
+  o.expansions = r.expansions;
+  o.converged = r.search.converged;
+  o.stopped_by = std::string(stop_name(r.stopped_by()));
+  if (!r.success) return o;
+  o.cost = r.path.metrics.cost;
+  o.length = r.path.metrics.length;
+  o.switches = r.path.metrics.switches;
+  o.first_cost = r.first_cost;
+  o.first_expansions = r.first_expansions;
+  o.from_seed = r.source == PathSource::seed;
+  o.check = independent_check(s, r.path);
+  return o;
+}
+
+// ---- statistics -----------------------------------------------------------------------------------
+
+/// The q-quantile (0 … 1) by linear interpolation between order statistics; 0 for no values.
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(at)), hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (v[hi] - v[lo]) * (at - static_cast<double>(lo));
+}
+
+struct Summary {
+  int problems = 0, baseline_ok = 0, multimodal_ok = 0, both = 0, costlier = 0, check_failures = 0;
+  int from_seed = 0, reference_ok = 0, reference_converged = 0;
+  std::vector<double> reduction, time_ratio, reference_excess, first_excess;
+};
+
+Summary summarise(const std::vector<Problem>& problems, const std::string& kind) {
+  Summary s;
+  for (const Problem& p : problems) {
+    if (!kind.empty() && p.kind != kind) continue;
+    ++s.problems;
+    s.baseline_ok += p.baseline.success;
+    s.multimodal_ok += p.multimodal.success;
+    for (const Outcome* o : {&p.baseline, &p.multimodal})
+      if (o->success && !o->check.empty()) ++s.check_failures;
+    if (p.reference && p.reference->success && !p.reference->check.empty()) ++s.check_failures;
+    if (p.baseline.success && p.multimodal.success) {
+      ++s.both;
+      if (p.multimodal.cost > p.baseline.cost + 1e-9) ++s.costlier;
+      s.reduction.push_back(1.0 - p.multimodal.cost / p.baseline.cost);
+      s.time_ratio.push_back(p.multimodal.time_ms / std::max(p.baseline.time_ms, 1e-3));
+    }
+    if (p.multimodal.success) {
+      s.from_seed += p.multimodal.from_seed;
+      s.first_excess.push_back(p.multimodal.first_cost / p.multimodal.cost - 1.0);
+    }
+    if (p.reference) {
+      s.reference_ok += p.reference->success;
+      s.reference_converged += p.reference->success && p.reference->converged;
+      if (p.reference->success && p.reference->converged && p.multimodal.success)
+        s.reference_excess.push_back(p.multimodal.cost / p.reference->cost - 1.0);
+    }
+  }
+  return s;
+}
+
+std::string percent(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%+.1f %%", 100.0 * v);
+  return buf;
+}
+
+std::string ratio(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+void print_markdown(const std::vector<Problem>& problems, bool with_reference, std::uint64_t seed) {
+  std::cout << "| problems | kind | baseline ok | multi-modal ok | multi-modal costlier | median cost change | p10 / p90 "
+               "| median time ratio | p90 time ratio | from the seed | failed checks |";
+  if (with_reference) std::cout << " reference converged | multi-modal vs reference (median / p90) |";
+  std::cout << "\n|---:|:---|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
+  if (with_reference) std::cout << "---:|---:|";
+  std::cout << "\n";
+  for (const std::string& kind : {std::string(), std::string("parking"), std::string("field"),
+                                  std::string("corridor"), std::string("maze")}) {
+    const Summary s = summarise(problems, kind);
+    if (s.problems == 0) continue;
+    std::cout << "| " << s.problems << " | " << (kind.empty() ? "all" : kind) << " | " << s.baseline_ok << " | "
+              << s.multimodal_ok << " | " << s.costlier << " of " << s.both << " | " << percent(-quantile(s.reduction, 0.5))
+              << " | " << percent(-quantile(s.reduction, 0.9)) << " / " << percent(-quantile(s.reduction, 0.1)) << " | "
+              << ratio(quantile(s.time_ratio, 0.5)) << " | " << ratio(quantile(s.time_ratio, 0.9)) << " | "
+              << s.from_seed << " | " << s.check_failures << " |";
+    if (with_reference)
+      std::cout << " " << s.reference_converged << " of " << s.problems << " | "
+                << percent(quantile(s.reference_excess, 0.5)) << " / " << percent(quantile(s.reference_excess, 0.9))
+                << " |";
+    std::cout << "\n";
+  }
+  std::cout << "\nSeed " << seed
+            << ". Cost change: multi-modal cost / baseline cost − 1 over the problems both solve (negative: cheaper). "
+               "Time ratio: multi-modal plan() time / baseline plan() time, planned one after the other. From the seed: "
+               "multi-modal results that are the Ackermann-only seed's path. Failed checks: paths that a check "
+               "independent of the planner rejects (start, exact goal, exact obstacle geometry, spacing, cost terms).\n";
+}
+
+json outcome_json(const Outcome& o) {
+  json j = {{"success", o.success}, {"reason", o.reason}, {"time_ms", o.time_ms}, {"expansions", o.expansions},
+            {"stopped_by", o.stopped_by}, {"converged", o.converged}};
+  if (o.success) {
+    j.update({{"cost", o.cost}, {"length", o.length}, {"switches", o.switches}, {"first_cost", o.first_cost},
+              {"first_expansions", o.first_expansions}, {"produced_by", o.from_seed ? "seed" : "search"},
+              {"check", o.check.empty() ? "passed" : o.check}});
+  }
+  return j;
+}
+
+void print_json(const std::vector<Problem>& problems, std::uint64_t seed) {
+  json out = {{"seed", seed}, {"problems", json::array()}};
+  for (const Problem& p : problems) {
+    json j = {{"index", p.index}, {"kind", p.kind}, {"name", p.name}, {"baseline", outcome_json(p.baseline)},
+              {"multimodal", outcome_json(p.multimodal)}};
+    if (p.reference) j["reference"] = outcome_json(*p.reference);
+    out["problems"].push_back(j);
+  }
+  const Summary s = summarise(problems, "");
+  out["summary"] = {{"problems", s.problems},
+                    {"baseline_ok", s.baseline_ok},
+                    {"multimodal_ok", s.multimodal_ok},
+                    {"both", s.both},
+                    {"costlier", s.costlier},
+                    {"median_cost_change", -quantile(s.reduction, 0.5)},
+                    {"median_time_ratio", quantile(s.time_ratio, 0.5)},
+                    {"p90_time_ratio", quantile(s.time_ratio, 0.9)},
+                    {"failed_checks", s.check_failures},
+                    {"reference_converged", s.reference_converged},
+                    {"median_reference_excess", quantile(s.reference_excess, 0.5)}};
+  std::cout << out.dump(2) << "\n";
+}
+
+void progress(const Problem& p, int done, int count) {
+  auto text = [](const Outcome& o) {
+    char buf[96];
+    if (o.success) std::snprintf(buf, sizeof buf, "%.2f (%.1f ms)", o.cost, o.time_ms);
+    else std::snprintf(buf, sizeof buf, "%s (%.1f ms)", o.reason.c_str(), o.time_ms);
+    return std::string(buf);
+  };
+  std::cerr << "sweep " << done << "/" << count << " " << p.name << ": baseline " << text(p.baseline)
+            << ", multi-modal " << text(p.multimodal);
+  if (p.reference) std::cerr << ", reference " << text(*p.reference) << (p.reference->converged ? " converged" : "");
+  for (const Outcome* o : {&p.baseline, &p.multimodal})
+    if (o->success && !o->check.empty()) std::cerr << " CHECK FAILED: " << o->check;
+  std::cerr << "\n";
+}
+
+int run_sweep(const Args& args) {
+  const auto seed_value = args.integer("seed").value_or(1);
+  if (seed_value < 0) throw UsageError("--seed: must be ≥ 0");
+  const auto seed = static_cast<std::uint64_t>(seed_value);
+  const int count = args.integer("count").value_or(200);
+  const int first = args.integer("first").value_or(0);
+  if (count < 1 || first < 0) throw UsageError("--count must be ≥ 1 and --first ≥ 0");
+  const bool with_reference = args.flag("reference");
+  const int reference_expansions = args.integer("reference-expansions").value_or(2000000);
+  const double reference_time_ms = args.number("reference-time-limit-ms").value_or(120000.0);
+  if (reference_expansions < 1 || !(reference_time_ms > 0))
+    throw UsageError("--reference-expansions and --reference-time-limit-ms must be positive");
+  const auto write_dir = args.value("write");
+  if (write_dir) fs::create_directories(*write_dir);
+
+  std::vector<Problem> problems;
+  for (int i = first; i < first + count; ++i) {
+    const Scenario multimodal = random_problem(seed, i);
+    Problem p;
+    p.index = i;
+    p.kind = std::string(kind_name(problem_kind(i)));
+    p.name = multimodal.name;
+    if (write_dir) {
+      std::ofstream file(fs::path(*write_dir) / (multimodal.name + ".json"));
+      file << io::scenario_to_json(multimodal).dump(2) << "\n";
+      if (!file) throw UsageError("--write: cannot write into '" + *write_dir + "'");
+    }
+    p.baseline = run(baseline_scenario(multimodal));
+    p.multimodal = run(multimodal);
+    if (with_reference) {
+      Scenario reference = multimodal;
+      reference.planner.heuristic = HeuristicKind::admissible;
+      reference.planner.max_expansions = reference_expansions;
+      reference.planner.time_limit_ms = reference_time_ms;
+      p.reference = run(reference);
+    }
+    progress(p, i - first + 1, count);
+    problems.push_back(std::move(p));
+  }
+  if (args.flag("json")) print_json(problems, seed);
+  else print_markdown(problems, with_reference, seed);
+  const Summary s = summarise(problems, "");
+  return s.check_failures == 0 ? kExitOk : kExitInternal;
+}
+
+}  // namespace
+
+Command sweep_command() {
+  return {{"sweep",
+           "quadsteer sweep [--seed S] [--count N] [--first K] [--reference] [--json] [--write DIR]",
+           "Plan random problems with the baseline and the multi-modal planner and compare them.\n"
+           "Problems come from the built-in generator (parking lots, obstacle fields, corridors, mazes; 10–40 m;\n"
+           "default robot and settings): problem K of seed S is the same on every machine. Each path is checked\n"
+           "independently of the planner (start, exact goal, exact obstacle geometry, spacing, cost terms); a\n"
+           "progress line per problem goes to stderr, then a Markdown table (or JSON) to stdout. --reference also\n"
+           "plans with the admissible heuristic and a large budget, the reference optimum. Exit 0 when every\n"
+           "path passed the check, 1 when one did not, 2 on bad usage.",
+           {{"seed", "S", "the sweep's seed (default 1)"},
+            {"count", "N", "how many problems (default 200)"},
+            {"first", "K", "start at problem K (default 0)"},
+            {"reference", "", "also plan with heuristic \"admissible\" and a large budget (slow)"},
+            {"reference-expansions", "N", "the reference's max_expansions (default 2000000)"},
+            {"reference-time-limit-ms", "T", "the reference's time_limit_ms (default 120000)"},
+            {"json", "", "print every problem's results and the summary as JSON"},
+            {"write", "DIR", "also write each problem as a scenario file into DIR"}},
+           0,
+           0},
+          run_sweep};
+}
+
+}  // namespace quadsteer::cli

@@ -1,0 +1,406 @@
+#include "quadsteer/search/search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "quadsteer/curves/modal_curve.hpp"
+#include "quadsteer/search/cell_table.hpp"
+
+namespace quadsteer::search {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kInitialNodes = 8192;
+/// A candidate must beat the incumbent by more than rounding to replace it, and a node whose bound comes
+/// within rounding of the incumbent is pruned: equal-cost alternatives are not worth expanding.
+constexpr double kImprovementEpsilon = 1e-9;
+
+struct Node {
+  Pose pose;
+  Mode mode = Mode::ackermann;
+  double g = 0.0;
+  int parent = -1;
+  bool via_switch = false;           ///< reached from its parent by a mode switch in place
+  std::optional<Motion> last_motion; ///< the motion that arrived here in this mode; nullopt at rest
+  const Primitive* step = nullptr;   ///< the step from the parent (when not a switch and not the root)
+  std::uint64_t key = 0;
+  int trace_index = -1;
+};
+
+struct OpenEntry {
+  double f;      ///< g + w·order: the search order
+  double h;      ///< w·order, the tie-break
+  double bound;  ///< g + admissible bound: what any path through the node costs at least
+  int node;
+  /// The heap's "less urgent than": larger f first, then larger h, then later nodes (deterministic).
+  bool operator>(const OpenEntry& o) const {
+    if (f != o.f) return f > o.f;
+    if (h != o.h) return h > o.h;
+    return node > o.node;
+  }
+};
+
+/// A curve to the goal from a node, with every switch it needs priced in.
+struct Connection {
+  ModalCurve curve;
+  double cost = 0.0;
+};
+
+/// The cheapest path found so far: the node it leaves the search graph at and the curve from there.
+struct Incumbent {
+  double cost = kInf;
+  int node = -1;
+  ModalCurve curve;  ///< exists == false: the node itself ends in the goal region
+};
+
+class Search {
+ public:
+  Search(const SearchSetup& setup, const std::optional<Seed>& seed)
+      : setup_(setup),
+        world_(setup.world),
+        config_(setup.config),
+        goal_(setup.request.goal),
+        curves_(world_.robot(), config_.weights),
+        heuristic_(world_, config_, config_.heuristic, setup_.modes, curves_, setup.obstacle_distance, goal_),
+        origin_(world_.map().origin()),
+        heuristic_weight_(config_.heuristic == HeuristicKind::admissible ? 1.0 : config_.heuristic_weight),
+        bins_y_(static_cast<std::uint64_t>(std::ceil(world_.map().height() / config_.xy_resolution)) + 2) {
+    if (seed) {
+      best_.cost = seed->cost;
+      improvement_deadline_ = improvement_budget(seed->first_expansions);
+    }
+  }
+
+  SearchOutcome run() {
+    nodes_.reserve(kInitialNodes);
+    open_.reserve(kInitialNodes);
+    report_.modes = setup_.modes;
+    push_start();
+    while (!open_.empty()) {
+      if (const auto cause = budget_spent()) {
+        report_.stopped_by = *cause;
+        break;
+      }
+      const int n = pop_best();
+      if (n < 0) continue;
+      if (should_try_connection(n)) try_connections(n);
+      expand_intra_modal(n);
+      expand_inter_modal(n);
+    }
+    return finish();
+  }
+
+ private:
+  // --- open list and closed set -----------------------------------------------------------------
+  std::uint64_t key_of(const Pose& p, Mode m) const {
+    const auto ix = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.x - origin_.x()) / config_.xy_resolution)) + 1);
+    const auto iy = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.y - origin_.y()) / config_.xy_resolution)) + 1);
+    const double bin = kTwoPi / config_.theta_bins;
+    double t = std::fmod(p.theta, kTwoPi);
+    if (t < 0) t += kTwoPi;
+    const auto it = static_cast<std::uint64_t>(std::lround(t / bin)) % static_cast<std::uint64_t>(config_.theta_bins);
+    return ((ix * bins_y_ + iy) * static_cast<std::uint64_t>(config_.theta_bins) + it) * kModeCount +
+           static_cast<std::uint64_t>(m);
+  }
+
+  void push_start() {
+    Node root;
+    root.pose = setup_.request.start;
+    root.mode = setup_.request.start_mode;
+    root.key = key_of(root.pose, root.mode);
+    push(std::move(root));
+  }
+
+  /// Adds a node (its key set) unless its cell is closed or already reached more cheaply, or it cannot lead to
+  /// a path cheaper than the incumbent. Returns whether it was added.
+  bool push(Node&& node) {
+    CellTable::Entry& cell = cells_.at(node.key);
+    if (cell.closed || node.g >= cell.best_g) return false;
+    const Estimate e = heuristic_(node.pose, node.mode, node.parent < 0);
+    const double bound = node.g + e.bound;
+    if (!std::isfinite(bound) || bound >= best_.cost - kImprovementEpsilon) return false;
+    const double h = heuristic_weight_ * e.order;
+    cell.best_g = node.g;
+    nodes_.push_back(std::move(node));
+    open_.push_back({nodes_.back().g + h, h, bound, static_cast<int>(nodes_.size()) - 1});
+    std::push_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
+    return true;
+  }
+
+  /// Takes the cheapest open node off the list and closes its cell; −1 when the top entry was stale (its cell
+  /// closed or improved since) or can no longer lead to a path cheaper than the incumbent.
+  int pop_best() {
+    std::pop_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
+    const OpenEntry top = open_.back();
+    open_.pop_back();
+    if (top.bound >= best_.cost - kImprovementEpsilon) return -1;
+    Node& n = nodes_[top.node];
+    CellTable::Entry& cell = cells_.at(n.key);
+    if (cell.closed || n.g > cell.best_g) return -1;
+    cell.closed = true;
+    ++expansions_;
+    if (setup_.record_trace && static_cast<int>(trace_.size()) < config_.trace_limit) {
+      n.trace_index = static_cast<int>(trace_.size());
+      trace_.push_back({n.pose, n.mode, n.parent >= 0 ? nodes_[n.parent].trace_index : -1});
+    }
+    last_h_ = top.h;
+    return top.node;
+  }
+
+  bool is_stale(const OpenEntry& e) const {
+    const Node& n = nodes_[e.node];
+    const CellTable::Entry* cell = cells_.find(n.key);
+    return cell->closed || n.g > cell->best_g;
+  }
+
+  // --- budgets ----------------------------------------------------------------------------------
+  /// How many expansions the improvement budget allows after an incumbent that took `found_at` to find.
+  int improvement_budget(int found_at) const {
+    const double more = std::max(config_.improvement_ratio * found_at,
+                                 static_cast<double>(config_.improvement_min_expansions));
+    return static_cast<int>(std::min<double>(more, std::numeric_limits<int>::max() / 2));
+  }
+
+  /// While the search has no path, its weight rises with the work spent (docs/planner.md, "Heuristic weight"):
+  /// to the mean of heuristic_weight and heuristic_weight_max at 10 % of max_expansions, to the maximum at 25 %.
+  /// Rebuilding the heap for the new f is O(open nodes), and happens at most twice.
+  void escalate_weight() {
+    if (std::isfinite(best_.cost) || config_.heuristic == HeuristicKind::admissible) return;
+    const double w0 = config_.heuristic_weight, w_max = std::max(w0, config_.heuristic_weight_max);
+    const double budget = config_.max_expansions;
+    const double target = expansions_ >= 0.25 * budget ? w_max : expansions_ >= 0.1 * budget ? 0.5 * (w0 + w_max) : w0;
+    if (!(target > heuristic_weight_)) return;
+    const double scale = target / heuristic_weight_;
+    for (OpenEntry& e : open_) {
+      const double g = e.f - e.h;
+      e.h *= scale;
+      e.f = g + e.h;
+    }
+    std::make_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
+    heuristic_weight_ = target;
+  }
+
+  std::optional<StopCause> budget_spent() {
+    if ((expansions_ & 1023) == 0) escalate_weight();
+    if (expansions_ >= config_.max_expansions) return StopCause::expansions;
+    if (improvement_deadline_ && expansions_ >= *improvement_deadline_) return StopCause::improvement;
+    if ((++budget_checks_ & 63) == 0 && std::chrono::steady_clock::now() > setup_.deadline) return StopCause::time;
+    return std::nullopt;
+  }
+
+  // --- expansion --------------------------------------------------------------------------------
+  void expand_intra_modal(int n) {
+    const OrientedPose from = OrientedPose::of(nodes_[n].pose);
+    setup_.primitives.expand(nodes_[n].mode, nodes_[n].last_motion, steps_);
+    for (const Primitive* step : steps_) {
+      const Node& parent = nodes_[n];
+      Node child;
+      child.pose = step->end_from(from).pose;
+      child.mode = parent.mode;
+      child.step = step;
+      child.g = parent.g + curves_.cost_model().piece_cost(step->placed_at(from), parent.last_motion);
+      child.parent = n;
+      child.last_motion = step->local.motion;
+      child.key = key_of(child.pose, child.mode);
+      if (!worth_pushing(child)) continue;
+      if (!step_is_free(world_.footprint(), *step, from)) continue;
+      push(std::move(child));
+    }
+  }
+
+  void expand_inter_modal(int n) {
+    if (nodes_[n].via_switch) return;  // one switch at a time: a second one in place is never cheaper
+    for (Mode target : setup_.modes) {
+      const Node& from = nodes_[n];
+      if (target == from.mode) continue;
+      if (config_.mode_selection == ModeSelection::heuristic && !switch_is_useful(from, target)) continue;
+      Node child;
+      child.pose = from.pose;
+      child.mode = target;
+      child.g = from.g + curves_.cost_model().switch_cost(is_start(n));
+      child.parent = n;
+      child.via_switch = true;
+      child.key = key_of(child.pose, child.mode);
+      push(std::move(child));
+    }
+  }
+
+  /// Cheap pre-check before collision checking a step: its cell is open, this reaches it more cheaply, and
+  /// its cost so far is below the incumbent's. Looks the cell up without inserting it.
+  bool worth_pushing(const Node& child) const {
+    if (child.g >= best_.cost - kImprovementEpsilon) return false;
+    const CellTable::Entry* cell = cells_.find(child.key);
+    return !cell || (!cell->closed && child.g < cell->best_g);
+  }
+
+  bool is_start(int n) const { return nodes_[n].parent < 0; }
+
+  /// The heuristic modal selection strategy (docs/planner.md): switch only toward a mode that the goal's
+  /// relative pose or the local free space makes useful.
+  bool switch_is_useful(const Node& node, Mode target) const {
+    const Pose local = to_local(node.pose, goal_.pose);
+    const bool heading_reached = goal_.heading_residual(node.pose.theta) <= kGoalHeadingSlack;
+    const bool sideways = std::abs(local.y) > std::abs(local.x);
+    switch (target) {
+      case Mode::parallel: return heading_reached;
+      case Mode::lateral: return sideways || is_narrow(node.pose);
+      case Mode::ackermann: return !sideways || !heading_reached;
+      case Mode::spin: return goal_.heading_residual(node.pose.theta) > kPi / 8;
+    }
+    return false;
+  }
+
+  /// Whether the free space around the pose is too tight to turn in Ackermann mode.
+  bool is_narrow(const Pose& p) const {
+    const Robot& robot = world_.robot();
+    const double turn_room = 1.0 / robot.max_curvature(Mode::ackermann) + robot.circumscribed_radius();
+    return world_.footprint().distance_field().clearance(p.x, p.y) < turn_room;
+  }
+
+  // --- terminal connection ----------------------------------------------------------------------
+  bool should_try_connection(int n) {
+    const Node& node = nodes_[n];
+    const double distance = std::hypot(goal_.pose.x - node.pose.x, goal_.pose.y - node.pose.y);
+    if (distance <= config_.analytic_expansion_distance + goal_.tolerance.xy) return true;
+    // Farther out, every N expansions, N shrinking with the heuristic (as Nav2's analytic expansion ratio).
+    const int interval = std::max(1, static_cast<int>(std::floor(last_h_ / config_.analytic_expansion_ratio)));
+    if (++since_connection_attempt_ < interval) return false;
+    since_connection_attempt_ = 0;
+    return true;
+  }
+
+  /// The switch needed after arriving in `mode` to end in the goal's mode, if it asks for one.
+  double goal_mode_switch(Mode mode, bool at_rest_at_start) const {
+    if (!goal_.mode || mode == *goal_.mode) return 0.0;
+    return curves_.cost_model().switch_cost(at_rest_at_start);
+  }
+
+  /// Every way to end in the goal from `n` — the node itself when it lies in the goal region, each enabled
+  /// mode's cheapest curves to the goal's target poses — tried cheapest first while they could still beat the
+  /// incumbent; the first collision-free one becomes the incumbent.
+  void try_connections(int n) {
+    const Node& node = nodes_[n];
+    if (goal_.reached_by(node.pose)) {
+      const double cost = node.g + goal_mode_switch(node.mode, is_start(n));
+      if (cost < best_.cost - kImprovementEpsilon) improve(n, ModalCurve{}, cost);
+      return;  // any curve from here only adds cost
+    }
+    candidates_.clear();
+    std::array<Pose, 3> targets;
+    const int target_count = goal_targets(goal_, node.pose, targets);
+    for (Mode m : setup_.modes) {
+      if (node.via_switch && m != node.mode) continue;
+      const std::optional<Motion> previous = m == node.mode ? node.last_motion : std::nullopt;
+      curves_of_mode_.clear();
+      for (int t = 0; t < target_count; ++t)
+        curves_.cheapest(m, node.pose, targets[t], previous, goal_.tolerance.heading, config_.connection_curves,
+                         curves_of_mode_);
+      const double switch_in = m != node.mode ? curves_.cost_model().switch_cost(is_start(n)) : 0.0;
+      for (ModalCurve& curve : curves_of_mode_) {
+        const bool still_at_start = is_start(n) && m == node.mode && curve.length == 0.0;
+        const double cost = curve.cost + switch_in + goal_mode_switch(m, still_at_start);
+        candidates_.push_back({std::move(curve), cost});
+      }
+    }
+    std::stable_sort(candidates_.begin(), candidates_.end(),
+                     [](const Connection& a, const Connection& b) { return a.cost < b.cost; });
+    for (Connection& c : candidates_) {
+      const double total = node.g + c.cost;
+      if (!(total < best_.cost - kImprovementEpsilon)) break;  // sorted: none after it can beat the incumbent
+      const Pose end = c.curve.pieces.empty() ? node.pose : c.curve.end();
+      if (!goal_.reached_by(end) || !curve_is_free(c.curve)) continue;
+      improve(n, std::move(c.curve), total);
+      break;
+    }
+  }
+
+  bool curve_is_free(const ModalCurve& curve) const {
+    for (const MotionPiece& piece : curve.pieces)
+      if (!piece_is_free(world_, piece)) return false;
+    return true;
+  }
+
+  void improve(int n, ModalCurve curve, double cost) {
+    if (!report_.found) {
+      report_.found = true;
+      report_.first_expansions = expansions_;
+      report_.first_cost = cost;
+      const int deadline = expansions_ + improvement_budget(expansions_);
+      improvement_deadline_ = improvement_deadline_ ? std::max(*improvement_deadline_, deadline) : deadline;
+    }
+    best_ = {cost, n, std::move(curve)};
+  }
+
+  // --- result -----------------------------------------------------------------------------------
+  SearchOutcome finish() {
+    SearchOutcome out;
+    report_.expansions = expansions_;
+    report_.converged = report_.stopped_by == StopCause::none && std::isfinite(best_.cost);
+    report_.best_cost = report_.found ? best_.cost : 0.0;
+    report_.lower_bound = best_.cost;
+    if (report_.stopped_by != StopCause::none)
+      for (const OpenEntry& e : open_)
+        if (!is_stale(e)) report_.lower_bound = std::min(report_.lower_bound, e.bound);
+    out.report = report_;
+    if (report_.found) out.elements = path_elements();
+    out.trace = std::move(trace_);
+    return out;
+  }
+
+  std::vector<PathElement> path_elements() const {
+    std::vector<PathElement> elements;
+    for (int i = best_.node; nodes_[i].parent >= 0; i = nodes_[i].parent) {
+      const Node& node = nodes_[i];
+      if (node.via_switch) elements.push_back(ModeSwitch{node.pose, nodes_[node.parent].mode, node.mode});
+      else elements.push_back(node.step->placed_at(OrientedPose::of(nodes_[node.parent].pose)));
+    }
+    std::reverse(elements.begin(), elements.end());
+    const Node& last = nodes_[best_.node];
+    Mode mode = last.mode;
+    Pose end = last.pose;
+    if (best_.curve.exists) {
+      if (best_.curve.mode != mode) elements.push_back(ModeSwitch{end, mode, best_.curve.mode});
+      for (const MotionPiece& piece : best_.curve.pieces) elements.push_back(piece);
+      mode = best_.curve.mode;
+      if (!best_.curve.pieces.empty()) end = best_.curve.end();
+    }
+    if (goal_.mode && mode != *goal_.mode) elements.push_back(ModeSwitch{end, mode, *goal_.mode});
+    return elements;
+  }
+
+  const SearchSetup& setup_;
+  const World& world_;
+  const PlannerConfig& config_;
+  const Goal& goal_;
+  ModalConnector curves_;
+  Heuristic heuristic_;
+  Vec2 origin_;
+  double heuristic_weight_;
+  std::uint64_t bins_y_;
+
+  std::vector<Node> nodes_;
+  std::vector<OpenEntry> open_;  ///< a binary heap (std::push_heap / pop_heap), scanned for the final bound
+  CellTable cells_;
+  std::vector<const Primitive*> steps_;
+  std::vector<Connection> candidates_;
+  std::vector<ModalCurve> curves_of_mode_;
+  std::vector<TraceNode> trace_;
+  Incumbent best_;
+  SearchReport report_;
+  std::optional<int> improvement_deadline_;  ///< stop at this many expansions, once an incumbent exists
+  int expansions_ = 0;
+  unsigned budget_checks_ = 0;
+  int since_connection_attempt_ = 0;
+  double last_h_ = 0.0;
+};
+
+}  // namespace
+
+SearchOutcome run_search(const SearchSetup& setup, const std::optional<Seed>& seed) {
+  return Search(setup, seed).run();
+}
+
+}  // namespace quadsteer::search

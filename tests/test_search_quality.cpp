@@ -1,0 +1,238 @@
+// What the incumbent search promises (docs/planner.md, "When the search stops"): multi-modal plans never
+// costlier than the Ackermann-only one, exact goal poses, goal regions, the bound and the stopping rule, on the
+// sweep's worst cases from before the incumbent search and on random problems nobody tuned for.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "planner_checks.hpp"
+#include "quadsteer/io/scenario_json.hpp"
+#include "quadsteer/planner.hpp"
+#include "quadsteer/random_problems.hpp"
+
+using namespace quadsteer;
+using namespace quadsteer::testing;
+
+namespace {
+
+PlanResult plan_with_modes(const Scenario& s, const std::vector<Mode>& modes) {
+  Scenario copy = s;
+  copy.planner.modes = modes;
+  const World world(copy.map, copy.robot);
+  return HybridAStar(world, copy.planner).plan(plan_request(copy));
+}
+
+Scenario with_modes(Scenario s, const std::vector<Mode>& modes) {
+  s.planner.modes = modes;
+  return s;
+}
+
+const std::vector<Mode> kAckermann{Mode::ackermann};
+const std::vector<Mode> kDefault{Mode::ackermann, Mode::lateral, Mode::parallel};
+
+}  // namespace
+
+// ---- the sweep's worst cases of the first-hit search ---------------------------------------------------------
+
+class SweepRegression : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SweepRegression, MultiModalIsNoCostlierThanTheBaselineAndEndsExactly) {
+  const std::string file = std::string(QUADSTEER_SOURCE_DIR) + "/tests/data/sweep/" + GetParam() + ".json";
+  const Scenario s = io::load_scenario_file(file).scenario;
+  const PlanResult base = plan_with_modes(s, kAckermann);
+  const PlanResult multi = plan_with_modes(s, kDefault);
+  expect_valid_path(with_modes(s, kAckermann), base, s.planner);
+  expect_valid_path(s, multi, s.planner);
+  EXPECT_LE(multi.path.metrics.cost, base.path.metrics.cost);
+}
+
+// Five where the multi-modal plan cost 1.4–2.9× the baseline's, two where it ended 0.8–1° off the goal heading.
+INSTANTIATE_TEST_SUITE_P(Seed1, SweepRegression,
+                         ::testing::Values("sweep-1-40-parking", "sweep-1-79-maze", "sweep-1-144-parking",
+                                           "sweep-1-147-maze", "sweep-1-200-parking", "sweep-1-220-parking",
+                                           "sweep-1-22-corridor"));
+
+// ---- enabling modes never raises the cost --------------------------------------------------------------------
+
+TEST(SearchQuality, EnablingModesNeverRaisesTheCostAboveAckermannOnly) {
+  // Random problems of every kind, with a smaller budget so the test stays quick; the guarantee does not depend
+  // on the budget (the seed is the Ackermann-only search itself, with the same budget).
+  const std::vector<std::vector<Mode>> mode_sets{
+      {Mode::ackermann, Mode::lateral},
+      {Mode::ackermann, Mode::parallel},
+      {Mode::ackermann, Mode::lateral, Mode::parallel},
+      {Mode::ackermann, Mode::lateral, Mode::parallel, Mode::spin}};
+  int compared = 0, cheaper = 0;
+  for (int i = 0; i < 12; ++i) {
+    PlannerConfig cfg;
+    cfg.max_expansions = 20000;
+    const Scenario s = random_problem(7, i, RobotParams{}, cfg);
+    const PlanResult base = plan_with_modes(s, kAckermann);
+    for (const std::vector<Mode>& modes : mode_sets) {
+      const PlanResult multi = plan_with_modes(s, modes);
+      if (!base.success) continue;
+      ASSERT_TRUE(multi.success) << s.name << ": the seed alone is a path";
+      expect_valid_path(with_modes(s, modes), multi, s.planner);
+      EXPECT_LE(multi.path.metrics.cost, base.path.metrics.cost) << s.name;
+      ++compared;
+      cheaper += multi.path.metrics.cost < base.path.metrics.cost - 1e-9;
+    }
+  }
+  EXPECT_GE(compared, 32);
+  EXPECT_GT(cheaper, 0) << "some mode set should beat the baseline, or the comparison says nothing";
+}
+
+TEST(SearchQuality, ASeedThatCannotBeBeatenIsReturnedAndSaysSo) {
+  // Straight ahead: the Ackermann seed drives the 6 m line, the cheapest path there is; the multi-modal search
+  // cannot beat it and prunes every node against it.
+  Scenario s;
+  s.map = empty_map(10, 6);
+  s.start = {2, 3, 0};
+  s.goal = {8, 3, 0};
+  const PlanResult r = plan_with_modes(s, kDefault);
+  expect_valid_path(s, r, s.planner);
+  EXPECT_EQ(r.source, PathSource::seed);
+  EXPECT_FALSE(r.search.found);
+  EXPECT_TRUE(r.search.converged);
+  EXPECT_NEAR(r.path.metrics.cost, 6.0, 1e-9);
+}
+
+// ---- the stopping rule ---------------------------------------------------------------------------------------
+
+TEST(SearchQuality, ConvergesWhenTheBoundMeetsTheIncumbent) {
+  // An open map and a goal straight ahead: the bound of every node off the straight line exceeds the line's cost.
+  Scenario s;
+  s.map = empty_map(12, 6);
+  s.start = {2, 3, 0};
+  s.goal = {9, 3, 0};
+  const PlanResult r = plan_with_modes(s, kAckermann);
+  expect_valid_path(with_modes(s, kAckermann), r, s.planner);
+  EXPECT_TRUE(r.search.converged);
+  EXPECT_EQ(r.stopped_by(), StopCause::none);
+  EXPECT_NEAR(r.search.lower_bound, r.path.metrics.cost, 1e-9);
+}
+
+TEST(SearchQuality, TheImprovementBudgetStopsTheSearchAndIsNamed) {
+  Scenario s;
+  s.map = empty_map(14, 10);
+  s.map.obstacles.push_back(RectObstacle{6, 0, 0.3, 6.5});
+  s.start = {2, 2, 0};
+  s.goal = {11, 2, M_PI};
+  s.planner.improvement_ratio = 0.0;
+  s.planner.improvement_min_expansions = 0;  // stop at the first path
+  const PlanResult first = plan_with_modes(s, kAckermann);
+  expect_valid_path(with_modes(s, kAckermann), first, s.planner);
+  EXPECT_EQ(first.stopped_by(), StopCause::improvement);
+  EXPECT_FALSE(first.search.converged);
+  EXPECT_EQ(first.search.expansions, first.search.first_expansions);  // it stops right after the connecting node
+  EXPECT_LT(first.search.lower_bound, first.path.metrics.cost);
+  // With a larger budget the same search goes on from there: never costlier, and it reports its first path.
+  s.planner.improvement_ratio = 4.0;
+  s.planner.improvement_min_expansions = 2000;
+  const PlanResult longer = plan_with_modes(s, kAckermann);
+  expect_valid_path(with_modes(s, kAckermann), longer, s.planner);
+  EXPECT_LE(longer.path.metrics.cost, first.path.metrics.cost);
+  EXPECT_EQ(longer.first_expansions, first.first_expansions);
+  EXPECT_NEAR(longer.first_cost, first.first_cost, 1e-12);
+  EXPECT_GT(longer.search.expansions, first.search.expansions);
+}
+
+TEST(SearchQuality, TheAdmissibleReferenceConvergesAndTheDefaultComesClose) {
+  Scenario s;
+  s.map = empty_map(8, 6);
+  s.map.obstacles.push_back(RectObstacle{3.8, 0, 0.3, 2.8});
+  s.start = {1.5, 1.5, 0};
+  s.goal = {6.2, 1.5, M_PI / 2};
+  s.planner.heuristic = HeuristicKind::admissible;
+  s.planner.improvement_ratio = 1e9;  // run to the end
+  const PlanResult r = plan_with_modes(s, kDefault);
+  expect_valid_path(s, r, s.planner);
+  ASSERT_TRUE(r.search.converged);
+  EXPECT_EQ(r.search.lower_bound, r.search.found ? r.search.best_cost : r.seed->best_cost);
+  // The default planner searches the same graph in a weighted order and stops sooner. It can end up on either
+  // side of the reference (the reference's closed cells are final too, so it is not a global optimum), but not
+  // far from it.
+  s.planner = PlannerConfig{};
+  const PlanResult fast = plan_with_modes(s, kDefault);
+  expect_valid_path(s, fast, s.planner);
+  EXPECT_NEAR(fast.path.metrics.cost / r.path.metrics.cost, 1.0, 0.1);
+}
+
+// ---- goal regions ---------------------------------------------------------------------------------------------
+
+namespace {
+
+/// A 16 × 10 m map with a wall, start facing east, goal beyond the wall.
+Scenario region_problem() {
+  Scenario s;
+  s.name = "region";
+  s.map = empty_map(16, 10);
+  s.map.obstacles.push_back(RectObstacle{7, 0, 0.3, 6});
+  s.start = {2, 2, 0};
+  s.goal = {12, 2.5, -M_PI / 2};
+  return s;
+}
+
+}  // namespace
+
+TEST(GoalRegion, AnyHeadingEndsAtThePositionAndIsNoCostlierThanAnExactHeading) {
+  for (const std::vector<Mode>& modes : {kAckermann, kDefault}) {
+    Scenario exact = with_modes(region_problem(), modes);
+    Scenario any = exact;
+    any.goal_tolerance.any_heading = true;
+    const PlanResult e = plan_with_modes(exact, modes), a = plan_with_modes(any, modes);
+    expect_valid_path(exact, e, exact.planner);
+    expect_valid_path(any, a, any.planner);
+    EXPECT_LE(a.path.metrics.cost, e.path.metrics.cost + 1e-9);
+    const Pose& end = a.path.waypoints.back().pose;
+    EXPECT_LE(std::hypot(end.x - 12, end.y - 2.5), 1e-6);
+  }
+}
+
+TEST(GoalRegion, PositionAndHeadingTolerancesAreHonouredAndNeverCostMore) {
+  const Scenario exact = region_problem();
+  const PlanResult e = plan_with_modes(exact, kDefault);
+  expect_valid_path(exact, e, exact.planner);
+  for (const GoalTolerance& tol : {GoalTolerance{1.0, 0.0, false}, GoalTolerance{0.0, deg_to_rad(20), false},
+                                   GoalTolerance{0.5, deg_to_rad(10), false}}) {
+    Scenario region = exact;
+    region.goal_tolerance = tol;
+    const PlanResult r = plan_with_modes(region, kDefault);
+    expect_valid_path(region, r, region.planner);  // ends inside the region
+    EXPECT_LE(r.path.metrics.cost, e.path.metrics.cost + 1e-9) << tol.xy << " m, " << tol.heading << " rad";
+  }
+}
+
+TEST(GoalRegion, AStartInsideTheRegionIsAlreadyThere) {
+  Scenario s = region_problem();
+  s.goal = {2.4, 2.1, 0.1};
+  s.goal_tolerance = {0.5, deg_to_rad(10), false};
+  const PlanResult r = plan_with_modes(s, kDefault);
+  expect_valid_path(s, r, s.planner);
+  EXPECT_EQ(r.path.metrics.length, 0.0);
+  EXPECT_EQ(r.path.metrics.cost, 0.0);
+  // Asking for another mode at the end costs one switch at rest.
+  s.goal_mode = Mode::lateral;
+  const PlanResult m = plan_with_modes(s, kDefault);
+  expect_valid_path(s, m, s.planner);
+  EXPECT_NEAR(m.path.metrics.cost, 0.75, 1e-12);
+}
+
+TEST(GoalRegion, AParallelFinishNeedsTheGoalToAcceptItsHeading) {
+  // Goal 3 m to the left, heading 0.5° off the start's: parallel translation would end 0.5° off the goal, which an
+  // exact goal refuses; with a 1° tolerance the 3 m translation is the cheapest finish.
+  Scenario s;
+  s.map = empty_map(10, 10);
+  s.start = {5, 3, 0};
+  s.goal = {5, 6, deg_to_rad(0.5)};
+  const PlanResult exact = plan_with_modes(s, kDefault);
+  expect_valid_path(s, exact, s.planner);
+  s.goal_tolerance.heading = deg_to_rad(1.0);
+  const PlanResult tolerant = plan_with_modes(s, kDefault);
+  expect_valid_path(s, tolerant, s.planner);
+  EXPECT_NEAR(tolerant.path.metrics.cost, 0.75 + 3.0, 1e-9);
+  EXPECT_LT(tolerant.path.metrics.cost, exact.path.metrics.cost);
+}
