@@ -35,7 +35,7 @@ struct Outcome {
   int expansions = 0, switches = 0;
   double first_cost = 0.0;
   int first_expansions = 0;
-  bool from_seed = false, converged = false;
+  bool from_single_mode = false, converged = false;
   std::string stopped_by;
   std::string check;  ///< what the independent check found wrong; empty when the path passed
 };
@@ -100,7 +100,7 @@ Outcome run(const Scenario& s) {
   o.switches = r.path.metrics.switches;
   o.first_cost = r.first_cost;
   o.first_expansions = r.first_expansions;
-  o.from_seed = r.source == PathSource::seed;
+  o.from_single_mode = r.source == PathSource::single_mode;
   o.check = independent_check(s, r.path);
   return o;
 }
@@ -118,7 +118,7 @@ double quantile(std::vector<double> v, double q) {
 
 struct Summary {
   int problems = 0, baseline_ok = 0, multimodal_ok = 0, both = 0, costlier = 0, check_failures = 0;
-  int from_seed = 0, reference_ok = 0, reference_converged = 0;
+  int from_single_mode = 0, reference_ok = 0, reference_converged = 0;
   std::vector<double> reduction, time_ratio, reference_excess, first_excess;
 };
 
@@ -139,7 +139,7 @@ Summary summarise(const std::vector<Problem>& problems, const std::string& kind)
       s.time_ratio.push_back(p.multimodal.time_ms / std::max(p.baseline.time_ms, 1e-3));
     }
     if (p.multimodal.success) {
-      s.from_seed += p.multimodal.from_seed;
+      s.from_single_mode += p.multimodal.from_single_mode;
       s.first_excess.push_back(p.multimodal.first_cost / p.multimodal.cost - 1.0);
     }
     if (p.reference) {
@@ -166,7 +166,7 @@ std::string ratio(double v) {
 
 void print_markdown(const std::vector<Problem>& problems, bool with_reference, std::uint64_t seed) {
   std::cout << "| problems | kind | baseline ok | multi-modal ok | multi-modal costlier | median cost change | p10 / p90 "
-               "| median time ratio | p90 time ratio | from the seed | failed checks |";
+               "| median time ratio | p90 time ratio | Ackermann path kept | failed checks |";
   if (with_reference) std::cout << " reference converged | multi-modal vs reference (median / p90) |";
   std::cout << "\n|---:|:---|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
   if (with_reference) std::cout << "---:|---:|";
@@ -179,7 +179,7 @@ void print_markdown(const std::vector<Problem>& problems, bool with_reference, s
               << s.multimodal_ok << " | " << s.costlier << " of " << s.both << " | " << percent(-quantile(s.reduction, 0.5))
               << " | " << percent(-quantile(s.reduction, 0.9)) << " / " << percent(-quantile(s.reduction, 0.1)) << " | "
               << ratio(quantile(s.time_ratio, 0.5)) << " | " << ratio(quantile(s.time_ratio, 0.9)) << " | "
-              << s.from_seed << " | " << s.check_failures << " |";
+              << s.from_single_mode << " | " << s.check_failures << " |";
     if (with_reference)
       std::cout << " " << s.reference_converged << " of " << s.problems << " | "
                 << percent(quantile(s.reference_excess, 0.5)) << " / " << percent(quantile(s.reference_excess, 0.9))
@@ -188,8 +188,8 @@ void print_markdown(const std::vector<Problem>& problems, bool with_reference, s
   }
   std::cout << "\nSeed " << seed
             << ". Cost change: multi-modal cost / baseline cost − 1 over the problems both solve (negative: cheaper). "
-               "Time ratio: multi-modal plan() time / baseline plan() time, planned one after the other. From the seed: "
-               "multi-modal results that are the Ackermann-only seed's path. Failed checks: paths that a check "
+               "Time ratio: multi-modal plan() time / baseline plan() time, planned one after the other. Ackermann path kept: "
+               "multi-modal plans whose single-mode search found the cheaper path. Failed checks: paths that a check "
                "independent of the planner rejects (start, exact goal, exact obstacle geometry, spacing, cost terms).\n";
 }
 
@@ -198,7 +198,7 @@ json outcome_json(const Outcome& o) {
             {"stopped_by", o.stopped_by}, {"converged", o.converged}};
   if (o.success) {
     j.update({{"cost", o.cost}, {"length", o.length}, {"switches", o.switches}, {"first_cost", o.first_cost},
-              {"first_expansions", o.first_expansions}, {"produced_by", o.from_seed ? "seed" : "search"},
+              {"first_expansions", o.first_expansions}, {"produced_by", o.from_single_mode ? "single_mode" : "search"},
               {"check", o.check.empty() ? "passed" : o.check}});
   }
   return j;

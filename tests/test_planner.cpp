@@ -141,9 +141,9 @@ TEST(Planner, TinyBudgetIsReportedAsExhausted) {
   cfg.max_expansions = 5;
   const PlanResult r = plan_in(world, cfg, {2, 2, 0}, {10, 2, M_PI});
   EXPECT_EQ(r.reason, FailureReason::budget_exhausted);
-  // The budget is per search: the ackermann seed and the multi-modal search expand 5 nodes each.
-  ASSERT_TRUE(r.seed.has_value());
-  EXPECT_EQ(r.seed->expansions, 5);
+  // The budget is per search: the multi-modal search and the Ackermann-only one expand 5 nodes each.
+  ASSERT_TRUE(r.single_mode.has_value());
+  EXPECT_EQ(r.single_mode->expansions, 5);
   EXPECT_EQ(r.search.expansions, 5);
   EXPECT_EQ(r.expansions, 10);
   EXPECT_EQ(r.stopped_by(), StopCause::expansions);

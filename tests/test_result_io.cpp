@@ -175,30 +175,30 @@ TEST(ResultJson, CostTermsSumToTheCostOverallAndPerSegment) {
 
 TEST(ResultJson, TheSearchesExplainHowThePathWasFound) {
   PlanResult r = sample_result();
-  r.source = PathSource::seed;
+  r.source = PathSource::single_mode;
   r.first_cost = 12.5;
   r.first_expansions = 40;
-  SearchReport seed;
-  seed.modes = {Mode::ackermann};
-  seed.expansions = 80;
-  seed.found = true;
-  seed.first_expansions = 40;
-  seed.first_cost = 12.5;
-  seed.best_cost = 11.0;
-  seed.stopped_by = StopCause::improvement;
-  seed.lower_bound = 7.5;
-  r.seed = seed;
+  SearchReport single;
+  single.modes = {Mode::ackermann};
+  single.expansions = 80;
+  single.found = true;
+  single.first_expansions = 40;
+  single.first_cost = 12.5;
+  single.best_cost = 11.0;
+  single.stopped_by = StopCause::improvement;
+  single.lower_bound = 7.5;
+  r.single_mode = single;
   r.search.modes = {Mode::ackermann, Mode::lateral};
   r.search.expansions = 43;
   r.search.converged = true;
   r.search.lower_bound = std::numeric_limits<double>::infinity();
   const json j = io::plan_result_to_json(r, sample_scenario());
-  EXPECT_EQ(j["metrics"]["produced_by"], "seed");
+  EXPECT_EQ(j["metrics"]["produced_by"], "single_mode");
   EXPECT_EQ(j["metrics"]["first_solution"], json({{"cost", 12.5}, {"expansions", 40}}));
-  EXPECT_EQ(j["metrics"]["stopped_by"], "improvement");  // the main search ended by itself; the seed did not
-  EXPECT_EQ(j["searches"]["seed"]["modes"], json({"ackermann"}));
-  EXPECT_EQ(j["searches"]["seed"]["best_cost"], 11.0);
-  EXPECT_EQ(j["searches"]["seed"]["lower_bound"], 7.5);
+  EXPECT_EQ(j["metrics"]["stopped_by"], "improvement");  // the main search ended by itself; the other did not
+  EXPECT_EQ(j["searches"]["single_mode"]["modes"], json({"ackermann"}));
+  EXPECT_EQ(j["searches"]["single_mode"]["best_cost"], 11.0);
+  EXPECT_EQ(j["searches"]["single_mode"]["lower_bound"], 7.5);
   EXPECT_EQ(j["searches"]["main"]["found"], false);
   EXPECT_FALSE(j["searches"]["main"].contains("first_solution"));
   EXPECT_TRUE(j["searches"]["main"]["lower_bound"].is_null());  // nothing left to bound

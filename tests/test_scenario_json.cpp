@@ -295,7 +295,7 @@ Scenario everything_set() {
   p.theta_bins = 90;
   p.steer_samples = 7;
   p.parallel_directions = 24;
-  p.single_mode_seed = false;
+  p.single_mode_search = false;
   p.connection_curves = 2;
   p.improvement_ratio = 0.25;
   p.improvement_min_expansions = 77;
@@ -353,8 +353,8 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(p.xy_resolution, o.xy_resolution);
   EXPECT_EQ(std::tie(p.theta_bins, p.steer_samples, p.parallel_directions, p.max_expansions, p.trace_limit),
             std::tie(o.theta_bins, o.steer_samples, o.parallel_directions, o.max_expansions, o.trace_limit));
-  EXPECT_EQ(std::tie(p.single_mode_seed, p.connection_curves, p.improvement_min_expansions),
-            std::tie(o.single_mode_seed, o.connection_curves, o.improvement_min_expansions));
+  EXPECT_EQ(std::tie(p.single_mode_search, p.connection_curves, p.improvement_min_expansions),
+            std::tie(o.single_mode_search, o.connection_curves, o.improvement_min_expansions));
   EXPECT_EQ(p.improvement_ratio, o.improvement_ratio);
   EXPECT_EQ(p.spin_step, o.spin_step);
   EXPECT_EQ(p.analytic_expansion_distance, o.analytic_expansion_distance);
@@ -519,8 +519,8 @@ std::vector<BadCase> bad_cases() {
        "must be an object"},
       {"goal theta as text", patched([](json& j) { j["goal"]["theta"] = "north"; }), "goal.theta",
        "must be a number"},
-      {"seed flag not a boolean", patched([](json& j) { j["planner"]["single_mode_seed"] = 1; }),
-       "planner.single_mode_seed", "must be true or false"},
+      {"seed flag not a boolean", patched([](json& j) { j["planner"]["single_mode_search"] = 1; }),
+       "planner.single_mode_search", "must be true or false"},
       {"five connection curves", patched([](json& j) { j["planner"]["connection_curves"] = 5; }),
        "planner.connection_curves", "must be an integer from 1 to 4"},
       {"negative improvement ratio", patched([](json& j) { j["planner"]["improvement_ratio"] = -1; }),

@@ -134,8 +134,7 @@ void ObstacleDistance::settle_until(int target) {
 Heuristic::Heuristic(const World& world, const PlannerConfig& config, HeuristicKind kind,
                      const std::vector<Mode>& modes, const ModalConnector& curves, ObstacleDistance& obstacle_distance,
                      const Goal& goal)
-    : config_(config),
-      kind_(kind),
+    : kind_(kind),
       modes_(modes),
       curves_(curves),
       robot_(world.robot()),

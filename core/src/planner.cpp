@@ -34,8 +34,8 @@ std::string_view stop_name(StopCause cause) {
 }
 
 StopCause PlanResult::stopped_by() const {
-  if (search.stopped_by != StopCause::none || !seed) return search.stopped_by;
-  return seed->stopped_by;
+  if (search.stopped_by != StopCause::none || !single_mode) return search.stopped_by;
+  return single_mode->stopped_by;
 }
 
 PlanRequest plan_request(const Scenario& s, bool record_trace) {
@@ -121,48 +121,47 @@ PlanResult HybridAStar::plan(const PlanRequest& request) const {
   }
 
   ObstacleDistance obstacle_distance(centres_, request.goal.pose.position(), request.goal.tolerance.xy);
-  // The seed: the start mode alone, with half of the time (the expansion budget is per search).
-  std::optional<search::SearchOutcome> seeded;
-  std::optional<search::Seed> seed;
-  if (config_.single_mode_seed && config_.modes.size() > 1) {
-    seeded = search::run_search({world_, config_, {request.start_mode}, obstacle_distance, primitives_, request,
-                                 after(started, config_.time_limit_ms / 2), false},
-                                std::nullopt);
-    result.seed = seeded->report;
-    if (seeded->report.found) seed = search::Seed{seeded->report.best_cost, seeded->report.first_expansions};
+  // The search over every enabled mode first, with half of the time; then the start mode alone (single_mode_search),
+  // exactly as it would run on its own but ending as soon as it cannot beat the multi-modal path any more.
+  search::SearchOutcome main = search::run_search({world_, config_, config_.modes, obstacle_distance, primitives_,
+                                                   request, after(started, config_.time_limit_ms / 2),
+                                                   request.record_trace});
+  std::optional<search::SearchOutcome> single;
+  if (config_.single_mode_search && config_.modes.size() > 1) {
+    search::SearchSetup setup{world_,   config_, {request.start_mode}, obstacle_distance, primitives_,
+                              request, after(started, config_.time_limit_ms), false};
+    if (main.report.found) setup.rival_cost = main.report.best_cost;
+    single = search::run_search(setup);
+    result.single_mode = single->report;
   }
-    search::SearchOutcome main = search::run_search({world_, config_, config_.modes, obstacle_distance, primitives_, request,
-                                                   after(started, config_.time_limit_ms), request.record_trace},
-                                                  seed);
   result.search = main.report;
   result.trace = std::move(main.trace);
-  const int seed_expansions = result.seed ? result.seed->expansions : 0;
-  result.expansions = seed_expansions + main.report.expansions;
+  result.expansions = main.report.expansions + (single ? single->report.expansions : 0);
 
   // The cheaper of the two paths, compared as the result reports them (the cost evaluated on the path).
   const CostModel cost(config_.weights, world_.robot());
   auto path_of = [&](std::vector<PathElement> elements) {
     return make_path(request.start, request.start_mode, std::move(elements), world_.robot(), cost);
   };
-  if (seed) {
-    result.path = path_of(std::move(seeded->elements));
-    result.source = PathSource::seed;
-    result.first_expansions = result.seed->first_expansions;
-    result.first_cost = result.seed->first_cost;
-  }
   if (main.report.found) {
-    Path own = path_of(std::move(main.elements));
-    if (!seed || own.metrics.cost <= result.path.metrics.cost) {
-      result.path = std::move(own);
-      result.source = PathSource::search;
+    result.path = path_of(std::move(main.elements));
+    result.first_expansions = main.report.first_expansions;
+    result.first_cost = main.report.first_cost;
+  }
+  if (single && single->report.found) {
+    Path alone = path_of(std::move(single->elements));
+    if (!main.report.found || alone.metrics.cost < result.path.metrics.cost) {
+      result.path = std::move(alone);
+      result.source = PathSource::single_mode;
     }
-    if (!seed) {
-      result.first_expansions = seed_expansions + main.report.first_expansions;
-      result.first_cost = main.report.first_cost;
+    if (!main.report.found) {
+      result.first_expansions = main.report.expansions + single->report.first_expansions;
+      result.first_cost = single->report.first_cost;
     }
   }
-  if (!seed && !main.report.found) {
-    result.reason = main.report.stopped_by == StopCause::none ? FailureReason::no_path : FailureReason::budget_exhausted;
+  if (!main.report.found && !(single && single->report.found)) {
+    const bool budget = main.report.stopped_by != StopCause::none || (single && single->report.stopped_by != StopCause::none);
+    result.reason = budget ? FailureReason::budget_exhausted : FailureReason::no_path;
     return finish();
   }
   if (auto wrong = check_path(result.path, request.start, request.start_mode, request.goal, world_)) {

@@ -109,7 +109,6 @@ class Heuristic {
   double curve_estimate(Mode mode, const Pose& pose) const;
   bool enabled(Mode m) const { return enabled_[static_cast<int>(m)]; }
 
-  const PlannerConfig& config_;
   HeuristicKind kind_;
   const std::vector<Mode>& modes_;
   const ModalConnector& curves_;

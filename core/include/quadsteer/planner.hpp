@@ -1,9 +1,9 @@
 // The multi-modal Hybrid A* planner (paper, "Methodology", Algorithm 1) over the 4-D state (x, y, θ, m),
 // returning the cheapest path it can find rather than the first: every terminal connection is a candidate,
 // the cheapest is kept (the incumbent), and the search goes on until no open node can lead to a cheaper one
-// or an improvement budget is spent (docs/planner.md, "When the search stops"). With several modes the
-// start mode alone is searched first and its path seeds the incumbent, so enabling modes never returns a
-// costlier path than that single-mode search. The single-mode baseline is the same search with one mode.
+// or an improvement budget is spent (docs/planner.md, "When the search stops"). With several modes the start
+// mode alone is searched too, exactly as on its own, and the cheaper path is returned: enabling modes never
+// returns a costlier path than that single-mode search. The single-mode baseline is the same search with one mode.
 #pragma once
 
 #include <optional>
@@ -50,17 +50,18 @@ struct TraceNode {
   int parent = -1;
 };
 
-/// What one search did. A plan runs one search, or two when it is seeded (PlanResult::seed).
+/// What one search did. A plan runs one search, or two with the single-mode search (PlanResult::single_mode).
 struct SearchReport {
   std::vector<Mode> modes;  ///< the modes this search used
   int expansions = 0;
-  bool found = false;         ///< it found a path of its own (cheaper than the seed's, for a seeded search)
+  bool found = false;         ///< it found a path
   int first_expansions = 0;   ///< expansions when it found its first path
   double first_cost = 0.0;    ///< that path's cost (search cost, as g + connection)
   double best_cost = 0.0;     ///< its cheapest path's cost
   StopCause stopped_by = StopCause::none;
-  /// The search ended because no open node could lead to a path cheaper than the incumbent: within the
-  /// search's discretization (closed cells are final, as in every Hybrid A*) the incumbent is the cheapest.
+  /// The search ended because no open node could lead to a path cheaper than the incumbent (for the
+  /// single-mode search: than the multi-modal path, if that is cheaper): within the search's discretization
+  /// (closed cells are final, as in every Hybrid A*) nothing cheaper was left to find.
   bool converged = false;
   /// No path this search could still have found costs less (the least g + bound over the open nodes at the
   /// end, or the incumbent's cost when that is less). +inf when nothing was found and nothing is left.
@@ -68,7 +69,10 @@ struct SearchReport {
 };
 
 /// Which search produced the returned path.
-enum class PathSource { search, seed };
+enum class PathSource {
+  search,       ///< the search over every enabled mode
+  single_mode,  ///< the start mode's single-mode search, whose path was cheaper
+};
 
 struct PlanResult {
   bool success = false;
@@ -76,15 +80,15 @@ struct PlanResult {
   std::string message;  ///< for invalid_path: what the check found
   Path path;            ///< the path when successful
   PathSource source = PathSource::search;
-  SearchReport search;               ///< the search over every enabled mode
-  std::optional<SearchReport> seed;  ///< the start mode's search that seeded the incumbent, when one ran
+  SearchReport search;                      ///< the search over every enabled mode
+  std::optional<SearchReport> single_mode;  ///< the start mode's search alone, when one ran
   int expansions = 0;                ///< nodes expanded by all of the plan's searches
   int first_expansions = 0;          ///< expansions (over all searches) when the plan had its first path
   double first_cost = 0.0;           ///< that first path's cost
   double time_ms = 0.0;              ///< wall time of the whole plan() call: set-up, searches and the path [ms]
   std::vector<TraceNode> trace;      ///< the main search's expanded nodes in order (only when requested)
 
-  /// The budget that stopped the main search, or the seed's when the main one ended by itself.
+  /// The budget that stopped the main search, or the single-mode search's when the main one ended by itself.
   StopCause stopped_by() const;
 };
 

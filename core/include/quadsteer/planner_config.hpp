@@ -44,9 +44,10 @@ struct PlannerConfig {
   /// While a search has found no path, its weight rises: to the mean of heuristic_weight and this at 10 % of
   /// max_expansions, to this at 25 % (a search that needs that long is in a maze, where h underestimates most).
   double heuristic_weight_max = 3.0;
-  /// With several modes, search the start mode alone first and keep its path as the incumbent: the result is
-  /// then never costlier than that single-mode search's (docs/planner.md, "Seeding").
-  bool single_mode_seed = true;
+  /// With several modes, also search the start mode alone — exactly as that search runs on its own, but ending
+  /// once it cannot beat the multi-modal path — and return its path when it is cheaper: the result is then never
+  /// costlier than the single-mode search's (docs/planner.md, "Never costlier than one mode").
+  bool single_mode_search = true;
 
   double xy_resolution = 0.1;           ///< closed-set cell size [m]
   int theta_bins = 72;                  ///< closed-set heading bins over 2π
@@ -58,10 +59,10 @@ struct PlannerConfig {
   double analytic_expansion_ratio = 3.5;     ///< and every ⌈h/ratio⌉ expansions farther out (as Nav2)
   int connection_curves = 3;                 ///< cheapest Reeds–Shepp words tried per mode in a connection (1–4)
 
-  /// After a search has an incumbent first obtained at E expansions (the seed's E for a seeded search), it
-  /// expands at most max(improvement_ratio·E, improvement_min_expansions) more nodes. 0 and 0: stop at once.
+  /// After a search finds its first path at E expansions, it expands at most
+  /// max(improvement_ratio·E, improvement_min_expansions) more nodes. 0 and 0: stop at the first path.
   double improvement_ratio = 1.0;
-  int improvement_min_expansions = 1000;
+  int improvement_min_expansions = 0;
 
   int max_expansions = 200000;    ///< budget per search: expanded nodes
   double time_limit_ms = 5000.0;  ///< budget of the whole plan() call: wall-clock time

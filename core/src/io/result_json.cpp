@@ -58,7 +58,7 @@ json metrics_json(const PlanResult& r) {
             {"converged", r.search.converged}};
   if (r.success) {
     j["first_solution"] = {{"cost", r.first_cost}, {"expansions", r.first_expansions}};
-    j["produced_by"] = r.source == PathSource::seed ? "seed" : "search";
+    j["produced_by"] = r.source == PathSource::single_mode ? "single_mode" : "search";
   }
   return j;
 }
@@ -116,7 +116,7 @@ nlohmann::json plan_result_to_json(const PlanResult& result, const Scenario& sce
   j["modes"] = modes_json(scenario.planner.modes);
   j["metrics"] = metrics_json(result);
   j["searches"] = {{"main", search_json(result.search)}};
-  if (result.seed) j["searches"]["seed"] = search_json(*result.seed);
+  if (result.single_mode) j["searches"]["single_mode"] = search_json(*result.single_mode);
   j["segments"] = segments_json(result.path);
   j["waypoints"] = waypoints_json(result.path);
   if (!result.trace.empty()) j["trace"] = trace_json(result.trace);

@@ -476,7 +476,7 @@ const std::vector<std::string>& robot_keys() {
 
 const std::vector<std::string>& planner_keys() {
   static const std::vector<std::string> keys = [] {
-    std::vector<std::string> k{"modes", "mode_selection", "heuristic", "single_mode_seed"};
+    std::vector<std::string> k{"modes", "mode_selection", "heuristic", "single_mode_search"};
     for (const PlannerReal& f : kPlannerReals) k.emplace_back(f.key);
     for (const PlannerInt& f : kPlannerInts) k.emplace_back(f.key);
     return k;
@@ -597,9 +597,9 @@ PlannerRead read_planner(Reader& r, const json& j, const std::string& path, Plan
     }
   }
 
-  if (const json* v = r.member(j, path, "single_mode_seed", false)) {
-    const std::string p = child(path, "single_mode_seed");
-    if (v->is_boolean()) cfg.single_mode_seed = v->get<bool>();
+  if (const json* v = r.member(j, path, "single_mode_search", false)) {
+    const std::string p = child(path, "single_mode_search");
+    if (v->is_boolean()) cfg.single_mode_search = v->get<bool>();
     else r.error(p, "must be true or false, got " + r.describe(*v, p));
   }
 
@@ -1206,7 +1206,7 @@ nlohmann::json planner_to_json(const PlannerConfig& planner) {
                                                               : "paper";
   for (const PlannerReal& f : kPlannerReals) j[f.key] = f.degrees ? degrees_for_json(f.ref(cfg)) : f.ref(cfg);
   for (const PlannerInt& f : kPlannerInts) j[f.key] = f.ref(cfg);
-  j["single_mode_seed"] = cfg.single_mode_seed;
+  j["single_mode_search"] = cfg.single_mode_search;
   return j;
 }
 

@@ -30,6 +30,13 @@ struct Node {
   int trace_index = -1;
 };
 
+/// A node's bound, for the least bound over the open nodes (rival_outbids_every_open_node).
+struct BoundEntry {
+  double bound;
+  int node;
+  bool operator>(const BoundEntry& o) const { return bound != o.bound ? bound > o.bound : node > o.node; }
+};
+
 struct OpenEntry {
   double f;      ///< g + w·order: the search order
   double h;      ///< w·order, the tie-break
@@ -58,7 +65,7 @@ struct Incumbent {
 
 class Search {
  public:
-  Search(const SearchSetup& setup, const std::optional<Seed>& seed)
+  explicit Search(const SearchSetup& setup)
       : setup_(setup),
         world_(setup.world),
         config_(setup.config),
@@ -68,10 +75,6 @@ class Search {
         origin_(world_.map().origin()),
         heuristic_weight_(config_.heuristic == HeuristicKind::admissible ? 1.0 : config_.heuristic_weight),
         bins_y_(static_cast<std::uint64_t>(std::ceil(world_.map().height() / config_.xy_resolution)) + 2) {
-    if (seed) {
-      best_.cost = seed->cost;
-      improvement_deadline_ = improvement_budget(seed->first_expansions);
-    }
   }
 
   SearchOutcome run() {
@@ -82,6 +85,10 @@ class Search {
     while (!open_.empty()) {
       if (const auto cause = budget_spent()) {
         report_.stopped_by = *cause;
+        break;
+      }
+      if (rival_outbids_every_open_node()) {
+        rival_won_ = true;
         break;
       }
       const int n = pop_best();
@@ -127,6 +134,10 @@ class Search {
     nodes_.push_back(std::move(node));
     open_.push_back({nodes_.back().g + h, h, bound, static_cast<int>(nodes_.size()) - 1});
     std::push_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
+    if (std::isfinite(setup_.rival_cost)) {
+      bounds_.push_back({bound, static_cast<int>(nodes_.size()) - 1});
+      std::push_heap(bounds_.begin(), bounds_.end(), std::greater<BoundEntry>());
+    }
     return true;
   }
 
@@ -148,6 +159,25 @@ class Search {
     }
     last_h_ = top.h;
     return top.node;
+  }
+
+  /// Whether no open node can lead to a path cheaper than the rival's (or this search's own incumbent, if
+  /// cheaper): the least g + bound over the open nodes, from a heap of them with stale entries dropped lazily.
+  bool rival_outbids_every_open_node() {
+    if (!std::isfinite(setup_.rival_cost)) return false;
+    const double target = std::min(setup_.rival_cost, best_.cost) - kImprovementEpsilon;
+    while (!bounds_.empty()) {
+      const BoundEntry& top = bounds_.front();
+      if (!is_stale(nodes_[top.node])) return top.bound >= target;
+      std::pop_heap(bounds_.begin(), bounds_.end(), std::greater<BoundEntry>());
+      bounds_.pop_back();
+    }
+    return true;
+  }
+
+  bool is_stale(const Node& n) const {
+    const CellTable::Entry* cell = cells_.find(n.key);
+    return cell->closed || n.g > cell->best_g;
   }
 
   bool is_stale(const OpenEntry& e) const {
@@ -328,8 +358,7 @@ class Search {
       report_.found = true;
       report_.first_expansions = expansions_;
       report_.first_cost = cost;
-      const int deadline = expansions_ + improvement_budget(expansions_);
-      improvement_deadline_ = improvement_deadline_ ? std::max(*improvement_deadline_, deadline) : deadline;
+      improvement_deadline_ = expansions_ + improvement_budget(expansions_);
     }
     best_ = {cost, n, std::move(curve)};
   }
@@ -338,9 +367,9 @@ class Search {
   SearchOutcome finish() {
     SearchOutcome out;
     report_.expansions = expansions_;
-    report_.converged = report_.stopped_by == StopCause::none && std::isfinite(best_.cost);
+    report_.converged = report_.stopped_by == StopCause::none && (std::isfinite(best_.cost) || rival_won_);
     report_.best_cost = report_.found ? best_.cost : 0.0;
-    report_.lower_bound = best_.cost;
+    report_.lower_bound = rival_won_ ? std::min(best_.cost, setup_.rival_cost) : best_.cost;
     if (report_.stopped_by != StopCause::none)
       for (const OpenEntry& e : open_)
         if (!is_stale(e)) report_.lower_bound = std::min(report_.lower_bound, e.bound);
@@ -383,6 +412,8 @@ class Search {
 
   std::vector<Node> nodes_;
   std::vector<OpenEntry> open_;  ///< a binary heap (std::push_heap / pop_heap), scanned for the final bound
+  std::vector<BoundEntry> bounds_;  ///< a min-heap of the open nodes' bounds, kept only with a rival
+  bool rival_won_ = false;           ///< ended because no open node could beat the rival
   CellTable cells_;
   std::vector<const Primitive*> steps_;
   std::vector<Connection> candidates_;
@@ -399,8 +430,8 @@ class Search {
 
 }  // namespace
 
-SearchOutcome run_search(const SearchSetup& setup, const std::optional<Seed>& seed) {
-  return Search(setup, seed).run();
+SearchOutcome run_search(const SearchSetup& setup) {
+  return Search(setup).run();
 }
 
 }  // namespace quadsteer::search

@@ -1,8 +1,8 @@
 // One run of the Hybrid A* search loop over a set of modes (internal to the planner: planner.hpp is the API).
 // The loop is the paper's Algorithm 1 returning the cheapest path found, not the first:
 //
-//   open ← {start};  best ← the seed's cost if given, else +∞
-//   while open not empty and no budget is spent:
+//   open ← {start};  best ← +∞
+//   while open not empty and no budget is spent and some open node could beat best and the rival:
 //       n ← pop min f;  skip it if g(n) + bound(n) ≥ best            (it cannot lead to a cheaper path)
 //       if n may connect: for each curve to the goal, cheapest first, while g(n) + cost < best:
 //                             if the curve is free: best ← path(n) + curve; stop trying
@@ -11,6 +11,7 @@
 #pragma once
 
 #include <chrono>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -30,12 +31,10 @@ struct SearchSetup {
   const PlanRequest& request;
   std::chrono::steady_clock::time_point deadline;
   bool record_trace = false;
-};
-
-/// A path found elsewhere that this search must beat: its cost and the expansions it took to find.
-struct Seed {
-  double cost = 0.0;
-  int first_expansions = 0;
+  /// The cost of a path the plan already has from another search (+inf: none). The search then also ends as
+  /// soon as no open node could lead to a cheaper path than it: everything it does until then is exactly what
+  /// it would do on its own, so any path it would have found cheaper than this, it finds.
+  double rival_cost = std::numeric_limits<double>::infinity();
 };
 
 struct SearchOutcome {
@@ -44,6 +43,6 @@ struct SearchOutcome {
   std::vector<TraceNode> trace;
 };
 
-SearchOutcome run_search(const SearchSetup& setup, const std::optional<Seed>& seed);
+SearchOutcome run_search(const SearchSetup& setup);
 
 }  // namespace quadsteer::search
