@@ -3,6 +3,7 @@
 // Run: build/rs/bench_reeds_shepp --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <random>
 #include <utility>
 #include <vector>
@@ -62,6 +63,49 @@ void BM_ReedsSheppShortest(benchmark::State& state) {
   report_per_query(state);
 }
 BENCHMARK(BM_ReedsSheppShortest);
+
+/// The planner's Ackermann prices with Table I/II: 1 per straight metre, arcs at 30° add C_steer·φmax per 0.2 m,
+/// reversing adds C_reverse per 0.2 m, 0.52 per unit of steer change and 1 per cusp.
+rs::Pricing ackermann_pricing() {
+  rs::Pricing p;
+  const double steer = (kPi / 6) / 0.2, reverse = 2.0 / 0.2;
+  p.straight_forward = 1.0;
+  p.straight_reverse = 1.0 + reverse;
+  p.arc_forward = 1.0 + steer;
+  p.arc_reverse = 1.0 + reverse + steer;
+  p.steer_change = kPi / 6;
+  p.direction_change = 1.0;
+  return p;
+}
+
+// What the "cost" heuristic asks per node and mode: the price of the cheapest word.
+void BM_ReedsSheppCheapestCost(benchmark::State& state) {
+  const auto& pairs = pose_pairs();
+  const rs::ReedsShepp solver(kRadius);
+  const rs::Pricing pricing = ackermann_pricing();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.cheapest_cost(pairs[i].first, pairs[i].second, pricing));
+    i = (i + 1) & (kPairCount - 1);
+  }
+  report_per_query(state);
+}
+BENCHMARK(BM_ReedsSheppCheapestCost);
+
+// What a terminal connection asks per mode and target: the three cheapest words, built.
+void BM_ReedsSheppThreeCheapest(benchmark::State& state) {
+  const auto& pairs = pose_pairs();
+  const rs::ReedsShepp solver(kRadius);
+  const rs::Pricing pricing = ackermann_pricing();
+  std::array<rs::PricedPath, rs::kMaxCheapest> out;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.cheapest(pairs[i].first, pairs[i].second, pricing, out.data(), 3));
+    i = (i + 1) & (kPairCount - 1);
+  }
+  report_per_query(state);
+}
+BENCHMARK(BM_ReedsSheppThreeCheapest);
 
 // The teaching path: every image solved directly and every word's path built; for comparison only.
 void BM_ReedsSheppAllCandidates(benchmark::State& state) {

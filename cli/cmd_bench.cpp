@@ -141,6 +141,10 @@ json run_json(const Run& r) {
           {"switches", p.path.metrics.switches},
           {"reversals", p.path.metrics.reversals},
           {"expansions", p.expansions},
+          {"first_cost", p.first_cost},
+          {"first_expansions", p.first_expansions},
+          {"stopped_by", std::string(stop_name(p.stopped_by()))},
+          {"produced_by", p.source == PathSource::single_mode ? "single_mode" : "search"},
           {"median_ms", r.median_ms},
           {"times_ms", r.times_ms}};
 }

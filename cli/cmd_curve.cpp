@@ -117,7 +117,8 @@ int run_modal(const Args& args) {
   const Robot robot(robot_params);
   const ModalConnector connector(robot, planner.weights);
   std::vector<ModalCurve> curves;
-  for (Mode m : modes) curves.push_back(connector.connect(m, from, to));
+  const CurveChoice choice = args.flag("cheapest") ? CurveChoice::cheapest : CurveChoice::shortest;
+  for (Mode m : modes) curves.push_back(connector.connect(m, from, to, std::nullopt, choice));
 
   if (args.flag("json")) {
     nlohmann::json out = nlohmann::json::array();
@@ -153,12 +154,14 @@ Command curve_command() {
            "9 decimals, WORD like L+S+R-, '-' for an empty path); blank lines are skipped, a malformed line\n"
            "prints 'error: line N: …' on stderr and the exit code is 2 after the rest are done. Otherwise\n"
            "print the curve of one mode (or of every mode with --mode all, the paper's Fig. 3) between two\n"
-           "poses, for the robot of --scenario or the Table I defaults.",
+           "poses, for the robot of --scenario or the Table I defaults: the shortest, or with --cheapest the\n"
+           "cheapest under the cost model. A parallel curve needs equal headings (parallel never turns).",
            {{"batch", "", "Reeds–Shepp lengths for lines read from stdin"},
             {"mode", "MODE", "ackermann, lateral, parallel, spin, or all (default all)"},
             {"from", "x,y,th", "start pose (metres, radians)"},
             {"to", "x,y,th", "goal pose (metres, radians)"},
             {"scenario", "FILE", "take the robot and planner weights from this scenario"},
+            {"cheapest", "", "the cheapest curve under the cost model (what the planner connects with), not the shortest"},
             {"json", "", "print the curves as JSON (summary, pieces, waypoints with wheel states)"},
             {"svg", "FILE", "draw the curves side by side into an SVG file"}},
            0,

@@ -94,13 +94,31 @@ PlanResult plan_scenario(const Scenario& s, bool trace) {
   return planner.plan(plan_request(s, trace));
 }
 
+/// What stopped the plan's searches, in words.
+std::string stop_text(const PlanResult& r) {
+  switch (r.stopped_by()) {
+    case StopCause::none: return r.search.converged ? "no cheaper path left" : "search complete";
+    case StopCause::improvement: return "improvement budget spent";
+    case StopCause::expansions: return "expansion budget spent";
+    case StopCause::time: return "time limit reached";
+  }
+  return "";
+}
+
 std::string plan_summary(const Scenario& s, const PlanResult& r) {
-  char buf[256];
+  char buf[512];
   if (r.success) {
     const PathMetrics& m = r.path.metrics;
-    std::snprintf(buf, sizeof buf, "success, length %.2f m, cost %.2f, %d %s, %d %s, %d expansions, %.1f ms", m.length,
-                  m.cost, m.switches, m.switches == 1 ? "switch" : "switches", m.reversals,
-                  m.reversals == 1 ? "reversal" : "reversals", r.expansions, r.time_ms);
+    std::snprintf(buf, sizeof buf,
+                  "success, length %.2f m, cost %.2f, %d %s, %d %s, %d expansions, %.1f ms (first path %.2f at %d "
+                  "expansions; %s%s)",
+                  m.length, m.cost, m.switches, m.switches == 1 ? "switch" : "switches", m.reversals,
+                  m.reversals == 1 ? "reversal" : "reversals", r.expansions, r.time_ms, r.first_cost, r.first_expansions,
+                  stop_text(r).c_str(),
+                  r.source == PathSource::single_mode ? "; the single-mode search's path was cheaper" : "");
+  } else if (r.reason == FailureReason::invalid_path) {
+    std::snprintf(buf, sizeof buf, "no path (invalid_path: %s), %d expansions, %.1f ms", r.message.c_str(),
+                  r.expansions, r.time_ms);
   } else {
     std::snprintf(buf, sizeof buf, "no path (%s), %d expansions, %.1f ms", std::string(reason_name(r.reason)).c_str(),
                   r.expansions, r.time_ms);
@@ -141,6 +159,7 @@ int run_plan(const Args& args) {
     const PlanResult base = want_baseline ? result : plan_scenario(baseline, false);
     write_file("svg", *svg, io::plan_svg(multimodal, mm, &base));
   }
+  if (result.reason == FailureReason::invalid_path) return kExitInternal;  // a defect, not an unsolvable problem
   return result.success ? kExitOk : kExitNoSolution;
 }
 
@@ -148,15 +167,16 @@ int run_plan(const Args& args) {
 
 Command plan_command() {
   return {{"plan",
-           "quadsteer plan SCENARIO.json [--modes a,b,…] [--heuristic paper|admissible] "
+           "quadsteer plan SCENARIO.json [--modes a,b,…] [--heuristic paper|cost|admissible] "
            "[--mode-selection all|heuristic] [--out result.json] [--svg fig.svg] [--csv path.csv] [--trace] "
            "[--baseline]",
            "Plan one scenario; print a summary, write the result as JSON, CSV or an SVG figure.\n"
            "Plans with the multi-modal Hybrid A* (or --baseline: ackermann only) and prints one line: length,\n"
-           "cost, switches, reversals, expansions, time. Exit 0 with a path, 3 when none was found (--out is\n"
-           "still written, with success false and the reason), 2 on bad input.",
+           "cost, switches, reversals, expansions, time, the first path's cost and what ended the search. Exit 0\n"
+           "with a path, 3 when none was found (--out is still written, with success false and the reason), 2 on\n"
+           "bad input, 1 when the planner's own check rejected its path (a defect: the message says why).",
            {{"modes", "LIST", "enabled modes, comma-separated (ackermann,lateral,parallel,spin); overrides planner.modes"},
-            {"heuristic", "KIND", "paper or admissible; overrides planner.heuristic"},
+            {"heuristic", "KIND", "paper, cost or admissible; overrides planner.heuristic"},
             {"mode-selection", "HOW", "all or heuristic; overrides planner.mode_selection"},
             {"out", "FILE", "write the result JSON (docs/result-format.md)"},
             {"svg", "FILE", "draw the path and the Ackermann-only baseline (planned for the figure) as SVG"},

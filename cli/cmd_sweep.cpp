@@ -92,7 +92,7 @@ Outcome run(const Scenario& s) {
   o.reason = std::string(reason_name(r.reason));
   o.time_ms = r.time_ms;
   o.expansions = r.expansions;
-  o.converged = r.search.converged;
+  o.converged = r.converged();
   o.stopped_by = std::string(stop_name(r.stopped_by()));
   if (!r.success) return o;
   o.cost = r.path.metrics.cost;
@@ -276,6 +276,8 @@ int run_sweep(const Args& args) {
       reference.planner.heuristic = HeuristicKind::admissible;
       reference.planner.max_expansions = reference_expansions;
       reference.planner.time_limit_ms = reference_time_ms;
+      reference.planner.improvement_ratio = 1e9;  // no improvement budget: run until it converges
+      reference.planner.improvement_min_expansions = reference_expansions;
       p.reference = run(reference);
     }
     progress(p, i - first + 1, count);

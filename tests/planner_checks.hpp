@@ -12,9 +12,10 @@
 
 namespace quadsteer::testing {
 
-/// The robot rectangle at a pose does not touch any obstacle's exact shape and lies inside the map.
-inline void expect_footprint_free(const Scenario& s, const Pose& p, const std::string& where) {
-  const OrientedRect rect{{p.x, p.y}, p.theta, s.robot.length / 2, s.robot.width / 2};
+/// The robot rectangle at a pose, grown by `grow` on every side, does not touch any obstacle's exact shape and
+/// lies inside the map.
+inline void expect_footprint_free(const Scenario& s, const Pose& p, const std::string& where, double grow = 0.0) {
+  const OrientedRect rect{{p.x, p.y}, p.theta, s.robot.length / 2 + grow, s.robot.width / 2 + grow};
   for (const Vec2& c : rect.corners()) {
     ASSERT_GE(c.x(), s.map.origin.x()) << where;
     ASSERT_LE(c.x(), s.map.origin.x() + s.map.width) << where;
@@ -95,9 +96,12 @@ inline double cost_from_waypoints(const Path& path, const Robot& robot, const Co
 inline void expect_ends_in_goal(const Scenario& s, const Path& path) {
   const Pose& last = path.waypoints.back().pose;
   EXPECT_LE(std::hypot(last.x - s.goal.x, last.y - s.goal.y), s.goal_tolerance.xy + 1e-6) << s.name;
-  if (!s.goal_tolerance.any_heading)
+  if (!s.goal_tolerance.any_heading) {
     EXPECT_LE(std::abs(angle_difference(last.theta, s.goal.theta)), s.goal_tolerance.heading + 1e-6) << s.name;
-  if (s.goal_mode) EXPECT_EQ(path.waypoints.back().mode, *s.goal_mode) << s.name;
+  }
+  if (s.goal_mode) {
+    EXPECT_EQ(path.waypoints.back().mode, *s.goal_mode) << s.name;
+  }
 }
 
 inline void expect_valid_path(const Scenario& s, const PlanResult& r, const PlannerConfig& cfg) {

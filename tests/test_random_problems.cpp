@@ -12,9 +12,11 @@
 #include <variant>
 #include <vector>
 
+#include "planner_checks.hpp"
 #include "quadsteer/random_problems.hpp"
 
 using namespace quadsteer;
+using quadsteer::testing::expect_footprint_free;
 
 namespace {
 
@@ -88,20 +90,6 @@ bool differ(const Scenario& a, const Scenario& b) {
   return false;
 }
 
-/// The robot's rectangle at `p`, grown by `grow` on every side, lies inside the map and shares no point with
-/// any obstacle's exact shape (as tests/test_planner.cpp's expect_footprint_free, with the grid left out).
-void expect_footprint_free(const Scenario& s, const Pose& p, double grow, const std::string& where) {
-  const OrientedRect rect{{p.x, p.y}, p.theta, s.robot.length / 2 + grow, s.robot.width / 2 + grow};
-  for (const Vec2& c : rect.corners()) {
-    ASSERT_GE(c.x(), s.map.origin.x()) << where;
-    ASSERT_LE(c.x(), s.map.origin.x() + s.map.width) << where;
-    ASSERT_GE(c.y(), s.map.origin.y()) << where;
-    ASSERT_LE(c.y(), s.map.origin.y() + s.map.height) << where;
-  }
-  for (std::size_t i = 0; i < s.map.obstacles.size(); ++i)
-    ASSERT_FALSE(intersects(rect, s.map.obstacles[i])) << where << " hits obstacle " << i;
-}
-
 /// Total obstacle area over map area, overlaps counted as often as they occur (the field's measure).
 double summed_density(const Scenario& s) {
   double area = 0.0;
@@ -133,10 +121,10 @@ void expect_valid_problem(const Scenario& s, std::uint64_t seed, int index) {
   EXPECT_EQ(s.start_mode, Mode::ackermann) << where;
   EXPECT_FALSE(s.goal_mode.has_value()) << where;
   // Free for the robot itself, and with the promised clearance (less a hair for rounding in the corners).
-  expect_footprint_free(s, s.start, 0.0, where + " start");
-  expect_footprint_free(s, s.goal, 0.0, where + " goal");
-  expect_footprint_free(s, s.start, kPoseClearance - 1e-6, where + " start with clearance");
-  expect_footprint_free(s, s.goal, kPoseClearance - 1e-6, where + " goal with clearance");
+  expect_footprint_free(s, s.start, where + " start", 0.0);
+  expect_footprint_free(s, s.goal, where + " goal", 0.0);
+  expect_footprint_free(s, s.start, where + " start with clearance", kPoseClearance - 1e-6);
+  expect_footprint_free(s, s.goal, where + " goal with clearance", kPoseClearance - 1e-6);
   EXPECT_GE(std::hypot(s.start.x - s.goal.x, s.start.y - s.goal.y), kMinProblemSeparation) << where;
   EXPECT_TRUE(std::isfinite(s.start.theta) && std::isfinite(s.goal.theta)) << where;
 }
@@ -351,8 +339,8 @@ TEST(RandomProblems, ABiggerRobotStillGetsFreeStartsAndGoals) {
   big.track = 0.85;
   for (int i = 0; i < 24; ++i) {
     const Scenario s = random_problem(9, i, big);
-    expect_footprint_free(s, s.start, 0.0, s.name + " start");
-    expect_footprint_free(s, s.goal, 0.0, s.name + " goal");
+    expect_footprint_free(s, s.start, s.name + " start", 0.0);
+    expect_footprint_free(s, s.goal, s.name + " goal", 0.0);
     EXPECT_GE(std::hypot(s.start.x - s.goal.x, s.start.y - s.goal.y), kMinProblemSeparation) << s.name;
     if (HasFatalFailure()) return;
   }
@@ -379,8 +367,8 @@ TEST(RandomProblems, ARobotTooBigForTheLayoutsGetsObstaclesClearedAroundItsPoses
   int cleared = 0;
   for (int i = 0; i < 8; ++i) {
     const Scenario s = random_problem(3, i, huge);
-    expect_footprint_free(s, s.start, 0.0, s.name + " start");
-    expect_footprint_free(s, s.goal, 0.0, s.name + " goal");
+    expect_footprint_free(s, s.start, s.name + " start", 0.0);
+    expect_footprint_free(s, s.goal, s.name + " goal", 0.0);
     EXPECT_GE(std::hypot(s.start.x - s.goal.x, s.start.y - s.goal.y), kMinProblemSeparation) << s.name;
     if (HasFatalFailure()) return;
     cleared += s.description.find("removed") != std::string::npos;

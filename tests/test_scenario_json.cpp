@@ -161,6 +161,15 @@ TEST(ExampleScenarios, TheExamplesInTheFormatReferenceParse) {
   EXPECT_EQ(full.scenario.map.obstacles.size(), 3u);
   const ScenarioLoad minimal = parse_scenario(blocks[1], "min.json", "");
   EXPECT_TRUE(minimal.warnings.empty()) << all(minimal.warnings);
+  // Every other complete scenario among the examples (the rest are fragments) parses too, without a warning.
+  int complete = 0;
+  for (std::size_t i = 2; i < blocks.size(); ++i) {
+    const json j = json::parse(blocks[i], nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("map") || !j.contains("start") || !j.contains("goal")) continue;
+    EXPECT_TRUE(parse_scenario(blocks[i], "example.json", "").warnings.empty()) << blocks[i];
+    ++complete;
+  }
+  EXPECT_GE(complete, 1);
 }
 
 // --- defaults and units -----------------------------------------------------------------------------

@@ -30,6 +30,15 @@ Scenario with_modes(Scenario s, const std::vector<Mode>& modes) {
   return s;
 }
 
+/// An open map with the goal `length` metres straight ahead of the start: the straight line is the cheapest path.
+Scenario straight_ahead(double length) {
+  Scenario s;
+  s.map = empty_map(length + 4, 6);
+  s.start = {2, 3, 0};
+  s.goal = {2 + length, 3, 0};
+  return s;
+}
+
 const std::vector<Mode> kAckermann{Mode::ackermann};
 const std::vector<Mode> kDefault{Mode::ackermann, Mode::lateral, Mode::parallel};
 
@@ -54,6 +63,22 @@ INSTANTIATE_TEST_SUITE_P(Seed1, SweepRegression,
                          ::testing::Values("sweep-1-40-parking", "sweep-1-79-maze", "sweep-1-144-parking",
                                            "sweep-1-147-maze", "sweep-1-200-parking", "sweep-1-220-parking",
                                            "sweep-1-22-corridor"));
+
+// ---- every scenario in the repository ends exactly at its goal ------------------------------------------------
+
+TEST(ScenarioFiles, EveryPathEndsExactlyAtItsGoalAndPassesTheIndependentChecks) {
+  int planned = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios")) {
+    if (entry.path().extension() != ".json") continue;
+    const Scenario s = io::load_scenario_file(entry.path().string()).scenario;
+    SCOPED_TRACE(s.name);
+    const World world(s.map, s.robot);
+    const PlanResult r = HybridAStar(world, s.planner).plan(plan_request(s));
+    expect_valid_path(s, r, s.planner);
+    ++planned;
+  }
+  EXPECT_GE(planned, 9);
+}
 
 // ---- enabling modes never raises the cost --------------------------------------------------------------------
 
@@ -88,10 +113,7 @@ TEST(SearchQuality, EnablingModesNeverRaisesTheCostAboveAckermannOnly) {
 TEST(SearchQuality, TheSingleModeSearchStopsAsSoonAsItCannotBeatTheMultiModalPath) {
   // Straight ahead: both searches drive the 6 m line, the cheapest path there is. The Ackermann-only search runs
   // second and ends at once: no open node can lead to anything cheaper than the multi-modal path.
-  Scenario s;
-  s.map = empty_map(10, 6);
-  s.start = {2, 3, 0};
-  s.goal = {8, 3, 0};
+  const Scenario s = straight_ahead(6.0);
   const PlanResult r = plan_with_modes(s, kDefault);
   expect_valid_path(s, r, s.planner);
   EXPECT_EQ(r.source, PathSource::search);
@@ -129,10 +151,7 @@ TEST(SearchQuality, TheSingleModePathIsReturnedWhenItIsCheaperAndSaysSo) {
 
 TEST(SearchQuality, ConvergesWhenTheBoundMeetsTheIncumbent) {
   // An open map and a goal straight ahead: the bound of every node off the straight line exceeds the line's cost.
-  Scenario s;
-  s.map = empty_map(12, 6);
-  s.start = {2, 3, 0};
-  s.goal = {9, 3, 0};
+  const Scenario s = straight_ahead(7.0);
   const PlanResult r = plan_with_modes(s, kAckermann);
   expect_valid_path(with_modes(s, kAckermann), r, s.planner);
   EXPECT_TRUE(r.search.converged);
@@ -166,24 +185,28 @@ TEST(SearchQuality, TheImprovementBudgetStopsTheSearchAndIsNamed) {
 }
 
 TEST(SearchQuality, TheAdmissibleReferenceConvergesAndTheDefaultComesClose) {
+  // Around a wall into a goal turned a quarter: small enough for plain A* to run to the end (54 000 expansions).
   Scenario s;
-  s.map = empty_map(8, 6);
-  s.map.obstacles.push_back(RectObstacle{3.8, 0, 0.3, 2.8});
-  s.start = {1.5, 1.5, 0};
-  s.goal = {6.2, 1.5, M_PI / 2};
+  s.map = empty_map(8, 5);
+  s.map.obstacles.push_back(RectObstacle{3.8, 0, 0.3, 2.6});
+  s.start = {1.4, 1.4, 0};
+  s.goal = {6.4, 1.4, M_PI / 2};
   s.planner.heuristic = HeuristicKind::admissible;
   s.planner.improvement_ratio = 1e9;  // run to the end
+  s.planner.time_limit_ms = 1e6;      // on expansions alone, whatever the machine's load
   const PlanResult r = plan_with_modes(s, kDefault);
   expect_valid_path(s, r, s.planner);
-  ASSERT_TRUE(r.search.converged);
-  EXPECT_EQ(r.search.lower_bound, r.search.found ? r.search.best_cost : r.single_mode->best_cost);
+  ASSERT_TRUE(r.converged());
+  EXPECT_EQ(r.search.lower_bound, r.search.best_cost);
   // The default planner searches the same graph in a weighted order and stops sooner. It can end up on either
   // side of the reference (the reference's closed cells are final too, so it is not a global optimum), but not
   // far from it.
   s.planner = PlannerConfig{};
+  s.planner.time_limit_ms = 1e6;
   const PlanResult fast = plan_with_modes(s, kDefault);
   expect_valid_path(s, fast, s.planner);
   EXPECT_NEAR(fast.path.metrics.cost / r.path.metrics.cost, 1.0, 0.1);
+  EXPECT_LT(fast.expansions * 10, r.expansions);
 }
 
 // ---- goal regions ---------------------------------------------------------------------------------------------

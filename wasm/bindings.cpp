@@ -270,15 +270,30 @@ val benchmark_plan(const val& text, const val& repeat_arg, const val& overrides,
   });
 }
 
-val curve(const val& mode, const val& from_arg, const val& to_arg, const val& scenario_text) {
+/// options.choice: "shortest" (the default, the paper's curve) or "cheapest" (under the cost model, what the planner
+/// connects with).
+CurveChoice choice_argument(const val& options) {
+  if (absent(options)) return CurveChoice::shortest;
+  if (options.typeOf().as<std::string>() != "object" || options.isArray())
+    argument_error("options", "must be an object such as {choice: \"cheapest\"}, got " + describe(options));
+  const val choice = options["choice"];
+  if (absent(choice)) return CurveChoice::shortest;
+  if (choice.isString() && choice.as<std::string>() == "shortest") return CurveChoice::shortest;
+  if (choice.isString() && choice.as<std::string>() == "cheapest") return CurveChoice::cheapest;
+  argument_error("options.choice", "must be \"shortest\" or \"cheapest\", got " + describe(choice));
+}
+
+val curve(const val& mode, const val& from_arg, const val& to_arg, const val& scenario_text, const val& options) {
   return guarded([&] {
     const std::vector<Mode> modes = modes_argument(mode, true);
     const Pose from = pose_argument(from_arg, "from"), to = pose_argument(to_arg, "to");
     const Scenario s = scenario_or_defaults(scenario_text);
+    const CurveChoice choice = choice_argument(options);
     const Robot robot(s.robot);
     const ModalConnector connector(robot, s.planner.weights);
     json out = json::array();
-    for (const Mode m : modes) out.push_back(io::modal_curve_to_json(connector.connect(m, from, to), from, connector));
+    for (const Mode m : modes)
+      out.push_back(io::modal_curve_to_json(connector.connect(m, from, to, std::nullopt, choice), from, connector));
     return parse_json_text((mode.as<std::string>() == "all" ? out : out[0]).dump());
   });
 }
@@ -332,7 +347,8 @@ val trace_3(const val& t, const val& o, const val& opt) { return plan_scenario(t
 val bench_2(const val& t, const val& r) { return benchmark_plan(t, r, none(), none()); }
 val bench_3(const val& t, const val& r, const val& o) { return benchmark_plan(t, r, o, none()); }
 val bench_4(const val& t, const val& r, const val& o, const val& opt) { return benchmark_plan(t, r, o, opt); }
-val curve_3(const val& m, const val& a, const val& b) { return curve(m, a, b, none()); }
+val curve_3(const val& m, const val& a, const val& b) { return curve(m, a, b, none(), none()); }
+val curve_4(const val& m, const val& a, const val& b, const val& t) { return curve(m, a, b, t, none()); }
 val wheels_3(const val& m, const val& v, const val& phi) { return wheel_states(m, v, phi, none()); }
 
 }  // namespace
@@ -352,6 +368,7 @@ EMSCRIPTEN_BINDINGS(quadsteer) {
   function("benchmarkPlan", &bench_3);
   function("benchmarkPlan", &bench_4);
   function("curve", &curve_3);
+  function("curve", &curve_4);
   function("curve", &curve);
   function("wheelStates", &wheels_3);
   function("wheelStates", &wheel_states);

@@ -121,13 +121,15 @@ PlanResult HybridAStar::plan(const PlanRequest& request) const {
   }
 
   ObstacleDistance obstacle_distance(centres_, request.goal.pose.position(), request.goal.tolerance.xy);
-  // The search over every enabled mode first, with half of the time; then the start mode alone (single_mode_search),
-  // exactly as it would run on its own but ending as soon as it cannot beat the multi-modal path any more.
-  search::SearchOutcome main = search::run_search({world_, config_, config_.modes, obstacle_distance, primitives_,
-                                                   request, after(started, config_.time_limit_ms / 2),
-                                                   request.record_trace});
+  // The search over every enabled mode first (with half of the time when another search follows); then the start
+  // mode alone (single_mode_search), exactly as it would run on its own but ending as soon as it cannot beat the
+  // multi-modal path any more.
+  const bool single_mode_too = config_.single_mode_search && config_.modes.size() > 1;
+  search::SearchOutcome main = search::run_search(
+      {world_, config_, config_.modes, obstacle_distance, primitives_, request,
+       after(started, single_mode_too ? config_.time_limit_ms / 2 : config_.time_limit_ms), request.record_trace});
   std::optional<search::SearchOutcome> single;
-  if (config_.single_mode_search && config_.modes.size() > 1) {
+  if (single_mode_too) {
     search::SearchSetup setup{world_,   config_, {request.start_mode}, obstacle_distance, primitives_,
                               request, after(started, config_.time_limit_ms), false};
     if (main.report.found) setup.rival_cost = main.report.best_cost;

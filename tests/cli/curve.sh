@@ -38,6 +38,14 @@ node -e '
 # Sideways in lateral: the straight 1.5 m translation to the right, cost = length.
 "$Q" curve --mode lateral --from 0,0,0 --to 0,-1.5,0 > lat.txt
 grep -q 'length 1.500000 m  cost 1.500000  S+' lat.txt || fail "lateral sideways: $(cat lat.txt)"
+# 1.5 m to the left, same heading: the shortest Ackermann word has three cusps and long reverse arcs
+# (cost 32.8); the cheapest one drives forward around a loop (17.9) and is longer.
+"$Q" curve --mode ackermann --from 0,0,0 --to 0,1.5,0 > short.txt
+"$Q" curve --mode ackermann --from 0,0,0 --to 0,1.5,0 --cheapest > cheap.txt
+node -e '
+  const f = (n) => require("fs").readFileSync(n, "utf8").match(/length ([0-9.]+) m  cost ([0-9.]+)/).slice(1).map(Number);
+  const [ls, cs] = f("short.txt"), [lc, cc] = f("cheap.txt");
+  process.exit(cc < cs && lc >= ls ? 0 : 1);' || fail "cheapest vs shortest: $(cat short.txt cheap.txt)"
 "$Q" curve --mode all --from 0,0,0 --to 3,0.5,0 --svg fig.svg > /dev/null
 grep -q '<svg' fig.svg || fail "no SVG written"
 

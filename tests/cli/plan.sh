@@ -18,7 +18,7 @@ sed 's/"theta": 0}, "goal"/"theta": 0, "mode": "lateral"}, "goal"/' open.json > 
 # --- success: exit 0, one summary line, JSON/CSV/SVG written --------------------------------------
 expect_exit 0 "$Q" plan open.json --out result.json --csv path.csv --svg fig.svg
 [[ $(wc -l < out.txt) == 1 ]] || fail "summary is not one line: $(cat out.txt)"
-grep -q '^tiny-open: success, length [0-9.]* m, cost [0-9.]*, [0-9]* switch\(es\)\?, [0-9]* reversals\?, [0-9]* expansions, [0-9.]* ms$' out.txt \
+grep -q '^tiny-open: success, length [0-9.]* m, cost [0-9.]*, [0-9]* switch\(es\)\?, [0-9]* reversals\?, [0-9]* expansions, [0-9.]* ms (first path [0-9.]* at [0-9]* expansions; [a-z ]*)$' out.txt \
   || fail "summary format: $(cat out.txt)"
 js "['format_version', 'success', 'reason', 'scenario', 'label', 'modes', 'metrics', 'segments', 'waypoints'].every(k => k in j)" \
    "j.success === true && j.reason === 'none' && j.scenario === 'tiny-open' && j.label === 'multi-modal'" \
@@ -27,7 +27,15 @@ js "['format_version', 'success', 'reason', 'scenario', 'label', 'modes', 'metri
    "j.segments.length > 0 && j.segments.every(s => typeof s.mode === 'string' && Math.abs(s.direction) === 1 && s.length >= 0)" \
    "j.waypoints.length > 1 && j.waypoints.every(w => w.wheels.length === 4 && ['x','y','theta','mode','direction','steer','s'].every(k => k in w))" \
    "j.waypoints[j.waypoints.length - 1].s === j.metrics.length" \
-   "!('trace' in j)"
+   "!('trace' in j)" \
+   "j.format_version === 2" \
+   "(t => t.length + t.reverse + t.steer + t.steer_change + t.direction_change + t.switch)(j.metrics.cost_terms) === j.metrics.cost" \
+   "j.segments.every(s => typeof s.cost === 'number' && typeof s.cost_terms.switch === 'number')" \
+   "j.metrics.first_solution.cost >= j.metrics.cost && j.metrics.first_solution.expansions >= 1" \
+   "['none', 'improvement', 'expansions', 'time'].includes(j.metrics.stopped_by)" \
+   "['search', 'single_mode'].includes(j.metrics.produced_by)" \
+   "JSON.stringify(j.searches.main.modes) === JSON.stringify(['ackermann', 'lateral', 'parallel'])" \
+   "JSON.stringify(j.searches.single_mode.modes) === JSON.stringify(['ackermann'])"
 waypoints=$(grep -c '"wheels"' result.json)
 [[ $(head -1 path.csv) == "s,x,y,theta,mode,direction,steer,fl_angle,fl_speed,fr_angle,fr_speed,rl_angle,rl_speed,rr_angle,rr_speed" ]] \
   || fail "CSV header: $(head -1 path.csv)"
@@ -42,7 +50,8 @@ expect_exit 0 "$Q" plan open.json --modes ackermann,parallel --heuristic admissi
 js "JSON.stringify(j.modes) === JSON.stringify(['ackermann', 'parallel'])" \
    "Array.isArray(j.trace) && j.trace.length > 0 && j.trace[0].parent === -1"
 expect_exit 0 "$Q" plan open.json --baseline --out result.json
-js "JSON.stringify(j.modes) === JSON.stringify(['ackermann']) && j.label === 'baseline'"
+js "JSON.stringify(j.modes) === JSON.stringify(['ackermann']) && j.label === 'baseline'" \
+   "!('single_mode' in j.searches)"
 # The baseline starts in ackermann even when the scenario starts in another mode.
 expect_exit 0 "$Q" plan lateral-start.json --baseline --out result.json
 js "j.waypoints.every(w => w.mode === 'ackermann')"

@@ -63,15 +63,19 @@ test('the page loads, offers every generated preset, and plans Env1-S1 as the mo
 
 test('the animation advances and the wheel angles shown change; keys pause and step', async () => {
   await page.selectOption('#speed', '2');
-  const samples = [];
+  // from the start, playing: the wheels turn at every mode switch (the path has one, asserted above) and in
+  // every curve, so the angles shown change as it plays — waited for, not slept on
+  const wheels = () => page.$$eval('#wheel-table td.wheel-angle', (tds) => tds.map((td) => td.textContent).join(' '));
+  await page.evaluate(() => { const p = window.quadsteerDemo.player; p.seek(0); p.play(); });
   const t0 = await page.evaluate(() => window.quadsteerDemo.t);
-  for (let i = 0; i < 12; i++) {
-    await page.waitForTimeout(150);
-    samples.push(await page.$$eval('#wheel-table td.wheel-angle', (tds) => tds.map((td) => td.textContent).join(' ')));
-  }
+  const a0 = await wheels();
+  await page.waitForFunction(([t0, a0]) => {
+    const shown = [...document.querySelectorAll('#wheel-table td.wheel-angle')].map((td) => td.textContent).join(' ');
+    return window.quadsteerDemo.t > t0 && shown !== a0;
+  }, [t0, a0]);
   const t1 = await page.evaluate(() => window.quadsteerDemo.t);
   assert.ok(t1 > t0, `time advances (${t0} → ${t1})`);
-  assert.ok(new Set(samples).size > 1, `the wheel angles shown change: ${[...new Set(samples)].join(' | ')}`);
+  assert.notEqual(await wheels(), a0, 'the wheel angles shown change');
   await shot(page, '02-animating');
 
   // Space pauses; → steps 0.1 s; the scrubber follows

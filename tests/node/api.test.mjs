@@ -78,10 +78,38 @@ test('results are plain JS values (no embind objects)', () => {
   assert.equal(Object.getPrototypeOf(r), Object.prototype);
   assert.deepEqual(structuredClone(r.waypoints), r.waypoints, 'structured-cloneable, as posted from a worker');
   assert.deepEqual(Object.keys(r).sort(), [
-    'format_version', 'label', 'metrics', 'modes', 'reason', 'scenario', 'segments', 'success', 'warnings',
-    'waypointArray', 'waypoints',
+    'format_version', 'label', 'metrics', 'modes', 'reason', 'scenario', 'searches', 'segments', 'success',
+    'warnings', 'waypointArray', 'waypoints',
   ]);
   assert.equal(r.label, 'multi-modal');
+});
+
+test('curve(…, scenarioJson, {choice: "cheapest"}) = quadsteer curve --cheapest; bad options throw', () => {
+  const [from, to] = [[0, 0, 0], [0, 1.5, 0]];
+  const native = runCli(['curve', '--json', '--cheapest', '--mode', 'all', '--from', from.join(','), '--to', to.join(',')]);
+  assert.equal(native.status, 0, native.stderr);
+  const cheapest = qs.curve('all', from, to, undefined, { choice: 'cheapest' });
+  assertClose(cheapest, JSON.parse(native.stdout), { where: 'curve --cheapest' });
+  const shortest = qs.curve('ackermann', from, to, undefined, { choice: 'shortest' });
+  assert.ok(cheapest[0].cost < shortest.cost && cheapest[0].length > shortest.length);
+  assert.throws(() => qs.curve('all', from, to, undefined, { choice: 'fastest' }),
+    (e) => e instanceof Error && /^options\.choice: /.test(e.message));
+  assert.throws(() => qs.curve('all', from, to, undefined, 'cheapest'), (e) => e instanceof Error && /^options: /.test(e.message));
+});
+
+test('a goal region and a goal without a heading: the path ends inside, and the result explains the search', () => {
+  const doc = JSON.parse(smallScenario);
+  doc.goal = { x: doc.goal.x, y: doc.goal.y, theta: null, tolerance: { xy: 0.3 } };
+  const r = qs.plan(JSON.stringify(doc));
+  assert.equal(r.success, true);
+  const end = r.waypoints.at(-1);
+  assert.ok(Math.hypot(end.x - doc.goal.x, end.y - doc.goal.y) <= 0.3 + 1e-6);
+  const t = r.metrics.cost_terms;
+  assert.equal(t.length + t.reverse + t.steer + t.steer_change + t.direction_change + t.switch, r.metrics.cost);
+  assert.ok(r.metrics.first_solution.cost >= r.metrics.cost);
+  assert.deepEqual(r.searches.main.modes, ['ackermann', 'lateral', 'parallel']);
+  assert.deepEqual(r.searches.single_mode.modes, ['ackermann']);
+  assert.equal(JSON.parse(qs.exportScenario(JSON.stringify(doc))).goal.theta, null);
 });
 
 test('the Release module stays under 1 MiB', async () => {

@@ -31,36 +31,85 @@ export const WEIGHT_FIELDS = [
   { key: 'steer_penalty', label: 'C_steer', unit: '/rad', def: 1.0, ge: 0, tip: '× |φ| per Δs step (ackermann, lateral)' },
   { key: 'steer_change_penalty', label: 'C_steer-change', unit: '/rad', def: 1.0, ge: 0, tip: '× |Δφ| per change of input' },
   { key: 'direction_change_penalty', label: 'C_direction-change', unit: '', def: 1.0, ge: 0, tip: 'per change of driving direction (cusp)' },
-  { key: 'heuristic_weight', label: 'Heuristic weight w', unit: '', def: 2.0, ge: 1, tip: 'f = g + w·h (weighted A*)' },
 ];
 
+const INT_MAX = 2147483647;
+
+/** The planner's settings (docs/scenario-format.md#planner, core/include/quadsteer/planner_config.hpp). */
 export const PLANNER_FIELDS = [
-  { key: 'heuristic', label: 'Heuristic', kind: 'select', options: ['paper', 'admissible'], def: 'paper' },
-  { key: 'mode_selection', label: 'Mode selection', kind: 'select', options: ['heuristic', 'all'], def: 'heuristic' },
-  { key: 'xy_resolution', label: 'Cell size (closed set)', unit: 'm', def: 0.1, gt: 0 },
-  { key: 'theta_bins', label: 'Heading bins', unit: '', def: 72, kind: 'integer', ge: 8, le: 3600 },
-  { key: 'steer_samples', label: 'Steer samples', unit: '', def: 5, kind: 'integer', ge: 1, le: 101 },
-  { key: 'parallel_directions', label: 'Parallel directions', unit: '', def: 16, kind: 'integer', ge: 4, le: 360 },
-  { key: 'parallel_heading_tolerance_deg', label: 'Parallel heading tol.', unit: '°', def: 1.0, ge: 0, lt: 180 },
-  { key: 'spin_step_deg', label: 'Spin step', unit: '°', def: 5.0, gt: 0, le: 90 },
-  { key: 'analytic_expansion_distance', label: 'Connect within', unit: 'm', def: 5.0, ge: 0 },
-  { key: 'analytic_expansion_ratio', label: 'Connect ratio', unit: '', def: 3.5, gt: 0 },
-  { key: 'max_expansions', label: 'Max expansions', unit: '', def: 200000, kind: 'integer', ge: 1, le: 2147483647 },
-  { key: 'time_limit_ms', label: 'Time limit', unit: 'ms', def: 5000, gt: 0 },
-  { key: 'trace_limit', label: 'Trace limit', unit: 'nodes', def: 20000, kind: 'integer', ge: 0, le: 2147483647 },
+  { key: 'heuristic', label: 'Heuristic', kind: 'select', options: ['paper', 'cost', 'admissible'], def: 'paper',
+    tip: 'paper: each mode’s shortest curve length (the paper’s h) · cost: the same curves priced by the cost model · admissible: a lower bound, searched with w = 1 (plain A*: a reference optimum)' },
+  { key: 'heuristic_weight', label: 'Heuristic weight w', unit: '', def: 1.5, ge: 1, tip: 'f = g + w·h (weighted A*); the admissible heuristic always uses 1' },
+  { key: 'heuristic_weight_max', label: 'Max weight', unit: '', def: 3.0, ge: 1, tip: 'while a search has found no path its weight rises: halfway to this at 10 % of max expansions, to this at 25 %' },
+  { key: 'mode_selection', label: 'Mode selection', kind: 'select', options: ['all', 'heuristic'], def: 'all',
+    tip: 'all: offer a switch to every other mode at every node · heuristic: only the switches the paper’s rule finds useful' },
+  { key: 'single_mode_search', label: 'Single-mode search', kind: 'checkbox', def: true,
+    tip: 'also search the start mode alone and keep its path when cheaper: the plan is then never costlier than that mode alone' },
+  { key: 'xy_resolution', label: 'Cell size', unit: 'm', def: 0.1, gt: 0, tip: 'closed-set cell size, and the 2-D heuristic’s grid' },
+  { key: 'theta_bins', label: 'Heading bins', unit: '', def: 72, kind: 'integer', ge: 8, le: 3600, tip: 'closed-set heading bins over 360°' },
+  { key: 'steer_samples', label: 'Steer samples', unit: '', def: 5, kind: 'integer', ge: 1, le: 101, tip: 'steer angles from −φmax to φmax (ackermann, lateral); odd counts include straight' },
+  { key: 'parallel_directions', label: 'Parallel directions', unit: '', def: 16, kind: 'integer', ge: 4, le: 360, tip: 'travel directions over the full circle (parallel)' },
+  { key: 'spin_step_deg', label: 'Spin step', unit: '°', def: 5.0, gt: 0, le: 90, tip: 'heading change of one spin step' },
+  { key: 'analytic_expansion_distance', label: 'Connect within', unit: 'm', def: 5.0, ge: 0, tip: 'try the analytic connection to the goal from every node this close' },
+  { key: 'analytic_expansion_ratio', label: 'Connect ratio', unit: '', def: 3.5, gt: 0, tip: 'farther out, try it every ⌈h/ratio⌉ expansions' },
+  { key: 'connection_curves', label: 'Connection curves', unit: '', def: 3, kind: 'integer', ge: 1, le: 4, tip: 'cheapest Reeds–Shepp words tried per mode in a connection (1–4)' },
+  { key: 'improvement_ratio', label: 'Improvement ratio', unit: '', def: 1.0, ge: 0, tip: 'after its first path at E expansions a search expands at most max(ratio·E, min) more nodes looking for a cheaper one; 0 and 0: stop at the first path' },
+  { key: 'improvement_min_expansions', label: 'Improvement min.', unit: 'nodes', def: 0, kind: 'integer', ge: 0, le: INT_MAX, tip: 'the improvement budget is at least this many expansions' },
+  { key: 'max_expansions', label: 'Max expansions', unit: '', def: 200000, kind: 'integer', ge: 1, le: INT_MAX, tip: 'budget of each search: expanded nodes' },
+  { key: 'time_limit_ms', label: 'Time limit', unit: 'ms', def: 5000, gt: 0, tip: 'budget of the whole plan (all its searches): wall-clock time' },
+  { key: 'trace_limit', label: 'Trace limit', unit: 'nodes', def: 20000, kind: 'integer', ge: 0, le: INT_MAX, tip: 'most expanded nodes recorded for the search tree view' },
 ];
 
-/** The messages shown for each planner failure reason (docs/planner.md#failure). */
+/** The goal region (goal.tolerance); "any heading" is goal.theta = null. */
+export const GOAL_TOLERANCE_FIELDS = [
+  { key: 'xy', label: 'Position tolerance', unit: 'm', def: 0, ge: 0, tip: 'the path may end this far from the goal position (0: exactly there)' },
+  { key: 'theta_deg', label: 'Heading tolerance', unit: '°', def: 0, ge: 0, le: 180, tip: 'and within ± this of the goal heading (0: exactly)' },
+];
+
+/** The messages shown for each planner failure reason (docs/planner.md#failure); see failureMessage(). */
 export const FAILURE_MESSAGES = {
   start_in_collision: 'The start pose collides with an obstacle: move the start or erase the obstacle under the robot.',
   goal_in_collision: 'The goal pose collides with an obstacle: move the goal or erase the obstacle under it.',
   out_of_map: 'The robot’s footprint at the start or the goal leaves the map: move it away from the border.',
   no_path: 'No path exists: every reachable pose was searched. Open a gap, or enable more modes.',
-  budget_exhausted: 'Search budget exhausted (max expansions or time limit) before a path was found. Raise the budget under Planner, or enable more modes.',
+  budget_exhausted: 'No path found within the search budget: max expansions (for each search) or the time limit (for the whole plan, all its searches together) ran out first. Raise them under Planner, or enable more modes.',
+  invalid_path: 'The planner rejected the path it found (its own check failed: a defect of the planner, not of your scenario). Export the scenario and report it.',
 };
+
+/** Words for a search's stopped_by (docs/result-format.md#metrics); none: it ran out of nodes worth expanding. */
+export function stopWords(stoppedBy, converged) {
+  switch (stoppedBy) {
+    case 'improvement': return 'improvement budget';
+    case 'expansions': return 'expansion budget';
+    case 'time': return 'time limit';
+    case 'none': return converged ? 'no cheaper path left' : 'search complete';
+    default: return String(stoppedBy || '');
+  }
+}
+
+const count = (v) => String(v).replace(/\B(?=(\d{3})+(?!\d))/g, ',');
+
+/**
+ * The message for a failed plan: FAILURE_MESSAGES, made precise where the result says more — which budget ran
+ * out (per search) for budget_exhausted, the planner's own words for invalid_path. planner: the scenario's
+ * planner section (for the budgets in force).
+ */
+export function failureMessage(result, planner = {}) {
+  const reason = result.reason;
+  if (reason === 'invalid_path') return FAILURE_MESSAGES.invalid_path + (result.message ? ` The check says: ${result.message}` : '');
+  if (reason !== 'budget_exhausted') return FAILURE_MESSAGES[reason] || reason;
+  const maxExp = planner.max_expansions ?? 200000, limit = planner.time_limit_ms ?? 5000;
+  const name = ([key, s]) => (key === 'main' && !(s.modes && s.modes.length === 1) ? 'the multi-modal search' : `the ${(s.modes || ['start mode'])[0]}-only search`);
+  if (result.metrics && result.metrics.stopped_by === 'time')
+    return `No path found within the time limit: the plan’s ${count(limit)} ms (Time limit under Planner, shared by its searches) ran out first. Raise it, or enable more modes.`;
+  const spent = Object.entries(result.searches || {}).filter(([, s]) => s.stopped_by === 'expansions').map(name);
+  return `No path found within the expansion budget: each search may expand ${count(maxExp)} nodes (Max expansions under Planner)` +
+    (spent.length ? `; ${spent.join(' and ')} ${spent.length > 1 ? 'both reached it' : 'reached it'}` : '') + '. Raise it, or enable more modes.';
+}
 
 /** Local check of one field value; returns an error message or ''. */
 export function checkField(field, raw) {
+  if (field.kind === 'checkbox') return '';
   if (field.kind === 'select') return field.options.includes(raw) ? '' : `must be one of ${field.options.join(', ')}`;
   const text = String(raw).trim();
   if (text === '') return '';

@@ -2,7 +2,9 @@
 // polygon, start and goal (click to place, drag to set the heading); wheel zooms, right/middle drag pans.
 // Every finished gesture is one undoable edit of the ScenarioState; live drags dispatch 'preview' changes.
 import { drawObstacle, gridOf, obstacleNear, paintSegment } from './raster.js';
+import { headingLength, ringRadius } from './render.js';
 import { robotOf } from './robot-draw.js';
+import { anyHeading } from './state.js';
 
 export const TOOLS = ['move', 'brush', 'erase', 'rect', 'polygon', 'start', 'goal'];
 
@@ -47,12 +49,16 @@ export class WorldEditor extends EventTarget {
 
   world(e) { const [px, py] = this.local(e); return this.view.vp.toWorld(px, py); }
 
-  /** What of start/goal lies under the screen point: 'start', 'start-heading', 'goal', 'goal-heading' or null. */
+  /**
+   * What of start/goal lies under the screen point: 'start', 'start-heading', 'goal', 'goal-heading' or null.
+   * A goal with any heading has no heading handle; its ring is its body.
+   */
   hitPose(px, py) {
     const doc = this.state.doc, vp = this.view.vp, robot = robotOf(doc);
     for (const name of ['goal', 'start']) {
       const p = doc[name];
-      const len = Math.max(robot.length * 0.9, vp.px(34));
+      if (anyHeading(p)) continue;
+      const len = headingLength(vp, robot);
       const [hx, hy] = vp.toScreen(p.x + len * Math.cos(p.theta), p.y + len * Math.sin(p.theta));
       if (Math.hypot(px - hx, py - hy) <= 9) return name + '-heading';
     }
@@ -60,6 +66,10 @@ export class WorldEditor extends EventTarget {
       const p = doc[name];
       const [wx, wy] = vp.toWorld(px, py);
       const dx = wx - p.x, dy = wy - p.y;
+      if (anyHeading(p)) {
+        if (Math.hypot(dx, dy) <= Math.max(ringRadius(robot), vp.px(9)) + vp.px(3)) return name;
+        continue;
+      }
       const lx = dx * Math.cos(p.theta) + dy * Math.sin(p.theta), ly = -dx * Math.sin(p.theta) + dy * Math.cos(p.theta);
       if (Math.abs(lx) <= robot.length / 2 + vp.px(3) && Math.abs(ly) <= robot.width / 2 + vp.px(3)) return name;
     }
@@ -123,6 +133,7 @@ export class WorldEditor extends EventTarget {
       this.state.changed('preview');
     } else if (g.kind === 'heading' || (g.kind === 'place' && Math.hypot(px - g.px, py - g.py) > 6)) {
       const p = doc[g.name];
+      if (anyHeading(p)) return; // a goal with any heading has none to set
       p.theta = round(Math.atan2(y - p.y, x - p.x), 1e4);
       g.moved = true;
       this.state.changed('preview');

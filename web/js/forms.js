@@ -1,7 +1,9 @@
-// The parameter panels: map, start and goal, modes, robot (Table I), weights (Table II), planner. Each field shows
-// its unit and default; a value is checked locally, then in the scenario by the module's validateScenario
-// (through the worker), and refused at the field with the message when either says no.
-import { DEG, MODES, PLANNER_FIELDS, ROBOT_FIELDS, WEIGHT_FIELDS, checkField } from './config.js';
+// The parameter panels: map, start and goal (with the goal region: any heading, position and heading tolerance),
+// modes, robot (Table I), weights (Table II), planner. Each field shows its unit and default; a value is checked
+// locally, then in the scenario by the module's validateScenario (through the worker), and refused at the field
+// with the message when either says no.
+import { DEG, GOAL_TOLERANCE_FIELDS, MODES, PLANNER_FIELDS, ROBOT_FIELDS, WEIGHT_FIELDS, checkField } from './config.js';
+import { anyHeading } from './state.js';
 
 export function getPath(obj, path) {
   return path.split('.').reduce((o, k) => (o == null ? undefined : o[k]), obj);
@@ -28,6 +30,8 @@ const poseFields = (name) => [
   { key: 'theta', label: 'θ', unit: '°', path: `${name}.theta`, scale: DEG },
 ];
 
+const ANY_HEADING = 'goal.any_heading'; // the checkbox's key in this.inputs (not a scenario path)
+
 export class ParamForms {
   /** validate(text) → Promise<{ok, errors, warnings}> */
   constructor(root, state, validate) {
@@ -43,6 +47,7 @@ export class ParamForms {
     this.fields(q('#fields-map'), MAP_FIELDS);
     this.fields(q('#fields-start'), poseFields('start'));
     this.fields(q('#fields-goal'), poseFields('goal'));
+    this.goalRegion(q('#fields-goal-region'));
     this.fields(q('#fields-robot'), ROBOT_FIELDS.map((f) => ({ ...f, path: `robot.${f.key}` })));
     this.fields(q('#fields-weights'), WEIGHT_FIELDS.map((f) => ({ ...f, path: `planner.${f.key}` })));
     this.fields(q('#fields-planner'), PLANNER_FIELDS.map((f) => ({ ...f, path: `planner.${f.key}` })));
@@ -85,6 +90,9 @@ export class ParamForms {
       if (f.kind === 'select') {
         input = el('select');
         for (const o of f.options) input.append(new Option(o, o));
+      } else if (f.kind === 'checkbox') {
+        input = el('input');
+        input.type = 'checkbox';
       } else {
         input = el('input');
         input.type = 'text';
@@ -100,9 +108,13 @@ export class ParamForms {
       if (f.def !== undefined) {
         def.textContent = `default ${fmt(f.def)}`;
         def.title = 'click to reset to the default';
-        def.addEventListener('click', () => { input.value = fmt(f.def); this.commitField(f, input); });
+        def.addEventListener('click', () => {
+          if (f.kind === 'checkbox') input.checked = f.def; else input.value = fmt(f.def);
+          this.commitField(f, input);
+        });
       }
       const msg = el('div', 'msg');
+      if (f.kind === 'checkbox') row.classList.add('checkbox');
       row.append(label, input, unit, def, msg);
       container.append(row);
       this.inputs.set(f.path, { field: f, input, msg });
@@ -115,7 +127,52 @@ export class ParamForms {
     }
   }
 
+  /** The goal region: the "any heading" checkbox (goal.theta = null) and the goal.tolerance fields. */
+  goalRegion(container) {
+    const row = el('div', 'field checkbox');
+    const label = el('label');
+    const cb = el('input');
+    cb.type = 'checkbox';
+    cb.id = 'f-goal-any_heading';
+    label.htmlFor = cb.id;
+    label.textContent = 'Any heading';
+    label.title = 'the path may end at any heading: the goal is sent with "theta": null (its θ and heading tolerance do not apply)';
+    const msg = el('div', 'msg');
+    row.append(label, cb, el('span', 'unit'), el('span', 'default'), msg);
+    container.append(row);
+    this.inputs.set(ANY_HEADING, { field: { path: ANY_HEADING, kind: 'checkbox' }, input: cb, msg });
+    cb.addEventListener('change', () => this.setAnyHeading(cb.checked, cb));
+    this.fields(container, GOAL_TOLERANCE_FIELDS.map((f) => ({ ...f, path: `goal.tolerance.${f.key}` })));
+  }
+
+  /**
+   * Ticks or unticks "any heading" as one edit: on, goal.theta becomes null and the heading tolerance (which no
+   * longer applies) is taken out; off, both come back as they were (θ 0° when the goal never had one).
+   */
+  setAnyHeading(on, input) {
+    const goal = this.state.doc.goal;
+    if (on === anyHeading(goal)) return;
+    if (on) this.savedHeading = { theta: goal.theta, theta_deg: goal.tolerance && goal.tolerance.theta_deg };
+    const saved = this.savedHeading || {};
+    this.commit(ANY_HEADING, on, input, {
+      errorPaths: ['goal.theta', 'goal.tolerance'],
+      apply: (d) => {
+        if (on) {
+          d.goal.theta = null;
+          if (d.goal.tolerance) delete d.goal.tolerance.theta_deg;
+        } else {
+          d.goal.theta = typeof saved.theta === 'number' ? saved.theta : 0;
+          if (saved.theta_deg !== undefined) (d.goal.tolerance ||= {}).theta_deg = saved.theta_deg;
+        }
+      },
+    });
+  }
+
   commitField(f, input) {
+    if (f.kind === 'checkbox') {
+      const v = input.checked;
+      return this.commit(f.path, f.def !== undefined && v === f.def ? undefined : v, input);
+    }
     const raw = input.value.trim();
     const err = checkField(f, raw);
     if (err) return this.mark(f.path, err);
@@ -128,12 +185,16 @@ export class ParamForms {
     this.commit(f.path, value, input);
   }
 
-  /** Sets path = value if the module accepts the scenario so changed; otherwise shows why at the field. */
-  async commit(path, value, input) {
-    const apply = (d) => {
+  /**
+   * Sets path = value (or runs opts.apply on the document) if the module accepts the scenario so changed;
+   * otherwise shows why at the field. opts.errorPaths: the scenario paths whose errors are this field's own.
+   */
+  async commit(path, value, input, opts = {}) {
+    const apply = opts.apply || ((d) => {
       if (path === 'planner.modes' && value.length === 3 && ['ackermann', 'lateral', 'parallel'].every((m) => value.includes(m)) && d.planner) delete d.planner.modes;
       else setPath(d, path, value);
-    };
+    });
+    const mine = opts.errorPaths || [path];
     if (path === 'planner.modes' && value.length === 0) return this.mark(path, 'enable at least one mode');
     const text = this.state.candidateText(apply);
     if (text === this.state.toText()) { this.mark(path, ''); this.refresh(path); return; } // nothing changes
@@ -144,7 +205,7 @@ export class ParamForms {
       return this.mark(path, e.message);
     }
     if (!report.ok) {
-      const own = report.errors.filter((e) => e.path === path || e.path.startsWith(path + '[') || e.path.startsWith(path + '.'));
+      const own = report.errors.filter((e) => mine.some((p) => e.path === p || e.path.startsWith(p + '[') || e.path.startsWith(p + '.')));
       const shown = (own.length ? own : report.errors).map((e) => (own.length ? e.message : `${e.path}: ${e.message}`));
       this.mark(path, `refused: ${shown.join('; ')}`);
       this.refresh(path);
@@ -193,8 +254,18 @@ export class ParamForms {
   refresh(only = null) {
     const doc = this.state.doc;
     const modes = this.state.modes;
+    const any = anyHeading(doc.goal);
+    // with any heading, the goal's θ and heading tolerance do not apply
+    for (const p of ['goal.theta', 'goal.tolerance.theta_deg']) {
+      const item = this.inputs.get(p);
+      if (!item) continue;
+      item.input.disabled = any;
+      item.input.closest('.field').classList.toggle('disabled', any);
+    }
     for (const [path, { field, input }] of this.inputs) {
       if (only && path !== only) continue;
+      if (path === ANY_HEADING) { input.checked = any; continue; }
+      if (path === 'goal.theta' && any) { input.value = ''; input.placeholder = 'any'; continue; }
       if (path === 'planner.modes') {
         for (const m of MODES) input.querySelector(`#mode-${m}`).checked = modes.includes(m);
         continue;
@@ -207,13 +278,15 @@ export class ParamForms {
         input.value = cur;
         continue;
       }
-      if (document.activeElement === input && !only) continue;
-      let v = getPath(doc, path);
-      if (v === undefined) v = field.def;
-      if (v === undefined) { input.value = ''; continue; }
-      input.value = typeof v === 'number' ? fmt(field.scale ? +(v / field.scale).toFixed(2) : v) : v;
       const row = input.closest('.field');
       if (row) row.classList.toggle('changed', field.def !== undefined && getPath(doc, path) !== undefined && getPath(doc, path) !== field.def);
+      if (document.activeElement === input && !only) continue; // being typed in: keep the text
+      let v = getPath(doc, path);
+      if (v === undefined) v = field.def;
+      if (field.kind === 'checkbox') { input.checked = !!v; continue; }
+      input.placeholder = '';
+      if (v === undefined || v === null) { input.value = ''; continue; }
+      input.value = typeof v === 'number' ? fmt(field.scale ? +(v / field.scale).toFixed(2) : v) : v;
     }
   }
 }

@@ -1,13 +1,13 @@
 // Wires the page together: the scenario state, the three workers (multi-modal plan, baseline plan, tools), the
 // map views and editor, the player and plots, the forms, the teaching tabs, files and the URL hash.
 import { animationTarget, buildScene } from './scene.js';
-import { BASELINE_COLOR, DEG, FAILURE_MESSAGES, MODE_COLORS, WHEEL_NAMES } from './config.js';
+import { BASELINE_COLOR, DEG, MODE_COLORS, WHEEL_NAMES, failureMessage } from './config.js';
 import { CurveExplorer } from './curves.js';
 import { TOOLS, WorldEditor } from './editor.js';
 import { download, pathToCsv, pickFile } from './files.js';
 import { ParamForms } from './forms.js';
 import { KinematicsPlayground } from './kinematics.js';
-import { renderMetrics, escapeHtml } from './metrics.js';
+import { escapeHtml, renderCostSplit, renderMetrics, renderSearch } from './metrics.js';
 import { PlanRunner } from './planning.js';
 import { WheelPlots } from './plots.js';
 import { PrimitivesView } from './primitives.js';
@@ -46,7 +46,7 @@ window.quadsteerDemo = app;
 function robotScenarioText() {
   const d = state.doc, p = d.planner || {};
   const planner = {};
-  for (const k of ['reverse_penalty', 'steer_penalty', 'steer_change_penalty', 'direction_change_penalty', 'parallel_heading_tolerance_deg'])
+  for (const k of ['reverse_penalty', 'steer_penalty', 'steer_change_penalty', 'direction_change_penalty'])
     if (p[k] !== undefined) planner[k] = p[k];
   return JSON.stringify({ map: { width: 10, height: 10 }, start: { x: 1, y: 1, theta: 0 }, goal: { x: 2, y: 2, theta: 0 }, robot: d.robot || {}, planner });
 }
@@ -150,7 +150,7 @@ function multiArrived(job, stale) {
   $('#message').classList.remove('bad');
   const r = app.plans.multi.result;
   if (r.success) { $('#message').textContent = ''; hideBanner(); }
-  else showFailure(r.reason);
+  else showFailure(r);
   forms.clearMarks();
   resetAnimation();
   requestAnimationFrame(() => {
@@ -190,8 +190,9 @@ function showInvalid(errors) {
   resetAnimation();
 }
 
-function showFailure(reason) {
-  const text = FAILURE_MESSAGES[reason] || reason;
+function showFailure(result) {
+  const reason = result.reason;
+  const text = failureMessage(result, state.doc.planner);
   const msg = $('#message');
   msg.classList.add('bad');
   msg.textContent = text;
@@ -232,10 +233,19 @@ function busyChanged() {
 }
 
 function updateMetrics() {
-  renderMetrics($('#metrics'), [
+  const rows = [
     { key: 'baseline', label: 'Hybrid A*', ...app.rows.baseline },
     { key: 'multi', label: 'Multi-modal', ...app.rows.multi },
-  ], `Scenario ${state.doc.name || 'untitled'}`);
+  ];
+  renderMetrics($('#metrics'), rows, `Scenario ${state.doc.name || 'untitled'}`, state.doc.planner);
+  renderCostSplit($('#cost-split'), rows);
+  renderSearch($('#search-summary'), rows, $('#produced-by'));
+  // why the baseline failed, unless the multi-modal plan failed the same way (its message stands above)
+  const base = app.rows.baseline.state === 'done' && app.rows.baseline.result, multi = app.rows.multi.result;
+  const why = base && !base.success && !(multi && !multi.success && multi.reason === base.reason);
+  const el = $('#baseline-message');
+  el.textContent = why ? `Hybrid A*: ${failureMessage(base, state.doc.planner)}` : '';
+  el.dataset.reason = why ? base.reason : '';
 }
 
 // ---- animation ----------------------------------------------------------------------------------------------
@@ -301,7 +311,9 @@ state.addEventListener('change', (e) => {
 function updateSwitchCost() {
   const r = robotOf(state.doc);
   const c = r.v_ref * r.t_switch + (r.v_ref * r.v_ref) / r.a_max;
-  $('#switch-cost').textContent = `Mode switch cost C_switch = v_ref·t_switch + v_ref²/a_max = ${c.toFixed(3)} (from the robot's parameters).`;
+  const c0 = r.v_ref * r.t_switch + (r.v_ref * r.v_ref) / (2 * r.a_max);
+  $('#switch-cost').textContent = `Mode switch cost C_switch = v_ref·t_switch + v_ref²/a_max = ${c.toFixed(3)} (from the robot's parameters); ` +
+    `${c0.toFixed(3)} for a switch at the start, where the robot only has to speed up.`;
 }
 
 // ---- URL hash -----------------------------------------------------------------------------------------------
@@ -443,7 +455,7 @@ const TOOL_HINTS = {
   rect: 'Drag a rectangle (snapped to the map resolution).',
   polygon: 'Click the vertices; double-click, Enter or a click on the first vertex closes it; Esc cancels.',
   start: 'Click to place the start; drag to set its heading.',
-  goal: 'Click to place the goal; drag to set its heading.',
+  goal: 'Click to place the goal; drag to set its heading (a goal with “any heading” has none).',
 };
 function setTool(tool) {
   editors.forEach((ed) => ed.setTool(tool));

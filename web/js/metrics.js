@@ -1,21 +1,52 @@
-// The comparison table, shaped like the paper's Table III: one row per planner (Hybrid A* baseline and the
-// multi-modal planner), columns length, cost, switches, reversals, expansions, time.
-import { FAILURE_MESSAGES } from './config.js';
+// The comparison card: the table shaped like the paper's Table III (one row per planner — Hybrid A* baseline
+// and the multi-modal planner — columns length, cost, switches, reversals, expansions, time), the cost split
+// into its terms (metrics.cost_terms, numbers and a stacked bar on a common scale), and what each search did
+// (first path → final path, what stopped it, which search produced the path). docs/result-format.md#metrics.
+import { failureMessage, stopWords } from './config.js';
+
+/** 12345 → "12,345" (toLocaleString would load ICU's data on first use: 100 ms). */
+export function thousands(v) { return String(v).replace(/\B(?=(\d{3})+(?!\d))/g, ','); }
+
+/** Milliseconds: one decimal below 100 ms, whole above (keeps the column narrow). */
+const ms = (v) => (v < 100 ? v.toFixed(1) : v.toFixed(0));
 
 const COLUMNS = [
   ['length', 'Length<br>[m]', (v) => v.toFixed(2), 'total arc length of the path'],
   ['cost', 'Cost', (v) => v.toFixed(2), 'the extended g(n) evaluated on the path, switches included'],
   ['switches', 'Sw.', String, 'mode switches'],
   ['reversals', 'Rev.', String, 'changes of driving direction (cusps)'],
-  ['expansions', 'Expan&shy;sions', thousands, 'nodes expanded by the search'],
-  ['time_ms', 'Time [ms]', (v) => v.toFixed(1), 'the planner’s own time for this plan'],
+  ['expansions', 'Expan&shy;sions', thousands, 'nodes expanded by the plan (all its searches)'],
+  ['time_ms', 'Time<br>[ms]', ms, 'the planner’s own time for this plan'],
 ];
 
-/** rows: [{label, key, state: 'pending'|'done'|'error'|'cancelled', result, error}] */
-/** 12345 → "12,345" (toLocaleString would load ICU's data on first use: 100 ms). */
-function thousands(v) { return String(v).replace(/\B(?=(\d{3})+(?!\d))/g, ','); }
+/** The cost terms in the order of metrics.cost_terms' documentation, with their colours in the stacked bar. */
+export const COST_TERMS = [
+  { key: 'length', head: 'Length', tip: 'length: 1 per metre driven', color: '#a3adbd' },
+  { key: 'reverse', head: 'Rev.', tip: 'reverse: C_reverse per step driven in Ackermann reverse', color: '#f28e2b' },
+  { key: 'steer', head: 'Steer', tip: 'steer: C_steer × |φ| per step', color: '#76b7b2' },
+  { key: 'steer_change', head: 'Steer Δ', tip: 'steer change: C_steer-change × |Δφ| per change of input', color: '#3f8f8a' },
+  { key: 'direction_change', head: 'Dir. Δ', tip: 'direction change: C_direction-change per cusp', color: '#ff9da7' },
+  { key: 'switch', head: 'Switch', tip: 'switch: C_switch per mode switch', color: '#edc948' },
+];
 
-export function renderMetrics(table, rows, caption = '') {
+/**
+ * The terms rounded to `digits` decimals so that they add up to the cost rounded the same way (largest
+ * remainder), as the table shows them: the shown terms visibly sum to the shown cost. Integers in units of
+ * 10^-digits; null when the terms do not add up to the cost (then plain rounding is shown).
+ */
+export function roundedTerms(terms, cost, digits = 2) {
+  const q = 10 ** digits;
+  const raw = COST_TERMS.map(({ key }) => Math.max(0, (terms && terms[key]) || 0) * q);
+  const floors = raw.map((v) => Math.floor(v + 1e-9));
+  let rest = Math.round(Number(cost.toFixed(digits)) * q) - floors.reduce((a, b) => a + b, 0); // the shown cost
+  if (rest < 0 || rest > raw.length) return null;
+  const order = raw.map((v, i) => [v - floors[i], i]).sort((a, b) => b[0] - a[0] || a[1] - b[1]);
+  for (const [, i] of order) { if (rest <= 0) break; floors[i]++; rest--; }
+  return floors;
+}
+
+/** rows: [{label, key, state: 'pending'|'done'|'error'|'cancelled'|'invalid', result, error}] */
+export function renderMetrics(table, rows, caption = '', planner = {}) {
   const head = `<thead><tr><th>Planner</th>${COLUMNS.map(([k, h, , tip]) => `<th data-key="${k}" title="${tip}">${h}</th>`).join('')}</tr></thead>`;
   const body = rows.map((r) => {
     let cells;
@@ -24,7 +55,7 @@ export function renderMetrics(table, rows, caption = '') {
     else if (!r.result) cells = `<td colspan="${COLUMNS.length}" class="muted">—</td>`;
     else if (!r.result.success) {
       const m = r.result.metrics;
-      cells = `<td colspan="4" class="fail" title="${escapeHtml(FAILURE_MESSAGES[r.result.reason] || '')}">${r.result.reason}</td>` +
+      cells = `<td colspan="4" class="fail" title="${escapeHtml(failureMessage(r.result, planner))}">${r.result.reason}</td>` +
         `<td data-key="expansions">${COLUMNS[4][2](m.expansions)}</td><td data-key="time_ms">${COLUMNS[5][2](m.time_ms)}</td>`;
     } else {
       const m = r.result.metrics;
@@ -32,13 +63,106 @@ export function renderMetrics(table, rows, caption = '') {
     }
     return `<tr data-planner="${r.key}" data-state="${r.state}" data-success="${r.result ? r.result.success : ''}"><th scope="row"><span class="row-swatch ${r.key}"></span>${r.label}</th>${cells}</tr>`;
   }).join('');
-  const cols = '<colgroup><col style="width:27%"><col style="width:14%"><col style="width:14%"><col style="width:8%"><col style="width:8%"><col style="width:15%"><col style="width:14%"></colgroup>';
+  const cols = '<colgroup><col style="width:27%"><col style="width:13%"><col style="width:13%"><col style="width:8%"><col style="width:8%"><col style="width:17%"><col style="width:14%"></colgroup>';
   table.innerHTML = (caption ? `<caption>${escapeHtml(caption)}</caption>` : '') + cols + head + `<tbody>${body}</tbody>`;
   // the better length and cost in bold, as in the paper's table
   const done = rows.filter((r) => r.state === 'done' && r.result && r.result.success);
   if (done.length === 2) for (const k of ['length', 'cost']) {
     const [a, b] = done.map((r) => r.result.metrics[k]);
     if (a !== b) table.querySelector(`tr[data-planner="${done[a < b ? 0 : 1].key}"] td[data-key="${k}"]`).classList.add('best');
+  }
+}
+
+/** What a planner's row says when it has no numbers (yet): planning…, an error, a failure. */
+function noNumbers(r) {
+  if (r.state === 'pending') return 'planning…';
+  if (r.state !== 'done' || !r.result) return r.error || '—';
+  return `no path: ${r.result.reason}`;
+}
+
+/**
+ * The cost split: per planner a name with a stacked bar (common scale for both planners), and under it the
+ * terms in columns ending with "= Cost". The shown terms add up to the shown cost (roundedTerms).
+ */
+export function renderCostSplit(table, rows) {
+  const ok = (r) => r.state === 'done' && r.result && r.result.success && r.result.metrics.cost_terms;
+  const scale = Math.max(0, ...rows.filter(ok).map((r) => r.result.metrics.cost));
+  const n = COST_TERMS.length + 1;
+  const head = `<thead><tr>${COST_TERMS.map((t) =>
+    `<th data-term="${t.key}" title="${t.tip}" style="border-bottom-color:${t.color}">${t.head}</th>`).join('')}` +
+    '<th data-key="cost" title="the cost: the sum of the terms">= Cost</th></tr></thead>';
+  const body = rows.map((r) => {
+    const name = `<span class="bar-name"><span class="row-swatch ${r.key}"></span>${r.label}</span>`;
+    if (!ok(r)) return `<tr class="bar-row" data-planner="${r.key}"><td colspan="${n}"><div class="bar-line">${name}<span class="muted">${escapeHtml(noNumbers(r))}</span></div></td></tr>`;
+    const m = r.result.metrics;
+    const shown = roundedTerms(m.cost_terms, m.cost);
+    const cells = COST_TERMS.map((t, i) => {
+      const v = m.cost_terms[t.key] || 0;
+      const text = shown ? (shown[i] / 100).toFixed(2) : v.toFixed(2);
+      return `<td data-term="${t.key}" data-value="${v}" title="${t.tip}: ${v}"${v === 0 ? ' class="zero"' : ''}>${text}</td>`;
+    }).join('');
+    const bar = COST_TERMS.filter((t) => m.cost_terms[t.key] > 0).map((t) =>
+      `<span style="width:${(100 * m.cost_terms[t.key]) / m.cost}%;background:${t.color}" title="${t.tip}: ${m.cost_terms[t.key].toFixed(2)}"></span>`).join('');
+    return `<tr class="bar-row" data-planner="${r.key}"><td colspan="${n}"><div class="bar-line">${name}<span class="bar-track">` +
+      `<span class="cost-bar" style="width:${scale > 0 ? (100 * m.cost) / scale : 0}%">${bar}</span></span></div></td></tr>` +
+      `<tr class="terms" data-planner="${r.key}">${cells}<td data-key="cost" data-value="${m.cost}">${m.cost.toFixed(2)}</td></tr>`;
+  }).join('');
+  table.innerHTML = '<caption>Cost split <span class="muted">— the terms add up to the cost</span></caption>' + head + `<tbody>${body}</tbody>`;
+}
+
+/** A search's own line, for the tooltip: what it did. */
+function searchLine(name, s) {
+  const who = name === 'single_mode' || (s.modes && s.modes.length === 1) ? `${(s.modes || ['?'])[0]}-only search` : 'multi-modal search';
+  const found = s.found ? `first path ${s.first_solution.cost.toFixed(2)} at ${thousands(s.first_solution.expansions)}, best ${s.best_cost.toFixed(2)}` : 'no path';
+  return `${who}: ${thousands(s.expansions)} expansions, ${found}; ended by ${stopWords(s.stopped_by, s.converged)}` +
+    (s.lower_bound !== null && s.lower_bound !== undefined ? `; nothing cheaper than ${s.lower_bound.toFixed(2)} left to find` : '');
+}
+
+/**
+ * What each search did, one column pair per planner: the first path (cost, at how many expansions), the final
+ * path (cost, after how many in all), and what ended the search. The note says when the multi-modal plan's path
+ * came from its single-mode search.
+ */
+export function renderSearch(table, rows, note) {
+  const head = `<thead><tr><th>Search</th>${rows.map((r) => {
+    const tip = r.state === 'done' && r.result ? Object.entries(r.result.searches || {}).map(([k, s]) => searchLine(k, s)).join('\n') : '';
+    return `<th colspan="2" data-planner="${r.key}" title="${escapeHtml(tip)}"><span class="row-swatch ${r.key}"></span>${r.label}</th>`;
+  }).join('')}</tr></thead>`;
+  const done = (r) => r.state === 'done' && r.result;
+  const cell = (r, key, value, html, cls = '') => `<td data-planner="${r.key}" data-key="${key}" data-value="${value}"${cls ? ` class="${cls}"` : ''}>${html}</td>`;
+  const first = rows.map((r) => {
+    const f = done(r) && r.result.success && r.result.metrics.first_solution;
+    if (!f) return `<td colspan="2" data-planner="${r.key}" class="muted">${escapeHtml(done(r) ? 'none' : noNumbers(r))}</td>`;
+    return cell(r, 'first_cost', f.cost, f.cost.toFixed(2)) + cell(r, 'first_expansions', f.expansions, `<span class="muted">at</span> ${thousands(f.expansions)}`);
+  }).join('');
+  const final = rows.map((r) => {
+    if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
+    const m = r.result.metrics;
+    return (r.result.success ? cell(r, 'cost', m.cost, `<span class="muted">→</span> ${m.cost.toFixed(2)}`) : `<td data-planner="${r.key}" class="muted">—</td>`) +
+      cell(r, 'expansions', m.expansions, `<span class="muted">after</span> ${thousands(m.expansions)}`);
+  }).join('');
+  const ended = rows.map((r) => {
+    if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
+    const m = r.result.metrics;
+    return `<td colspan="2" class="words" data-planner="${r.key}" data-key="stopped_by" data-value="${m.stopped_by}" data-produced-by="${m.produced_by || ''}">${stopWords(m.stopped_by, m.converged)}</td>`;
+  }).join('');
+  const cols = `<colgroup><col style="width:20%">${rows.map(() => '<col style="width:16%"><col style="width:24%">').join('')}</colgroup>`;
+  table.innerHTML = cols + head + `<tbody><tr><th scope="row" title="the plan’s first path: its cost, and the expansions (all searches) when it was found">First path</th>${first}</tr>` +
+    `<tr><th scope="row" title="the path returned, after looking for cheaper ones: its cost, and the expansions in all">Final</th>${final}</tr>` +
+    `<tr><th scope="row" title="what ended the search">Ended by</th>${ended}</tr></tbody>`;
+  // which search produced the multi-modal plan's path, when it was not the multi-modal search
+  const multi = rows.find((r) => r.key === 'multi' && done(r) && r.result.success);
+  const single = multi && multi.result.metrics.produced_by === 'single_mode' && multi.result.searches && multi.result.searches.single_mode;
+  if (note) {
+    note.hidden = !single;
+    note.innerHTML = '';
+    if (single) {
+      const mode = (single.modes || ['start mode'])[0];
+      const main = multi.result.searches.main;
+      const name = mode.charAt(0).toUpperCase() + mode.slice(1);
+      note.innerHTML = `<span class="row-swatch multi"></span>Multi-modal: the ${escapeHtml(name)}-only search found the cheaper path` +
+        (main && main.found ? ` (${single.best_cost.toFixed(2)}; the multi-modal search’s best was ${main.best_cost.toFixed(2)}).` : '.');
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 import { BASELINE_COLOR, MODE_COLORS } from './config.js';
 import { gridOf } from './raster.js';
 import { arrow, drawRobot, headingHandle, robotOf } from './robot-draw.js';
+import { anyHeading, goalRegion } from './state.js';
 import { niceStep } from './viewport.js';
 
 const OBSTACLE_FILL = '#3d4451';
@@ -191,15 +192,124 @@ export function drawPath(ctx, vp, waypoints, opts = {}) {
   }
 }
 
-/** Start (solid) and goal (dashed) footprints with heading arrows and labels. */
+export const START_COLOR = '#0f766e';
+export const GOAL_COLOR = '#b45309';
+
+/** The length of a pose's heading arrow (and radius of the goal's heading sector) [m]. */
+export function headingLength(vp, robot) { return Math.max(robot.length * 0.9, vp.px(34)); }
+
+/** The radius of the heading-free goal marker (a goal that accepts any heading) [m]. */
+export function ringRadius(robot) { return robot.width / 2; }
+
+/**
+ * The goal region under the goal marker: a dashed circle of radius xy around the goal position (where the path
+ * may end), and a sector of ±theta around the goal heading (the accepted final headings). Returns what it drew,
+ * in screen coordinates, for tests and the PNG export's reader: {x, y, xyPx, sector: [from, to] | null}.
+ */
+export function drawGoalRegion(ctx, vp, goal, robot) {
+  const region = goalRegion(goal);
+  const [sx, sy] = vp.toScreen(goal.x, goal.y);
+  const drawn = { x: sx, y: sy, xy: region.xy, xyPx: region.xy * vp.scale, theta: region.theta, any: region.any, sector: null };
+  vp.worldTransform(ctx);
+  ctx.save();
+  if (!region.any && region.theta > 0) {
+    const r = headingLength(vp, robot) * 0.92, a0 = goal.theta - region.theta, a1 = goal.theta + region.theta;
+    ctx.beginPath();
+    if (region.theta >= Math.PI - 1e-9) ctx.arc(goal.x, goal.y, r, 0, 2 * Math.PI);
+    else { ctx.moveTo(goal.x, goal.y); ctx.arc(goal.x, goal.y, r, a0, a1); ctx.closePath(); }
+    ctx.globalAlpha = 0.16;
+    ctx.fillStyle = GOAL_COLOR;
+    ctx.fill();
+    ctx.globalAlpha = 0.75;
+    ctx.strokeStyle = GOAL_COLOR;
+    ctx.lineWidth = vp.px(1.2);
+    ctx.stroke();
+    drawn.sector = [a0, a1];
+  }
+  if (region.xy > 0) {
+    ctx.beginPath();
+    ctx.arc(goal.x, goal.y, region.xy, 0, 2 * Math.PI);
+    ctx.globalAlpha = 0.08;
+    ctx.fillStyle = GOAL_COLOR;
+    ctx.fill();
+    ctx.globalAlpha = 0.9;
+    ctx.strokeStyle = GOAL_COLOR;
+    ctx.lineWidth = vp.px(1.6);
+    ctx.setLineDash([vp.px(6), vp.px(4)]);
+    ctx.stroke();
+  }
+  ctx.restore();
+  return drawn;
+}
+
+/** An almost closed circle with an arrowhead: "turns any way". */
+function turnArrow(ctx, vp, x, y, ra) {
+  const a0 = 0.35, a1 = 2 * Math.PI - 0.35;
+  ctx.beginPath();
+  ctx.arc(x, y, ra, a0, a1);
+  ctx.lineWidth = vp.px(1.5);
+  ctx.stroke();
+  const hx = x + ra * Math.cos(a1), hy = y + ra * Math.sin(a1), h = Math.min(ra * 0.55, vp.px(6));
+  ctx.beginPath();
+  ctx.moveTo(hx + h * Math.cos(a1 + Math.PI / 2 + 0.5), hy + h * Math.sin(a1 + Math.PI / 2 + 0.5));
+  ctx.lineTo(hx, hy);
+  ctx.lineTo(hx + h * Math.cos(a1 + Math.PI / 2 - 2.2), hy + h * Math.sin(a1 + Math.PI / 2 - 2.2));
+  ctx.stroke();
+}
+
+/** A goal without a heading: a ring of the robot's width with a centre dot and a turn-any-way arrow, no front. */
+function drawHeadingFreeGoal(ctx, vp, p, robot, color, bold) {
+  const r = Math.max(ringRadius(robot), vp.px(8));
+  ctx.save();
+  ctx.beginPath();
+  ctx.arc(p.x, p.y, r, 0, 2 * Math.PI);
+  ctx.globalAlpha = 0.12;
+  ctx.fillStyle = color;
+  ctx.fill();
+  ctx.globalAlpha = 1;
+  ctx.strokeStyle = color;
+  ctx.lineWidth = vp.px(bold ? 3 : 1.8);
+  ctx.setLineDash([vp.px(4), vp.px(3)]);
+  ctx.stroke();
+  ctx.setLineDash([]);
+  // a circular arrow (any final heading will do), where there is room for one
+  if (r * 0.6 >= vp.px(7)) turnArrow(ctx, vp, p.x, p.y, r * 0.6);
+  ctx.beginPath();
+  ctx.arc(p.x, p.y, vp.px(2.2), 0, 2 * Math.PI);
+  ctx.fillStyle = color;
+  ctx.fill();
+  ctx.restore();
+}
+
+/** The goal's label: mode and region, e.g. "goal · any heading · ±0.50 m", "goal · lateral · ±0.30 m · ±10°". */
+export function goalLabel(goal) {
+  const region = goalRegion(goal);
+  const parts = ['goal'];
+  if (goal.mode) parts.push(goal.mode);
+  if (region.any) parts.push('any heading');
+  if (region.xy > 0) parts.push(`±${+region.xy.toFixed(2)} m`);
+  if (region.theta > 0) parts.push(`±${+((region.theta * 180) / Math.PI).toFixed(1)}°`);
+  return parts.join(' · ');
+}
+
+/**
+ * Start (solid) and goal (dashed) footprints with heading arrows and labels, and the goal region under the goal;
+ * a goal with any heading is a heading-free ring. Returns {goal: what drawGoalRegion drew, goalMarker}.
+ */
 export function drawPoses(ctx, vp, doc, highlight = null) {
   const robot = robotOf(doc);
+  const drawn = {};
+  if (doc.goal) {
+    drawn.goal = drawGoalRegion(ctx, vp, doc.goal, robot);
+    drawn.goalMarker = anyHeading(doc.goal) ? 'ring' : 'robot';
+  }
   vp.worldTransform(ctx);
-  const items = [['start', doc.start, '#0f766e'], ['goal', doc.goal, '#b45309']];
+  const items = [['start', doc.start, START_COLOR], ['goal', doc.goal, GOAL_COLOR]];
   for (const [name, p, color] of items) {
     if (!p) continue;
+    if (name === 'goal' && anyHeading(p)) { drawHeadingFreeGoal(ctx, vp, p, robot, color, highlight === name); continue; }
     drawRobot(ctx, p, robot, { color, fill: 0.12, px: vp.px(1), dashed: name === 'goal', lineWidth: highlight === name ? 3 : 1.8 });
-    const len = Math.max(robot.length * 0.9, vp.px(34));
+    const len = headingLength(vp, robot);
     const hx = p.x + len * Math.cos(p.theta), hy = p.y + len * Math.sin(p.theta);
     arrow(ctx, p.x, p.y, hx, hy, vp.px(1), color, 2.2, 9);
     headingHandle(ctx, hx, hy, highlight === name + '-heading' ? 7 : 4.5, vp.px(1), color);
@@ -211,14 +321,16 @@ export function drawPoses(ctx, vp, doc, highlight = null) {
   for (const [name, p, color] of items) {
     if (!p) continue;
     const [sx, sy] = vp.toScreen(p.x, p.y);
-    const off = (Math.max(robot.length, robot.width) / 2) * vp.scale + 6;
-    const label = name === 'start' ? `start · ${p.mode || 'ackermann'}` : `goal${p.mode ? ' · ' + p.mode : ''}`;
+    let off = (Math.max(robot.length, robot.width) / 2) * vp.scale + 6;
+    if (name === 'goal') off = Math.max(off, goalRegion(p).xy * vp.scale + 4);
+    const label = name === 'start' ? `start · ${p.mode || 'ackermann'}` : goalLabel(p);
     ctx.lineWidth = 3;
     ctx.strokeStyle = 'rgba(255,255,255,0.9)';
     ctx.strokeText(label, sx, sy - off);
     ctx.fillStyle = color;
     ctx.fillText(label, sx, sy - off);
   }
+  return drawn;
 }
 
 export function drawScaleBar(ctx, vp) {

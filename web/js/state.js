@@ -4,6 +4,16 @@ import { decodeRuns, encodeRuns, gridOf, resample } from './raster.js';
 
 const HISTORY_LIMIT = 200;
 
+/** The goal accepts any final heading: goal.theta null or absent (docs/scenario-format.md, goal). */
+export function anyHeading(goal) { return !!goal && (goal.theta === null || goal.theta === undefined); }
+
+/** The goal region: {xy [m], theta [rad] (0 with any heading), any}; exact when all are 0/false. */
+export function goalRegion(goal) {
+  const t = (goal && goal.tolerance) || {};
+  const any = anyHeading(goal);
+  return { xy: Number(t.xy) || 0, theta: any ? 0 : ((Number(t.theta_deg) || 0) * Math.PI) / 180, any };
+}
+
 export function blankScenario() {
   return {
     name: 'untitled',
@@ -14,8 +24,12 @@ export function blankScenario() {
   };
 }
 
+/** Planner keys the module no longer reads (it warns "no longer used"): dropped when a scenario comes in. */
+const RETIRED_PLANNER_KEYS = ['parallel_heading_tolerance_deg'];
+
 /** Leaves out empty optional sections, so equal scenarios have equal text. */
 function tidy(d) {
+  if (d.goal && d.goal.tolerance && typeof d.goal.tolerance === 'object' && !Object.keys(d.goal.tolerance).length) delete d.goal.tolerance;
   if (d.robot && !Object.keys(d.robot).length) delete d.robot;
   if (d.planner && !Object.keys(d.planner).length) delete d.planner;
   if (!d.description) delete d.description;
@@ -44,6 +58,9 @@ export class ScenarioState extends EventTarget {
     d.map.obstacles = d.map.obstacles || [];
     d.robot = d.robot || {};
     d.planner = d.planner || {};
+    for (const k of RETIRED_PLANNER_KEYS) delete d.planner[k];
+    // a goal without theta accepts any heading; the page writes that as "theta": null (one form, one text)
+    if (d.goal && typeof d.goal === 'object' && d.goal.theta === undefined) d.goal.theta = null;
     this.cells = null;
     if (d.map.raster) {
       const { cols, rows, runs } = d.map.raster;

@@ -69,7 +69,7 @@ export class WorldView {
     drawObstacles(ctx, vp, s.doc.map, s.raster);
     const robot = robotOf(s.doc);
     for (const p of s.paths || []) drawPath(ctx, vp, p.waypoints, { ...p, robot });
-    drawPoses(ctx, vp, s.doc, s.highlight);
+    this.drawn = drawPoses(ctx, vp, s.doc, s.highlight); // what was drawn of start, goal and goal region (tests read it)
     drawLegend(ctx, vp, s.legend || [], s.baseline);
     if (s.title) drawTitle(ctx, vp, s.title, s.titleColor, 28); // below the legend
     drawScaleBar(ctx, vp);

@@ -90,6 +90,8 @@ struct PlanResult {
 
   /// The budget that stopped the main search, or the single-mode search's when the main one ended by itself.
   StopCause stopped_by() const;
+  /// Every search of the plan converged: within the discretization, no cheaper path was left to find.
+  bool converged() const { return search.converged && (!single_mode || single_mode->converged); }
 };
 
 struct PlanRequest {

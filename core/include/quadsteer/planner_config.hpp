@@ -61,7 +61,7 @@ struct PlannerConfig {
 
   /// After a search finds its first path at E expansions, it expands at most
   /// max(improvement_ratio·E, improvement_min_expansions) more nodes. 0 and 0: stop at the first path.
-  double improvement_ratio = 1.0;
+  double improvement_ratio = 2.0;
   int improvement_min_expansions = 0;
 
   int max_expansions = 200000;    ///< budget per search: expanded nodes

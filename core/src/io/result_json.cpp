@@ -55,7 +55,7 @@ json metrics_json(const PlanResult& r) {
             {"expansions", r.expansions},
             {"time_ms", r.time_ms},
             {"stopped_by", std::string(stop_name(r.stopped_by()))},
-            {"converged", r.search.converged}};
+            {"converged", r.converged()}};
   if (r.success) {
     j["first_solution"] = {{"cost", r.first_cost}, {"expansions", r.first_expansions}};
     j["produced_by"] = r.source == PathSource::single_mode ? "single_mode" : "search";

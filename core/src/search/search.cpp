@@ -175,13 +175,8 @@ class Search {
     return true;
   }
 
+  /// A node is stale once its cell is closed or reached more cheaply: its entries are skipped.
   bool is_stale(const Node& n) const {
-    const CellTable::Entry* cell = cells_.find(n.key);
-    return cell->closed || n.g > cell->best_g;
-  }
-
-  bool is_stale(const OpenEntry& e) const {
-    const Node& n = nodes_[e.node];
     const CellTable::Entry* cell = cells_.find(n.key);
     return cell->closed || n.g > cell->best_g;
   }
@@ -195,8 +190,8 @@ class Search {
   }
 
   /// While the search has no path, its weight rises with the work spent (docs/planner.md, "Heuristic weight"):
-  /// to the mean of heuristic_weight and heuristic_weight_max at 10 % of max_expansions, to the maximum at 25 %.
-  /// Rebuilding the heap for the new f is O(open nodes), and happens at most twice.
+  /// to the mean of heuristic_weight and heuristic_weight_max at 10 % of max_expansions, to the maximum at 25 %
+  /// (checked every 1024 expansions). Rebuilding the heap for the new f is O(open nodes), and happens at most twice.
   void escalate_weight() {
     if (std::isfinite(best_.cost) || config_.heuristic == HeuristicKind::admissible) return;
     const double w0 = config_.heuristic_weight, w_max = std::max(w0, config_.heuristic_weight_max);
@@ -372,7 +367,7 @@ class Search {
     report_.lower_bound = rival_won_ ? std::min(best_.cost, setup_.rival_cost) : best_.cost;
     if (report_.stopped_by != StopCause::none)
       for (const OpenEntry& e : open_)
-        if (!is_stale(e)) report_.lower_bound = std::min(report_.lower_bound, e.bound);
+        if (!is_stale(nodes_[e.node])) report_.lower_bound = std::min(report_.lower_bound, e.bound);
     out.report = report_;
     if (report_.found) out.elements = path_elements();
     out.trace = std::move(trace_);

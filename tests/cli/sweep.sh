@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# quadsteer sweep: the table and JSON, progress on stderr, problems written as valid scenarios, bad usage.
+# Usage: sweep.sh QUADSTEER_BINARY SOURCE_DIR
+source "$(dirname "$0")/common.bash" "$@"
+
+# Problems 0–3 of seed 6: one of each kind, planned by the baseline and the multi-modal planner.
+expect_exit 0 "$Q" sweep --seed 6 --count 4 --write problems
+[[ $(grep -c '^sweep [0-9]/4 sweep-6-' err.txt) == 4 ]] || fail "one progress line per problem: $(cat err.txt)"
+grep -q '^| 4 | all | 4 | 4 | 0 of 4 |' out.txt || fail "summary row: $(cat out.txt)"
+for kind in parking field corridor maze; do
+  grep -q "^| 1 | $kind |" out.txt || fail "no row for $kind: $(cat out.txt)"
+done
+grep -q 'CHECK FAILED' err.txt && fail "a path failed the independent check: $(cat err.txt)"
+[[ $(ls problems | wc -l) == 4 ]] || fail "wrote $(ls problems | wc -l) scenario files"
+for f in problems/*.json; do
+  expect_exit 0 "$Q" check "$f"
+  grep -q 'start .*: free' out.txt && grep -q 'goal .*: free' out.txt || fail "$f: start or goal not free: $(cat out.txt)"
+done
+
+# The same problems again, as JSON: the same costs (the generator and the planner are deterministic).
+expect_exit 0 "$Q" sweep --seed 6 --count 4 --json
+node -e '
+  const j = JSON.parse(require("fs").readFileSync("out.txt", "utf8"));
+  const ok = j.seed === 6 && j.problems.length === 4 && j.summary.costlier === 0 && j.summary.failed_checks === 0 &&
+    j.problems.every(p => p.multimodal.success && p.baseline.success && p.multimodal.cost <= p.baseline.cost &&
+                          p.multimodal.check === "passed" && p.baseline.check === "passed");
+  process.exit(ok ? 0 : 1);
+' || fail "sweep JSON: $(head -c 600 out.txt)"
+first=$(node -e 'const j = JSON.parse(require("fs").readFileSync("out.txt", "utf8")); console.log(j.problems.map(p => p.multimodal.cost).join(","))')
+expect_exit 0 "$Q" sweep --seed 6 --count 1 --first 2 --json
+again=$(node -e 'const j = JSON.parse(require("fs").readFileSync("out.txt", "utf8")); console.log(j.problems[0].index + ":" + j.problems[0].multimodal.cost)')
+[[ "$again" == "2:$(echo "$first" | cut -d, -f3)" ]] || fail "problem 2 differs when planned alone: $again vs $first"
+
+# Bad usage: exit 2 with the option named.
+expect_exit 2 "$Q" sweep --count 0
+grep -q -- '--count' err.txt || fail "bad --count message: $(cat err.txt)"
+expect_exit 2 "$Q" sweep --seed -1
+grep -q -- '--seed' err.txt || fail "bad --seed message: $(cat err.txt)"
+expect_exit 2 "$Q" sweep --count two
+expect_exit 0 "$Q" sweep --help
+grep -q -- '--reference' out.txt || fail "help lists the options"
+
+echo "sweep.sh: all checks passed"
