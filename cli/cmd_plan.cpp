@@ -111,10 +111,10 @@ std::string plan_summary(const Scenario& s, const PlanResult& r) {
     const PathMetrics& m = r.path.metrics;
     std::snprintf(buf, sizeof buf,
                   "success, length %.2f m, cost %.2f, %d %s, %d %s, %d expansions, %.1f ms (first path %.2f at %d "
-                  "expansions; %s%s)",
+                  "%s; %s%s)",
                   m.length, m.cost, m.switches, m.switches == 1 ? "switch" : "switches", m.reversals,
                   m.reversals == 1 ? "reversal" : "reversals", r.expansions, r.time_ms, r.first_cost, r.first_expansions,
-                  stop_text(r).c_str(),
+                  r.first_expansions == 1 ? "expansion" : "expansions", stop_text(r).c_str(),
                   r.source == PathSource::single_mode ? "; the single-mode search's path was cheaper" : "");
   } else if (r.reason == FailureReason::invalid_path) {
     std::snprintf(buf, sizeof buf, "no path (invalid_path: %s), %d expansions, %.1f ms", r.message.c_str(),

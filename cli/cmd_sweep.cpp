@@ -94,6 +94,7 @@ Outcome run(const Scenario& s) {
   o.expansions = r.expansions;
   o.converged = r.converged();
   o.stopped_by = std::string(stop_name(r.stopped_by()));
+  if (r.reason == FailureReason::invalid_path) o.check = "the planner's own check: " + r.message;
   if (!r.success) return o;
   o.cost = r.path.metrics.cost;
   o.length = r.path.metrics.length;
@@ -130,8 +131,8 @@ Summary summarise(const std::vector<Problem>& problems, const std::string& kind)
     s.baseline_ok += p.baseline.success;
     s.multimodal_ok += p.multimodal.success;
     for (const Outcome* o : {&p.baseline, &p.multimodal})
-      if (o->success && !o->check.empty()) ++s.check_failures;
-    if (p.reference && p.reference->success && !p.reference->check.empty()) ++s.check_failures;
+      if (!o->check.empty()) ++s.check_failures;
+    if (p.reference && !p.reference->check.empty()) ++s.check_failures;
     if (p.baseline.success && p.multimodal.success) {
       ++s.both;
       if (p.multimodal.cost > p.baseline.cost + 1e-9) ++s.costlier;
@@ -153,6 +154,7 @@ Summary summarise(const std::vector<Problem>& problems, const std::string& kind)
 }
 
 std::string percent(double v) {
+  if (std::abs(v) < 0.0005) return "0.0 %";  // not "-0.0 %"
   char buf[32];
   std::snprintf(buf, sizeof buf, "%+.1f %%", 100.0 * v);
   return buf;
@@ -237,8 +239,8 @@ void progress(const Problem& p, int done, int count) {
   std::cerr << "sweep " << done << "/" << count << " " << p.name << ": baseline " << text(p.baseline)
             << ", multi-modal " << text(p.multimodal);
   if (p.reference) std::cerr << ", reference " << text(*p.reference) << (p.reference->converged ? " converged" : "");
-  for (const Outcome* o : {&p.baseline, &p.multimodal})
-    if (o->success && !o->check.empty()) std::cerr << " CHECK FAILED: " << o->check;
+  for (const Outcome* o : {&p.baseline, &p.multimodal, p.reference ? &*p.reference : nullptr})
+    if (o && !o->check.empty()) std::cerr << " CHECK FAILED: " << o->check;
   std::cerr << "\n";
 }
 
@@ -255,7 +257,11 @@ int run_sweep(const Args& args) {
   if (reference_expansions < 1 || !(reference_time_ms > 0))
     throw UsageError("--reference-expansions and --reference-time-limit-ms must be positive");
   const auto write_dir = args.value("write");
-  if (write_dir) fs::create_directories(*write_dir);
+  if (write_dir) {
+    std::error_code ec;
+    fs::create_directories(*write_dir, ec);
+    if (ec) throw UsageError("--write: cannot create '" + *write_dir + "': " + ec.message());
+  }
 
   std::vector<Problem> problems;
   for (int i = first; i < first + count; ++i) {
@@ -293,14 +299,15 @@ int run_sweep(const Args& args) {
 
 Command sweep_command() {
   return {{"sweep",
-           "quadsteer sweep [--seed S] [--count N] [--first K] [--reference] [--json] [--write DIR]",
+           "quadsteer sweep [--seed S] [--count N] [--first K] [--reference [--reference-expansions N] "
+           "[--reference-time-limit-ms T]] [--json] [--write DIR]",
            "Plan random problems with the baseline and the multi-modal planner and compare them.\n"
            "Problems come from the built-in generator (parking lots, obstacle fields, corridors, mazes; 10–40 m;\n"
            "default robot and settings): problem K of seed S is the same on every machine. Each path is checked\n"
            "independently of the planner (start, exact goal, exact obstacle geometry, spacing, cost terms); a\n"
            "progress line per problem goes to stderr, then a Markdown table (or JSON) to stdout. --reference also\n"
            "plans with the admissible heuristic and a large budget, the reference optimum. Exit 0 when every\n"
-           "path passed the check, 1 when one did not, 2 on bad usage.",
+           "path passed the check, 1 when one did not (or the planner's own check rejected one), 2 on bad usage.",
            {{"seed", "S", "the sweep's seed (default 1)"},
             {"count", "N", "how many problems (default 200)"},
             {"first", "K", "start at problem K (default 0)"},

@@ -192,6 +192,15 @@ TEST(ObstacleDistance, EqualsTheOctileDistanceOnAnEmptyMap) {
     }
 }
 
+TEST(ObstacleDistance, ChebyshevCountsADiagonalStepAsOneCell) {
+  const World world(empty_map(6, 4), RobotParams{});
+  const CentreGrid grid(world, 0.1);
+  ObstacleDistance d(grid, {0.55, 0.45}, 0.0, GridMetric::chebyshev);  // goal cell (5, 4)
+  for (int c = 4; c < 56; c += 7)
+    for (int r = 4; r < 36; r += 5)
+      EXPECT_NEAR(d({(c + 0.5) * 0.1, (r + 0.5) * 0.1}), 0.1 * std::max(std::abs(c - 5), std::abs(r - 4)), 1e-9);
+}
+
 TEST(ObstacleDistance, FromAGoalRegionIsTheOctileDistanceToItsNearestCell) {
   const World world(empty_map(6, 4), RobotParams{});
   const CentreGrid grid(world, 0.1);
@@ -219,20 +228,22 @@ namespace {
 
 /// A heuristic for `goal` over an empty 30 m map, with everything it refers to kept alive.
 struct HeuristicOnEmptyMap {
-  explicit HeuristicOnEmptyMap(PlannerConfig cfg, Goal goal_)
+  explicit HeuristicOnEmptyMap(PlannerConfig cfg, Goal goal_, MapSpec map = empty_map(30, 30))
       : config(std::move(cfg)),
-        world(empty_map(30, 30), RobotParams{}),
+        world(map, RobotParams{}),
         curves(world.robot(), config.weights),
         grid(world, config.xy_resolution),
         goal(goal_),
-        distance(grid, goal.pose.position(), goal.tolerance.xy),
-        h(world, config, config.heuristic, config.modes, curves, distance, goal) {}
+        distance(grid, goal.pose.position(), goal.tolerance.xy, GridMetric::octile),
+        chebyshev(grid, goal.pose.position(), goal.tolerance.xy, GridMetric::chebyshev),
+        h(world, config, config.heuristic, config.modes, curves, {distance, chebyshev}, goal) {}
   PlannerConfig config;
   World world;
   ModalConnector curves;
   CentreGrid grid;
   Goal goal;
   ObstacleDistance distance;
+  ObstacleDistance chebyshev;
   Heuristic h;
 };
 
@@ -271,6 +282,31 @@ TEST(Heuristic, BoundNeverExceedsTheCostOfACurveOfAnyModeToTheGoal) {
       EXPECT_GT(compared, 1500);
     }
   }
+}
+
+TEST(Heuristic, BoundNeverExceedsThePlannedCostAroundObstacles) {
+  // A U-shaped detour: the goal lies 3 m from the start behind a wall, 11 m away along the corridor. The bound
+  // must count the detour (the Chebyshev grid distance) and still stay below the cost of every planned path.
+  MapSpec map = empty_map(14, 10);
+  map.obstacles.push_back(RectObstacle{2.5, 4.8, 11.5, 0.4});  // the wall between the two halves
+  PlannerConfig cfg;
+  HeuristicOnEmptyMap t(cfg, Goal{{11, 2.5, 0}, std::nullopt, {}}, map);
+  const World& world = t.world;
+  const Pose start{11, 7.5, M_PI};
+  const double bound = t.h(start, Mode::ackermann, true).bound;
+  EXPECT_GT(bound, 2 * 8.5 + 2.5 - 1.0) << "the bound should see the detour around the wall";
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(1.5, 12.5), y(5.8, 9.0), th(-M_PI, M_PI);
+  int planned = 0;
+  for (int i = 0; i < 6; ++i) {
+    const Pose from = i == 0 ? start : Pose{x(rng), y(rng), th(rng)};
+    if (!world.footprint().is_free(from)) continue;
+    const PlanResult r = HybridAStar(world, cfg).plan({from, Mode::ackermann, t.goal, false});
+    ASSERT_TRUE(r.success);
+    EXPECT_LE(t.h(from, Mode::ackermann, true).bound, r.path.metrics.cost);
+    ++planned;
+  }
+  EXPECT_GE(planned, 4);
 }
 
 TEST(Heuristic, BoundCountsTheSteeringAHeadingChangeCosts) {

@@ -43,12 +43,15 @@ int CentreGrid::index_of(const Vec2& p) const {
   return (static_cast<int>(fr) + 1) * stride() + static_cast<int>(fc) + 1;
 }
 
-ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal, double radius)
+ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal, double radius, GridMetric metric)
     : grid_(grid),
       neighbour_offsets_{1, -1, grid.stride(), -grid.stride(), grid.stride() + 1, -grid.stride() + 1,
                          grid.stride() - 1, -grid.stride() - 1},
+      step_lengths_{1, 1, 1, 1, 0, 0, 0, 0},
       distance_(grid.blocked().size(), kInf),
       state_(grid.blocked()) {
+  const double diagonal = metric == GridMetric::octile ? kSqrt2 : 1.0;
+  for (int k = 4; k < 8; ++k) step_lengths_[k] = diagonal;
   const int g = grid.index_of(goal);
   if (g >= 0) add_source(g);  // even when blocked: the search never asks about a blocked cell itself
   if (!(radius > 0)) return;
@@ -91,15 +94,15 @@ int* room_for(std::vector<int>& cells, std::size_t count) {
 }  // namespace
 
 void ObstacleDistance::settle_until(int target) {
-  static constexpr double kStep[8] = {1, 1, 1, 1, kSqrt2, kSqrt2, kSqrt2, kSqrt2};
   // Locals, not members: the byte stores into `state` may alias anything, so the compiler would otherwise
   // reload members after each of them (V8 does not recover from that as a native CPU's store forwarding does).
   std::uint8_t* const state = state_.data();
   double* const distance = distance_.data();
   const std::array<int, 8> offsets = neighbour_offsets_;
+  const std::array<double, 8> steps = step_lengths_;
   while (state[target] != kSettled && (bucket_sizes_[0] | bucket_sizes_[1] | bucket_sizes_[2]) != 0) {
     const std::size_t now = current_bucket_ % 3, near = (current_bucket_ + 1) % 3, far = (current_bucket_ + 2) % 3;
-    // d ∈ [k, k+1) and a step of 1 or √2 give k+1 or k+2 (rounding at the boundaries included): the bucket
+    // d ∈ [k, k+1) and a step of 1 or √2 (or 1) give k+1 or k+2 (rounding at the boundaries included): the bucket
     // of a tentative distance nd is k+2 exactly when nd ≥ k+2.
     const double far_from = static_cast<double>(current_bucket_ + 2);
     const int* const cells = bucket_cells_[now].data();
@@ -115,7 +118,7 @@ void ObstacleDistance::settle_until(int target) {
       for (int k = 0; k < 8; ++k) {
         const int n = i + offsets[k];
         if (state[n] != kOpen) continue;  // settled, blocked, or the ring around the grid
-        const double nd = d + kStep[k];
+        const double nd = d + steps[k];
         if (nd < distance[n]) {
           distance[n] = nd;
           if (nd < far_from) near_cells[near_size++] = n;
@@ -132,14 +135,14 @@ void ObstacleDistance::settle_until(int target) {
 }
 
 Heuristic::Heuristic(const World& world, const PlannerConfig& config, HeuristicKind kind,
-                     const std::vector<Mode>& modes, const ModalConnector& curves, ObstacleDistance& obstacle_distance,
+                     const std::vector<Mode>& modes, const ModalConnector& curves, Distances distances,
                      const Goal& goal)
     : kind_(kind),
       modes_(modes),
       curves_(curves),
       robot_(world.robot()),
       goal_(goal),
-      obstacle_distance_(obstacle_distance) {
+      distances_(distances) {
   for (Mode m : modes) enabled_[static_cast<int>(m)] = true;
   steered_radius_ = kInf;
   for (Mode m : {Mode::ackermann, Mode::lateral})
@@ -154,10 +157,9 @@ Heuristic::Heuristic(const World& world, const PlannerConfig& config, HeuristicK
 }
 
 Estimate Heuristic::operator()(const Pose& pose, Mode mode, bool at_start) {
-  const double d2 = obstacle_distance_(pose.position());
-  const double bound = lower_bound(pose, mode, at_start, d2);
+  const double bound = lower_bound(pose, mode, at_start, distances_.chebyshev(pose.position()));
   if (kind_ == HeuristicKind::admissible || !std::isfinite(bound)) return {bound, bound};
-  return {paper(pose, mode, at_start, d2), bound};
+  return {paper(pose, mode, at_start, distances_.octile(pose.position())), bound};
 }
 
 double Heuristic::curve_estimate(Mode mode, const Pose& pose) const {
@@ -189,10 +191,11 @@ double Heuristic::paper(const Pose& pose, Mode mode, bool at_start, double obsta
   return std::max(obstacle_distance, best_curve);
 }
 
-double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const {
-  if (!std::isfinite(obstacle_distance)) return kInf;
-  // Distance still to cover: straight, and around obstacles (h_2D ≤ √2·(length + cell), docs/planner.md).
-  const double grid = std::max(0.0, obstacle_distance / kSqrt2 - obstacle_distance_.cell_size());
+double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double chebyshev_distance) const {
+  if (!std::isfinite(chebyshev_distance)) return kInf;
+  // Distance still to cover: straight, and around obstacles (the Chebyshev grid distance ≤ length + cell,
+  // docs/planner.md).
+  const double grid = std::max(0.0, chebyshev_distance - distances_.chebyshev.cell_size());
   const double distance = std::max(grid, goal_.position_residual(pose));
   const double turn = goal_.heading_residual(pose.theta);
   const bool must_move = distance > kGoalPositionSlack, must_turn = turn > kGoalHeadingSlack;

@@ -54,8 +54,7 @@ Clock::time_point after(Clock::time_point started, double ms) {
   return started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(capped));
 }
 
-/// Where a footprint at the goal stands, over the headings the goal accepts (any heading: every 5°).
-enum class GoalFootprint { free, collides, outside };
+}  // namespace
 
 GoalFootprint goal_footprint(const FootprintChecker& footprint, const Goal& goal) {
   std::vector<double> headings{goal.pose.theta};
@@ -75,8 +74,6 @@ GoalFootprint goal_footprint(const FootprintChecker& footprint, const Goal& goal
   return inside ? GoalFootprint::collides : GoalFootprint::outside;
 }
 
-/// Why the request cannot be planned at all, before any search. A goal region whose centre collides may still
-/// be reached by a path ending elsewhere in it, so only an exact position must be free.
 std::optional<FailureReason> endpoint_failure(const FootprintChecker& footprint, const PlanRequest& request) {
   if (!footprint.inside_map(request.start)) return FailureReason::out_of_map;
   const GoalFootprint goal = goal_footprint(footprint, request.goal);
@@ -85,8 +82,6 @@ std::optional<FailureReason> endpoint_failure(const FootprintChecker& footprint,
   if (goal == GoalFootprint::collides && request.goal.tolerance.xy == 0.0) return FailureReason::goal_in_collision;
   return std::nullopt;
 }
-
-}  // namespace
 
 HybridAStar::HybridAStar(const World& world, const PlannerConfig& config)
     : world_(world), config_(valid(config)), centres_(world, config.xy_resolution), primitives_(world, config) {}
@@ -120,17 +115,19 @@ PlanResult HybridAStar::plan(const PlanRequest& request) const {
     return finish();
   }
 
-  ObstacleDistance obstacle_distance(centres_, request.goal.pose.position(), request.goal.tolerance.xy);
+  ObstacleDistance octile(centres_, request.goal.pose.position(), request.goal.tolerance.xy, GridMetric::octile);
+  ObstacleDistance chebyshev(centres_, request.goal.pose.position(), request.goal.tolerance.xy, GridMetric::chebyshev);
+  const Heuristic::Distances distances{octile, chebyshev};
   // The search over every enabled mode first (with half of the time when another search follows); then the start
   // mode alone (single_mode_search), exactly as it would run on its own but ending as soon as it cannot beat the
   // multi-modal path any more.
   const bool single_mode_too = config_.single_mode_search && config_.modes.size() > 1;
   search::SearchOutcome main = search::run_search(
-      {world_, config_, config_.modes, obstacle_distance, primitives_, request,
+      {world_, config_, config_.modes, distances, primitives_, request,
        after(started, single_mode_too ? config_.time_limit_ms / 2 : config_.time_limit_ms), request.record_trace});
   std::optional<search::SearchOutcome> single;
   if (single_mode_too) {
-    search::SearchSetup setup{world_,   config_, {request.start_mode}, obstacle_distance, primitives_,
+    search::SearchSetup setup{world_,   config_, {request.start_mode}, distances, primitives_,
                               request, after(started, config_.time_limit_ms), false};
     if (main.report.found) setup.rival_cost = main.report.best_cost;
     single = search::run_search(setup);

@@ -18,6 +18,22 @@ grep -q 'start (1.000, 2.000, 0.0000 rad) ackermann: IN COLLISION' out.txt || fa
 grep -q 'goal  (5.000, 2.000, 0.0000 rad): free' out.txt || fail "goal line: $(cat out.txt)"
 grep -q '120 x 80 cells' out.txt || fail "default resolution 0.05: $(cat out.txt)"
 
+# A goal against a wall: facing the wall (theta 0) its footprint collides, turned a quarter it is free. With
+# any heading the planner can end there, so check says free; a position tolerance makes a colliding centre
+# reachable too.
+cat > wall.json <<'JSON'
+{"map": {"width": 6, "height": 4, "obstacles": [{"type": "rect", "x": 5.45, "y": 0, "w": 0.55, "h": 4}]},
+ "start": {"x": 1.0, "y": 2.0, "theta": 0}, "goal": {"x": 5.0, "y": 2.0, "theta": 0}}
+JSON
+rc=0; "$Q" check wall.json > out.txt || rc=$?
+[[ "$rc" == 3 ]] && grep -q 'goal  (5.000, 2.000, 0.0000 rad): IN COLLISION' out.txt || fail "goal at the wall: rc=$rc $(cat out.txt)"
+sed 's/"theta": 0}}$/"theta": null}}/' wall.json > any.json
+rc=0; "$Q" check any.json > out.txt || rc=$?
+[[ "$rc" == 0 ]] && grep -q 'goal  (5.000, 2.000, any heading): free' out.txt || fail "any heading: rc=$rc $(cat out.txt)"
+sed 's/"theta": 0}}$/"theta": 0, "tolerance": {"xy": 0.5}}}/' wall.json > region.json
+rc=0; "$Q" check region.json > out.txt || rc=$?
+[[ "$rc" == 0 ]] && grep -q 'a region: a path may still end elsewhere' out.txt || fail "region: rc=$rc $(cat out.txt)"
+
 printf '{"map":{"width":5,"height":5,"resolution":-1,"obstacles":[{"type":"circle","x":1,"y":1,"r":0}]},"start":{"x":1,"y":1,"theta":0},"goal":{"x":4,"y":4,"theta":0}}' > bad.json
 rc=0; "$Q" check bad.json 2> err.txt || rc=$?
 [[ "$rc" == 2 ]] || fail "bad input: exit $rc, expected 2"

@@ -206,18 +206,37 @@ test('a heading tolerance: drawn as a sector, the path ends within it; out-of-ra
   await drawnRegion({ xy: 0, goalMarker: 'robot', sector: null });
 });
 
+test('every robot and planner key of the module has a field with the module\'s default, and no other', async () => {
+  // the module's defaults: exportScenario writes every robot and planner key (degrees for *_deg)
+  const exported = JSON.parse(qs.exportScenario(JSON.stringify({ map: { width: 10, height: 5 },
+    start: { x: 1, y: 1, theta: 0 }, goal: { x: 9, y: 4, theta: 0 } })));
+  const page_ = await page.evaluate(() => import('./js/config.js').then((m) => ({
+    robot: m.ROBOT_FIELDS.map((f) => [f.key, f.def]),
+    planner: [...m.WEIGHT_FIELDS, ...m.PLANNER_FIELDS].map((f) => [f.key, f.def]),
+  })));
+  for (const section of ['robot', 'planner']) {
+    const module = Object.entries(exported[section]).filter(([k]) => k !== 'modes'); // modes: the checkboxes
+    assert.deepEqual(page_[section].map(([k]) => k).sort(), module.map(([k]) => k).sort(), `${section}: the same keys`);
+    for (const [key, def] of page_[section]) assert.equal(def, exported[section][key], `${section}.${key}: default`);
+  }
+  // and the fields show them where the scenario leaves the key out (env1-s1 sets only the modes)
+  const shown = await page.$$eval('#fields-planner .field, #fields-weights .field', (rows) => rows.map((r) => {
+    const i = r.querySelector('input, select');
+    return [i.dataset.path.replace('planner.', ''), i.type === 'checkbox' ? i.checked : i.value];
+  }));
+  for (const [key, value] of shown) {
+    const def = exported.planner[key];
+    assert.equal(typeof def === 'boolean' || typeof def === 'string' ? value : Number(value), def, `${key} shows its default`);
+  }
+});
+
 test('the Planner panel: new settings with their defaults, out-of-range values refused, the retired one gone', async () => {
   await waitForPlan(page);
   await page.click('.panel summary:has-text("Planner")');
   assert.equal(await page.$$eval('#f-planner-parallel_heading_tolerance_deg', (e) => e.length), 0, 'no parallel heading tolerance field');
   assert.deepEqual(await page.$$eval('#f-planner-heuristic option', (os) => os.map((o) => o.value)), ['paper', 'cost', 'admissible']);
-  assert.equal(await page.inputValue('#f-planner-heuristic'), 'paper');
-  assert.equal(await page.inputValue('#f-planner-mode_selection'), 'all');
+  assert.deepEqual(await page.$$eval('#f-planner-mode_selection option', (os) => os.map((o) => o.value)), ['all', 'heuristic']);
   assert.equal(await page.inputValue('#f-planner-heuristic_weight'), '1.5');
-  assert.equal(await page.inputValue('#f-planner-heuristic_weight_max'), '3');
-  assert.equal(await page.inputValue('#f-planner-connection_curves'), '3');
-  assert.equal(await page.inputValue('#f-planner-improvement_ratio'), '1');
-  assert.equal(await page.inputValue('#f-planner-improvement_min_expansions'), '0');
   assert.equal(await page.isChecked('#f-planner-single_mode_search'), true);
   const { multi } = await sent();
   assert.equal(multi.planner.parallel_heading_tolerance_deg, undefined);

@@ -31,18 +31,24 @@ export const COST_TERMS = [
 
 /**
  * The terms rounded to `digits` decimals so that they add up to the cost rounded the same way (largest
- * remainder), as the table shows them: the shown terms visibly sum to the shown cost. Integers in units of
- * 10^-digits; null when the terms do not add up to the cost (then plain rounding is shown).
+ * remainder), as the table shows them: the shown terms visibly sum to the shown cost. The length term, which
+ * Table III shows too (as the path's length), takes a rounding unit only when no other term can. Integers in
+ * units of 10^-digits; null when the terms do not add up to the cost (then plain rounding is shown).
  */
 export function roundedTerms(terms, cost, digits = 2) {
   const q = 10 ** digits;
   const raw = COST_TERMS.map(({ key }) => Math.max(0, (terms && terms[key]) || 0) * q);
-  const floors = raw.map((v) => Math.floor(v + 1e-9));
-  let rest = Math.round(Number(cost.toFixed(digits)) * q) - floors.reduce((a, b) => a + b, 0); // the shown cost
+  const out = raw.map((v) => Math.floor(v + 1e-9));
+  let rest = Math.round(Number(cost.toFixed(digits)) * q) - out.reduce((a, b) => a + b, 0); // the shown cost
   if (rest < 0 || rest > raw.length) return null;
-  const order = raw.map((v, i) => [v - floors[i], i]).sort((a, b) => b[0] - a[0] || a[1] - b[1]);
-  for (const [, i] of order) { if (rest <= 0) break; floors[i]++; rest--; }
-  return floors;
+  const length = COST_TERMS.findIndex((t) => t.key === 'length');
+  // the length as Table III rounds it, when that is at most one unit off
+  if (Math.round(raw[length]) > out[length] && rest > 0) { out[length]++; rest--; }
+  const order = raw.map((v, i) => [v - Math.floor(v + 1e-9), i]).filter(([, i]) => i !== length && raw[i] > 0)
+    .sort((a, b) => b[0] - a[0] || a[1] - b[1]);
+  for (const [, i] of order) { if (rest <= 0) break; out[i]++; rest--; }
+  if (rest > 0) out[length] += rest;
+  return out;
 }
 
 /** rows: [{label, key, state: 'pending'|'done'|'error'|'cancelled'|'invalid', result, error}] */

@@ -8,8 +8,8 @@
 //          (straight and around obstacles), the heading still to turn priced at the cheapest turning rate, and
 //          the switches that must happen (derivation: docs/planner.md); the search prunes against the incumbent
 //          with it, whichever order it uses.
-// h_2D is a Dijkstra from the goal over a grid of xy_resolution cells, computed lazily (it settles cells
-// only as far as queries reach).
+// h_2D (order) and the bound's grid distance are Dijkstras from the goal region over a grid of xy_resolution
+// cells, with diagonal steps of √2 and of 1 cell respectively, computed lazily.
 #pragma once
 
 #include <array>
@@ -50,6 +50,12 @@ class CentreGrid {
   std::vector<std::uint8_t> blocked_;
 };
 
+/// How a diagonal step between grid cells is counted.
+enum class GridMetric {
+  octile,     ///< √2 cells: the 8-connected approximation of Euclidean distance (the paper's h_2D)
+  chebyshev,  ///< 1 cell: never more than the length of any path through the cells, less one cell (a bound)
+};
+
 /// Obstacle-aware distance to the goal ignoring kinematics: an 8-connected Dijkstra from the goal region's
 /// cells over the unblocked cells of a CentreGrid, settled lazily as far as queries reach. Every edge is at
 /// least one cell long, so a bucket queue with one-cell-wide buckets (Dial's algorithm) is exact: no cell in a
@@ -58,7 +64,7 @@ class ObstacleDistance {
  public:
   /// The sources are the goal's cell and every unblocked cell whose centre lies within `radius` plus half a
   /// cell diagonal of the goal: every cell that can hold the end of a path ending within `radius` of it.
-  ObstacleDistance(const CentreGrid& grid, const Vec2& goal, double radius);
+  ObstacleDistance(const CentreGrid& grid, const Vec2& goal, double radius, GridMetric metric = GridMetric::octile);
 
   /// Grid distance [m] from the cell holding `p` to the nearest source; +inf when unreachable.
   double operator()(const Vec2& p);
@@ -72,6 +78,7 @@ class ObstacleDistance {
 
   const CentreGrid& grid_;
   std::array<int, 8> neighbour_offsets_;  ///< the 4 straight neighbours, then the 4 diagonal ones
+  std::array<double, 8> step_lengths_;    ///< in cells, in the same order
   std::vector<double> distance_;          ///< in cells (× cell size on the way out); bordered layout
   std::vector<std::uint8_t> state_;       ///< CellState per cell, starting as a copy of grid.blocked()
   /// Bucket k holds cells whose tentative distance is in [k, k+1) cells. Edges are 1 or √2 cells, so a cell
@@ -92,16 +99,22 @@ struct Estimate {
 
 class Heuristic {
  public:
-  /// `modes` are the modes the search may use (a seed search uses fewer than the configuration).
-  /// `obstacle_distance` must be to `goal` (a plan's searches share it: it settles lazily, once).
+  /// The distances to the goal a plan's searches share (each settles lazily, once): octile for the order,
+  /// Chebyshev for the bound.
+  struct Distances {
+    ObstacleDistance& octile;
+    ObstacleDistance& chebyshev;
+  };
+
+  /// `modes` are the modes the search may use (the single-mode search uses fewer than the configuration).
   Heuristic(const World& world, const PlannerConfig& config, HeuristicKind kind, const std::vector<Mode>& modes,
-            const ModalConnector& curves, ObstacleDistance& obstacle_distance, const Goal& goal);
+            const ModalConnector& curves, Distances distances, const Goal& goal);
 
   /// `at_start`: the node is the start, where a switch costs less.
   Estimate operator()(const Pose& pose, Mode mode, bool at_start);
 
-  /// The admissible bound alone for a pose whose grid distance is already known.
-  double lower_bound(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const;
+  /// The admissible bound alone for a pose whose Chebyshev grid distance is already known.
+  double lower_bound(const Pose& pose, Mode mode, bool at_start, double chebyshev_distance) const;
 
  private:
   double paper(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const;
@@ -118,7 +131,7 @@ class Heuristic {
   double steered_radius_;       ///< the smallest turning radius of the enabled steered modes [m] (+inf: none)
   double steer_cost_per_rad_;   ///< the least C_steer cost per radian of heading change in a steered mode
   double spin_cost_per_rad_;    ///< the cost per radian of spinning (+inf when spin is not enabled)
-  ObstacleDistance& obstacle_distance_;
+  Distances distances_;
 };
 
 }  // namespace quadsteer

@@ -104,6 +104,16 @@ struct PlanRequest {
 /// The request a scenario describes.
 PlanRequest plan_request(const Scenario& scenario, bool record_trace = false);
 
+/// Where a footprint at the goal position stands, over the headings the goal accepts (any heading: every 5°):
+/// free at one of them at least, colliding at all of them, or outside the map at all of them.
+enum class GoalFootprint { free, collides, outside };
+GoalFootprint goal_footprint(const FootprintChecker& footprint, const Goal& goal);
+
+/// Why a request cannot be planned at all, before any search: start or goal outside the map or colliding. A
+/// goal region whose centre collides may still be reached by a path ending elsewhere in it, so only a goal
+/// without a position tolerance fails here.
+std::optional<FailureReason> endpoint_failure(const FootprintChecker& footprint, const PlanRequest& request);
+
 class HybridAStar {
  public:
   /// `world` must outlive the planner. Throws std::invalid_argument for an unusable configuration.

@@ -115,8 +115,13 @@ nlohmann::json plan_result_to_json(const PlanResult& result, const Scenario& sce
   if (!label.empty()) j["label"] = label;
   j["modes"] = modes_json(scenario.planner.modes);
   j["metrics"] = metrics_json(result);
-  j["searches"] = {{"main", search_json(result.search)}};
-  if (result.single_mode) j["searches"]["single_mode"] = search_json(*result.single_mode);
+  // No search runs when the start or goal already rules the request out.
+  const bool searched = result.reason != FailureReason::start_in_collision &&
+                        result.reason != FailureReason::goal_in_collision && result.reason != FailureReason::out_of_map;
+  if (searched) {
+    j["searches"] = {{"main", search_json(result.search)}};
+    if (result.single_mode) j["searches"]["single_mode"] = search_json(*result.single_mode);
+  }
   j["segments"] = segments_json(result.path);
   j["waypoints"] = waypoints_json(result.path);
   if (!result.trace.empty()) j["trace"] = trace_json(result.trace);

@@ -71,7 +71,7 @@ class Search {
         config_(setup.config),
         goal_(setup.request.goal),
         curves_(world_.robot(), config_.weights),
-        heuristic_(world_, config_, config_.heuristic, setup_.modes, curves_, setup.obstacle_distance, goal_),
+        heuristic_(world_, config_, config_.heuristic, setup_.modes, curves_, setup.distances, goal_),
         origin_(world_.map().origin()),
         heuristic_weight_(config_.heuristic == HeuristicKind::admissible ? 1.0 : config_.heuristic_weight),
         bins_y_(static_cast<std::uint64_t>(std::ceil(world_.map().height() / config_.xy_resolution)) + 2) {

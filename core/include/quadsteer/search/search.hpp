@@ -26,7 +26,7 @@ struct SearchSetup {
   const World& world;
   const PlannerConfig& config;
   std::vector<Mode> modes;  ///< the modes this search may use
-  ObstacleDistance& obstacle_distance;  ///< to the request's goal; shared by a plan's searches
+  Heuristic::Distances distances;  ///< to the request's goal; shared by a plan's searches
   const MotionPrimitives& primitives;
   const PlanRequest& request;
   std::chrono::steady_clock::time_point deadline;
