@@ -157,6 +157,45 @@ TEST(MotionPrimitives, StepIsFreeAgreesWithPieceIsFreeOnRandomNodes) {
   EXPECT_GT(blocked_steps, 1000);
 }
 
+/// piece_is_free's documented sampling, done the slow way: the end, then k·L/n for k = 1 … n−1, each pose from
+/// MotionPiece::pose_at, with n the count that keeps every footprint point within one map cell between checks.
+bool all_samples_free(const World& world, const MotionPiece& piece) {
+  const double sweep = (piece.translates ? piece.length() : 0.0) +
+                       std::abs(piece.yaw_rate * piece.length()) * world.robot().circumscribed_radius();
+  const int n = std::max(1, static_cast<int>(std::ceil(sweep / world.map().resolution() - 1e-9)));
+  if (!world.footprint().is_free(piece.end())) return false;
+  for (int k = 1; k < n; ++k)
+    if (!world.footprint().is_free(piece.pose_at(piece.length() * k / n))) return false;
+  return true;
+}
+
+TEST(PieceIsFree, LongCurvePiecesAgreeWithSamplingEveryPoseInClosedForm) {
+  // The terminal connection's pieces: Reeds–Shepp arcs and lines of both steered modes, parallel lines and arcs,
+  // spins, metres long, from free poses in a cluttered map.
+  const World world(cluttered_map(4), RobotParams{});
+  const Robot& robot = world.robot();
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> length(0.05, 4.0), kappa(-1.7, 1.7), unit(0.0, 1.0);
+  int free_pieces = 0, blocked_pieces = 0;
+  for (const OrientedPose& node : random_nodes(3000, 11, 0.5, 11.5)) {
+    if (!world.footprint().is_free(node.pose)) continue;
+    const double l = length(rng);
+    const MotionPiece pieces[] = {
+        MotionPiece::with_curvature(robot, Mode::ackermann, node.pose, unit(rng) < 0.5 ? 1 : -1, kappa(rng), l),
+        MotionPiece::with_curvature(robot, Mode::lateral, node.pose, unit(rng) < 0.5 ? 1 : -1, 1.3 * kappa(rng), l),
+        MotionPiece::parallel(node.pose, kTwoPi * unit(rng), unit(rng) < 0.5 ? 0.0 : 6.0 * (unit(rng) - 0.5), l),
+        MotionPiece::spin(robot, node.pose, kTwoPi * (unit(rng) - 0.5))};
+    for (const MotionPiece& piece : pieces) {
+      const bool fast = piece_is_free(world, piece);
+      ASSERT_EQ(fast, all_samples_free(world, piece)) << node.pose.x << " " << node.pose.y << " mode "
+                                                      << static_cast<int>(piece.motion.mode);
+      (fast ? free_pieces : blocked_pieces)++;
+    }
+  }
+  EXPECT_GT(free_pieces, 500);
+  EXPECT_GT(blocked_pieces, 500);
+}
+
 TEST(MotionPrimitives, ParallelKeepsOnlyDirectionsWithinTheSteerRateOfThePreviousOne) {
   const World world(cluttered_map(3), RobotParams{});
   PlannerConfig config;

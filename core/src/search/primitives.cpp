@@ -82,6 +82,54 @@ bool step_is_free(const FootprintChecker& footprint, const Primitive& step, cons
   return true;
 }
 
+namespace {
+
+/// The poses of a piece at s = k·step, k = 1, 2, …, with their headings' cosines and sines, by rotation: one
+/// sincos per piece instead of two per pose. The centre advances along the chord of each step,
+/// 2·sin(δ/2)/κ long (the step itself on a straight line) at the course's mean direction over the step.
+class PieceSampler {
+ public:
+  PieceSampler(const MotionPiece& piece, double step)
+      : position_(piece.start.x, piece.start.y), theta0_(piece.start.theta), yaw_step_(piece.yaw_rate * step),
+        translates_(piece.translates) {
+    const double turn = piece.course_rate * step;
+    chord_ = std::abs(turn) < 1e-9 ? step : 2.0 * std::sin(0.5 * turn) / piece.course_rate;
+    double s, c;
+    sin_cos(piece.course + 0.5 * turn, s, c);
+    chord_direction_ = {c, s};
+    sin_cos(turn, s, c);
+    course_rotation_ = {c, s};
+    sin_cos(piece.start.theta, s, c);
+    heading_ = {c, s};
+    sin_cos(yaw_step_, s, c);
+    heading_rotation_ = {c, s};
+  }
+
+  OrientedPose next() {
+    ++k_;
+    if (translates_) {
+      position_ += chord_ * chord_direction_;
+      chord_direction_ = rotated(chord_direction_, course_rotation_);
+    }
+    heading_ = rotated(heading_, heading_rotation_);
+    return {{position_.x(), position_.y(), normalize_angle(theta0_ + k_ * yaw_step_)}, heading_.x(), heading_.y()};
+  }
+
+ private:
+  static Vec2 rotated(const Vec2& v, const Vec2& by) {
+    return {v.x() * by.x() - v.y() * by.y(), v.x() * by.y() + v.y() * by.x()};
+  }
+
+  Vec2 position_;
+  double theta0_, yaw_step_;
+  bool translates_;
+  double chord_ = 0.0;
+  Vec2 chord_direction_, course_rotation_, heading_, heading_rotation_;
+  int k_ = 0;
+};
+
+}  // namespace
+
 bool piece_is_free(const World& world, const MotionPiece& piece) {
   const double sweep = sweep_of(piece, world.robot().circumscribed_radius());
   const FootprintChecker& footprint = world.footprint();
@@ -89,8 +137,9 @@ bool piece_is_free(const World& world, const MotionPiece& piece) {
   const int checks = checks_for(sweep, world.map().resolution());
   // The end first: a step into an obstacle usually collides there, and is then rejected in one check.
   if (!footprint.is_free(piece.end())) return false;
+  PieceSampler samples(piece, piece.length() / checks);
   for (int k = 1; k < checks; ++k)
-    if (!footprint.is_free(piece.pose_at(piece.length() * k / checks))) return false;
+    if (!footprint.is_free(samples.next())) return false;
   return true;
 }
 
