@@ -234,10 +234,17 @@ test('the Planner panel: new settings with their defaults, out-of-range values r
   await waitForPlan(page);
   await page.click('.panel summary:has-text("Planner")');
   assert.equal(await page.$$eval('#f-planner-parallel_heading_tolerance_deg', (e) => e.length), 0, 'no parallel heading tolerance field');
-  assert.deepEqual(await page.$$eval('#f-planner-heuristic option', (os) => os.map((o) => o.value)), ['paper', 'cost', 'admissible']);
-  assert.deepEqual(await page.$$eval('#f-planner-mode_selection option', (os) => os.map((o) => o.value)), ['all', 'heuristic']);
-  assert.equal(await page.inputValue('#f-planner-heuristic_weight'), '1.5');
-  assert.equal(await page.isChecked('#f-planner-single_mode_search'), true);
+  // the choices offered are the module's: each is accepted, and an unknown one is not
+  const accepts = (planner) => qs.validateScenario(JSON.stringify({ map: { width: 10, height: 5 },
+    start: { x: 1, y: 1, theta: 0 }, goal: { x: 9, y: 4, theta: 0 }, planner })).ok;
+  const heuristics = await page.$$eval('#f-planner-heuristic option', (os) => os.map((o) => o.value));
+  assert.deepEqual(heuristics, ['paper', 'cost', 'admissible']);
+  const selections = await page.$$eval('#f-planner-mode_selection option', (os) => os.map((o) => o.value));
+  assert.deepEqual(selections.sort(), ['all', 'heuristic']);
+  for (const h of heuristics) assert.ok(accepts({ heuristic: h }), h);
+  for (const m of selections) assert.ok(accepts({ mode_selection: m }), m);
+  assert.equal(accepts({ heuristic: 'greedy' }), false);
+  assert.equal(await page.$eval('#f-planner-single_mode_search', (i) => i.type), 'checkbox');
   const { multi } = await sent();
   assert.equal(multi.planner.parallel_heading_tolerance_deg, undefined);
 

@@ -52,7 +52,7 @@ export const PLANNER_FIELDS = [
   { key: 'spin_step_deg', label: 'Spin step', unit: '°', def: 5.0, gt: 0, le: 90, tip: 'heading change of one spin step' },
   { key: 'analytic_expansion_distance', label: 'Connect within', unit: 'm', def: 5.0, ge: 0, tip: 'try the analytic connection to the goal from every node this close' },
   { key: 'analytic_expansion_ratio', label: 'Connect ratio', unit: '', def: 3.5, gt: 0, tip: 'farther out, try it every ⌈h/ratio⌉ expansions' },
-  { key: 'connection_curves', label: 'Connection curves', unit: '', def: 3, kind: 'integer', ge: 1, le: 4, tip: 'cheapest Reeds–Shepp words tried per mode in a connection (1–4)' },
+  { key: 'connection_curves', label: 'Connection curves', unit: '', def: 1, kind: 'integer', ge: 1, le: 4, tip: 'cheapest Reeds–Shepp words tried per mode in a connection (1–4)' },
   { key: 'improvement_ratio', label: 'Improvement ratio', unit: '', def: 2.0, ge: 0, tip: 'after its first path at E expansions a search expands at most max(ratio·E, min) more nodes looking for a cheaper one; 0 and 0: stop at the first path' },
   { key: 'improvement_min_expansions', label: 'Improvement min.', unit: 'nodes', def: 0, kind: 'integer', ge: 0, le: INT_MAX, tip: 'the improvement budget is at least this many expansions' },
   { key: 'max_expansions', label: 'Max expansions', unit: '', def: 200000, kind: 'integer', ge: 1, le: INT_MAX, tip: 'budget of each search: expanded nodes' },

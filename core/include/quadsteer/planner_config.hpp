@@ -57,7 +57,7 @@ struct PlannerConfig {
 
   double analytic_expansion_distance = 5.0;  ///< try terminal connections within this of the goal [m]
   double analytic_expansion_ratio = 3.5;     ///< and every ⌈h/ratio⌉ expansions farther out (as Nav2)
-  int connection_curves = 3;                 ///< cheapest Reeds–Shepp words tried per mode in a connection (1–4)
+  int connection_curves = 1;                 ///< cheapest Reeds–Shepp words tried per mode in a connection (1–4)
 
   /// After a search finds its first path at E expansions, it expands at most
   /// max(improvement_ratio·E, improvement_min_expansions) more nodes. 0 and 0: stop at the first path.
