@@ -59,8 +59,8 @@ struct PlannerConfig {
   double analytic_expansion_ratio = 3.5;     ///< and every ⌈h/ratio⌉ expansions farther out (as Nav2)
   int connection_curves = 1;                 ///< cheapest Reeds–Shepp words tried per mode in a connection (1–4)
 
-  /// After a search finds its first path at E expansions, it expands at most
-  /// max(improvement_ratio·E, improvement_min_expansions) more nodes. 0 and 0: stop at the first path.
+  /// After a search finds its first path E expansions after its weight last rose (or after its start), it expands
+  /// at most max(improvement_ratio·E, improvement_min_expansions) more nodes. 0 and 0: stop at the first path.
   double improvement_ratio = 2.0;
   int improvement_min_expansions = 0;
 

@@ -206,6 +206,7 @@ class Search {
     }
     std::make_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
     heuristic_weight_ = target;
+    weight_changed_at_ = expansions_;
   }
 
   std::optional<StopCause> budget_spent() {
@@ -353,7 +354,9 @@ class Search {
       report_.found = true;
       report_.first_expansions = expansions_;
       report_.first_cost = cost;
-      improvement_deadline_ = expansions_ + improvement_budget(expansions_);
+      // The budget scales with the work at the weight that found the path: expansions spent before a rise
+      // of the weight found nothing, and doubling them would buy little (docs/planner.md).
+      improvement_deadline_ = expansions_ + improvement_budget(expansions_ - weight_changed_at_);
     }
     best_ = {cost, n, std::move(curve)};
   }
@@ -418,6 +421,7 @@ class Search {
   SearchReport report_;
   std::optional<int> improvement_deadline_;  ///< stop at this many expansions, once an incumbent exists
   int expansions_ = 0;
+  int weight_changed_at_ = 0;  ///< expansions when escalate_weight() last raised the weight
   unsigned budget_checks_ = 0;
   int since_connection_attempt_ = 0;
   double last_h_ = 0.0;
