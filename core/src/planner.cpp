@@ -118,20 +118,27 @@ PlanResult HybridAStar::plan(const PlanRequest& request) const {
   ObstacleDistance octile(centres_, request.goal.pose.position(), request.goal.tolerance.xy, GridMetric::octile);
   ObstacleDistance chebyshev(centres_, request.goal.pose.position(), request.goal.tolerance.xy, GridMetric::chebyshev);
   const Heuristic::Distances distances{octile, chebyshev};
-  // The search over every enabled mode first (with half of the time when another search follows); then the start
-  // mode alone (single_mode_search), exactly as it would run on its own but ending as soon as it cannot beat the
-  // multi-modal path any more.
-  const bool single_mode_too = config_.single_mode_search && config_.modes.size() > 1;
-  search::SearchOutcome main = search::run_search(
-      {world_, config_, config_.modes, distances, primitives_, request,
-       after(started, single_mode_too ? config_.time_limit_ms / 2 : config_.time_limit_ms), request.record_trace});
+  // The search over every enabled mode and, with single_mode_search, the start mode alone, side by side (one
+  // expansion each in turn): the second runs exactly as it would on its own, but ends as soon as it cannot beat
+  // the first's path any more. Side by side, the main search stops at half of the time limit, so that the
+  // single-mode search has the rest to itself when time runs short.
+  const bool paired = config_.modes.size() > 1 && config_.single_mode_search;
+  const search::SearchSetup main_setup{
+      world_, config_, config_.modes, distances, primitives_, request,
+      after(started, paired ? config_.time_limit_ms / 2 : config_.time_limit_ms), request.record_trace,
+      paired ? search::Role::main : search::Role::alone};
+  search::SearchOutcome main;
   std::optional<search::SearchOutcome> single;
-  if (single_mode_too) {
-    search::SearchSetup setup{world_,   config_, {request.start_mode}, distances, primitives_,
-                              request, after(started, config_.time_limit_ms), false};
-    if (main.report.found) setup.rival_cost = main.report.best_cost;
-    single = search::run_search(setup);
+  if (paired) {
+    const search::SearchSetup single_setup{world_,   config_, {request.start_mode}, distances, primitives_,
+                                           request, after(started, config_.time_limit_ms), false,
+                                           search::Role::single_mode};
+    search::SearchPair pair = search::run_searches(main_setup, single_setup);
+    main = std::move(pair.main);
+    single = std::move(pair.single_mode);
     result.single_mode = single->report;
+  } else {
+    main = search::run_search(main_setup);
   }
   result.search = main.report;
   result.trace = std::move(main.trace);
@@ -142,22 +149,18 @@ PlanResult HybridAStar::plan(const PlanRequest& request) const {
   auto path_of = [&](std::vector<PathElement> elements) {
     return make_path(request.start, request.start_mode, std::move(elements), world_.robot(), cost);
   };
-  if (main.report.found) {
-    result.path = path_of(std::move(main.elements));
-    result.first_expansions = main.report.first_expansions;
-    result.first_cost = main.report.first_cost;
-  }
+  if (main.report.found) result.path = path_of(std::move(main.elements));
   if (single && single->report.found) {
     Path alone = path_of(std::move(single->elements));
     if (!main.report.found || alone.metrics.cost < result.path.metrics.cost) {
       result.path = std::move(alone);
       result.source = PathSource::single_mode;
     }
-    if (!main.report.found) {
-      result.first_expansions = main.report.expansions + single->report.first_expansions;
-      result.first_cost = single->report.first_cost;
-    }
   }
+  // The first path: the multi-modal search's, or the single-mode search's when only that one found a path.
+  const SearchReport& first = main.report.found || !single ? main.report : single->report;
+  result.first_expansions = first.first_expansions;
+  result.first_cost = first.first_cost;
   if (!main.report.found && !(single && single->report.found)) {
     const bool budget = main.report.stopped_by != StopCause::none || (single && single->report.stopped_by != StopCause::none);
     result.reason = budget ? FailureReason::budget_exhausted : FailureReason::no_path;

@@ -275,7 +275,7 @@ test('the Planner panel: new settings with their defaults, out-of-range values r
   await page.click('.panel summary:has-text("Planner")');
 });
 
-test('the comparison shows each plan\'s cost split (adding up to its cost), first path and what stopped it', async () => {
+test('the comparison shows each plan\'s cost split (adding up to its cost), first path and what stopped it', async (t) => {
   const before = await gen();
   await page.selectOption('#preset', 'env1-s1');
   const plan = await waitForPlan(page, before);
@@ -321,19 +321,39 @@ test('the comparison shows each plan\'s cost split (adding up to its cost), firs
   assert.equal(await page.isHidden('#produced-by'), true, 'the multi-modal search produced the path');
   await shot(page, '12-comparison-cost-split');
 
-  // a plan whose path came from the single-mode search says so
-  const g1 = await gen();
-  await page.selectOption('#preset', 'demo-corridor');
-  const corridor = await waitForPlan(page, g1);
-  assert.equal(corridor.success, true);
-  const producedBy = await page.evaluate(() => window.quadsteerDemo.plans.multi.result.metrics.produced_by);
-  if (producedBy === 'single_mode') {
-    assert.equal(await page.isVisible('#produced-by'), true);
-    assert.match(await page.textContent('#produced-by'), /the Ackermann-only search found the cheaper path/);
-  } else {
-    assert.equal(await page.isHidden('#produced-by'), true);
+  // a plan whose path came from the single-mode search says so: the first of some generated problems (the
+  // corridor preset with other start and goal poses) for which the module in Node says produced_by single_mode
+  const single = singleModeProblem();
+  if (!single) {
+    t.diagnostic('no generated problem has produced_by single_mode with this core: the note is not exercised');
+    return;
   }
+  const g1 = await gen();
+  await page.goto(`${server.url}#json=${encodeURIComponent(JSON.stringify(single))}`);
+  const shown = await waitForPlan(page, g1);
+  assert.equal(shown.success, true);
+  assert.equal(await page.evaluate(() => window.quadsteerDemo.plans.multi.result.metrics.produced_by), 'single_mode');
+  assert.equal(await page.isVisible('#produced-by'), true);
+  assert.match(await page.textContent('#produced-by'), /the Ackermann-only search found the cheaper path/);
+  await shot(page, '13-produced-by-single-mode');
 });
+
+/** A problem whose multi-modal plan returns the single-mode search's path, or null (deterministic, ≤ 300 tries). */
+function singleModeProblem() {
+  const base = JSON.parse(presetText('demo-corridor'));
+  let seed = 1;
+  const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
+  for (let i = 0; i < 300; i++) {
+    const d = structuredClone(base);
+    d.start = { x: +(1 + rnd() * 10).toFixed(2), y: 7.35, theta: 0, mode: 'ackermann' };
+    d.goal = { x: +(2 + rnd() * 13).toFixed(2), y: +(0.8 + rnd() * 6.4).toFixed(2), theta: +((rnd() * 2 - 1) * Math.PI).toFixed(4) };
+    const text = JSON.stringify(d);
+    if (!qs.validateScenario(text).ok) continue;
+    const r = qs.plan(text);
+    if (r.success && r.metrics.produced_by === 'single_mode') return d;
+  }
+  return null;
+}
 
 test('a budget that runs out says which one, per search', async () => {
   const g0 = await gen();

@@ -337,6 +337,8 @@ async function loadFromHash() {
   if (decoded && decoded.preset) return loadPreset(decoded.preset);
   if (decoded && decoded.scenario) {
     if (decoded.ui) applyUi(decoded.ui);
+    app.currentPreset = ''; // a scenario of its own, not the preset picked before
+    $('#preset').value = '';
     state.load(decoded.scenario, { keepHistory: false });
     return true;
   }

@@ -83,8 +83,9 @@ struct PlanResult {
   SearchReport search;                      ///< the search over every enabled mode
   std::optional<SearchReport> single_mode;  ///< the start mode's search alone, when one ran
   int expansions = 0;                ///< nodes expanded by all of the plan's searches
-  int first_expansions = 0;          ///< expansions (over all searches) when the plan had its first path
-  double first_cost = 0.0;           ///< that first path's cost
+  int first_expansions = 0;  ///< the expansions the multi-modal search took to its first path (the single-mode
+                             ///< search's, when only that one found a path)
+  double first_cost = 0.0;   ///< that first path's cost
   double time_ms = 0.0;              ///< wall time of the whole plan() call: set-up, searches and the path [ms]
   std::vector<TraceNode> trace;      ///< the main search's expanded nodes in order (only when requested)
 

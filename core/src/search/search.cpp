@@ -30,7 +30,7 @@ struct Node {
   int trace_index = -1;
 };
 
-/// A node's bound, for the least bound over the open nodes (rival_outbids_every_open_node).
+/// A node's bound, for the least bound over the open nodes (peer_outbids_every_open_node).
 struct BoundEntry {
   double bound;
   int node;
@@ -63,6 +63,12 @@ struct Incumbent {
   ModalCurve curve;  ///< exists == false: the node itself ends in the goal region
 };
 
+/// What a search knows of the plan's other search.
+struct Peer {
+  double cost = kInf;        ///< its cheapest path's cost so far
+  int first_expansions = 0;  ///< the expansions it took to find its first path (when it has one)
+};
+
 class Search {
  public:
   explicit Search(const SearchSetup& setup)
@@ -77,27 +83,50 @@ class Search {
         bins_y_(static_cast<std::uint64_t>(std::ceil(world_.map().height() / config_.xy_resolution)) + 2) {
   }
 
-  SearchOutcome run() {
+  /// Pushes the start.
+  void begin() {
     nodes_.reserve(kInitialNodes);
     open_.reserve(kInitialNodes);
     report_.modes = setup_.modes;
     push_start();
-    while (!open_.empty()) {
-      if (const auto cause = budget_spent()) {
-        report_.stopped_by = *cause;
-        break;
-      }
-      if (rival_outbids_every_open_node()) {
-        rival_won_ = true;
-        break;
-      }
-      const int n = pop_best();
-      if (n < 0) continue;
-      if (should_try_connection(n)) try_connections(n);
-      expand_intra_modal(n);
-      expand_inter_modal(n);
+  }
+
+  /// One turn of the loop; false once the search has ended (call finish() then).
+  bool step(const Peer& peer) {
+    if (ended_) return false;
+    peer_ = peer;
+    if (open_.empty()) return end();
+    if (const auto cause = budget_spent()) {
+      report_.stopped_by = *cause;
+      return end();
     }
-    return finish();
+    if (setup_.role == Role::single_mode && peer_outbids_every_open_node()) {
+      peer_won_ = true;
+      return end();
+    }
+    const int n = pop_best();
+    if (n < 0) return true;
+    if (should_try_connection(n)) try_connections(n);
+    expand_intra_modal(n);
+    expand_inter_modal(n);
+    return true;
+  }
+
+  Peer as_peer() const { return {best_.cost, report_.first_expansions}; }
+
+  SearchOutcome finish() {
+    SearchOutcome out;
+    report_.expansions = expansions_;
+    report_.converged = report_.stopped_by == StopCause::none && (std::isfinite(best_.cost) || peer_won_);
+    report_.best_cost = report_.found ? best_.cost : 0.0;
+    report_.lower_bound = peer_won_ ? std::min(best_.cost, peer_.cost) : best_.cost;
+    if (report_.stopped_by != StopCause::none)
+      for (const OpenEntry& e : open_)
+        if (!is_stale(nodes_[e.node])) report_.lower_bound = std::min(report_.lower_bound, e.bound);
+    out.report = report_;
+    if (report_.found) out.elements = path_elements();
+    out.trace = std::move(trace_);
+    return out;
   }
 
  private:
@@ -128,13 +157,13 @@ class Search {
     if (cell.closed || node.g >= cell.best_g) return false;
     const Estimate e = heuristic_(node.pose, node.mode, node.parent < 0);
     const double bound = node.g + e.bound;
-    if (!std::isfinite(bound) || bound >= best_.cost - kImprovementEpsilon) return false;
+    if (!std::isfinite(bound) || bound >= prune_above() - kImprovementEpsilon) return false;
     const double h = heuristic_weight_ * e.order;
     cell.best_g = node.g;
     nodes_.push_back(std::move(node));
     open_.push_back({nodes_.back().g + h, h, bound, static_cast<int>(nodes_.size()) - 1});
     std::push_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
-    if (std::isfinite(setup_.rival_cost)) {
+    if (setup_.role == Role::single_mode) {
       bounds_.push_back({bound, static_cast<int>(nodes_.size()) - 1});
       std::push_heap(bounds_.begin(), bounds_.end(), std::greater<BoundEntry>());
     }
@@ -147,7 +176,7 @@ class Search {
     std::pop_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
     const OpenEntry top = open_.back();
     open_.pop_back();
-    if (top.bound >= best_.cost - kImprovementEpsilon) return -1;
+    if (top.bound >= prune_above() - kImprovementEpsilon) return -1;
     Node& n = nodes_[top.node];
     CellTable::Entry& cell = cells_.at(n.key);
     if (cell.closed || n.g > cell.best_g) return -1;
@@ -161,11 +190,16 @@ class Search {
     return top.node;
   }
 
-  /// Whether no open node can lead to a path cheaper than the rival's (or this search's own incumbent, if
-  /// cheaper): the least g + bound over the open nodes, from a heap of them with stale entries dropped lazily.
-  bool rival_outbids_every_open_node() {
-    if (!std::isfinite(setup_.rival_cost)) return false;
-    const double target = std::min(setup_.rival_cost, best_.cost) - kImprovementEpsilon;
+  /// The cost a path must beat to matter: this search's incumbent, and for the main search the other's path too
+  /// (the plan returns the cheaper one). The single-mode search never prunes with the other's path: it must run
+  /// exactly as it would alone.
+  double prune_above() const { return setup_.role == Role::main ? std::min(best_.cost, peer_.cost) : best_.cost; }
+
+  /// Whether no open node can lead to a path cheaper than the other search's (or this one's, if cheaper): the
+  /// least g + bound over the open nodes, from a heap of them with stale entries dropped lazily.
+  bool peer_outbids_every_open_node() {
+    if (!std::isfinite(peer_.cost)) return false;
+    const double target = std::min(peer_.cost, best_.cost) - kImprovementEpsilon;
     while (!bounds_.empty()) {
       const BoundEntry& top = bounds_.front();
       if (!is_stale(nodes_[top.node])) return top.bound >= target;
@@ -191,12 +225,18 @@ class Search {
 
   /// While the search has no path, its weight rises with the work spent (docs/planner.md, "Heuristic weight"):
   /// to the mean of heuristic_weight and heuristic_weight_max at 10 % of max_expansions, to the maximum at 25 %
-  /// (checked every 1024 expansions). Rebuilding the heap for the new f is O(open nodes), and happens at most twice.
+  /// (checked every 1024 expansions). The main search also counts the other search's first path: once that took
+  /// E expansions, its steps come at E and 2.5·E if sooner. Rebuilding the heap for the new f is O(open nodes),
+  /// and happens at most twice.
   void escalate_weight() {
     if (std::isfinite(best_.cost) || config_.heuristic == HeuristicKind::admissible) return;
     const double w0 = config_.heuristic_weight, w_max = std::max(w0, config_.heuristic_weight_max);
-    const double budget = config_.max_expansions;
-    const double target = expansions_ >= 0.25 * budget ? w_max : expansions_ >= 0.1 * budget ? 0.5 * (w0 + w_max) : w0;
+    double first_step = 0.1 * config_.max_expansions, second_step = 0.25 * config_.max_expansions;
+    if (setup_.role == Role::main && std::isfinite(peer_.cost)) {
+      first_step = std::min(first_step, static_cast<double>(peer_.first_expansions));
+      second_step = std::min(second_step, 2.5 * peer_.first_expansions);
+    }
+    const double target = expansions_ >= second_step ? w_max : expansions_ >= first_step ? 0.5 * (w0 + w_max) : w0;
     if (!(target > heuristic_weight_)) return;
     const double scale = target / heuristic_weight_;
     for (OpenEntry& e : open_) {
@@ -257,7 +297,7 @@ class Search {
   /// Cheap pre-check before collision checking a step: its cell is open, this reaches it more cheaply, and
   /// its cost so far is below the incumbent's. Looks the cell up without inserting it.
   bool worth_pushing(const Node& child) const {
-    if (child.g >= best_.cost - kImprovementEpsilon) return false;
+    if (child.g >= prune_above() - kImprovementEpsilon) return false;
     const CellTable::Entry* cell = cells_.find(child.key);
     return !cell || (!cell->closed && child.g < cell->best_g);
   }
@@ -311,7 +351,7 @@ class Search {
     const Node& node = nodes_[n];
     if (goal_.reached_by(node.pose)) {
       const double cost = node.g + goal_mode_switch(node.mode, is_start(n));
-      if (cost < best_.cost - kImprovementEpsilon) improve(n, ModalCurve{}, cost);
+      if (cost < prune_above() - kImprovementEpsilon) improve(n, ModalCurve{}, cost);
       return;  // any curve from here only adds cost
     }
     candidates_.clear();
@@ -335,7 +375,7 @@ class Search {
                      [](const Connection& a, const Connection& b) { return a.cost < b.cost; });
     for (Connection& c : candidates_) {
       const double total = node.g + c.cost;
-      if (!(total < best_.cost - kImprovementEpsilon)) break;  // sorted: none after it can beat the incumbent
+      if (!(total < prune_above() - kImprovementEpsilon)) break;  // sorted: none after it can beat the incumbent
       const Pose end = c.curve.pieces.empty() ? node.pose : c.curve.end();
       if (!goal_.reached_by(end) || !curve_is_free(c.curve)) continue;
       improve(n, std::move(c.curve), total);
@@ -362,19 +402,9 @@ class Search {
   }
 
   // --- result -----------------------------------------------------------------------------------
-  SearchOutcome finish() {
-    SearchOutcome out;
-    report_.expansions = expansions_;
-    report_.converged = report_.stopped_by == StopCause::none && (std::isfinite(best_.cost) || rival_won_);
-    report_.best_cost = report_.found ? best_.cost : 0.0;
-    report_.lower_bound = rival_won_ ? std::min(best_.cost, setup_.rival_cost) : best_.cost;
-    if (report_.stopped_by != StopCause::none)
-      for (const OpenEntry& e : open_)
-        if (!is_stale(nodes_[e.node])) report_.lower_bound = std::min(report_.lower_bound, e.bound);
-    out.report = report_;
-    if (report_.found) out.elements = path_elements();
-    out.trace = std::move(trace_);
-    return out;
+  bool end() {
+    ended_ = true;
+    return false;
   }
 
   std::vector<PathElement> path_elements() const {
@@ -410,8 +440,10 @@ class Search {
 
   std::vector<Node> nodes_;
   std::vector<OpenEntry> open_;  ///< a binary heap (std::push_heap / pop_heap), scanned for the final bound
-  std::vector<BoundEntry> bounds_;  ///< a min-heap of the open nodes' bounds, kept only with a rival
-  bool rival_won_ = false;           ///< ended because no open node could beat the rival
+  std::vector<BoundEntry> bounds_;  ///< a min-heap of the open nodes' bounds (single-mode search only)
+  Peer peer_;                        ///< the other search, as of this turn
+  bool peer_won_ = false;            ///< ended because no open node could beat the other search's path
+  bool ended_ = false;
   CellTable cells_;
   std::vector<const Primitive*> steps_;
   std::vector<Connection> candidates_;
@@ -430,7 +462,24 @@ class Search {
 }  // namespace
 
 SearchOutcome run_search(const SearchSetup& setup) {
-  return Search(setup).run();
+  Search search(setup);
+  search.begin();
+  while (search.step(Peer{})) {
+  }
+  return search.finish();
+}
+
+SearchPair run_searches(const SearchSetup& main_setup, const SearchSetup& single_setup) {
+  Search main(main_setup), single(single_setup);
+  main.begin();
+  single.begin();
+  // One turn each, in a fixed order: deterministic whatever the machine.
+  bool main_going = true, single_going = true;
+  while (main_going || single_going) {
+    if (main_going) main_going = main.step(single.as_peer());
+    if (single_going) single_going = single.step(main.as_peer());
+  }
+  return {main.finish(), single.finish()};
 }
 
 }  // namespace quadsteer::search

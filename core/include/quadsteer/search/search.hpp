@@ -1,13 +1,16 @@
-// One run of the Hybrid A* search loop over a set of modes (internal to the planner: planner.hpp is the API).
-// The loop is the paper's Algorithm 1 returning the cheapest path found, not the first:
+// The Hybrid A* search loop over a set of modes (internal to the planner: planner.hpp is the API), returning
+// the cheapest path found, not the first (the paper's Algorithm 1 with an incumbent):
 //
 //   open ← {start};  best ← +∞
-//   while open not empty and no budget is spent and some open node could beat best and the rival:
+//   while open not empty and no budget is spent:
 //       n ← pop min f;  skip it if g(n) + bound(n) ≥ best            (it cannot lead to a cheaper path)
 //       if n may connect: for each curve to the goal, cheapest first, while g(n) + cost < best:
 //                             if the curve is free: best ← path(n) + curve; stop trying
 //       close n;  push its intra- and inter-modal successors whose g + bound < best
 //   the open list ran empty with best < +∞: converged (no open node could lead to a cheaper path)
+//
+// A plan with several modes runs two such searches side by side, one expansion each in turn (run_searches):
+// the multi-modal one and the start mode alone. Each sees the other's cheapest path so far.
 #pragma once
 
 #include <chrono>
@@ -22,19 +25,25 @@
 
 namespace quadsteer::search {
 
+/// How a search uses what the plan's other search has found.
+enum class Role {
+  alone,        ///< nothing: the only search of the plan
+  main,         ///< the multi-modal search: prunes with the other's path too (nothing dearer can be returned), and
+                ///< grows greedier once the other has found a path and it has not in as many expansions
+  single_mode,  ///< the start mode alone: runs exactly as alone, but ends as soon as no open node could lead to a
+                ///< path cheaper than the other's, so any path cheaper than that which it would find alone, it finds
+};
+
 struct SearchSetup {
   const World& world;
   const PlannerConfig& config;
-  std::vector<Mode> modes;  ///< the modes this search may use
+  std::vector<Mode> modes;         ///< the modes this search may use
   Heuristic::Distances distances;  ///< to the request's goal; shared by a plan's searches
   const MotionPrimitives& primitives;
   const PlanRequest& request;
   std::chrono::steady_clock::time_point deadline;
   bool record_trace = false;
-  /// The cost of a path the plan already has from another search (+inf: none). The search then also ends as
-  /// soon as no open node could lead to a cheaper path than it: everything it does until then is exactly what
-  /// it would do on its own, so any path it would have found cheaper than this, it finds.
-  double rival_cost = std::numeric_limits<double>::infinity();
+  Role role = Role::alone;
 };
 
 struct SearchOutcome {
@@ -43,6 +52,14 @@ struct SearchOutcome {
   std::vector<TraceNode> trace;
 };
 
+/// One search on its own.
 SearchOutcome run_search(const SearchSetup& setup);
+
+/// The main search and the single-mode one, side by side.
+struct SearchPair {
+  SearchOutcome main;
+  SearchOutcome single_mode;
+};
+SearchPair run_searches(const SearchSetup& main, const SearchSetup& single_mode);
 
 }  // namespace quadsteer::search
