@@ -252,8 +252,8 @@ int run_sweep(const Args& args) {
   const int first = args.integer("first").value_or(0);
   if (count < 1 || first < 0) throw UsageError("--count must be ≥ 1 and --first ≥ 0");
   const bool with_reference = args.flag("reference");
-  const int reference_expansions = args.integer("reference-expansions").value_or(2000000);
-  const double reference_time_ms = args.number("reference-time-limit-ms").value_or(120000.0);
+  const int reference_expansions = args.integer("reference-expansions").value_or(4000000);
+  const double reference_time_ms = args.number("reference-time-limit-ms").value_or(300000.0);
   if (reference_expansions < 1 || !(reference_time_ms > 0))
     throw UsageError("--reference-expansions and --reference-time-limit-ms must be positive");
   const auto write_dir = args.value("write");
@@ -284,6 +284,9 @@ int run_sweep(const Args& args) {
       reference.planner.time_limit_ms = reference_time_ms;
       reference.planner.improvement_ratio = 1e9;  // no improvement budget: run until it converges
       reference.planner.improvement_min_expansions = reference_expansions;
+      // One search over every mode: converged, it has proved its bound over the Ackermann-only paths too, so a
+      // second, single-mode search would only halve its budget.
+      reference.planner.single_mode_search = false;
       p.reference = run(reference);
     }
     progress(p, i - first + 1, count);
@@ -312,8 +315,8 @@ Command sweep_command() {
             {"count", "N", "how many problems (default 200)"},
             {"first", "K", "start at problem K (default 0)"},
             {"reference", "", "also plan with heuristic \"admissible\" and a large budget (slow)"},
-            {"reference-expansions", "N", "the reference's max_expansions (default 2000000)"},
-            {"reference-time-limit-ms", "T", "the reference's time_limit_ms (default 120000)"},
+            {"reference-expansions", "N", "the reference's max_expansions (default 4000000)"},
+            {"reference-time-limit-ms", "T", "the reference's time_limit_ms (default 300000)"},
             {"json", "", "print every problem's results and the summary as JSON"},
             {"write", "DIR", "also write each problem as a scenario file into DIR"}},
            0,

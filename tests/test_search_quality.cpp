@@ -147,6 +147,29 @@ TEST(SearchQuality, TheSingleModePathIsReturnedWhenItIsCheaperAndSaysSo) {
   EXPECT_GT(single_mode_wins, 0) << "no problem exercised the single-mode path";
 }
 
+TEST(SearchQuality, AMainSearchWithoutAPathStopsOnTheBudgetOfTheSingleModePath) {
+  // On this field the Ackermann-only search finds its path at 14 expansions and the multi-modal search finds
+  // nothing cheaper; it used to flood all 200 000 of max_expansions (1.9 s against the baseline's 1 ms). Once
+  // the single-mode path exists, a main search still without one stops at S + improvement_ratio·S,
+  // S = min(2.5·E, max_expansions / 4), E the single-mode search's first-path expansions (docs/planner.md).
+  const std::string file = std::string(QUADSTEER_SOURCE_DIR) + "/tests/data/sweep/sweep-1-25-field.json";
+  const Scenario s = io::load_scenario_file(file).scenario;
+  const PlanResult r = plan_with_modes(s, kDefault);
+  expect_valid_path(s, r, s.planner);
+  ASSERT_TRUE(r.single_mode.has_value());
+  ASSERT_TRUE(r.single_mode->found);
+  EXPECT_EQ(r.source, PathSource::single_mode);
+  EXPECT_FALSE(r.search.found);
+  EXPECT_EQ(r.search.stopped_by, StopCause::improvement);
+  const double at_max_weight =
+      std::min(2.5 * r.single_mode->first_expansions, 0.25 * s.planner.max_expansions);
+  EXPECT_EQ(r.search.expansions, static_cast<int>(at_max_weight * (1.0 + s.planner.improvement_ratio)));
+  EXPECT_LT(r.search.expansions, s.planner.max_expansions / 100);
+  // The path is the baseline's: the same search, run alone.
+  const PlanResult base = plan_with_modes(s, kAckermann);
+  EXPECT_DOUBLE_EQ(r.path.metrics.cost, base.path.metrics.cost);
+}
+
 // ---- the stopping rule ---------------------------------------------------------------------------------------
 
 TEST(SearchQuality, ConvergesWhenTheBoundMeetsTheIncumbent) {

@@ -217,29 +217,28 @@ export function drawGoalRegion(ctx, vp, goal, robot) {
     ctx.beginPath();
     if (region.theta >= Math.PI - 1e-9) ctx.arc(goal.x, goal.y, r, 0, 2 * Math.PI);
     else { ctx.moveTo(goal.x, goal.y); ctx.arc(goal.x, goal.y, r, a0, a1); ctx.closePath(); }
-    ctx.globalAlpha = 0.16;
-    ctx.fillStyle = GOAL_COLOR;
-    ctx.fill();
-    ctx.globalAlpha = 0.75;
-    ctx.strokeStyle = GOAL_COLOR;
-    ctx.lineWidth = vp.px(1.2);
-    ctx.stroke();
+    shadeRegion(ctx, 0.16, 0.75, vp.px(1.2));
     drawn.sector = [a0, a1];
   }
   if (region.xy > 0) {
     ctx.beginPath();
     ctx.arc(goal.x, goal.y, region.xy, 0, 2 * Math.PI);
-    ctx.globalAlpha = 0.08;
-    ctx.fillStyle = GOAL_COLOR;
-    ctx.fill();
-    ctx.globalAlpha = 0.9;
-    ctx.strokeStyle = GOAL_COLOR;
-    ctx.lineWidth = vp.px(1.6);
     ctx.setLineDash([vp.px(6), vp.px(4)]);
-    ctx.stroke();
+    shadeRegion(ctx, 0.08, 0.9, vp.px(1.6));
   }
   ctx.restore();
   return drawn;
+}
+
+/** Fills the current path faintly and outlines it in the goal colour (the goal region's parts). */
+function shadeRegion(ctx, fillAlpha, strokeAlpha, lineWidth) {
+  ctx.globalAlpha = fillAlpha;
+  ctx.fillStyle = GOAL_COLOR;
+  ctx.fill();
+  ctx.globalAlpha = strokeAlpha;
+  ctx.strokeStyle = GOAL_COLOR;
+  ctx.lineWidth = lineWidth;
+  ctx.stroke();
 }
 
 /** An almost closed circle with an arrowhead: "turns any way". */

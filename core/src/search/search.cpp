@@ -249,10 +249,24 @@ class Search {
     weight_changed_at_ = expansions_;
   }
 
+  /// The main search without a path of its own, once the single-mode search has one found at E expansions:
+  /// it stops at S + max(improvement_ratio·S, improvement_min_expansions), S = min(2.5·E, 25 % of
+  /// max_expansions) being where its weight steps end (escalate_weight) — the improvement budget of a path
+  /// found there. Without it, a multi-modal search that finds nothing cheaper than the single-mode path would
+  /// flood to max_expansions while the answer is already known (docs/planner.md, "Never costlier than one mode").
+  std::optional<int> deadline_beside_peer_path() const {
+    if (setup_.role != Role::main || report_.found || !std::isfinite(peer_.cost)) return std::nullopt;
+    const double at_max_weight = std::min(0.25 * config_.max_expansions, 2.5 * peer_.first_expansions);
+    return static_cast<int>(std::min<double>(at_max_weight + improvement_budget(static_cast<int>(at_max_weight)),
+                                             std::numeric_limits<int>::max() / 2));
+  }
+
   std::optional<StopCause> budget_spent() {
     if ((expansions_ & 1023) == 0) escalate_weight();
     if (expansions_ >= config_.max_expansions) return StopCause::expansions;
     if (improvement_deadline_ && expansions_ >= *improvement_deadline_) return StopCause::improvement;
+    if (const auto deadline = deadline_beside_peer_path(); deadline && expansions_ >= *deadline)
+      return StopCause::improvement;
     if ((++budget_checks_ & 63) == 0 && std::chrono::steady_clock::now() > setup_.deadline) return StopCause::time;
     return std::nullopt;
   }
