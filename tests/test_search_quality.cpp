@@ -18,9 +18,13 @@ using namespace quadsteer::testing;
 
 namespace {
 
+/// Budgets on expansions alone: a time limit would make a comparison depend on the machine's load.
+constexpr double kNoTimeLimit = 1e6;
+
 PlanResult plan_with_modes(const Scenario& s, const std::vector<Mode>& modes) {
   Scenario copy = s;
   copy.planner.modes = modes;
+  copy.planner.time_limit_ms = kNoTimeLimit;
   const World world(copy.map, copy.robot);
   return HybridAStar(world, copy.planner).plan(plan_request(copy));
 }
@@ -70,8 +74,9 @@ TEST(ScenarioFiles, EveryPathEndsExactlyAtItsGoalAndPassesTheIndependentChecks) 
   int planned = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios")) {
     if (entry.path().extension() != ".json") continue;
-    const Scenario s = io::load_scenario_file(entry.path().string()).scenario;
+    Scenario s = io::load_scenario_file(entry.path().string()).scenario;
     SCOPED_TRACE(s.name);
+    s.planner.time_limit_ms = kNoTimeLimit;
     const World world(s.map, s.robot);
     const PlanResult r = HybridAStar(world, s.planner).plan(plan_request(s));
     expect_valid_path(s, r, s.planner);
@@ -216,7 +221,6 @@ TEST(SearchQuality, TheAdmissibleReferenceConvergesAndTheDefaultComesClose) {
   s.goal = {6.4, 1.4, M_PI / 2};
   s.planner.heuristic = HeuristicKind::admissible;
   s.planner.improvement_ratio = 1e9;  // run to the end
-  s.planner.time_limit_ms = 1e6;      // on expansions alone, whatever the machine's load
   const PlanResult r = plan_with_modes(s, kDefault);
   expect_valid_path(s, r, s.planner);
   ASSERT_TRUE(r.converged());
@@ -225,7 +229,6 @@ TEST(SearchQuality, TheAdmissibleReferenceConvergesAndTheDefaultComesClose) {
   // side of the reference (the reference's closed cells are final too, so it is not a global optimum), but not
   // far from it.
   s.planner = PlannerConfig{};
-  s.planner.time_limit_ms = 1e6;
   const PlanResult fast = plan_with_modes(s, kDefault);
   expect_valid_path(s, fast, s.planner);
   EXPECT_NEAR(fast.path.metrics.cost / r.path.metrics.cost, 1.0, 0.1);
