@@ -144,7 +144,7 @@ json run_json(const Run& r) {
           {"first_cost", p.first_cost},
           {"first_expansions", p.first_expansions},
           {"stopped_by", std::string(stop_name(p.stopped_by()))},
-          {"produced_by", p.source == PathSource::single_mode ? "single_mode" : "search"},
+          {"produced_by", source_name(p.source)},
           {"median_ms", r.median_ms},
           {"times_ms", r.times_ms}};
 }

@@ -35,7 +35,8 @@ struct Outcome {
   int expansions = 0, switches = 0;
   double first_cost = 0.0;
   int first_expansions = 0;
-  bool from_single_mode = false, converged = false;
+  bool converged = false;
+  PathSource source = PathSource::search;
   std::string stopped_by;
   std::string check;  ///< what the independent check found wrong; empty when the path passed
 };
@@ -83,6 +84,7 @@ std::string independent_check(const Scenario& s, const Path& path) {
   return "";
 }
 
+/// Plans `s` in a world of its own: every run starts as cold as the others, so their times compare.
 Outcome run(const Scenario& s) {
   const World world(s.map, s.robot);
   const HybridAStar planner(world, s.planner);
@@ -101,7 +103,7 @@ Outcome run(const Scenario& s) {
   o.switches = r.path.metrics.switches;
   o.first_cost = r.first_cost;
   o.first_expansions = r.first_expansions;
-  o.from_single_mode = r.source == PathSource::single_mode;
+  o.source = r.source;
   o.check = independent_check(s, r.path);
   return o;
 }
@@ -140,7 +142,7 @@ Summary summarise(const std::vector<Problem>& problems, const std::string& kind)
       s.time_ratio.push_back(p.multimodal.time_ms / std::max(p.baseline.time_ms, 1e-3));
     }
     if (p.multimodal.success) {
-      s.from_single_mode += p.multimodal.from_single_mode;
+      s.from_single_mode += p.multimodal.source == PathSource::single_mode;
       s.first_excess.push_back(p.multimodal.first_cost / p.multimodal.cost - 1.0);
     }
     if (p.reference) {
@@ -200,7 +202,7 @@ json outcome_json(const Outcome& o) {
             {"stopped_by", o.stopped_by}, {"converged", o.converged}};
   if (o.success) {
     j.update({{"cost", o.cost}, {"length", o.length}, {"switches", o.switches}, {"first_cost", o.first_cost},
-              {"first_expansions", o.first_expansions}, {"produced_by", o.from_single_mode ? "single_mode" : "search"},
+              {"first_expansions", o.first_expansions}, {"produced_by", source_name(o.source)},
               {"check", o.check.empty() ? "passed" : o.check}});
   }
   return j;

@@ -236,7 +236,7 @@ struct HeuristicOnEmptyMap {
         goal(goal_),
         distance(grid, goal.pose.position(), goal.tolerance.xy, GridMetric::octile),
         chebyshev(grid, goal.pose.position(), goal.tolerance.xy, GridMetric::chebyshev),
-        h(world, config, config.heuristic, config.modes, curves, {distance, chebyshev}, goal) {}
+        h(world, config, config.modes, curves, {distance, chebyshev}, goal) {}
   PlannerConfig config;
   World world;
   ModalConnector curves;

@@ -129,6 +129,13 @@ void expect_valid_problem(const Scenario& s, std::uint64_t seed, int index) {
   EXPECT_TRUE(std::isfinite(s.start.theta) && std::isfinite(s.goal.theta)) << where;
 }
 
+/// Start and goal free for the robot itself (no clearance promised) and at least the separation apart.
+void expect_free_and_apart(const Scenario& s) {
+  expect_footprint_free(s, s.start, s.name + " start", 0.0);
+  expect_footprint_free(s, s.goal, s.name + " goal", 0.0);
+  EXPECT_GE(std::hypot(s.start.x - s.goal.x, s.start.y - s.goal.y), kMinProblemSeparation) << s.name;
+}
+
 }  // namespace
 
 // ---- Random ---------------------------------------------------------------------------------------------
@@ -195,12 +202,21 @@ TEST(Random, IntegerHitsEveryValueOfASmallRangeAndNothingOutside) {
     EXPECT_LT(h, 2300);
   }
   EXPECT_EQ(r.integer(5, 5), 5);
+  // The full int range must not overflow: over 1000 draws both signs appear, and both ends of a range at the top.
+  int negative = 0, positive = 0, at_max = 0, below_max = 0;
   for (int i = 0; i < 1000; ++i) {
     const int k = r.integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
-    (void)k;  // the full int range: any value is in bounds; it must not overflow or hang
+    negative += k < 0;
+    positive += k > 0;
     const int m = r.integer(std::numeric_limits<int>::max() - 1, std::numeric_limits<int>::max());
     ASSERT_GE(m, std::numeric_limits<int>::max() - 1);
+    at_max += m == std::numeric_limits<int>::max();
+    below_max += m == std::numeric_limits<int>::max() - 1;
   }
+  EXPECT_GT(negative, 400);
+  EXPECT_GT(positive, 400);
+  EXPECT_GT(at_max, 400);
+  EXPECT_GT(below_max, 400);
 }
 
 TEST(Random, ChanceZeroNeverOneAlwaysAndSameSeedSameStream) {
@@ -339,9 +355,7 @@ TEST(RandomProblems, ABiggerRobotStillGetsFreeStartsAndGoals) {
   big.track = 0.85;
   for (int i = 0; i < 24; ++i) {
     const Scenario s = random_problem(9, i, big);
-    expect_footprint_free(s, s.start, s.name + " start", 0.0);
-    expect_footprint_free(s, s.goal, s.name + " goal", 0.0);
-    EXPECT_GE(std::hypot(s.start.x - s.goal.x, s.start.y - s.goal.y), kMinProblemSeparation) << s.name;
+    expect_free_and_apart(s);
     if (HasFatalFailure()) return;
   }
 }
@@ -367,9 +381,7 @@ TEST(RandomProblems, ARobotTooBigForTheLayoutsGetsObstaclesClearedAroundItsPoses
   int cleared = 0;
   for (int i = 0; i < 8; ++i) {
     const Scenario s = random_problem(3, i, huge);
-    expect_footprint_free(s, s.start, s.name + " start", 0.0);
-    expect_footprint_free(s, s.goal, s.name + " goal", 0.0);
-    EXPECT_GE(std::hypot(s.start.x - s.goal.x, s.start.y - s.goal.y), kMinProblemSeparation) << s.name;
+    expect_free_and_apart(s);
     if (HasFatalFailure()) return;
     cleared += s.description.find("removed") != std::string::npos;
   }

@@ -134,40 +134,42 @@ void ObstacleDistance::settle_until(int target) {
   state[target] = kSettled;  // if the buckets ran out first, the target is unreachable and stays +inf
 }
 
-Heuristic::Heuristic(const World& world, const PlannerConfig& config, HeuristicKind kind,
-                     const std::vector<Mode>& modes, const ModalConnector& curves, Distances distances,
-                     const Goal& goal)
-    : kind_(kind),
+Heuristic::Heuristic(const World& world, const PlannerConfig& config, const std::vector<Mode>& modes,
+                     const ModalConnector& curves, Distances distances, const Goal& goal)
+    : kind_(config.heuristic),
       modes_(modes),
       curves_(curves),
-      robot_(world.robot()),
       goal_(goal),
       distances_(distances) {
+  const Robot& robot = world.robot();
   for (Mode m : modes) enabled_[static_cast<int>(m)] = true;
+  can_translate_ = enabled(Mode::ackermann) || enabled(Mode::lateral) || enabled(Mode::parallel);
   steered_radius_ = kInf;
   for (Mode m : {Mode::ackermann, Mode::lateral})
-    if (enabled(m)) steered_radius_ = std::min(steered_radius_, 1.0 / robot_.max_curvature(m));
+    if (enabled(m)) steered_radius_ = std::min(steered_radius_, 1.0 / robot.max_curvature(m));
   // Turning by α at a steer angle φ takes α/κ(φ) metres and charges C_steer·|φ| per Δs of them: per radian,
   // C_steer·|φ|/(κ(φ)·Δs) with κ = 2·tan|φ|/wheelbase. |φ|/tan|φ| falls as |φ| grows, so full lock is the
   // cheapest way to turn: C_steer·φmax·R/Δs per radian, least for the smallest radius R.
   steer_cost_per_rad_ = std::isfinite(steered_radius_)
-                            ? config.weights.steer * robot_.params().max_steer * steered_radius_ / robot_.step_length()
+                            ? config.weights.steer * robot.params().max_steer * steered_radius_ / robot.step_length()
                             : kInf;
-  spin_cost_per_rad_ = enabled(Mode::spin) ? robot_.wheel_circle_radius() : kInf;
+  spin_cost_per_rad_ = enabled(Mode::spin) ? robot.wheel_circle_radius() : kInf;
 }
 
-Estimate Heuristic::operator()(const Pose& pose, Mode mode, bool at_start) {
-  const double bound = lower_bound(pose, mode, at_start, distances_.chebyshev(pose.position()));
-  if (kind_ == HeuristicKind::admissible || !std::isfinite(bound)) return {bound, bound};
-  return {paper(pose, mode, at_start, distances_.octile(pose.position())), bound};
+double Heuristic::bound(const Pose& pose, Mode mode, bool at_start) {
+  return lower_bound(pose, mode, at_start, distances_.chebyshev(pose.position()));
 }
 
-double Heuristic::curve_estimate(Mode mode, const Pose& pose) const {
-  std::array<Pose, 3> targets;
-  const int n = goal_targets(goal_, pose, targets);
+double Heuristic::order(const Pose& pose, Mode mode, bool at_start, double bound) {
+  if (kind_ == HeuristicKind::admissible || !std::isfinite(bound)) return bound;
+  return paper(pose, mode, at_start, distances_.octile(pose.position()));
+}
+
+double Heuristic::curve_estimate(Mode mode, const Pose& pose, const std::array<Pose, 3>& targets,
+                                 int target_count) const {
   const double tolerance = goal_.tolerance.heading;
   double best = kInf;
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < target_count; ++i)
     best = std::min(best, kind_ == HeuristicKind::cost ? curves_.cheapest_cost(mode, pose, targets[i], tolerance)
                                                                     : curves_.length(mode, pose, targets[i], tolerance));
   return std::max(0.0, best - goal_.tolerance.xy);  // the curves aim at the centre of a goal region
@@ -176,13 +178,16 @@ double Heuristic::curve_estimate(Mode mode, const Pose& pose) const {
 double Heuristic::paper(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const {
   // max(h_2D, min_m' X_m'): as soon as one X_m' ≤ h_2D the result is h_2D, so the current mode (no switch
   // cost, the likeliest to be small) goes first and the remaining curves are skipped.
-  const double switch_here = robot_.switch_cost(at_start), switch_later = robot_.switch_cost(false);
+  const CostModel& cost = curves_.cost_model();
+  const double switch_here = cost.switch_cost(at_start), switch_later = cost.switch_cost(false);
+  std::array<Pose, 3> targets;
+  const int target_count = goal_targets(goal_, pose, targets);
   double best_curve = kInf;
   auto settles_it = [&](Mode m) {
     double x = m == mode ? 0.0 : switch_here;
     if (goal_.mode && m != *goal_.mode) x += switch_later;
     if (x >= best_curve) return false;
-    best_curve = std::min(best_curve, x + curve_estimate(m, pose));
+    best_curve = std::min(best_curve, x + curve_estimate(m, pose, targets, target_count));
     return best_curve <= obstacle_distance;
   };
   if (enabled(mode) && settles_it(mode)) return obstacle_distance;
@@ -199,7 +204,7 @@ double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double
   const double distance = std::max(grid, goal_.position_residual(pose));
   const double turn = goal_.heading_residual(pose.theta);
   const bool must_move = distance > kGoalPositionSlack, must_turn = turn > kGoalHeadingSlack;
-  if (must_move && !(enabled(Mode::ackermann) || enabled(Mode::lateral) || enabled(Mode::parallel))) return kInf;
+  if (must_move && !can_translate_) return kInf;
 
   double motion = distance;
   if (must_turn) {
@@ -225,7 +230,7 @@ double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double
   // A switch that must still happen: parallel cannot turn, spin cannot move, the goal may ask for another mode.
   const bool must_switch = (goal_.mode && mode != *goal_.mode) || (mode == Mode::parallel && must_turn) ||
                            (mode == Mode::spin && must_move);
-  return motion + (must_switch ? robot_.switch_cost(at_start) : 0.0);
+  return motion + (must_switch ? curves_.cost_model().switch_cost(at_start) : 0.0);
 }
 
 }  // namespace quadsteer

@@ -31,8 +31,7 @@ bool same_pose(const Pose& a, const Pose& b) {
 bool exactly_free(const World& world, const Pose& p) {
   if (world.footprint().is_free(p)) return true;
   const MapSpec& map = world.map().spec();
-  const RobotParams& robot = world.robot().params();
-  const OrientedRect rect{{p.x, p.y}, p.theta, robot.length / 2, robot.width / 2};
+  const OrientedRect rect = world.footprint().footprint(p);
   AlignedBox box{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                  -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   for (const Vec2& c : rect.corners())
@@ -55,9 +54,7 @@ bool exactly_free(const World& world, const Pose& p) {
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c) {
         if (!map.raster[static_cast<std::size_t>(r) * map.raster_cols + c]) continue;
-        const AlignedBox cell{map.origin.x() + c * res, map.origin.y() + r * res, map.origin.x() + (c + 1) * res,
-                              map.origin.y() + (r + 1) * res};
-        if (intersects(rect, cell)) return false;
+        if (intersects(rect, world.map().cell_box(c, r))) return false;
       }
   }
   return true;

@@ -33,6 +33,10 @@ std::string_view stop_name(StopCause cause) {
   return "unknown";
 }
 
+std::string_view source_name(PathSource source) {
+  return source == PathSource::single_mode ? "single_mode" : "search";
+}
+
 StopCause PlanResult::stopped_by() const {
   if (search.stopped_by != StopCause::none || !single_mode) return search.stopped_by;
   return single_mode->stopped_by;

@@ -11,8 +11,9 @@
 // Cross-platform determinism: all randomness comes from Random (mt19937_64 and exact conversions), the
 // layouts use only +, −, ×, ÷ and √ (correctly rounded everywhere; directions come from a table of square
 // roots, never from libm's sin/cos or hypot), and the build disables FMA contraction. Only the footprint
-// check uses libm's sin/cos: a last-bit difference there could flip its verdict on a pose whose grown
-// footprint is within rounding of touching an occupied cell (rare, but the problem would differ from then on).
+// checks use libm's sin/cos (the grid check, and the exact one of clear_around_poses through the rectangle's
+// corners): a last-bit difference there could flip a verdict on a pose within rounding of touching an
+// obstacle (rare, but the problem would differ from then on).
 #include "quadsteer/random_problems.hpp"
 
 #include <algorithm>
@@ -979,7 +980,7 @@ class PoseChecker {
     const double bound_squared = bound > 0.0 ? bound * bound : 0.0;
     const std::vector<std::int32_t>& squared = field.squared_cells();
     label_.assign(squared.size(), -1);
-    auto passable = [&](std::size_t k) { return squared[k] > 0 && squared[k] > bound_squared; };
+    auto passable = [&](std::size_t k) { return squared[k] > bound_squared; };
     std::vector<int> stack;
     int next_label = 0;
     for (std::size_t seed = 0; seed < squared.size(); ++seed) {

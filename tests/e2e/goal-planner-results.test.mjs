@@ -224,6 +224,7 @@ test('every robot and planner key of the module has a field with the module\'s d
     const i = r.querySelector('input, select');
     return [i.dataset.path.replace('planner.', ''), i.type === 'checkbox' ? i.checked : i.value];
   }));
+  assert.equal(shown.length, page_.planner.length, 'a field for every planner and weight key');
   for (const [key, value] of shown) {
     const def = exported.planner[key];
     assert.equal(typeof def === 'boolean' || typeof def === 'string' ? value : Number(value), def, `${key} shows its default`);
@@ -321,13 +322,11 @@ test('the comparison shows each plan\'s cost split (adding up to its cost), firs
   assert.equal(await page.isHidden('#produced-by'), true, 'the multi-modal search produced the path');
   await shot(page, '12-comparison-cost-split');
 
-  // a plan whose path came from the single-mode search says so: the first of some generated problems (the
-  // corridor preset with other start and goal poses) for which the module in Node says produced_by single_mode
-  const single = singleModeProblem();
-  if (!single) {
-    t.diagnostic('no generated problem has produced_by single_mode with this core: the note is not exercised');
-    return;
-  }
+  // a plan whose path came from the single-mode search says so: a sweep problem where the multi-modal search
+  // finds nothing cheaper than the Ackermann-only path (SearchQuality.AMainSearchWithoutAPath… in C++)
+  const singleText = fs.readFileSync(path.join(root, 'tests', 'data', 'sweep', 'sweep-1-25-field.json'), 'utf8');
+  assert.equal(qs.plan(singleText).metrics.produced_by, 'single_mode', 'the module keeps the single-mode path');
+  const single = JSON.parse(singleText);
   const g1 = await gen();
   await page.goto(`${server.url}#json=${encodeURIComponent(JSON.stringify(single))}`);
   const shown = await waitForPlan(page, g1);
@@ -337,23 +336,6 @@ test('the comparison shows each plan\'s cost split (adding up to its cost), firs
   assert.match(await page.textContent('#produced-by'), /the Ackermann-only search found the cheaper path/);
   await shot(page, '13-produced-by-single-mode');
 });
-
-/** A problem whose multi-modal plan returns the single-mode search's path, or null (deterministic, ≤ 300 tries). */
-function singleModeProblem() {
-  const base = JSON.parse(presetText('demo-corridor'));
-  let seed = 1;
-  const rnd = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
-  for (let i = 0; i < 300; i++) {
-    const d = structuredClone(base);
-    d.start = { x: +(1 + rnd() * 10).toFixed(2), y: 7.35, theta: 0, mode: 'ackermann' };
-    d.goal = { x: +(2 + rnd() * 13).toFixed(2), y: +(0.8 + rnd() * 6.4).toFixed(2), theta: +((rnd() * 2 - 1) * Math.PI).toFixed(4) };
-    const text = JSON.stringify(d);
-    if (!qs.validateScenario(text).ok) continue;
-    const r = qs.plan(text);
-    if (r.success && r.metrics.produced_by === 'single_mode') return d;
-  }
-  return null;
-}
 
 test('a budget that runs out says which one, per search', async () => {
   const g0 = await gen();

@@ -87,7 +87,8 @@ export function stopWords(stoppedBy, converged) {
   }
 }
 
-const count = (v) => String(v).replace(/\B(?=(\d{3})+(?!\d))/g, ',');
+/** 12345 → "12,345" (toLocaleString would load ICU's data on first use: 100 ms). */
+export function thousands(v) { return String(v).replace(/\B(?=(\d{3})+(?!\d))/g, ','); }
 
 /**
  * The message for a failed plan: FAILURE_MESSAGES, made precise where the result says more — which budget ran
@@ -101,9 +102,9 @@ export function failureMessage(result, planner = {}) {
   const maxExp = planner.max_expansions ?? 200000, limit = planner.time_limit_ms ?? 5000;
   const name = ([key, s]) => (key === 'main' && !(s.modes && s.modes.length === 1) ? 'the multi-modal search' : `the ${(s.modes || ['start mode'])[0]}-only search`);
   if (result.metrics && result.metrics.stopped_by === 'time')
-    return `No path found within the time limit: the plan’s ${count(limit)} ms (Time limit under Planner, shared by its searches) ran out first. Raise it, or enable more modes.`;
+    return `No path found within the time limit: the plan’s ${thousands(limit)} ms (Time limit under Planner, shared by its searches) ran out first. Raise it, or enable more modes.`;
   const spent = Object.entries(result.searches || {}).filter(([, s]) => s.stopped_by === 'expansions').map(name);
-  return `No path found within the expansion budget: each search may expand ${count(maxExp)} nodes (Max expansions under Planner)` +
+  return `No path found within the expansion budget: each search may expand ${thousands(maxExp)} nodes (Max expansions under Planner)` +
     (spent.length ? `; ${spent.join(' and ')} ${spent.length > 1 ? 'both reached it' : 'reached it'}` : '') + '. Raise it, or enable more modes.';
 }
 

@@ -2,10 +2,7 @@
 // and the multi-modal planner — columns length, cost, switches, reversals, expansions, time), the cost split
 // into its terms (metrics.cost_terms, numbers and a stacked bar on a common scale), and what each search did
 // (first path → final path, what stopped it, which search produced the path). docs/result-format.md#metrics.
-import { failureMessage, stopWords } from './config.js';
-
-/** 12345 → "12,345" (toLocaleString would load ICU's data on first use: 100 ms). */
-export function thousands(v) { return String(v).replace(/\B(?=(\d{3})+(?!\d))/g, ','); }
+import { failureMessage, stopWords, thousands } from './config.js';
 
 /** Milliseconds: one decimal below 100 ms, whole above (keeps the column narrow). */
 const ms = (v) => (v < 100 ? v.toFixed(1) : v.toFixed(0));

@@ -300,14 +300,18 @@ export function drawPoses(ctx, vp, doc, highlight = null) {
   const drawn = {};
   if (doc.goal) {
     drawn.goal = drawGoalRegion(ctx, vp, doc.goal, robot);
-    drawn.goalMarker = anyHeading(doc.goal) ? 'ring' : 'robot';
   }
   vp.worldTransform(ctx);
   const items = [['start', doc.start, START_COLOR], ['goal', doc.goal, GOAL_COLOR]];
   for (const [name, p, color] of items) {
     if (!p) continue;
-    if (name === 'goal' && anyHeading(p)) { drawHeadingFreeGoal(ctx, vp, p, robot, color, highlight === name); continue; }
+    if (name === 'goal' && anyHeading(p)) {
+      drawHeadingFreeGoal(ctx, vp, p, robot, color, highlight === name);
+      drawn.goalMarker = 'ring';
+      continue;
+    }
     drawRobot(ctx, p, robot, { color, fill: 0.12, px: vp.px(1), dashed: name === 'goal', lineWidth: highlight === name ? 3 : 1.8 });
+    if (name === 'goal') drawn.goalMarker = 'robot';
     const len = headingLength(vp, robot);
     const hx = p.x + len * Math.cos(p.theta), hy = p.y + len * Math.sin(p.theta);
     arrow(ctx, p.x, p.y, hx, hy, vp.px(1), color, 2.2, 9);

@@ -32,8 +32,6 @@ struct Goal {
   double heading_residual(double theta) const;
   /// Whether a path ending at `p` ends in the region (with the rounding slack above).
   bool reached_by(const Pose& p) const;
-  /// An exact pose: no tolerance of either kind.
-  bool is_exact() const { return tolerance.xy == 0.0 && tolerance.heading == 0.0 && !tolerance.any_heading; }
 };
 
 /// The poses an analytic curve from `from` aims at to end in the goal: always the goal position; the goal

@@ -107,27 +107,35 @@ class Heuristic {
   };
 
   /// `modes` are the modes the search may use (the single-mode search uses fewer than the configuration).
-  Heuristic(const World& world, const PlannerConfig& config, HeuristicKind kind, const std::vector<Mode>& modes,
+  /// Orders by `config.heuristic`.
+  Heuristic(const World& world, const PlannerConfig& config, const std::vector<Mode>& modes,
             const ModalConnector& curves, Distances distances, const Goal& goal);
 
   /// `at_start`: the node is the start, where a switch costs less.
-  Estimate operator()(const Pose& pose, Mode mode, bool at_start);
+  Estimate operator()(const Pose& pose, Mode mode, bool at_start) {
+    const double b = bound(pose, mode, at_start);
+    return {order(pose, mode, at_start, b), b};
+  }
 
-  /// The admissible bound alone for a pose whose Chebyshev grid distance is already known.
-  double lower_bound(const Pose& pose, Mode mode, bool at_start, double chebyshev_distance) const;
+  /// The admissible bound: never more than the cost of any path from the node to the goal.
+  double bound(const Pose& pose, Mode mode, bool at_start);
+  /// What the search orders by, given the node's bound (the bound itself for "admissible"). Separate from
+  /// bound() so that a node the bound prunes never pays for it.
+  double order(const Pose& pose, Mode mode, bool at_start, double bound);
 
  private:
+  double lower_bound(const Pose& pose, Mode mode, bool at_start, double chebyshev_distance) const;
   double paper(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const;
   /// The curve term of mode `mode` to the goal: its shortest curve's length (paper) or cheapest curve's cost.
-  double curve_estimate(Mode mode, const Pose& pose) const;
+  double curve_estimate(Mode mode, const Pose& pose, const std::array<Pose, 3>& targets, int target_count) const;
   bool enabled(Mode m) const { return enabled_[static_cast<int>(m)]; }
 
   HeuristicKind kind_;
   const std::vector<Mode>& modes_;
   const ModalConnector& curves_;
-  const Robot& robot_;
   Goal goal_;
   std::array<bool, kModeCount> enabled_{};
+  bool can_translate_ = false;  ///< some enabled mode moves the centre
   double steered_radius_;       ///< the smallest turning radius of the enabled steered modes [m] (+inf: none)
   double steer_cost_per_rad_;   ///< the least C_steer cost per radian of heading change in a steered mode
   double spin_cost_per_rad_;    ///< the cost per radian of spinning (+inf when spin is not enabled)

@@ -74,6 +74,9 @@ enum class PathSource {
   single_mode,  ///< the start mode's single-mode search, whose path was cheaper
 };
 
+/// "search" or "single_mode", as in metrics.produced_by.
+std::string_view source_name(PathSource source);
+
 struct PlanResult {
   bool success = false;
   FailureReason reason = FailureReason::none;

@@ -56,7 +56,7 @@ struct PlannerConfig {
   double spin_step = deg_to_rad(5.0);   ///< heading change of one spin step [rad]
 
   double analytic_expansion_distance = 5.0;  ///< try terminal connections within this of the goal [m]
-  double analytic_expansion_ratio = 3.5;     ///< and every ⌈h/ratio⌉ expansions farther out (as Nav2)
+  double analytic_expansion_ratio = 3.5;     ///< and every ⌊h/ratio⌋ expansions farther out (as Nav2)
   int connection_curves = 1;                 ///< cheapest Reeds–Shepp words tried per mode in a connection (1–4)
 
   /// After a search finds its first path E expansions after its weight last rose (or after its start), it expands

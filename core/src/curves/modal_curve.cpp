@@ -80,7 +80,7 @@ ModalConnector::ModalConnector(const Robot& robot, const CostWeights& weights)
       lateral_pricing_(pricing_of(Mode::lateral, robot, weights)) {}
 
 rs::Pricing ModalConnector::pricing(Mode mode, const std::optional<Motion>& previous) const {
-  rs::Pricing p = mode == Mode::lateral ? lateral_pricing_ : ackermann_pricing_;
+  rs::Pricing p = rest_pricing(mode);
   if (previous && previous->mode == mode) {
     p.has_previous = true;
     p.previous_steer = previous->steer / robot_.params().max_steer;
@@ -142,8 +142,7 @@ double ModalConnector::cheapest_cost(Mode mode, const Pose& from, const Pose& to
   switch (mode) {
     case Mode::ackermann:
     case Mode::lateral:
-      return solver(mode).cheapest_cost(solver_frame(mode, from), solver_frame(mode, to),
-                                        mode == Mode::lateral ? lateral_pricing_ : ackermann_pricing_);
+      return solver(mode).cheapest_cost(solver_frame(mode, from), solver_frame(mode, to), rest_pricing(mode));
     case Mode::parallel:
     case Mode::spin: return length(mode, from, to, heading_tolerance);  // from rest, cost = length
   }

@@ -58,7 +58,7 @@ json metrics_json(const PlanResult& r) {
             {"converged", r.converged()}};
   if (r.success) {
     j["first_solution"] = {{"cost", r.first_cost}, {"expansions", r.first_expansions}};
-    j["produced_by"] = r.source == PathSource::single_mode ? "single_mode" : "search";
+    j["produced_by"] = source_name(r.source);
   }
   return j;
 }

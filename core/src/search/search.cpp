@@ -77,7 +77,7 @@ class Search {
         config_(setup.config),
         goal_(setup.request.goal),
         curves_(world_.robot(), config_.weights),
-        heuristic_(world_, config_, config_.heuristic, setup_.modes, curves_, setup.distances, goal_),
+        heuristic_(world_, config_, setup_.modes, curves_, setup.distances, goal_),
         origin_(world_.map().origin()),
         heuristic_weight_(config_.heuristic == HeuristicKind::admissible ? 1.0 : config_.heuristic_weight),
         bins_y_(static_cast<std::uint64_t>(std::ceil(world_.map().height() / config_.xy_resolution)) + 2) {
@@ -95,6 +95,8 @@ class Search {
   bool step(const Peer& peer) {
     if (ended_) return false;
     peer_ = peer;
+    if (setup_.role == Role::main && !report_.found && !improvement_deadline_ && std::isfinite(peer_.cost))
+      improvement_deadline_ = deadline_beside_peer_path();
     if (open_.empty()) return end();
     if (const auto cause = budget_spent()) {
       report_.stopped_by = *cause;
@@ -150,16 +152,23 @@ class Search {
     push(std::move(root));
   }
 
+  /// Whether a node reaching a cell with cost-so-far g improves on it: the cell is new, or open and reached
+  /// only more dearly so far.
+  static bool improves(const CellTable::Entry* cell, double g) {
+    return !cell || (!cell->closed && g < cell->best_g);
+  }
+
   /// Adds a node (its key set) unless its cell is closed or already reached more cheaply, or it cannot lead to
-  /// a path cheaper than the incumbent. Returns whether it was added.
+  /// a path cheaper than the incumbent. Returns whether it was added. The order is computed only for a node the
+  /// bound keeps, and the cell is entered only for a node that is added.
   bool push(Node&& node) {
-    CellTable::Entry& cell = cells_.at(node.key);
-    if (cell.closed || node.g >= cell.best_g) return false;
-    const Estimate e = heuristic_(node.pose, node.mode, node.parent < 0);
-    const double bound = node.g + e.bound;
+    if (!improves(cells_.find(node.key), node.g)) return false;
+    const bool at_start = node.parent < 0;
+    const double to_goal = heuristic_.bound(node.pose, node.mode, at_start);
+    const double bound = node.g + to_goal;
     if (!std::isfinite(bound) || bound >= prune_above() - kImprovementEpsilon) return false;
-    const double h = heuristic_weight_ * e.order;
-    cell.best_g = node.g;
+    const double h = heuristic_weight_ * heuristic_.order(node.pose, node.mode, at_start, to_goal);
+    cells_.at(node.key).best_g = node.g;
     nodes_.push_back(std::move(node));
     open_.push_back({nodes_.back().g + h, h, bound, static_cast<int>(nodes_.size()) - 1});
     std::push_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
@@ -178,9 +187,9 @@ class Search {
     open_.pop_back();
     if (top.bound >= prune_above() - kImprovementEpsilon) return -1;
     Node& n = nodes_[top.node];
-    CellTable::Entry& cell = cells_.at(n.key);
-    if (cell.closed || n.g > cell.best_g) return -1;
-    cell.closed = true;
+    CellTable::Entry* cell = cells_.find(n.key);  // entered when the node was pushed
+    if (cell->closed || n.g > cell->best_g) return -1;
+    cell->closed = true;
     ++expansions_;
     if (setup_.record_trace && static_cast<int>(trace_.size()) < config_.trace_limit) {
       n.trace_index = static_cast<int>(trace_.size());
@@ -254,8 +263,8 @@ class Search {
   /// max_expansions) being where its weight steps end (escalate_weight) — the improvement budget of a path
   /// found there. Without it, a multi-modal search that finds nothing cheaper than the single-mode path would
   /// flood to max_expansions while the answer is already known (docs/planner.md, "Never costlier than one mode").
-  std::optional<int> deadline_beside_peer_path() const {
-    if (setup_.role != Role::main || report_.found || !std::isfinite(peer_.cost)) return std::nullopt;
+  /// A path of its own replaces this deadline with its own (improve()).
+  int deadline_beside_peer_path() const {
     const double at_max_weight = std::min(0.25 * config_.max_expansions, 2.5 * peer_.first_expansions);
     return static_cast<int>(std::min<double>(at_max_weight + improvement_budget(static_cast<int>(at_max_weight)),
                                              std::numeric_limits<int>::max() / 2));
@@ -265,8 +274,6 @@ class Search {
     if ((expansions_ & 1023) == 0) escalate_weight();
     if (expansions_ >= config_.max_expansions) return StopCause::expansions;
     if (improvement_deadline_ && expansions_ >= *improvement_deadline_) return StopCause::improvement;
-    if (const auto deadline = deadline_beside_peer_path(); deadline && expansions_ >= *deadline)
-      return StopCause::improvement;
     if ((++budget_checks_ & 63) == 0 && std::chrono::steady_clock::now() > setup_.deadline) return StopCause::time;
     return std::nullopt;
   }
@@ -312,8 +319,7 @@ class Search {
   /// its cost so far is below the incumbent's. Looks the cell up without inserting it.
   bool worth_pushing(const Node& child) const {
     if (child.g >= prune_above() - kImprovementEpsilon) return false;
-    const CellTable::Entry* cell = cells_.find(child.key);
-    return !cell || (!cell->closed && child.g < cell->best_g);
+    return improves(cells_.find(child.key), child.g);
   }
 
   bool is_start(int n) const { return nodes_[n].parent < 0; }
@@ -465,7 +471,7 @@ class Search {
   std::vector<TraceNode> trace_;
   Incumbent best_;
   SearchReport report_;
-  std::optional<int> improvement_deadline_;  ///< stop at this many expansions, once an incumbent exists
+  std::optional<int> improvement_deadline_;  ///< stop at this many expansions (an incumbent, or the peer's, exists)
   int expansions_ = 0;
   int weight_changed_at_ = 0;  ///< expansions when escalate_weight() last raised the weight
   unsigned budget_checks_ = 0;

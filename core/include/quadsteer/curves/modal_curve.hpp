@@ -71,6 +71,10 @@ class ModalConnector {
 
  private:
   const rs::ReedsShepp& solver(Mode mode) const { return mode == Mode::lateral ? lateral_rs_ : ackermann_rs_; }
+  /// The cost model on `mode`'s Reeds–Shepp arcs and lines, from rest.
+  const rs::Pricing& rest_pricing(Mode mode) const {
+    return mode == Mode::lateral ? lateral_pricing_ : ackermann_pricing_;
+  }
   rs::Pricing pricing(Mode mode, const std::optional<Motion>& previous) const;
   ModalCurve reeds_shepp_curve(Mode mode, const Pose& from, const rs::Path& path) const;
   ModalCurve parallel_curve(const Pose& from, const Pose& to, const std::optional<Motion>& previous,

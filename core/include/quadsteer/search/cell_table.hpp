@@ -34,6 +34,10 @@ class CellTable {
     const Entry& e = slots_[find_slot(slots_, key)];
     return e.key == kEmpty ? nullptr : &e;
   }
+  Entry* find(std::uint64_t key) {
+    Entry& e = slots_[find_slot(slots_, key)];
+    return e.key == kEmpty ? nullptr : &e;
+  }
 
   std::size_t size() const { return size_; }
 

@@ -43,8 +43,9 @@ class MotionPrimitives {
   std::array<std::vector<Primitive>, kModeCount> by_mode_;
 };
 
-/// Whether the footprint stays free along `step` placed at `node`: the same test as piece_is_free on
-/// step.placed_at(node), without trigonometry. The node's own pose is assumed checked already.
+/// Whether the footprint stays free along `step` placed at `node`: the samples of piece_is_free on
+/// step.placed_at(node) (equal to rounding: these come from the closed form, piece_is_free's from a rotation
+/// recurrence), placed without trigonometry. The node's own pose is assumed checked already.
 bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node);
 
 /// Whether the footprint stays free along a piece, sampled so that no point of the footprint moves

@@ -4,10 +4,12 @@
 //   open ← {start};  best ← +∞
 //   while open not empty and no budget is spent:
 //       n ← pop min f;  skip it if g(n) + bound(n) ≥ best            (it cannot lead to a cheaper path)
+//       close n
 //       if n may connect: for each curve to the goal, cheapest first, while g(n) + cost < best:
 //                             if the curve is free: best ← path(n) + curve; stop trying
-//       close n;  push its intra- and inter-modal successors whose g + bound < best
-//   the open list ran empty with best < +∞: converged (no open node could lead to a cheaper path)
+//       push its intra- and inter-modal successors whose g + bound < best
+//   the open list ran empty with best < +∞: converged (no open node could lead to a cheaper path); the
+//   single-mode search also converges once no open node can beat the other search's path
 //
 // A plan with several modes runs two such searches side by side, one expansion each in turn (run_searches):
 // the multi-modal one and the start mode alone. Each sees the other's cheapest path so far.
