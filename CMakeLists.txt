@@ -36,6 +36,20 @@ if(EMSCRIPTEN)
   return()
 endif()
 
+# --- fuzzers (libFuzzer, clang only): one executable per fuzz/fuzz_*.cpp; scripts/fuzz.sh builds them with
+# the sanitizers in build/fuzz and runs them (docs/hardening.md) -------------------------------------------
+option(QUADSTEER_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang and -fsanitize=fuzzer-no-link)" OFF)
+if(QUADSTEER_BUILD_FUZZERS)
+  file(GLOB QUADSTEER_FUZZ_SOURCES CONFIGURE_DEPENDS fuzz/fuzz_*.cpp)
+  foreach(src ${QUADSTEER_FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE quadsteer_io)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  return()
+endif()
+
 # --- CLI --------------------------------------------------------------------------------------------
 file(GLOB QUADSTEER_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(quadsteer ${QUADSTEER_CLI_SOURCES})
@@ -64,6 +78,11 @@ foreach(script ${QUADSTEER_CLI_TESTS})
 endforeach()
 
 # --- benchmarks (Google Benchmark): one executable per bench/bench_*.cpp ------------------------------
+# Off in the sanitizer and fuzzer builds (scripts/build.sh sanitize|fuzz), which time nothing.
+option(QUADSTEER_BUILD_BENCH "Build the Google Benchmark executables in bench/" ON)
+if(NOT QUADSTEER_BUILD_BENCH)
+  return()
+endif()
 find_package(benchmark REQUIRED)
 file(GLOB QUADSTEER_BENCH_SOURCES CONFIGURE_DEPENDS bench/bench_*.cpp)
 foreach(src ${QUADSTEER_BENCH_SOURCES})

@@ -88,12 +88,6 @@ Scenario baseline_scenario(const Scenario& s) {
   return b;
 }
 
-PlanResult plan_scenario(const Scenario& s, bool trace) {
-  const World world(s.map, s.robot);
-  const HybridAStar planner(world, s.planner);
-  return planner.plan(plan_request(s, trace));
-}
-
 /// What stopped the plan's searches, in words.
 std::string stop_text(const PlanResult& r) {
   switch (r.stopped_by()) {
@@ -116,9 +110,9 @@ std::string plan_summary(const Scenario& s, const PlanResult& r) {
                   m.reversals == 1 ? "reversal" : "reversals", r.expansions, r.time_ms, r.first_cost, r.first_expansions,
                   r.first_expansions == 1 ? "expansion" : "expansions", stop_text(r).c_str(),
                   r.source == PathSource::single_mode ? "; the single-mode search's path was cheaper" : "");
-  } else if (r.reason == FailureReason::invalid_path) {
-    std::snprintf(buf, sizeof buf, "no path (invalid_path: %s), %d expansions, %.1f ms", r.message.c_str(),
-                  r.expansions, r.time_ms);
+  } else if (!r.message.empty()) {
+    std::snprintf(buf, sizeof buf, "no path (%s: %s), %d expansions, %.1f ms", std::string(reason_name(r.reason)).c_str(),
+                  r.message.c_str(), r.expansions, r.time_ms);
   } else {
     std::snprintf(buf, sizeof buf, "no path (%s), %d expansions, %.1f ms", std::string(reason_name(r.reason)).c_str(),
                   r.expansions, r.time_ms);

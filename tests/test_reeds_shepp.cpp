@@ -522,9 +522,11 @@ TEST(ReedsSheppCheapest, PathsReachTheGoalCostWhatTheyArePricedAndComeCheapestFi
     for (int k = 0; k < n; ++k) {
       EXPECT_POSE_NEAR(drive_path(a, out[k].path, radius), b, kPoseTolerance);
       EXPECT_NEAR(kAckermannPrice(pieces_of(out[k].path, radius)), out[k].cost, 1e-9 * (1 + out[k].cost));
-      if (k > 0) EXPECT_LE(out[k - 1].cost, out[k].cost);
-      if (k > 0) EXPECT_NE(out[k - 1].path.word() + std::to_string(out[k - 1].path.length),
-                           out[k].path.word() + std::to_string(out[k].path.length));
+      if (k > 0) {
+        EXPECT_LE(out[k - 1].cost, out[k].cost);
+        EXPECT_NE(out[k - 1].path.word() + std::to_string(out[k - 1].path.length),
+                  out[k].path.word() + std::to_string(out[k].path.length));
+      }
     }
   }
 }
@@ -726,8 +728,8 @@ TEST(ReedsShepp, WordGivesLetterAndDirectionPerSegment) {
 TEST(ReedsShepp, ConstructorRejectsRadiiThatAreNotPositiveAndFinite) {
   EXPECT_THROW(ReedsShepp(0.0), std::invalid_argument);
   EXPECT_THROW(ReedsShepp(-1.0), std::invalid_argument);
-  EXPECT_THROW(ReedsShepp(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
-  EXPECT_THROW(ReedsShepp(std::numeric_limits<double>::infinity()), std::invalid_argument);
+  EXPECT_THROW(ReedsShepp{std::numeric_limits<double>::quiet_NaN()}, std::invalid_argument);
+  EXPECT_THROW(ReedsShepp{std::numeric_limits<double>::infinity()}, std::invalid_argument);
   EXPECT_EQ(ReedsShepp(0.589).radius(), 0.589);
 }
 

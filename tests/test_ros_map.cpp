@@ -170,7 +170,7 @@ TEST_F(RosMapTest, BadValuesAreReportedPerKey) {
                                  "image: m.pgm\nresolution: -1\norigin: [0, zero, 0]\nnegate: 2\n"
                                  "occupied_thresh: 0.3\nfree_thresh: 0.5\nmode: fancy\n");
   const InputError e = expect_error([&] { load_ros_map(yaml, "m.yaml"); });
-  EXPECT_TRUE(has_issue(e.issues(), "m.yaml", "resolution", "must be > 0"));
+  EXPECT_TRUE(has_issue(e.issues(), "m.yaml", "resolution", "must be from 0.001 to 100, got -1"));
   EXPECT_TRUE(has_issue(e.issues(), "m.yaml", "origin[1]", "finite number"));
   EXPECT_TRUE(has_issue(e.issues(), "m.yaml", "negate", "must be 0 or 1"));
   EXPECT_TRUE(has_issue(e.issues(), "m.yaml", "free_thresh", "must not exceed occupied_thresh"));

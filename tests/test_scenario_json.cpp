@@ -459,7 +459,7 @@ std::vector<BadCase> bad_cases() {
        "map.obstacles[1].points[0][0]",
        "finite number"},
       {"negative resolution", patched([](json& j) { j["map"]["resolution"] = -0.05; }), "map.resolution",
-       "must be > 0, got -0.05"},
+       "must be ≥ 0.001 and ≤ 100, got -0.05"},
       {"zero height", patched([](json& j) { j["map"]["height"] = 0; }), "map.height", "must be > 0"},
       {"polygon with 2 points", patched([](json& j) { j["map"]["obstacles"][1]["points"].erase(2); }),
        "map.obstacles[1].points", "at least 3 points, got 2"},
@@ -517,9 +517,9 @@ std::vector<BadCase> bad_cases() {
       {"negative penalty", patched([](json& j) { j["planner"]["reverse_penalty"] = -1; }),
        "planner.reverse_penalty", "must be ≥ 0"},
       {"time limit 0", patched([](json& j) { j["planner"]["time_limit_ms"] = 0; }), "planner.time_limit_ms",
-       "must be > 0"},
+       "must be ≥ 1 and ≤ 10000000, got 0"},
       {"spin step over 90", patched([](json& j) { j["planner"]["spin_step_deg"] = 91; }), "planner.spin_step_deg",
-       "must be > 0 and ≤ 90"},
+       "must be ≥ 0.5 and ≤ 90, got 91"},
       {"goal heading tolerance over 180", patched([](json& j) { j["goal"]["tolerance"] = {{"theta_deg", 181}}; }),
        "goal.tolerance.theta_deg", "must be ≥ 0 and ≤ 180"},
       {"negative goal position tolerance", patched([](json& j) { j["goal"]["tolerance"] = {{"xy", -0.1}}; }),
@@ -536,10 +536,16 @@ std::vector<BadCase> bad_cases() {
        "planner.improvement_ratio", "must be ≥ 0"},
       {"unknown heuristic", patched([](json& j) { j["planner"]["heuristic"] = "greedy"; }), "planner.heuristic",
        "must be \"paper\", \"cost\" or \"admissible\""},
-      {"xy_resolution too fine for the map", patched([](json& j) { j["planner"]["xy_resolution"] = 0.001; }),
-       "planner.xy_resolution", "20000 × 20000 search cells"},
+      {"xy_resolution too fine for the map",
+       patched([](json& j) {
+         j["map"]["width"] = 40.0;
+         j["planner"]["xy_resolution"] = 0.005;
+       }),
+       "planner.xy_resolution", "8000 × 4000 search cells"},
+      {"xy_resolution below its range", patched([](json& j) { j["planner"]["xy_resolution"] = 0.001; }),
+       "planner.xy_resolution", "must be ≥ 0.005 and ≤ 100, got 0.001"},
       {"max steer 90", patched([](json& j) { j["robot"]["max_steer_deg"] = 90; }), "robot.max_steer_deg",
-       "must be > 0 and < 90"},
+       "must be ≥ 1 and ≤ 85, got 90"},
       {"negative t_switch", patched([](json& j) { j["robot"]["t_switch"] = -0.1; }), "robot.t_switch",
        "must be ≥ 0"},
       {"robot value as text", patched([](json& j) { j["robot"]["length"] = "1m"; }), "robot.length",
@@ -614,7 +620,7 @@ TEST(ScenarioErrors, EveryErrorInADocumentIsReportedInOnePass) {
   });
   const ValidationReport report = validate_scenario(text, "x.json", "");
   ASSERT_EQ(report.errors.size(), 6u) << all(report.errors);
-  EXPECT_EQ(report.errors[0].to_string(), "x.json: map.resolution: must be > 0, got -1");
+  EXPECT_EQ(report.errors[0].to_string(), "x.json: map.resolution: must be ≥ 0.001 and ≤ 100, got -1");
   EXPECT_EQ(report.errors[1].path, "map.obstacles[2].r");
   EXPECT_EQ(report.errors[2].path, "start.theta");
   EXPECT_EQ(report.errors[3].path, "robot.dt");
@@ -626,7 +632,7 @@ TEST(ScenarioErrors, EveryErrorInADocumentIsReportedInOnePass) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.issues().size(), 6u);
     EXPECT_EQ(std::string(e.what()).substr(0, std::string(e.what()).find('\n')),
-              "x.json: map.resolution: must be > 0, got -1");
+              "x.json: map.resolution: must be ≥ 0.001 and ≤ 100, got -1");
   }
 }
 

@@ -229,13 +229,11 @@ io::ScenarioLoad scenario_argument(const val& text, const val& overrides, const 
   return load;
 }
 
-val plan_scenario(const val& text, const val& overrides, const val& options, bool trace) {
+val plan_text(const val& text, const val& overrides, const val& options, bool trace) {
   return guarded([&] {
     io::ScenarioLoad load = scenario_argument(text, overrides, options);
     const Scenario& s = load.scenario;
-    const World world(s.map, s.robot);
-    const HybridAStar planner(world, s.planner);
-    const PlanResult result = planner.plan(plan_request(s, trace));
+    const PlanResult result = plan_scenario(s, trace);  // set-up within planner.time_limit_ms, as in the CLI
 
     val out = parse_json_text(io::plan_result_to_string(result, s, kPlanLabel, -1));
     std::vector<double> xyt;
@@ -338,12 +336,12 @@ val memory_stats() {
 val none() { return val::undefined(); }
 val validate_1(const val& t) { return validate_scenario(t, none()); }
 val export_1(const val& t) { return export_scenario(t, none()); }
-val plan_1(const val& t) { return plan_scenario(t, none(), none(), false); }
-val plan_2(const val& t, const val& o) { return plan_scenario(t, o, none(), false); }
-val plan_3(const val& t, const val& o, const val& opt) { return plan_scenario(t, o, opt, false); }
-val trace_1(const val& t) { return plan_scenario(t, none(), none(), true); }
-val trace_2(const val& t, const val& o) { return plan_scenario(t, o, none(), true); }
-val trace_3(const val& t, const val& o, const val& opt) { return plan_scenario(t, o, opt, true); }
+val plan_1(const val& t) { return plan_text(t, none(), none(), false); }
+val plan_2(const val& t, const val& o) { return plan_text(t, o, none(), false); }
+val plan_3(const val& t, const val& o, const val& opt) { return plan_text(t, o, opt, false); }
+val trace_1(const val& t) { return plan_text(t, none(), none(), true); }
+val trace_2(const val& t, const val& o) { return plan_text(t, o, none(), true); }
+val trace_3(const val& t, const val& o, const val& opt) { return plan_text(t, o, opt, true); }
 val bench_2(const val& t, const val& r) { return benchmark_plan(t, r, none(), none()); }
 val bench_3(const val& t, const val& r, const val& o) { return benchmark_plan(t, r, o, none()); }
 val bench_4(const val& t, const val& r, const val& o, const val& opt) { return benchmark_plan(t, r, o, opt); }

@@ -75,9 +75,9 @@ struct FootprintChecker::SweepShape {
   }
 };
 
-FootprintChecker::FootprintChecker(const GridMap& map, double length, double width)
+FootprintChecker::FootprintChecker(const GridMap& map, double length, double width, const Deadline& deadline)
     : map_(&map),
-      field_(map),
+      field_(map, deadline),
       half_length_(0.5 * length),
       half_width_(0.5 * width),
       margin_(map.contact_margin()),
@@ -94,7 +94,7 @@ FootprintChecker::FootprintChecker(const GridMap& map, double length, double wid
   }
   // Radius of the grown rectangle's circumscribed circle: the quick accept and the border test use it.
   grown_circumscribed_ = std::hypot(half_length_ + margin_, half_width_ + margin_);
-  disc_count_ = std::max(1, static_cast<int>(std::ceil(half_length_ / half_width_)) + 1);
+  disc_count_ = saturating_int(std::ceil(half_length_ / half_width_) + 1.0, 1, 1 << 20);
   disc_radius_ = std::hypot((half_length_ + margin_) / disc_count_, half_width_ + margin_);
 
   // Accept when D − res·√2/2 (occupied square's extent) − res·√2/2 (point to its cell centre) > R, i.e.
@@ -106,14 +106,15 @@ FootprintChecker::FootprintChecker(const GridMap& map, double length, double wid
   const double reject = inscribed_radius() / resolution_ - std::sqrt(0.5) - 1e-9;
   reject_squared_ = reject > 0.0 ? clamp_to_int32(std::ceil(reject * reject) - 1.0) : 0;
 
-  build_quick_answers();
-  build_column_bits();
+  build_quick_answers(deadline);
+  build_column_bits(deadline);
 }
 
-void FootprintChecker::build_quick_answers() {
+void FootprintChecker::build_quick_answers(const Deadline& deadline) {
   const std::vector<std::int32_t>& squared = field_.squared_cells();
-  quick_answers_.assign((squared.size() + 31) / 32, 0);
+  assign_within(quick_answers_, (squared.size() + 31) / 32, std::uint64_t{0}, deadline, "building the collision checker");
   for (std::size_t i = 0; i < squared.size(); ++i) {
+    if ((i & 0xFFFF) == 0) deadline.enforce("building the collision checker");
     const QuickAnswer answer = squared[i] >= accept_squared_   ? QuickAnswer::free_if_inside_map
                                : squared[i] <= reject_squared_ ? QuickAnswer::collision
                                                                : QuickAnswer::exact_test;
@@ -121,16 +122,18 @@ void FootprintChecker::build_quick_answers() {
   }
 }
 
-void FootprintChecker::build_column_bits() {
+void FootprintChecker::build_column_bits(const Deadline& deadline) {
   words_per_column_ = (rows_ + 63) / 64;
   // Bits past the last row are set: occupied, like everything outside the grid.
-  column_bits_.assign(static_cast<std::size_t>(cols_) * words_per_column_, 0);
+  assign_within(column_bits_, static_cast<std::size_t>(cols_) * words_per_column_, std::uint64_t{0}, deadline,
+                "building the collision checker");
   for (int col = 0; col < cols_; ++col) {
     std::uint64_t* bits = column_bits_.data() + static_cast<std::size_t>(col) * words_per_column_;
     for (int row = rows_; row < words_per_column_ * 64; ++row)
       bits[row / 64] |= std::uint64_t{1} << (row % 64);
   }
   for (int row = 0; row < rows_; ++row) {
+    deadline.enforce("building the collision checker");
     const std::uint8_t* occupied = map_->cells().data() + static_cast<std::size_t>(row) * cols_;
     const std::uint64_t bit = std::uint64_t{1} << (row % 64);
     for (int col = 0; col < cols_; ++col) {

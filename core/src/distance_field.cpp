@@ -65,23 +65,26 @@ class LowerEnvelope {
 
 }  // namespace
 
-DistanceField::DistanceField(const GridMap& map)
+DistanceField::DistanceField(const GridMap& map, const Deadline& deadline)
     : origin_(map.origin()),
       resolution_(map.resolution()),
       width_(map.width()),
       height_(map.height()),
       cols_(map.cols()),
       rows_(map.rows()),
-      squared_(static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_)) {
-  transform_rows(map.cells());
-  transform_columns();
+      squared_() {
+  assign_within(squared_, static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_), std::int32_t{0}, deadline,
+                "building the distance field");
+  transform_rows(map.cells(), deadline);
+  transform_columns(deadline);
 }
 
 /// Pass 1, along each row. The 1-D transform of a 0/∞ indicator is the squared distance to the nearest
 /// occupied sample, so this pass needs no envelope: one sweep each way (the walls at −1 and cols).
-void DistanceField::transform_rows(const std::vector<std::uint8_t>& occupied) {
+void DistanceField::transform_rows(const std::vector<std::uint8_t>& occupied, const Deadline& deadline) {
   std::vector<std::int32_t> run(static_cast<std::size_t>(cols_));
   for (int r = 0; r < rows_; ++r) {
+    deadline.enforce("building the distance field");
     std::int32_t to_left =
         0;  // distance to the nearest occupied cell on the left, the outside at −1 included
     for (int c = 0; c < cols_; ++c) {
@@ -99,13 +102,14 @@ void DistanceField::transform_rows(const std::vector<std::uint8_t>& occupied) {
 
 /// Pass 2, along each column over the row results (the padding rows outside are walls). Columns are
 /// copied out and back a block at a time so that every memory access reads a whole cache line.
-void DistanceField::transform_columns() {
+void DistanceField::transform_columns(const Deadline& deadline) {
   constexpr int kBlock = 16;
   LowerEnvelope envelope(rows_);
   std::vector<std::int64_t>& f = envelope.f();
   const std::size_t height = static_cast<std::size_t>(rows_);
   std::vector<std::int32_t> block(kBlock * height);
   for (int c0 = 0; c0 < cols_; c0 += kBlock) {
+    deadline.enforce("building the distance field");
     const int n = std::min(kBlock, cols_ - c0);
     for (int r = 0; r < rows_; ++r)
       for (int b = 0; b < n; ++b) block[b * height + r] = squared_[index(c0 + b, r)];

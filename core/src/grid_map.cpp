@@ -184,7 +184,7 @@ CellIndex GridMap::cell_of(double x, double y) const {
           floor_clamped((y - spec_.origin.y()) / spec_.resolution, rows_)};
 }
 
-GridMap GridMap::build(const MapSpec& spec) {
+GridMap GridMap::build(const MapSpec& spec, const Deadline& deadline) {
   require(std::isfinite(spec.resolution) && spec.resolution > 0.0, "resolution must be finite and > 0");
   require(std::isfinite(spec.width) && spec.width > 0.0, "width must be finite and > 0");
   require(std::isfinite(spec.height) && spec.height > 0.0, "height must be finite and > 0");
@@ -207,11 +207,12 @@ GridMap GridMap::build(const MapSpec& spec) {
       std::max({std::abs(spec.origin.x()), std::abs(spec.origin.y()), std::abs(spec.origin.x() + spec.width),
                 std::abs(spec.origin.y() + spec.height)});
   map.contact_margin_ = 1e-9 * std::max(1.0, scale / 1000.0);
-  map.cells_.assign(static_cast<std::size_t>(cols * rows), 0);
+  assign_within(map.cells_, static_cast<std::size_t>(cols * rows), std::uint8_t{0}, deadline, "building the map");
 
   const int copy_cols = std::min(map.cols_, spec.raster_cols);
   const int copy_rows = std::min(map.rows_, spec.raster_rows);
   for (int r = 0; r < copy_rows; ++r) {
+    deadline.enforce("building the map");
     for (int c = 0; c < copy_cols; ++c) {
       map.cells_[map.index(c, r)] =
           spec.raster[static_cast<std::size_t>(r) * spec.raster_cols + c] != 0 ? 1 : 0;
@@ -221,7 +222,10 @@ GridMap GridMap::build(const MapSpec& spec) {
   const Axis x_axis{spec.origin.x(), spec.resolution, map.cols_};
   const Axis y_axis{spec.origin.y(), spec.resolution, map.rows_};
   Rasterizer rasterizer(x_axis, y_axis, map.contact_margin_, map.cells_);
-  for (const Obstacle& o : spec.obstacles) rasterizer.draw(o);
+  for (const Obstacle& o : spec.obstacles) {
+    deadline.enforce("building the map");
+    rasterizer.draw(o);
+  }
   return map;
 }
 

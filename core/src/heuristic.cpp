@@ -23,18 +23,22 @@ double clearance_upper_bound(const World& world, const Vec2& p) {
 
 }  // namespace
 
-CentreGrid::CentreGrid(const World& world, double cell_size) : cell_(cell_size), origin_(world.map().origin()) {
+CentreGrid::CentreGrid(const World& world, double cell_size, const Deadline& deadline)
+    : cell_(cell_size), origin_(world.map().origin()) {
   const GridMap& map = world.map();
-  cols_ = std::max(1, static_cast<int>(std::ceil(map.width() / cell_ - 1e-9)));
-  rows_ = std::max(1, static_cast<int>(std::ceil(map.height() / cell_ - 1e-9)));
+  cols_ = saturating_int(std::ceil(map.width() / cell_ - 1e-9), 1);
+  rows_ = saturating_int(std::ceil(map.height() / cell_ - 1e-9), 1);
   // A valid centre p has clearance > r_in, and p lies within the half-diagonal of its cell's centre.
   const double keep_out = world.robot().inscribed_radius() - cell_ * kSqrt2 / 2;
-  blocked_.assign(static_cast<std::size_t>(stride()) * (rows_ + 2), 1);
-  for (int r = 0; r < rows_; ++r)
+  assign_within(blocked_, static_cast<std::size_t>(stride()) * (rows_ + 2), std::uint8_t{1}, deadline,
+                "building the heuristic's grid");
+  for (int r = 0; r < rows_; ++r) {
+    deadline.enforce("building the heuristic's grid");
     for (int c = 0; c < cols_; ++c) {
       const Vec2 centre = origin_ + Vec2((c + 0.5) * cell_, (r + 0.5) * cell_);
       blocked_[static_cast<std::size_t>(r + 1) * stride() + c + 1] = clearance_upper_bound(world, centre) <= keep_out;
     }
+  }
 }
 
 int CentreGrid::index_of(const Vec2& p) const {
@@ -43,13 +47,22 @@ int CentreGrid::index_of(const Vec2& p) const {
   return (static_cast<int>(fr) + 1) * stride() + static_cast<int>(fc) + 1;
 }
 
-ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal, double radius, GridMetric metric)
+ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal, double radius, GridMetric metric,
+                                   const Deadline& deadline)
     : grid_(grid),
+      deadline_(deadline),
       neighbour_offsets_{1, -1, grid.stride(), -grid.stride(), grid.stride() + 1, -grid.stride() + 1,
                          grid.stride() - 1, -grid.stride() - 1},
       step_lengths_{1, 1, 1, 1, 0, 0, 0, 0},
-      distance_(grid.blocked().size(), kInf),
-      state_(grid.blocked()) {
+      distance_(),
+      state_() {
+  assign_within(distance_, grid.blocked().size(), kInf, deadline, "setting up the heuristic's distance to the goal");
+  state_.reserve(grid.blocked().size());
+  for (std::size_t i = 0; i < grid.blocked().size(); i += std::size_t{1} << 16) {
+    deadline.enforce("setting up the heuristic's distance to the goal");
+    const auto from = grid.blocked().begin() + static_cast<std::ptrdiff_t>(i);
+    state_.insert(state_.end(), from, from + static_cast<std::ptrdiff_t>(std::min(grid.blocked().size() - i, std::size_t{1} << 16)));
+  }
   const double diagonal = metric == GridMetric::octile ? kSqrt2 : 1.0;
   for (int k = 4; k < 8; ++k) step_lengths_[k] = diagonal;
   const int g = grid.index_of(goal);
@@ -58,10 +71,10 @@ ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal, dou
   // The cells whose centres lie within `radius` + half a diagonal: any point within `radius` of the goal is in one.
   const double cell = grid.cell_size(), reach = radius + cell * kSqrt2 / 2;
   const Vec2 origin = grid.origin();
-  const int c0 = std::max(0, static_cast<int>(std::floor((goal.x() - reach - origin.x()) / cell)));
-  const int c1 = std::min(grid.cols() - 1, static_cast<int>(std::floor((goal.x() + reach - origin.x()) / cell)));
-  const int r0 = std::max(0, static_cast<int>(std::floor((goal.y() - reach - origin.y()) / cell)));
-  const int r1 = std::min(grid.rows() - 1, static_cast<int>(std::floor((goal.y() + reach - origin.y()) / cell)));
+  const int c0 = saturating_int(std::floor((goal.x() - reach - origin.x()) / cell), 0);
+  const int c1 = saturating_int(std::floor((goal.x() + reach - origin.x()) / cell), -1, grid.cols() - 1);
+  const int r0 = saturating_int(std::floor((goal.y() - reach - origin.y()) / cell), 0);
+  const int r1 = saturating_int(std::floor((goal.y() + reach - origin.y()) / cell), -1, grid.rows() - 1);
   for (int r = r0; r <= r1; ++r)
     for (int c = c0; c <= c1; ++c) {
       const Vec2 centre = origin + Vec2((c + 0.5) * cell, (r + 0.5) * cell);
@@ -101,6 +114,7 @@ void ObstacleDistance::settle_until(int target) {
   const std::array<int, 8> offsets = neighbour_offsets_;
   const std::array<double, 8> steps = step_lengths_;
   while (state[target] != kSettled && (bucket_sizes_[0] | bucket_sizes_[1] | bucket_sizes_[2]) != 0) {
+    deadline_.enforce("the heuristic's distance to the goal");
     const std::size_t now = current_bucket_ % 3, near = (current_bucket_ + 1) % 3, far = (current_bucket_ + 2) % 3;
     // d ∈ [k, k+1) and a step of 1 or √2 (or 1) give k+1 or k+2 (rounding at the boundaries included): the bucket
     // of a tentative distance nd is k+2 exactly when nd ≥ k+2.

@@ -62,7 +62,7 @@ Pose MotionPiece::pose_at(double s) const {
   q.theta = normalize_angle(start.theta + yaw_rate * s);
   if (!translates) return q;
   const double turn = course_rate * s;
-  if (std::abs(turn) < 1e-9) {
+  if (!(std::abs(turn) >= 1e-9)) {  // a NaN turn (an infinite s) too: no division by a zero rate
     // Second-order expansion of the arc: exact to rounding for tiny turns, no 0/0.
     const double c = course + 0.5 * turn;
     q.x += s * std::cos(c);

@@ -27,7 +27,7 @@ Waypoint waypoint_on(const MotionPiece& piece, double s, double path_s, const Ro
 int sample_count(const MotionPiece& piece, const WaypointSpacing& spacing) {
   const double rate = std::max(std::abs(piece.yaw_rate), std::abs(piece.course_rate));
   const double step = rate > 0 ? std::min(spacing.max_distance, spacing.max_turn / rate) : spacing.max_distance;
-  return std::max(1, static_cast<int>(std::ceil(piece.length() / step - 1e-9)));
+  return saturating_int(std::ceil(piece.length() / step - 1e-9), 1);
 }
 
 /// Starts a new segment for `m` after a switch or a change of mode or direction; otherwise extends the last.

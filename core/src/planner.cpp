@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "quadsteer/limits.hpp"
 #include "quadsteer/path_check.hpp"
 #include "quadsteer/search/search.hpp"
 
@@ -48,14 +49,22 @@ PlanRequest plan_request(const Scenario& s, bool record_trace) {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 bool contains(const std::vector<Mode>& modes, Mode m) { return std::find(modes.begin(), modes.end(), m) != modes.end(); }
 
-/// `started` + `ms`, capped at a day so that huge limits cannot overflow the clock.
-Clock::time_point after(Clock::time_point started, double ms) {
-  const double capped = std::min(ms, 86.4e6);
-  return started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(capped));
+double milliseconds_since(Clock::time_point started) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - started).count();
+}
+
+/// The result of a plan whose time ran out in `phase`, before any search could report.
+PlanResult out_of_time(const PlannerConfig& config, const TimeLimitReached& phase, Clock::time_point started) {
+  PlanResult result;
+  result.search.modes = config.modes;
+  result.search.stopped_by = StopCause::time;
+  result.reason = FailureReason::budget_exhausted;
+  result.message = "time_limit_ms (" + std::to_string(static_cast<long long>(config.time_limit_ms)) +
+                   " ms) reached while " + phase.what();
+  result.time_ms = milliseconds_since(started);
+  return result;
 }
 
 }  // namespace
@@ -87,11 +96,32 @@ std::optional<FailureReason> endpoint_failure(const FootprintChecker& footprint,
   return std::nullopt;
 }
 
-HybridAStar::HybridAStar(const World& world, const PlannerConfig& config)
-    : world_(world), config_(valid(config)), centres_(world, config.xy_resolution), primitives_(world, config) {}
+HybridAStar::HybridAStar(const World& world, const PlannerConfig& config, const Deadline& deadline)
+    : world_(world),
+      config_(valid(world, config)),
+      primitives_(world, config),
+      centres_(world, config.xy_resolution, deadline) {}
 
-const PlannerConfig& HybridAStar::valid(const PlannerConfig& config) {
+const PlannerConfig& HybridAStar::valid(const World& world, const PlannerConfig& config) {
   if (config.modes.empty()) throw std::invalid_argument("planner.modes: must enable at least one mode");
+  using namespace limits;
+  require("planner.xy_resolution", config.xy_resolution, kXyResolution);
+  require("planner.spin_step [rad]", config.spin_step, Range{deg_to_rad(kSpinStepDeg.lo), deg_to_rad(kSpinStepDeg.hi)});
+  require("planner.heuristic_weight", config.heuristic_weight, kHeuristicWeight);
+  require("planner.heuristic_weight_max", config.heuristic_weight_max, kHeuristicWeight);
+  require("planner.reverse_penalty", config.weights.reverse, kPenalty);
+  require("planner.steer_penalty", config.weights.steer, kPenalty);
+  require("planner.steer_change_penalty", config.weights.steer_change, kPenalty);
+  require("planner.direction_change_penalty", config.weights.direction_change, kPenalty);
+  require("planner.analytic_expansion_distance", config.analytic_expansion_distance, kAnalyticDistance);
+  require("planner.analytic_expansion_ratio", config.analytic_expansion_ratio, kAnalyticRatio);
+  require("planner.improvement_ratio", config.improvement_ratio, kImprovementRatio);
+  require("planner.time_limit_ms", config.time_limit_ms, kTimeLimitMs);
+  const double cells_x = std::ceil(world.map().width() / config.xy_resolution - 1e-9);
+  const double cells_y = std::ceil(world.map().height() / config.xy_resolution - 1e-9);
+  if (cells_x > kMaxCellsPerSide || cells_y > kMaxCellsPerSide)
+    throw std::invalid_argument("planner.xy_resolution: gives more than " + std::to_string(kMaxCellsPerSide) +
+                                " cells along a side of the map");
   if (!(config.xy_resolution > 0) || config.theta_bins < 1 || config.steer_samples < 1 ||
       config.parallel_directions < 1 || !(config.spin_step > 0))
     throw std::invalid_argument("planner: discretization must be positive");
@@ -102,40 +132,48 @@ const PlannerConfig& HybridAStar::valid(const PlannerConfig& config) {
   return config;
 }
 
-PlanResult HybridAStar::plan(const PlanRequest& request) const {
+PlanResult HybridAStar::plan(const PlanRequest& request) const { return plan(request, Clock::now()); }
+
+PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point started) const {
   if (!contains(config_.modes, request.start_mode))
     throw std::invalid_argument("start.mode: '" + std::string(mode_name(request.start_mode)) + "' is not enabled");
   if (request.goal.mode && !contains(config_.modes, *request.goal.mode))
     throw std::invalid_argument("goal.mode: '" + std::string(mode_name(*request.goal.mode)) + "' is not enabled");
-  const auto started = Clock::now();
   PlanResult result;
   result.search.modes = config_.modes;
   auto finish = [&]() {
-    result.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
+    result.time_ms = milliseconds_since(started);
     return result;
   };
+  const Deadline deadline = Deadline::after(started, config_.time_limit_ms);
+  if (deadline.passed()) return out_of_time(config_, TimeLimitReached("setting up the plan"), started);
   if (const auto failure = endpoint_failure(world_.footprint(), request)) {
     result.reason = *failure;
     return finish();
   }
 
-  ObstacleDistance octile(centres_, request.goal.pose.position(), request.goal.tolerance.xy, GridMetric::octile);
-  ObstacleDistance chebyshev(centres_, request.goal.pose.position(), request.goal.tolerance.xy, GridMetric::chebyshev);
+  ObstacleDistance octile(centres_, request.goal.pose.position(), request.goal.tolerance.xy, GridMetric::octile,
+                          deadline);
+  ObstacleDistance chebyshev(centres_, request.goal.pose.position(), request.goal.tolerance.xy, GridMetric::chebyshev,
+                             deadline);
   const Heuristic::Distances distances{octile, chebyshev};
   // The search over every enabled mode and, with single_mode_search, the start mode alone, side by side (one
   // expansion each in turn): the second runs exactly as it would on its own, but ends as soon as it cannot beat
   // the first's path any more. Side by side, the main search stops at half of the time limit, so that the
   // single-mode search has the rest to itself when time runs short.
+  // (Half of what is left when the searches start: set-up before the call may have used some of the limit.)
   const bool paired = config_.modes.size() > 1 && config_.single_mode_search;
-  const search::SearchSetup main_setup{
-      world_, config_, config_.modes, distances, primitives_, request,
-      after(started, paired ? config_.time_limit_ms / 2 : config_.time_limit_ms), request.record_trace,
-      paired ? search::Role::main : search::Role::alone};
+  const Clock::time_point searches_start = Clock::now();
+  const Clock::time_point main_deadline =
+      paired ? searches_start + (deadline.at() - std::min(searches_start, deadline.at())) / 2 : deadline.at();
+  const search::SearchSetup main_setup{world_,        config_, config_.modes,       distances,
+                                       primitives_,   request, main_deadline,       request.record_trace,
+                                       paired ? search::Role::main : search::Role::alone};
   search::SearchOutcome main;
   std::optional<search::SearchOutcome> single;
   if (paired) {
     const search::SearchSetup single_setup{world_,   config_, {request.start_mode}, distances, primitives_,
-                                           request, after(started, config_.time_limit_ms), false,
+                                           request, deadline.at(), false,
                                            search::Role::single_mode};
     search::SearchPair pair = search::run_searches(main_setup, single_setup);
     main = std::move(pair.main);
@@ -177,6 +215,22 @@ PlanResult HybridAStar::plan(const PlanRequest& request) const {
   }
   result.success = true;
   return finish();
+}
+
+}  // namespace quadsteer
+
+namespace quadsteer {
+
+PlanResult plan_scenario(const Scenario& scenario, bool record_trace) {
+  const Clock::time_point started = Clock::now();
+  const Deadline deadline = Deadline::after(started, scenario.planner.time_limit_ms);
+  try {
+    const World world(scenario.map, scenario.robot, deadline);
+    const HybridAStar planner(world, scenario.planner, deadline);
+    return planner.plan(plan_request(scenario, record_trace), started);
+  } catch (const TimeLimitReached& phase) {
+    return out_of_time(scenario.planner, phase, started);
+  }
 }
 
 }  // namespace quadsteer

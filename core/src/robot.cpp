@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "quadsteer/limits.hpp"
+
 namespace quadsteer {
 
 namespace {
@@ -46,6 +48,21 @@ std::optional<Mode> mode_from_name(std::string_view name) {
   for (Mode m : kAllModes)
     if (mode_name(m) == name) return m;
   return std::nullopt;
+}
+
+void require_accepted(const RobotParams& p) {
+  using namespace limits;
+  const auto radians = [](const Range& degrees) { return Range{deg_to_rad(degrees.lo), deg_to_rad(degrees.hi)}; };
+  require("robot.length", p.length, kBodySize);
+  require("robot.width", p.width, kBodySize);
+  require("robot.wheelbase", p.wheelbase, kAxleSpacing);
+  require("robot.track", p.track, kAxleSpacing);
+  require("robot.max_steer [rad]", p.max_steer, radians(kMaxSteerDeg));
+  require("robot.max_steer_rate [rad/s]", p.max_steer_rate, radians(kMaxSteerRateDeg));
+  require("robot.v_ref", p.v_ref, kSpeed);
+  require("robot.dt", p.dt, kSamplingTime);
+  require("robot.t_switch", p.t_switch, kSwitchTime);
+  require("robot.a_max", p.a_max, kAcceleration);
 }
 
 Robot::Robot(const RobotParams& params) : params_(params) {}

@@ -37,7 +37,7 @@ rc=0; "$Q" check region.json > out.txt || rc=$?
 printf '{"map":{"width":5,"height":5,"resolution":-1,"obstacles":[{"type":"circle","x":1,"y":1,"r":0}]},"start":{"x":1,"y":1,"theta":0},"goal":{"x":4,"y":4,"theta":0}}' > bad.json
 rc=0; "$Q" check bad.json 2> err.txt || rc=$?
 [[ "$rc" == 2 ]] || fail "bad input: exit $rc, expected 2"
-grep -q '^error: bad.json: map.resolution: must be > 0' err.txt || fail "resolution message: $(cat err.txt)"
+grep -q '^error: bad.json: map.resolution: must be ≥ 0.001 and ≤ 100, got -1' err.txt || fail "resolution message: $(cat err.txt)"
 grep -q '^error: bad.json: map.obstacles\[0\].r: ' err.txt || fail "radius message: $(cat err.txt)"
 rc=0; "$Q" check missing.json 2> err.txt || rc=$?
 [[ "$rc" == 2 ]] && grep -q 'missing.json' err.txt || fail "unreadable file: rc=$rc $(cat err.txt)"

@@ -27,8 +27,8 @@ class FootprintChecker {
  public:
   /// Keeps a reference to `map`, which must outlive the checker (World owns both); builds its own
   /// DistanceField and per-column occupancy bits. Throws std::invalid_argument unless length and width
-  /// are finite and > 0.
-  FootprintChecker(const GridMap& map, double length, double width);
+  /// are finite and > 0; TimeLimitReached once `deadline` has passed while its tables are built.
+  FootprintChecker(const GridMap& map, double length, double width, const Deadline& deadline = {});
 
   /// Whether the footprint at `pose` is free (see the class comment). Any pose may be asked about: far
   /// outside the map, or with a non-finite coordinate or heading, it is never free.
@@ -73,8 +73,8 @@ class FootprintChecker {
   bool exact_is_free(const OrientedPose& pose) const;
   bool column_blocked(int col, double y_lo, double y_hi) const;
   bool any_occupied_in_column(int col, int row_lo, int row_hi) const;
-  void build_quick_answers();
-  void build_column_bits();
+  void build_quick_answers(const Deadline& deadline);
+  void build_column_bits(const Deadline& deadline);
 
   const GridMap* map_;
   DistanceField field_;

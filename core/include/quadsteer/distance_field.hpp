@@ -14,7 +14,8 @@ namespace quadsteer {
 class DistanceField {
  public:
   /// Copies the map's geometry; keeps no reference to it.
-  explicit DistanceField(const GridMap& map);
+  /// Throws TimeLimitReached once `deadline` has passed (checked between rows and column blocks).
+  explicit DistanceField(const GridMap& map, const Deadline& deadline = {});
 
   int cols() const { return cols_; }
   int rows() const { return rows_; }
@@ -40,8 +41,8 @@ class DistanceField {
   const std::vector<std::int32_t>& squared_cells() const { return squared_; }
 
  private:
-  void transform_rows(const std::vector<std::uint8_t>& occupied);
-  void transform_columns();
+  void transform_rows(const std::vector<std::uint8_t>& occupied, const Deadline& deadline);
+  void transform_columns(const Deadline& deadline);
   bool in_grid(int col, int row) const { return col >= 0 && row >= 0 && col < cols_ && row < rows_; }
   std::size_t index(int col, int row) const {
     return static_cast<std::size_t>(row) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(col);

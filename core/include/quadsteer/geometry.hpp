@@ -14,6 +14,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 
 constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
+
+/// `v` as an int, saturated at [lo, hi] (NaN gives lo): converting a double outside int's range is undefined
+/// behaviour, and a count or an index computed from a huge or infinite ratio must not become one.
+constexpr int saturating_int(double v, int lo = -2147483647 - 1, int hi = 2147483647) {
+  return v >= static_cast<double>(hi) ? hi : v > static_cast<double>(lo) ? static_cast<int>(v) : lo;
+}
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 
 /// Wraps an angle into (-π, π].

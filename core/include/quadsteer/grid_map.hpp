@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "quadsteer/deadline.hpp"
 #include "quadsteer/geometry.hpp"
 #include "quadsteer/obstacle.hpp"
 
@@ -48,8 +49,8 @@ class GridMap {
   /// Rasterizes `spec`. The raster, if any, is copied where it overlaps the grid. Throws
   /// std::invalid_argument for a non-finite or non-positive size or resolution, a non-finite origin or
   /// obstacle coordinate, a raster whose length is not raster_cols × raster_rows, or a grid larger than
-  /// kMaxCells.
-  static GridMap build(const MapSpec& spec);
+  /// kMaxCells. Throws TimeLimitReached once `deadline` has passed (checked between rows and obstacles).
+  static GridMap build(const MapSpec& spec, const Deadline& deadline = {});
 
   /// Largest grid build() accepts (8192 × 8192 cells).
   static constexpr long long kMaxCells = 8192LL * 8192LL;

@@ -31,7 +31,8 @@ namespace quadsteer {
 /// long), so the eight neighbours of any grid cell are at fixed offsets and inside the array.
 class CentreGrid {
  public:
-  CentreGrid(const World& world, double cell_size);
+  /// Throws TimeLimitReached once `deadline` has passed (checked row by row).
+  CentreGrid(const World& world, double cell_size, const Deadline& deadline = {});
 
   double cell_size() const { return cell_; }
   const Vec2& origin() const { return origin_; }
@@ -64,7 +65,10 @@ class ObstacleDistance {
  public:
   /// The sources are the goal's cell and every unblocked cell whose centre lies within `radius` plus half a
   /// cell diagonal of the goal: every cell that can hold the end of a path ending within `radius` of it.
-  ObstacleDistance(const CentreGrid& grid, const Vec2& goal, double radius, GridMetric metric = GridMetric::octile);
+  /// Settling stops with TimeLimitReached once `deadline` has passed (checked between rings of equal distance,
+  /// which leaves the state as it was before that ring: asking again goes on from there).
+  ObstacleDistance(const CentreGrid& grid, const Vec2& goal, double radius, GridMetric metric = GridMetric::octile,
+                   const Deadline& deadline = {});
 
   /// Grid distance [m] from the cell holding `p` to the nearest source; +inf when unreachable.
   double operator()(const Vec2& p);
@@ -77,6 +81,7 @@ class ObstacleDistance {
   void settle_until(int index);
 
   const CentreGrid& grid_;
+  Deadline deadline_;
   std::array<int, 8> neighbour_offsets_;  ///< the 4 straight neighbours, then the 4 diagonal ones
   std::array<double, 8> step_lengths_;    ///< in cells, in the same order
   std::vector<double> distance_;          ///< in cells (× cell size on the way out); bordered layout

@@ -120,22 +120,34 @@ std::optional<FailureReason> endpoint_failure(const FootprintChecker& footprint,
 
 class HybridAStar {
  public:
-  /// `world` must outlive the planner. Throws std::invalid_argument for an unusable configuration.
-  HybridAStar(const World& world, const PlannerConfig& config);
+  /// `world` must outlive the planner. Throws std::invalid_argument for a configuration outside limits.hpp's
+  /// ranges (or one whose motion primitives would exceed limits::kMaxPrimitiveChecks), and TimeLimitReached once
+  /// `deadline` has passed while it builds its tables.
+  HybridAStar(const World& world, const PlannerConfig& config, const Deadline& deadline = {});
 
+  /// Plans within config().time_limit_ms from now.
   PlanResult plan(const PlanRequest& request) const;
+  /// Plans within config().time_limit_ms from `started`: the time since then (set-up before the call) counts.
+  PlanResult plan(const PlanRequest& request, Clock::time_point started) const;
 
   const PlannerConfig& config() const { return config_; }
   const World& world() const { return world_; }
 
  private:
   /// `config`, or std::invalid_argument when it is unusable (checked before the members below are built).
-  static const PlannerConfig& valid(const PlannerConfig& config);
+  static const PlannerConfig& valid(const World& world, const PlannerConfig& config);
 
   const World& world_;
   PlannerConfig config_;
-  CentreGrid centres_;            ///< the 2-D heuristic's grid, shared by every plan
-  MotionPrimitives primitives_;  ///< the steps of every mode with their collision samples, shared likewise
+  MotionPrimitives primitives_;  ///< the steps of every mode with their collision samples, shared by every plan
+  CentreGrid centres_;           ///< the 2-D heuristic's grid, shared likewise (built after the cheap checks)
 };
+
+/// The one-shot plan of the CLI and the module: builds the world and the planner for `scenario` and plans its
+/// request, with planner.time_limit_ms counting from the call, set-up included (on a 4000 × 4000 map the
+/// distance field alone takes a few hundred milliseconds). A set-up cut short by the limit returns a failed
+/// result (budget_exhausted, stopped by time, the phase in `message`). Throws std::invalid_argument as World and
+/// HybridAStar do.
+PlanResult plan_scenario(const Scenario& scenario, bool record_trace = false);
 
 }  // namespace quadsteer

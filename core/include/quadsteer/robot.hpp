@@ -33,6 +33,10 @@ struct RobotParams {
   double a_max = 2.0;                        ///< maximum acceleration [m/s²]
 };
 
+/// Throws std::invalid_argument naming the first parameter outside its accepted range (limits.hpp). World
+/// calls it: the planner's arithmetic is only defined inside those ranges.
+void require_accepted(const RobotParams& params);
+
 /// Steering angle (relative to the body's +x axis, radians) and signed rolling speed of one wheel.
 struct WheelState {
   double angle = 0.0;

@@ -49,7 +49,7 @@ TurnThenStraight turn_then_straight(const Vec2& p0, double c0, const Vec2& p1, d
 
 }  // namespace
 
-Pose ModalCurve::end() const { return pieces.empty() ? Pose{} : pieces.back().end(); }
+Pose ModalCurve::end() const { return pieces.empty() ? start : pieces.back().end(); }
 
 namespace {
 
@@ -96,9 +96,21 @@ Pose solver_frame(Mode mode, const Pose& p) { return mode == Mode::lateral ? to_
 
 }  // namespace
 
+namespace {
+
+/// Curves join finite poses only: a non-finite coordinate has no curve (and would turn lengths into NaN).
+bool finite_poses(const Pose& a, const Pose& b) {
+  return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.theta) && std::isfinite(b.x) &&
+         std::isfinite(b.y) && std::isfinite(b.theta);
+}
+
+}  // namespace
+
 ModalCurve ModalConnector::connect(Mode mode, const Pose& from, const Pose& to, const std::optional<Motion>& previous,
                                    CurveChoice choice, double heading_tolerance) const {
   ModalCurve curve;
+  curve.mode = mode;
+  if (!finite_poses(from, to)) return curve;
   switch (mode) {
     case Mode::ackermann:
     case Mode::lateral: {
@@ -116,12 +128,14 @@ ModalCurve ModalConnector::connect(Mode mode, const Pose& from, const Pose& to, 
     case Mode::spin: curve = spin_curve(from, to); break;
   }
   curve.mode = mode;
+  curve.start = from;
   if (curve.exists) finish(curve, previous);
   return curve;
 }
 
 void ModalConnector::cheapest(Mode mode, const Pose& from, const Pose& to, const std::optional<Motion>& previous,
                               double heading_tolerance, int count, std::vector<ModalCurve>& out) const {
+  if (!finite_poses(from, to)) return;
   if (mode == Mode::parallel || mode == Mode::spin) {
     ModalCurve curve = connect(mode, from, to, previous, CurveChoice::cheapest, heading_tolerance);
     if (curve.exists) out.push_back(std::move(curve));
@@ -132,13 +146,16 @@ void ModalConnector::cheapest(Mode mode, const Pose& from, const Pose& to, const
                                       paths.data(), count);
   for (int i = 0; i < n; ++i) {
     ModalCurve curve = reeds_shepp_curve(mode, from, paths[i].path);
+    if (!curve.exists) continue;
     curve.mode = mode;
+    curve.start = from;
     finish(curve, previous);
     out.push_back(std::move(curve));
   }
 }
 
 double ModalConnector::cheapest_cost(Mode mode, const Pose& from, const Pose& to, double heading_tolerance) const {
+  if (!finite_poses(from, to)) return std::numeric_limits<double>::infinity();
   switch (mode) {
     case Mode::ackermann:
     case Mode::lateral:
@@ -150,6 +167,7 @@ double ModalConnector::cheapest_cost(Mode mode, const Pose& from, const Pose& to
 }
 
 double ModalConnector::length(Mode mode, const Pose& from, const Pose& to, double heading_tolerance) const {
+  if (!finite_poses(from, to)) return std::numeric_limits<double>::infinity();
   switch (mode) {
     case Mode::ackermann:
     case Mode::lateral: return solver(mode).distance(solver_frame(mode, from), solver_frame(mode, to));
@@ -165,6 +183,8 @@ double ModalConnector::length(Mode mode, const Pose& from, const Pose& to, doubl
 
 ModalCurve ModalConnector::reeds_shepp_curve(Mode mode, const Pose& from, const rs::Path& path) const {
   ModalCurve curve;
+  // Poses 1e154 m apart overflow the solver's squares: no curve rather than infinite pieces.
+  if (!std::isfinite(path.length)) return curve;
   curve.exists = true;
   curve.word = path.word();
   const double kappa = 1.0 / solver(mode).radius();

@@ -9,29 +9,20 @@
 #include <optional>
 #include <utility>
 
+#include "quadsteer/io/input_file.hpp"
+
 namespace quadsteer::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Reads a whole file; failures are reported at (label, issue_path) as "cannot read <what>: <reason>".
-std::string read_whole_file(const std::string& path, const std::string& label, const std::string& issue_path,
-                            const std::string& what) {
-  const auto fail = [&](const std::string& reason) {
-    throw InputError({{label, issue_path, "cannot read " + what + ": " + reason}});
-  };
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) fail("is a directory");
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) fail(std::strerror(errno));
-  std::string data;
-  char buf[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
-  const int err = std::ferror(f) ? errno : 0;
-  std::fclose(f);
-  if (err != 0) fail(std::strerror(err));
-  return data;
+// Reads a whole input file; failures are reported at (label, issue_path) as "cannot read <what>: <reason>".
+std::string read_whole_file(const std::string& path, std::size_t max_bytes, const std::string& label,
+                            const std::string& issue_path, const std::string& what) {
+  std::string why;
+  std::optional<std::string> data = read_input_file(path, max_bytes, why);
+  if (!data) throw InputError({{label, issue_path, "cannot read " + what + ": " + why}});
+  return std::move(*data);
 }
 
 std::string quote_text(std::string_view s) { return "\"" + std::string(s) + "\""; }
@@ -427,6 +418,7 @@ class RosYamlInterpreter {
 GrayImage parse_pgm(std::string_view bytes, const std::string& label) { return PgmReader(bytes, label).read(); }
 
 RosMap parse_ros_map(std::string_view yaml_text, const std::string& label, const std::string& base_dir) {
+  if (const std::string nul = nul_byte_problem(yaml_text); !nul.empty()) throw InputError({{label, "", nul}});
   const std::vector<YamlEntry> entries = FlatYamlReader(yaml_text, label).read();
   RosYamlInterpreter in(entries, label);
   in.warn_unknown_keys();
@@ -434,7 +426,8 @@ RosMap parse_ros_map(std::string_view yaml_text, const std::string& label, const
   const std::optional<std::string> image = in.string("image", true);
 
   const std::optional<double> resolution = in.number("resolution", true);
-  if (resolution && !(*resolution > 0.0)) in.error("resolution", "must be > 0");
+  if (resolution && !limits::kMapResolution.contains(*resolution))
+    in.error("resolution", "must be " + limits::range_text(limits::kMapResolution) + ", got " + number_text(*resolution));
 
   std::optional<Vec2> origin;
   if (const YamlEntry* e = in.get("origin")) {
@@ -447,6 +440,11 @@ RosMap parse_ros_map(std::string_view yaml_text, const std::string& label, const
         const auto n = to_number(e->items[i]);
         if (!n) {
           in.error("origin[" + std::to_string(i) + "]", "must be a finite number, got " + quote_text(e->items[i]));
+          ok = false;
+        } else if (std::abs(*n) > limits::kMaxCoordinate) {
+          in.error("origin[" + std::to_string(i) + "]", "must be from -" + number_text(limits::kMaxCoordinate) +
+                                                           " to " + number_text(limits::kMaxCoordinate) + ", got " +
+                                                           number_text(*n));
           ok = false;
         } else {
           v[i] = *n;
@@ -516,7 +514,7 @@ RosMap parse_ros_map(std::string_view yaml_text, const std::string& label, const
   const std::string image_label =
       image_rel.is_absolute() ? image_rel.string() : (fs::path(label).parent_path() / image_rel).lexically_normal().string();
 
-  const std::string bytes = read_whole_file(out.image_path, label, "image", "image " + quote_text(image_label));
+  const std::string bytes = read_whole_file(out.image_path, kMaxImageBytes, label, "image", "image " + quote_text(image_label));
   const GrayImage img = parse_pgm(bytes, image_label);
   if (img.cols > kMaxMapCells || img.rows > kMaxMapCells) {
     throw InputError({{image_label, "",
@@ -554,7 +552,7 @@ RosMap parse_ros_map(std::string_view yaml_text, const std::string& label, const
 }
 
 RosMap load_ros_map(const std::string& yaml_path, const std::string& label_for_messages) {
-  const std::string text = read_whole_file(yaml_path, label_for_messages, "", "file");
+  const std::string text = read_whole_file(yaml_path, kMaxYamlBytes, label_for_messages, "", "file");
   const std::string base_dir = fs::path(yaml_path).parent_path().string();
   return parse_ros_map(text, label_for_messages, base_dir);
 }

@@ -16,7 +16,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "quadsteer/io/input_file.hpp"
 #include "quadsteer/io/ros_map.hpp"
+#include "quadsteer/limits.hpp"
+#include "quadsteer/search/primitives.hpp"
 
 namespace quadsteer::io {
 namespace {
@@ -80,31 +83,6 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::swap(prev, cur);
   }
   return prev[b.size()];
-}
-
-// Reads a whole file; the reason on failure comes back through `error`.
-std::optional<std::string> read_file(const std::string& path, std::string& error) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    error = "is a directory";
-    return std::nullopt;
-  }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) {
-    error = std::strerror(errno);
-    return std::nullopt;
-  }
-  std::string data;
-  char buf[1 << 16];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
-  const int err = std::ferror(f) ? errno : 0;
-  std::fclose(f);
-  if (err != 0) {
-    error = std::strerror(err);
-    return std::nullopt;
-  }
-  return data;
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -243,6 +221,14 @@ struct Range {
 constexpr Range kAny{};
 constexpr Range kPositive{0.0, true};
 constexpr Range kNonNegative{0.0, false};
+
+/// One of the core's accepted ranges (limits.hpp).
+constexpr Range accepted(const limits::Range& r) { return Range{r.lo, false, r.hi, false}; }
+/// |v| ≤ bound.
+constexpr Range within(double bound) { return Range{-bound, false, bound, false}; }
+constexpr Range kCoordinate = within(limits::kMaxCoordinate);            // a position [m]
+constexpr Range kExtent{0.0, true, 2.0 * limits::kMaxCoordinate, false};  // a size [m]
+constexpr Range kHeading = within(limits::kMaxHeading);                  // theta [rad]
 
 class Reader {
  public:
@@ -412,16 +398,16 @@ struct RobotReal {
 };
 
 const RobotReal kRobotReals[] = {
-    {"length", &RobotParams::length, kPositive, false},
-    {"width", &RobotParams::width, kPositive, false},
-    {"wheelbase", &RobotParams::wheelbase, kPositive, false},
-    {"track", &RobotParams::track, kPositive, false},
-    {"max_steer_deg", &RobotParams::max_steer, {0.0, true, 90.0, true}, true},
-    {"max_steer_rate_deg", &RobotParams::max_steer_rate, kPositive, true},
-    {"v_ref", &RobotParams::v_ref, kPositive, false},
-    {"dt", &RobotParams::dt, kPositive, false},
-    {"t_switch", &RobotParams::t_switch, kNonNegative, false},
-    {"a_max", &RobotParams::a_max, kPositive, false},
+    {"length", &RobotParams::length, accepted(limits::kBodySize), false},
+    {"width", &RobotParams::width, accepted(limits::kBodySize), false},
+    {"wheelbase", &RobotParams::wheelbase, accepted(limits::kAxleSpacing), false},
+    {"track", &RobotParams::track, accepted(limits::kAxleSpacing), false},
+    {"max_steer_deg", &RobotParams::max_steer, accepted(limits::kMaxSteerDeg), true},
+    {"max_steer_rate_deg", &RobotParams::max_steer_rate, accepted(limits::kMaxSteerRateDeg), true},
+    {"v_ref", &RobotParams::v_ref, accepted(limits::kSpeed), false},
+    {"dt", &RobotParams::dt, accepted(limits::kSamplingTime), false},
+    {"t_switch", &RobotParams::t_switch, accepted(limits::kSwitchTime), false},
+    {"a_max", &RobotParams::a_max, accepted(limits::kAcceleration), false},
 };
 
 struct PlannerReal {
@@ -432,21 +418,21 @@ struct PlannerReal {
 };
 
 const PlannerReal kPlannerReals[] = {
-    {"reverse_penalty", [](PlannerConfig& c) -> double& { return c.weights.reverse; }, kNonNegative, false},
-    {"steer_penalty", [](PlannerConfig& c) -> double& { return c.weights.steer; }, kNonNegative, false},
-    {"steer_change_penalty", [](PlannerConfig& c) -> double& { return c.weights.steer_change; }, kNonNegative, false},
+    {"reverse_penalty", [](PlannerConfig& c) -> double& { return c.weights.reverse; }, accepted(limits::kPenalty), false},
+    {"steer_penalty", [](PlannerConfig& c) -> double& { return c.weights.steer; }, accepted(limits::kPenalty), false},
+    {"steer_change_penalty", [](PlannerConfig& c) -> double& { return c.weights.steer_change; }, accepted(limits::kPenalty), false},
     {"direction_change_penalty", [](PlannerConfig& c) -> double& { return c.weights.direction_change; },
-     kNonNegative, false},
-    {"heuristic_weight", [](PlannerConfig& c) -> double& { return c.heuristic_weight; }, {1.0, false}, false},
-    {"heuristic_weight_max", [](PlannerConfig& c) -> double& { return c.heuristic_weight_max; }, {1.0, false}, false},
-    {"xy_resolution", [](PlannerConfig& c) -> double& { return c.xy_resolution; }, kPositive, false},
-    {"spin_step_deg", [](PlannerConfig& c) -> double& { return c.spin_step; }, {0.0, true, 90.0, false}, true},
+     accepted(limits::kPenalty), false},
+    {"heuristic_weight", [](PlannerConfig& c) -> double& { return c.heuristic_weight; }, accepted(limits::kHeuristicWeight), false},
+    {"heuristic_weight_max", [](PlannerConfig& c) -> double& { return c.heuristic_weight_max; }, accepted(limits::kHeuristicWeight), false},
+    {"xy_resolution", [](PlannerConfig& c) -> double& { return c.xy_resolution; }, accepted(limits::kXyResolution), false},
+    {"spin_step_deg", [](PlannerConfig& c) -> double& { return c.spin_step; }, accepted(limits::kSpinStepDeg), true},
     {"analytic_expansion_distance", [](PlannerConfig& c) -> double& { return c.analytic_expansion_distance; },
-     kNonNegative, false},
-    {"analytic_expansion_ratio", [](PlannerConfig& c) -> double& { return c.analytic_expansion_ratio; }, kPositive,
+     accepted(limits::kAnalyticDistance), false},
+    {"analytic_expansion_ratio", [](PlannerConfig& c) -> double& { return c.analytic_expansion_ratio; }, accepted(limits::kAnalyticRatio),
      false},
-    {"time_limit_ms", [](PlannerConfig& c) -> double& { return c.time_limit_ms; }, kPositive, false},
-    {"improvement_ratio", [](PlannerConfig& c) -> double& { return c.improvement_ratio; }, kNonNegative, false},
+    {"time_limit_ms", [](PlannerConfig& c) -> double& { return c.time_limit_ms; }, accepted(limits::kTimeLimitMs), false},
+    {"improvement_ratio", [](PlannerConfig& c) -> double& { return c.improvement_ratio; }, accepted(limits::kImprovementRatio), false},
 };
 
 struct PlannerInt {
@@ -693,17 +679,17 @@ std::optional<Obstacle> read_obstacle(Reader& r, const json& o, const std::strin
   if (*type == "rect") {
     r.unknown_keys(o, path, {"type", "x", "y", "w", "h"});
     RectObstacle rect;
-    rect.x = coord("x", kAny);
-    rect.y = coord("y", kAny);
-    rect.w = coord("w", kPositive);
-    rect.h = coord("h", kPositive);
+    rect.x = coord("x", kCoordinate);
+    rect.y = coord("y", kCoordinate);
+    rect.w = coord("w", kExtent);
+    rect.h = coord("h", kExtent);
     out = rect;
   } else if (*type == "circle") {
     r.unknown_keys(o, path, {"type", "x", "y", "r"});
     CircleObstacle c;
-    c.x = coord("x", kAny);
-    c.y = coord("y", kAny);
-    c.r = coord("r", kPositive);
+    c.x = coord("x", kCoordinate);
+    c.y = coord("y", kCoordinate);
+    c.r = coord("r", kExtent);
     out = c;
   } else if (*type == "polygon") {
     r.unknown_keys(o, path, {"type", "points"});
@@ -723,8 +709,8 @@ std::optional<Obstacle> read_obstacle(Reader& r, const json& o, const std::strin
                                                                         : r.describe(p, ip)));
             continue;
           }
-          const auto x = r.number(p[0], item(ip, 0));
-          const auto y = r.number(p[1], item(ip, 1));
+          const auto x = r.number(p[0], item(ip, 0), kCoordinate);
+          const auto y = r.number(p[1], item(ip, 1), kCoordinate);
           if (x && y) poly.points.emplace_back(*x, *y);
         }
       }
@@ -814,7 +800,7 @@ MapRead read_map_image(Reader& r, const json& m, const std::string& path, const 
   const std::string label =
       rel.is_absolute() ? *image : (fs::path(r.file()).parent_path() / rel).lexically_normal().string();
   std::string why;
-  const auto text = read_file(resolved, why);
+  const auto text = read_input_file(resolved, kMaxYamlBytes, why);
   if (!text) {
     r.error(ipath, "cannot read " + quote_text(label) + ": " + why);
     return result;
@@ -840,10 +826,10 @@ MapRead read_map_inline(Reader& r, const json& m, const std::string& path, MapSp
   MapRead result;
   r.unknown_keys(m, path, {"width", "height", "resolution", "origin", "obstacles", "raster"});
   std::optional<double> width, height, resolution = map.resolution;
-  if (const json* v = r.member(m, path, "width", true)) width = r.number(*v, child(path, "width"), kPositive);
-  if (const json* v = r.member(m, path, "height", true)) height = r.number(*v, child(path, "height"), kPositive);
+  if (const json* v = r.member(m, path, "width", true)) width = r.number(*v, child(path, "width"), kExtent);
+  if (const json* v = r.member(m, path, "height", true)) height = r.number(*v, child(path, "height"), kExtent);
   if (const json* v = r.member(m, path, "resolution", false)) {
-    resolution = r.number(*v, child(path, "resolution"), kPositive);
+    resolution = r.number(*v, child(path, "resolution"), accepted(limits::kMapResolution));
   }
   bool origin_ok = true;
   if (const json* v = r.member(m, path, "origin", false)) {
@@ -853,8 +839,8 @@ MapRead read_map_inline(Reader& r, const json& m, const std::string& path, MapSp
                                                               : r.describe(*v, opath)));
       origin_ok = false;
     } else {
-      const auto x = r.number((*v)[0], item(opath, 0));
-      const auto y = r.number((*v)[1], item(opath, 1));
+      const auto x = r.number((*v)[0], item(opath, 0), kCoordinate);
+      const auto y = r.number((*v)[1], item(opath, 1), kCoordinate);
       if (x && y) {
         map.origin = Vec2(*x, *y);
       } else {
@@ -913,14 +899,14 @@ bool read_pose(Reader& r, const json& j, const std::string& path, Pose& pose, st
   if (!r.object(j, path)) return false;
   r.unknown_keys(j, path, {"x", "y", "theta", "mode"});
   const std::size_t errors_before = r.errors.size();
-  auto field = [&](const char* key, double& out) {
+  auto field = [&](const char* key, double& out, Range range) {
     if (const json* v = r.member(j, path, key, true)) {
-      if (const auto d = r.number(*v, child(path, key))) out = *d;
+      if (const auto d = r.number(*v, child(path, key), range)) out = *d;
     }
   };
-  field("x", pose.x);
-  field("y", pose.y);
-  field("theta", pose.theta);
+  field("x", pose.x, kCoordinate);
+  field("y", pose.y, kCoordinate);
+  field("theta", pose.theta, kHeading);
   if (r.errors.size() == errors_before && std::abs(pose.theta) > kTwoPi + 1e-9) {
     r.warn(child(path, "theta"), num(pose.theta) + " is more than 2π: theta is in radians (" + num(pose.theta) +
                                      "° would be " + num(deg_to_rad(pose.theta)) + ")");
@@ -941,7 +927,7 @@ bool read_goal(Reader& r, const json& j, Scenario& s, bool& mode_ok) {
   const std::size_t errors_before = r.errors.size();
   auto field = [&](const char* key, double& out) {
     if (const json* v = r.member(j, "goal", key, true)) {
-      if (const auto d = r.number(*v, child("goal", key))) out = *d;
+      if (const auto d = r.number(*v, child("goal", key), kCoordinate)) out = *d;
     }
   };
   field("x", s.goal.x);
@@ -951,7 +937,7 @@ bool read_goal(Reader& r, const json& j, Scenario& s, bool& mode_ok) {
   if (!theta || theta->is_null()) {
     s.goal.theta = 0.0;
     s.goal_tolerance.any_heading = true;
-  } else if (const auto d = r.number(*theta, "goal.theta")) {
+  } else if (const auto d = r.number(*theta, "goal.theta", kHeading)) {
     s.goal.theta = *d;
     if (std::abs(*d) > kTwoPi + 1e-9) {
       r.warn("goal.theta", num(*d) + " is more than 2π: theta is in radians (" + num(*d) + "° would be " +
@@ -962,7 +948,7 @@ bool read_goal(Reader& r, const json& j, Scenario& s, bool& mode_ok) {
     if (r.object(*t, "goal.tolerance")) {
       r.unknown_keys(*t, "goal.tolerance", {"xy", "theta_deg"});
       if (const json* v = r.member(*t, "goal.tolerance", "xy", false)) {
-        if (const auto d = r.number(*v, "goal.tolerance.xy", kNonNegative)) s.goal_tolerance.xy = *d;
+        if (const auto d = r.number(*v, "goal.tolerance.xy", Range{0.0, false, limits::kMaxGoalTolerance, false})) s.goal_tolerance.xy = *d;
       }
       if (const json* v = r.member(*t, "goal.tolerance", "theta_deg", false)) {
         if (const auto d = r.number(*v, "goal.tolerance.theta_deg", {0.0, false, 180.0, false})) {
@@ -1015,6 +1001,12 @@ void consistency(Reader& r, const Scenario& s, const PartsOk& ok) {
     r.error("goal.mode", quote_text(std::string(mode_name(*s.goal_mode))) + " is not enabled in planner.modes (" +
                              mode_list(modes) + ")");
   }
+  // The set-up's size, once every value it depends on is known to be in range.
+  if (r.errors.empty() && ok.map && ok.xy_resolution) {
+    const std::string problem =
+        primitive_check_problem(primitive_check_count(s.robot, s.planner, s.map.resolution));
+    if (!problem.empty()) r.error("robot", problem);
+  }
   if (ok.map && ok.xy_resolution && s.planner.xy_resolution > 0.0) {
     const double cols = cells_along(m.width, s.planner.xy_resolution);
     const double rows = cells_along(m.height, s.planner.xy_resolution);
@@ -1037,6 +1029,10 @@ std::string default_name(const std::string& file_label) {
 void read_document(Reader& r, std::string_view json_text_in, const std::string& base_dir, ScenarioLoad& out) {
   // 1. Syntax: malformed JSON stops here; numbers too large for a double are replaced by null (same length,
   //    so later positions stay right) and remembered by path, to be reported where they are read.
+  if (const std::string nul = nul_byte_problem(json_text_in); !nul.empty()) {
+    r.error("", nul);
+    return;
+  }
   std::string text(json_text_in);
   SyntaxScan scan;
   for (int pass = 0;; ++pass) {
@@ -1147,7 +1143,7 @@ ScenarioLoad parse_scenario(std::string_view json_text, const std::string& file_
 namespace {
 std::string read_scenario_text(const std::string& path) {
   std::string why;
-  auto text = read_file(path, why);
+  auto text = read_input_file(path, kMaxScenarioBytes, why);
   if (!text) throw InputError({{path, "", "cannot read file: " + why}});
   return std::move(*text);
 }
@@ -1160,7 +1156,7 @@ ScenarioLoad load_scenario_file(const std::string& path) {
 
 ValidationReport validate_scenario_file(const std::string& path) {
   std::string why;
-  const auto text = read_file(path, why);
+  const auto text = read_input_file(path, kMaxScenarioBytes, why);
   if (!text) return {false, {{path, "", "cannot read file: " + why}}, {}};
   return validate_scenario(*text, path, fs::path(path).parent_path().string());
 }

@@ -314,7 +314,7 @@ std::string spin_arc_d(const Frame& f, const Vec2& centre, double from, double y
   yaw = std::clamp(yaw, -kTwoPi * 0.97, kTwoPi * 0.97);
   if (std::abs(yaw) < 1e-6) yaw = 1e-6;
   std::string d;
-  const int n = std::max(8, static_cast<int>(std::ceil(std::abs(yaw) / 0.1)));
+  const int n = saturating_int(std::ceil(std::abs(yaw) / 0.1), 8, 100000);
   for (int k = 0; k <= n; ++k) {
     const double a = from + yaw * k / n;
     d += (k == 0 ? "M" : "L") + num(f.px(centre.x()) + r * std::cos(a)) + "," + num(f.py(centre.y()) - r * std::sin(a));
@@ -611,7 +611,7 @@ std::vector<Pose> sample_piece(const MotionPiece& piece) {
   const double rate = std::max(std::abs(piece.yaw_rate), std::abs(piece.course_rate));
   double step = 0.02;
   if (rate > 0) step = std::min(step, 0.05 / rate);
-  const int n = std::clamp(static_cast<int>(std::ceil(piece.length() / step)), 1, 2000);
+  const int n = saturating_int(std::ceil(piece.length() / step), 1, 2000);
   std::vector<Pose> out;
   for (int k = 0; k <= n; ++k) out.push_back(piece.pose_at(piece.length() * k / n));
   return out;

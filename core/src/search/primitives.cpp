@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "quadsteer/limits.hpp"
 
 namespace quadsteer {
 
@@ -16,14 +20,14 @@ double sweep_of(const MotionPiece& piece, double circumscribed_radius) {
 /// The number of poses checked along a piece so that no footprint point moves more than `resolution`
 /// between two of them (the start excluded, the end included).
 int checks_for(double sweep, double resolution) {
-  return std::max(1, static_cast<int>(std::ceil(sweep / resolution - 1e-9)));
+  return saturating_int(std::ceil(sweep / resolution - 1e-9), 1);
 }
 
 /// A step with its sweep and the poses that check it (piece_is_free's sampling, relative to the origin).
-Primitive make_primitive(const MotionPiece& local, double circumscribed_radius, double resolution) {
+Primitive make_primitive(const MotionPiece& local, double sweep, double resolution) {
   Primitive p;
   p.local = local;
-  p.sweep = sweep_of(local, circumscribed_radius);
+  p.sweep = sweep;
   const int checks = checks_for(p.sweep, resolution);
   p.checks.push_back(OrientedPose::of(local.end()));
   for (int k = 1; k < checks; ++k) p.checks.push_back(OrientedPose::of(local.pose_at(local.length() * k / checks)));
@@ -39,13 +43,12 @@ MotionPiece Primitive::placed_at(const OrientedPose& node) const {
   return piece;
 }
 
-MotionPrimitives::MotionPrimitives(const World& world, const PlannerConfig& config)
-    : max_direction_change_(world.robot().params().max_steer_rate * world.robot().params().dt) {
-  const Robot& robot = world.robot();
-  auto add = [&](Mode mode, const MotionPiece& local) {
-    by_mode_[static_cast<int>(mode)].push_back(
-        make_primitive(local, robot.circumscribed_radius(), world.map().resolution()));
-  };
+namespace {
+
+/// Every mode's steps from the origin.
+std::array<std::vector<MotionPiece>, kModeCount> steps_of(const Robot& robot, const PlannerConfig& config) {
+  std::array<std::vector<MotionPiece>, kModeCount> pieces;
+  auto add = [&](Mode mode, const MotionPiece& local) { pieces[static_cast<int>(mode)].push_back(local); };
   const Pose origin;
   const double step = robot.step_length();
   const double phi_max = robot.params().max_steer;
@@ -61,6 +64,44 @@ MotionPrimitives::MotionPrimitives(const World& world, const PlannerConfig& conf
     add(Mode::parallel, MotionPiece::parallel(origin, psi, 0.0, step));
   }
   for (double yaw : {config.spin_step, -config.spin_step}) add(Mode::spin, MotionPiece::spin(robot, origin, yaw));
+  return pieces;
+}
+
+long long total_checks(const std::array<std::vector<MotionPiece>, kModeCount>& pieces, const Robot& robot,
+                       double resolution) {
+  long long total = 0;
+  for (const auto& mode_pieces : pieces)
+    for (const MotionPiece& piece : mode_pieces) total += checks_for(sweep_of(piece, robot.circumscribed_radius()), resolution);
+  return total;
+}
+
+}  // namespace
+
+long long primitive_check_count(const RobotParams& robot, const PlannerConfig& config, double map_resolution) {
+  const Robot r(robot);
+  return total_checks(steps_of(r, config), r, map_resolution);
+}
+
+std::string primitive_check_problem(long long count) {
+  if (count <= limits::kMaxPrimitiveChecks) return "";
+  return "the motion primitives would need " + std::to_string(count) + " collision checks (at most " +
+         std::to_string(limits::kMaxPrimitiveChecks) +
+         "): each step sweeps too far for the map resolution; use a coarser map resolution, a shorter step "
+         "(robot.v_ref × robot.dt), a smaller planner.spin_step_deg or fewer planner.steer_samples";
+}
+
+MotionPrimitives::MotionPrimitives(const World& world, const PlannerConfig& config)
+    : max_direction_change_(world.robot().params().max_steer_rate * world.robot().params().dt) {
+  const Robot& robot = world.robot();
+  const double resolution = world.map().resolution();
+  // The steps first, their samples after counting them: a robot that sweeps far per step over a fine map would
+  // need millions of samples, refused here before any is allocated.
+  const auto pieces = steps_of(robot, config);
+  const std::string problem = primitive_check_problem(total_checks(pieces, robot, resolution));
+  if (!problem.empty()) throw std::invalid_argument(problem);
+  for (int m = 0; m < kModeCount; ++m)
+    for (const MotionPiece& piece : pieces[m])
+      by_mode_[m].push_back(make_primitive(piece, sweep_of(piece, robot.circumscribed_radius()), resolution));
 }
 
 void MotionPrimitives::expand(Mode mode, const std::optional<Motion>& previous,

@@ -83,12 +83,17 @@ class Search {
         bins_y_(static_cast<std::uint64_t>(std::ceil(world_.map().height() / config_.xy_resolution)) + 2) {
   }
 
-  /// Pushes the start.
+  /// Pushes the start. Its heuristic may settle most of the map's distances, so the time limit can end the
+  /// search right here.
   void begin() {
     nodes_.reserve(kInitialNodes);
     open_.reserve(kInitialNodes);
     report_.modes = setup_.modes;
-    push_start();
+    try {
+      push_start();
+    } catch (const TimeLimitReached&) {
+      stop_for_time();
+    }
   }
 
   /// One turn of the loop; false once the search has ended (call finish() then).
@@ -108,10 +113,20 @@ class Search {
     }
     const int n = pop_best();
     if (n < 0) return true;
-    if (should_try_connection(n)) try_connections(n);
-    expand_intra_modal(n);
-    expand_inter_modal(n);
+    try {
+      if (should_try_connection(n)) try_connections(n);
+      expand_intra_modal(n);
+      expand_inter_modal(n);
+    } catch (const TimeLimitReached&) {  // from the heuristic's distances, settling a large region
+      return stop_for_time();
+    }
     return true;
+  }
+
+  /// Ends the search as the time limit does: the incumbent stands, the node being expanded is dropped.
+  bool stop_for_time() {
+    report_.stopped_by = StopCause::time;
+    return end();
   }
 
   Peer as_peer() const { return {best_.cost, report_.first_expansions}; }
@@ -134,12 +149,14 @@ class Search {
  private:
   // --- open list and closed set -----------------------------------------------------------------
   std::uint64_t key_of(const Pose& p, Mode m) const {
-    const auto ix = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.x - origin_.x()) / config_.xy_resolution)) + 1);
-    const auto iy = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.y - origin_.y()) / config_.xy_resolution)) + 1);
+    // Saturated: a pose outside the map (a successor about to be refused) still gets a defined key.
+    const auto ix = static_cast<std::uint64_t>(saturating_int(std::floor((p.x - origin_.x()) / config_.xy_resolution), 0)) + 1;
+    const auto iy = static_cast<std::uint64_t>(saturating_int(std::floor((p.y - origin_.y()) / config_.xy_resolution), 0)) + 1;
     const double bin = kTwoPi / config_.theta_bins;
     double t = std::fmod(p.theta, kTwoPi);
     if (t < 0) t += kTwoPi;
-    const auto it = static_cast<std::uint64_t>(std::lround(t / bin)) % static_cast<std::uint64_t>(config_.theta_bins);
+    const auto it = static_cast<std::uint64_t>(saturating_int(std::round(t / bin), 0)) %
+                    static_cast<std::uint64_t>(config_.theta_bins);
     return ((ix * bins_y_ + iy) * static_cast<std::uint64_t>(config_.theta_bins) + it) * kModeCount +
            static_cast<std::uint64_t>(m);
   }
@@ -274,7 +291,7 @@ class Search {
     if ((expansions_ & 1023) == 0) escalate_weight();
     if (expansions_ >= config_.max_expansions) return StopCause::expansions;
     if (improvement_deadline_ && expansions_ >= *improvement_deadline_) return StopCause::improvement;
-    if ((++budget_checks_ & 63) == 0 && std::chrono::steady_clock::now() > setup_.deadline) return StopCause::time;
+    if ((++budget_checks_ & 15) == 0 && std::chrono::steady_clock::now() > setup_.deadline) return StopCause::time;
     return std::nullopt;
   }
 
@@ -352,7 +369,7 @@ class Search {
     const double distance = std::hypot(goal_.pose.x - node.pose.x, goal_.pose.y - node.pose.y);
     if (distance <= config_.analytic_expansion_distance + goal_.tolerance.xy) return true;
     // Farther out, every N expansions, N shrinking with the heuristic (as Nav2's analytic expansion ratio).
-    const int interval = std::max(1, static_cast<int>(std::floor(last_h_ / config_.analytic_expansion_ratio)));
+    const int interval = saturating_int(std::floor(last_h_ / config_.analytic_expansion_ratio), 1);
     if (++since_connection_attempt_ < interval) return false;
     since_connection_attempt_ = 0;
     return true;

@@ -28,6 +28,7 @@ struct ModalCurve {
   double cost = 0.0;    ///< the planner's g(n) increment over the curve (cost.hpp), without any switch
   std::string word;     ///< "L+S+R-" for the Reeds–Shepp modes, "S"/"CS" for parallel, "spin"
   std::vector<MotionPiece> pieces;
+  Pose start;  ///< where the curve begins (a curve of no pieces ends there too)
 
   Pose end() const;
 };

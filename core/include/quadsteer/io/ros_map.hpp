@@ -10,11 +10,12 @@
 
 #include "quadsteer/errors.hpp"
 #include "quadsteer/grid_map.hpp"
+#include "quadsteer/limits.hpp"
 
 namespace quadsteer::io {
 
 /// Maps larger than this along either axis are rejected (scenario maps and ROS images alike).
-constexpr int kMaxMapCells = 4000;
+constexpr int kMaxMapCells = limits::kMaxCellsPerSide;
 
 /// A grey-level image as stored in a PGM file: row 0 is the image's top row.
 struct GrayImage {

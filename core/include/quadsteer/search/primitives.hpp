@@ -7,6 +7,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "quadsteer/motion.hpp"
@@ -29,9 +30,16 @@ struct Primitive {
   OrientedPose end_from(const OrientedPose& node) const { return node.place(checks.front()); }
 };
 
+/// The collision-check poses MotionPrimitives would sample over a map of `map_resolution` (the scenario reader
+/// refuses a set-up above limits::kMaxPrimitiveChecks before building anything).
+long long primitive_check_count(const RobotParams& robot, const PlannerConfig& config, double map_resolution);
+/// Why `count` checks are too many, or "" when they are not.
+std::string primitive_check_problem(long long count);
+
 class MotionPrimitives {
  public:
-  /// The samples along each step are spaced by the world's map resolution.
+  /// The samples along each step are spaced by the world's map resolution. Throws std::invalid_argument when
+  /// they would exceed limits::kMaxPrimitiveChecks.
   MotionPrimitives(const World& world, const PlannerConfig& config);
 
   /// The steps of `mode` from a node; `previous` is the motion that arrived there in the same mode

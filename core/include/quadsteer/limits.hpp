@@ -1,0 +1,61 @@
+// The values the core accepts for every robot, planner and map parameter, in one place: the scenario reader
+// refuses anything outside them with the JSON path (docs/scenario-format.md, "Accepted ranges"), and World and
+// HybridAStar throw std::invalid_argument for them, so a library caller gets the same refusal.
+//
+// Why ranges and not just "> 0": a value the types allow can still break the arithmetic. max_steer_deg 1e-12
+// turns the Ackermann radius into 1e11 m and every curve into a straight line to float precision; a_max 1e-320
+// makes a mode switch cost 1e320; 5e-324 underflows to a zero step. The ranges below span every robot the
+// planner is meant for (a 5 cm toy to a 50 m vehicle) with room to spare, and keep every derived quantity —
+// turning radius, step length, switch cost, cell counts — finite, positive and far from overflow.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace quadsteer::limits {
+
+/// A closed range [lo, hi].
+struct Range {
+  double lo;
+  double hi;
+  constexpr bool contains(double v) const { return v >= lo && v <= hi; }  // false for NaN
+};
+
+// --- robot (RobotParams; angles in degrees as scenario files give them) ------------------------------
+inline constexpr Range kBodySize{0.05, 50.0};        ///< length, width [m]
+inline constexpr Range kAxleSpacing{0.02, 50.0};     ///< wheelbase, track [m]
+inline constexpr Range kMaxSteerDeg{1.0, 85.0};      ///< φmax [°]: beyond 85° the turning radius L/(2 tan φ) < 4 % of L
+inline constexpr Range kMaxSteerRateDeg{1.0, 3600.0};  ///< φ̇max [°/s]
+inline constexpr Range kSpeed{0.01, 30.0};           ///< v_ref [m/s]
+inline constexpr Range kSamplingTime{0.01, 10.0};    ///< Δt [s]
+inline constexpr Range kSwitchTime{0.0, 60.0};       ///< t_switch [s]
+inline constexpr Range kAcceleration{0.01, 50.0};    ///< a_max [m/s²]
+
+// --- planner (PlannerConfig) --------------------------------------------------------------------------
+inline constexpr Range kXyResolution{0.005, 100.0};      ///< closed-set cell [m]
+inline constexpr Range kSpinStepDeg{0.5, 90.0};          ///< one spin step [°]
+inline constexpr Range kHeuristicWeight{1.0, 100.0};     ///< heuristic_weight, heuristic_weight_max
+inline constexpr Range kPenalty{0.0, 1.0e4};             ///< the four cost weights
+inline constexpr Range kAnalyticDistance{0.0, 1.0e6};    ///< analytic_expansion_distance [m]
+inline constexpr Range kAnalyticRatio{0.1, 1.0e6};       ///< analytic_expansion_ratio
+inline constexpr Range kImprovementRatio{0.0, 1.0e9};    ///< improvement_ratio (1e9: never stop for it)
+inline constexpr Range kTimeLimitMs{1.0, 1.0e7};         ///< time_limit_ms (about 2.8 hours at most)
+
+// --- map, poses and goal ------------------------------------------------------------------------------
+inline constexpr Range kMapResolution{0.001, 100.0};  ///< map cell [m]
+inline constexpr int kMaxCellsPerSide = 4000;         ///< map and closed-set cells along either side
+inline constexpr double kMaxCoordinate = 1.0e9;       ///< |x|, |y| of the origin, poses and obstacle points [m]
+inline constexpr double kMaxHeading = 1.0e6;          ///< |θ| [rad]: 2π's rounding error stays below 1e-9 rad
+inline constexpr double kMaxGoalTolerance = 1.0e6;    ///< goal.tolerance.xy [m]
+
+/// The motion primitives' collision-check poses, summed over every step (a few hundred with Table I values): a
+/// robot that sweeps far per step over a fine map would otherwise need gigabytes before the search starts.
+inline constexpr long long kMaxPrimitiveChecks = 1LL << 20;
+
+/// "must be from 1 to 85, got 1e-12" — the text both the scenario reader and the core use.
+std::string range_text(const Range& range);
+
+/// Throws std::invalid_argument("<name>: must be from lo to hi, got v") unless `range` contains `value`.
+void require(const char* name, double value, const Range& range);
+
+}  // namespace quadsteer::limits

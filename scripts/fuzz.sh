@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets of fuzz/ with clang's address and undefined-behaviour sanitizers (build/fuzz) and
+# runs each for SECONDS (default 60), after replaying every input kept in fuzz/regressions/. Any crash, sanitizer
+# report or broken invariant fails the run and leaves the input in fuzz/regressions/TARGET/ (commit it: it is
+# replayed from then on, by `npm test` too). docs/hardening.md.
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET ...]      e.g. npm run fuzz -- 600
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+seconds="${1:-60}"
+[[ "$seconds" =~ ^[0-9]+$ ]] || { echo "usage: scripts/fuzz.sh [SECONDS] [TARGET ...]" >&2; exit 2; }
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario_reader fuzz_plan fuzz_curves)
+
+sanitizers="address,undefined,float-cast-overflow,float-divide-by-zero"
+CC=clang-14 CXX=clang++-14 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQUADSTEER_BUILD_FUZZERS=ON \
+  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,$sanitizers -fno-sanitize-recover=all -fno-omit-frame-pointer" >/dev/null
+cmake --build build/fuzz -j"$(nproc 2>/dev/null || echo 2)" -- --no-print-directory >/dev/null
+
+# Seed corpora from the repository's own inputs (the reader's first byte picks JSON, YAML or PGM).
+seeds=build/fuzz/seeds
+rm -rf "$seeds" && mkdir -p "$seeds"/{fuzz_scenario_reader,fuzz_plan,fuzz_curves}
+for f in scenarios/*.json tests/bad-input/*.json; do
+  [ -f "$f" ] || continue
+  name="$(basename "$f" .json)"
+  { printf '\0'; cat "$f"; } > "$seeds/fuzz_scenario_reader/json-$name"
+  cp "$f" "$seeds/fuzz_plan/$name"
+done
+for f in scenarios/maps/*.yaml tests/data/*.yaml tests/bad-input/*.yaml; do
+  [ -f "$f" ] && { printf '\1'; cat "$f"; } > "$seeds/fuzz_scenario_reader/yaml-$(basename "$f")"
+done
+for f in scenarios/maps/*.pgm tests/data/*.pgm tests/bad-input/*.pgm; do
+  [ -f "$f" ] && { printf '\2'; head -c 4096 "$f"; } > "$seeds/fuzz_scenario_reader/pgm-$(basename "$f")"
+done
+node -e '
+  const fs = require("fs");
+  const poses = [[1, 0.62, 30, 360, 1, 0, 0, 0, 3, 1, 1.5, 0.2], [0.68, 0.52, 85, 1, 0.01, -2, 5, 3, 2, -1, -3, 3.1],
+                 [50, 0.02, 1, 3600, 30, 0, 0, 0, 0, 0, 1e-9, 0], [1, 1, 45, 90, 1, 1e6, -1e6, 7, -1e6, 1e6, -7, 0]];
+  poses.forEach((p, i) => fs.writeFileSync(`'"$seeds"'/fuzz_curves/seed-${i}`, Buffer.from(new Float64Array(p).buffer)));'
+
+status=0
+for t in "${targets[@]}"; do
+  bin="build/fuzz/$t"
+  [ -x "$bin" ] || { echo "fuzz: no target $t" >&2; exit 2; }
+  kept="fuzz/regressions/$t"
+  corpus="build/fuzz/corpus/$t"
+  mkdir -p "$kept" "$corpus"
+  if compgen -G "$kept/*" >/dev/null; then
+    echo "fuzz: $t: replaying $(ls "$kept" | wc -l) kept inputs"
+    "$bin" -runs=1 "$kept"/* >"build/fuzz/$t.replay.log" 2>&1 || { tail -40 "build/fuzz/$t.replay.log" >&2; status=1; continue; }
+  fi
+  echo "fuzz: $t for ${seconds} s"
+  if ! "$bin" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 -max_len=16384 -print_final_stats=1 \
+       -artifact_prefix="$kept/" "$corpus" "$seeds/$t" >"build/fuzz/$t.log" 2>&1; then
+    tail -60 "build/fuzz/$t.log" >&2
+    echo "fuzz: $t FOUND A PROBLEM; the input is in $kept/ (commit it once fixed)" >&2
+    status=1
+  fi
+  grep -E '^stat::(number_of_executed_units|average_exec_per_sec)' "build/fuzz/$t.log" | tr '\n' ' ' || true
+  echo
+  printf '%s %s %s s %s\n' "$(date -u +%FT%TZ)" "$t" "$seconds" \
+    "$(grep -E '^stat::number_of_executed_units' "build/fuzz/$t.log" | awk '{print $2}')" >> build/fuzz/history.log
+done
+exit $status
