@@ -460,7 +460,7 @@ std::vector<BadCase> bad_cases() {
        "finite number"},
       {"negative resolution", patched([](json& j) { j["map"]["resolution"] = -0.05; }), "map.resolution",
        "must be ≥ 0.001 and ≤ 100, got -0.05"},
-      {"zero height", patched([](json& j) { j["map"]["height"] = 0; }), "map.height", "must be > 0"},
+      {"zero height", patched([](json& j) { j["map"]["height"] = 0; }), "map.height", "must be ≥ 0.001"},
       {"polygon with 2 points", patched([](json& j) { j["map"]["obstacles"][1]["points"].erase(2); }),
        "map.obstacles[1].points", "at least 3 points, got 2"},
       {"mistyped point", patched([](json& j) { j["map"]["obstacles"][1]["points"][1] = {"a", 1}; }),

@@ -51,6 +51,12 @@ class PgmReader {
     img.cols = static_cast<int>(header_number("width", 1, 1'000'000'000));
     img.rows = static_cast<int>(header_number("height", 1, 1'000'000'000));
     img.maxval = static_cast<int>(header_number("maxval", 1, 65535));
+    // Before any size arithmetic: 100000 × 100000 pixels overflow a 32-bit size_t (WebAssembly's), and
+    // 65536 × 65536 wrap to exactly 0 there, which would pass the truncation check below with an empty image.
+    if (img.cols > kMaxMapCells || img.rows > kMaxMapCells) {
+      fail("", "the image is " + std::to_string(img.cols) + " × " + std::to_string(img.rows) + " pixels; at most " +
+                   std::to_string(kMaxMapCells) + " × " + std::to_string(kMaxMapCells) + " are supported");
+    }
     const std::size_t count = static_cast<std::size_t>(img.cols) * static_cast<std::size_t>(img.rows);
     if (binary) {
       // Exactly one whitespace character separates maxval from the raster.
@@ -515,13 +521,7 @@ RosMap parse_ros_map(std::string_view yaml_text, const std::string& label, const
       image_rel.is_absolute() ? image_rel.string() : (fs::path(label).parent_path() / image_rel).lexically_normal().string();
 
   const std::string bytes = read_whole_file(out.image_path, kMaxImageBytes, label, "image", "image " + quote_text(image_label));
-  const GrayImage img = parse_pgm(bytes, image_label);
-  if (img.cols > kMaxMapCells || img.rows > kMaxMapCells) {
-    throw InputError({{image_label, "",
-                       "the image is " + std::to_string(img.cols) + " × " + std::to_string(img.rows) +
-                           " pixels; at most " + std::to_string(kMaxMapCells) + " × " +
-                           std::to_string(kMaxMapCells) + " are supported"}});
-  }
+  const GrayImage img = parse_pgm(bytes, image_label);  // at most kMaxMapCells × kMaxMapCells
 
   MapSpec& spec = out.spec;
   spec.resolution = *resolution;

@@ -185,6 +185,28 @@ std::pair<std::size_t, std::size_t> line_column(std::string_view text, std::size
   return {line, offset - line_start + 1};
 }
 
+/// `s` with every byte that is not part of a valid UTF-8 sequence (or is a control character) written as \xHH:
+/// nlohmann quotes the offending input, which may be any byte.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    bool ok = n > 0 && i + n <= s.size() && (n > 1 || c >= 0x20 || c == '\t') && c != 0x7F;
+    for (std::size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(s[i + k]) >> 6) == 0x2;
+    if (ok) {
+      out.append(s, i, n);
+      i += n;
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02X", c);
+      out += buf;
+      ++i;
+    }
+  }
+  return out;
+}
+
 std::string syntax_message(std::string_view text, std::size_t position, const std::string& what) {
   // nlohmann: "[json.exception.parse_error.101] parse error at line 3, column 6: syntax error while ..."
   std::string detail = what;
@@ -194,7 +216,7 @@ std::string syntax_message(std::string_view text, std::size_t position, const st
     if (colon != std::string::npos) detail = what.substr(colon + 2);
   }
   const auto [line, column] = line_column(text, position);
-  return "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + detail;
+  return "invalid JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + printable(detail);
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -229,6 +251,7 @@ constexpr Range within(double bound) { return Range{-bound, false, bound, false}
 constexpr Range kCoordinate = within(limits::kMaxCoordinate);            // a position [m]
 constexpr Range kExtent{0.0, true, 2.0 * limits::kMaxCoordinate, false};  // a size [m]
 constexpr Range kHeading = within(limits::kMaxHeading);                  // theta [rad]
+constexpr Range kMapExtent{limits::kMapResolution.lo, false, 2.0 * limits::kMaxCoordinate, false};  // ≥ one finest cell
 
 class Reader {
  public:
@@ -826,8 +849,8 @@ MapRead read_map_inline(Reader& r, const json& m, const std::string& path, MapSp
   MapRead result;
   r.unknown_keys(m, path, {"width", "height", "resolution", "origin", "obstacles", "raster"});
   std::optional<double> width, height, resolution = map.resolution;
-  if (const json* v = r.member(m, path, "width", true)) width = r.number(*v, child(path, "width"), kExtent);
-  if (const json* v = r.member(m, path, "height", true)) height = r.number(*v, child(path, "height"), kExtent);
+  if (const json* v = r.member(m, path, "width", true)) width = r.number(*v, child(path, "width"), kMapExtent);
+  if (const json* v = r.member(m, path, "height", true)) height = r.number(*v, child(path, "height"), kMapExtent);
   if (const json* v = r.member(m, path, "resolution", false)) {
     resolution = r.number(*v, child(path, "resolution"), accepted(limits::kMapResolution));
   }

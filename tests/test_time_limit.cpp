@@ -1,0 +1,84 @@
+// planner.time_limit_ms is honoured in every phase of a one-shot plan on a large map: building the map, the
+// distance field and the checker's tables, the heuristic's grid and Dijkstra, the search (issue 11, finding 4:
+// the lazy Dijkstra ran 500 ms past a 100 ms limit between two checks). The limit is measured around the call,
+// the way a caller sees it: within 10 % + 5 ms.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <random>
+#include <string>
+
+#include "quadsteer/planner.hpp"
+
+namespace quadsteer {
+namespace {
+
+/// 200 m × 200 m at 0.05 m (4000 × 4000 cells, the largest map accepted) with 400 random blocks, start and goal
+/// at opposite corners: set-up alone takes several hundred milliseconds on this machine.
+Scenario large_map() {
+  Scenario s;
+  s.name = "large";
+  s.map.width = s.map.height = 200.0;
+  s.map.resolution = 0.05;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> at(5.0, 190.0), side(0.5, 6.0);
+  for (int i = 0; i < 400; ++i) s.map.obstacles.emplace_back(RectObstacle{at(rng), at(rng), side(rng), side(rng)});
+  s.start = {2.0, 2.0, 0.0};
+  s.goal = {198.0, 198.0, 0.0};
+  return s;
+}
+
+/// How far past the limit a plan may return: 10 % + 5 ms. Under AddressSanitizer every large allocation and
+/// release also poisons its shadow memory in one go (an eighth of the table, before the first check of the
+/// phase can run), which adds tens of milliseconds on a 4000 × 4000 map: there the slack is 10 % + 50 ms.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kSlackMs = 50.0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr double kSlackMs = 50.0;
+#else
+constexpr double kSlackMs = 5.0;
+#endif
+#else
+constexpr double kSlackMs = 5.0;
+#endif
+
+double call_ms(const Scenario& s, PlanResult& result) {
+  const auto started = std::chrono::steady_clock::now();
+  result = plan_scenario(s);
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+}
+
+TEST(TimeLimit, IsHonouredInEveryPhaseOfAPlanOnTheLargestMap) {
+  // From a limit that ends in building the map to one that ends in the search: each stops within 10 % + 5 ms.
+  Scenario s = large_map();
+  std::string phases;
+  for (double limit : {20.0, 60.0, 150.0, 300.0, 600.0, 900.0}) {
+    s.planner.time_limit_ms = limit;
+    PlanResult result;
+    const double took = call_ms(s, result);
+    EXPECT_LE(took, 1.1 * limit + kSlackMs) << "time_limit_ms " << limit << ": " << result.message;
+    EXPECT_EQ(result.stopped_by(), StopCause::time) << "time_limit_ms " << limit;
+    if (!result.success) EXPECT_EQ(result.reason, FailureReason::budget_exhausted);
+    phases += result.message + "\n";
+  }
+  // The set-up phases are named in the result when the limit ends them.
+  EXPECT_NE(phases.find("reached while building the map"), std::string::npos) << phases;
+}
+
+TEST(TimeLimit, ExpansionBudgetsAreReportedAsSuchAndRepeatExactly) {
+  // A run made reproducible with max_expansions says so, and gives the same result twice.
+  Scenario s = large_map();
+  s.planner.time_limit_ms = 1e6;
+  s.planner.max_expansions = 300;
+  PlanResult a, b;
+  call_ms(s, a);
+  call_ms(s, b);
+  EXPECT_EQ(a.search.stopped_by, StopCause::expansions);
+  EXPECT_EQ(a.expansions, b.expansions);
+  EXPECT_EQ(a.success, b.success);
+  EXPECT_EQ(a.path.metrics.cost, b.path.metrics.cost);
+}
+
+}  // namespace
+}  // namespace quadsteer
