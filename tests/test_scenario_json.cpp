@@ -509,7 +509,7 @@ std::vector<BadCase> bad_cases() {
       {"steer_samples 0", patched([](json& j) { j["planner"]["steer_samples"] = 0; }), "planner.steer_samples",
        "from 1 to 101"},
       {"max_expansions beyond int", patched([](json& j) { j["planner"]["max_expansions"] = 10000000000LL; }),
-       "planner.max_expansions", "must be an integer ≥ 1 and at most 2147483647, got 10000000000"},
+       "planner.max_expansions", "must be an integer from 1 to 10000000, got 10000000000"},
       {"bad mode_selection", patched([](json& j) { j["planner"]["mode_selection"] = "some"; }),
        "planner.mode_selection", "must be \"all\" or \"heuristic\""},
       {"heuristic not a string", patched([](json& j) { j["planner"]["heuristic"] = 3; }), "planner.heuristic",

@@ -207,7 +207,7 @@ case("max-everything-walled", dump({
         {"type": "rect", "x": 15.4, "y": 11.0, "w": 0.2, "h": 2.0}]},
     "start": {"x": 1, "y": 2, "theta": 0}, "goal": {"x": 14.5, "y": 12, "theta": 0},
     "planner": {"xy_resolution": 0.005, "theta_bins": 3600, "steer_samples": 101, "parallel_directions": 360,
-                "max_expansions": 2147483647, "time_limit_ms": 10000,
+                "max_expansions": 10000000, "time_limit_ms": 10000,
                 "modes": ["ackermann", "lateral", "parallel", "spin"], "spin_step_deg": 0.5,
                 "connection_curves": 4, "analytic_expansion_distance": 1000}}) + "\n")
 case("heuristic-unknown", setter(["planner", "heuristic"], "dijkstra"))

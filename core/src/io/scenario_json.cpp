@@ -470,7 +470,7 @@ const PlannerInt kPlannerInts[] = {
     {"parallel_directions", [](PlannerConfig& c) -> int& { return c.parallel_directions; }, 4, 360},
     {"connection_curves", [](PlannerConfig& c) -> int& { return c.connection_curves; }, 1, 4},
     {"improvement_min_expansions", [](PlannerConfig& c) -> int& { return c.improvement_min_expansions; }, 0, INT_MAX},
-    {"max_expansions", [](PlannerConfig& c) -> int& { return c.max_expansions; }, 1, INT_MAX},
+    {"max_expansions", [](PlannerConfig& c) -> int& { return c.max_expansions; }, 1, limits::kMaxExpansions},
     {"trace_limit", [](PlannerConfig& c) -> int& { return c.trace_limit; }, 0, INT_MAX},
 };
 
