@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -50,10 +51,20 @@ double call_ms(const Scenario& s, PlanResult& result) {
 }
 
 TEST(TimeLimit, IsHonouredInEveryPhaseOfAPlanOnTheLargestMap) {
-  // From a limit that ends in building the map to one that ends in the search: each stops within 10 % + 5 ms.
+  // From a limit that ends in building the map to ones that end in the heuristic's Dijkstra and the search: each
+  // stops within 10 % + 5 ms.
   Scenario s = large_map();
+  // The set-up's own time on this machine now, so that the later limits end in the heuristic and the search
+  // however loaded the machine is.
+  const auto setup_started = std::chrono::steady_clock::now();
+  {
+    const World world(s.map, s.robot);
+    const HybridAStar planner(world, s.planner);
+  }
+  const double setup_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - setup_started).count();
   std::string phases;
-  for (double limit : {20.0, 60.0, 150.0, 300.0, 600.0, 900.0}) {
+  for (double limit : {20.0, 0.5 * setup_ms, setup_ms + 20.0, setup_ms + 100.0, setup_ms + 400.0}) {
     s.planner.time_limit_ms = limit;
     PlanResult result;
     const double took = call_ms(s, result);
@@ -61,9 +72,28 @@ TEST(TimeLimit, IsHonouredInEveryPhaseOfAPlanOnTheLargestMap) {
     EXPECT_EQ(result.stopped_by(), StopCause::time) << "time_limit_ms " << limit;
     if (!result.success) EXPECT_EQ(result.reason, FailureReason::budget_exhausted);
     phases += result.message + "\n";
+    std::printf("time_limit_ms %5.0f: returned after %6.1f ms, %s\n", limit, took,
+                result.message.empty() ? ("in the search, " + std::to_string(result.expansions) + " expansions").c_str()
+                                       : result.message.c_str());
   }
   // The set-up phases are named in the result when the limit ends them.
   EXPECT_NE(phases.find("reached while building the map"), std::string::npos) << phases;
+}
+
+TEST(TimeLimit, AReusedPlannerStopsInItsPerPlanSetUpWithoutThrowing) {
+  // A planner built once (no limit on its construction) and asked with a limit shorter than the per-plan set-up
+  // (the heuristic's two distance tables over 2000 × 2000 closed-set cells).
+  Scenario s = large_map();
+  const World world(s.map, s.robot);
+  s.planner.time_limit_ms = 2.0;
+  const HybridAStar planner(world, s.planner);
+  const auto started = std::chrono::steady_clock::now();
+  PlanResult r;
+  ASSERT_NO_THROW(r = planner.plan(plan_request(s)));
+  const double took = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.stopped_by(), StopCause::time);
+  EXPECT_LE(took, 1.1 * 2.0 + kSlackMs) << r.message;
 }
 
 TEST(TimeLimit, ExpansionBudgetsAreReportedAsSuchAndRepeatExactly) {

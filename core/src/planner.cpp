@@ -153,11 +153,16 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
     return finish();
   }
 
-  ObstacleDistance octile(centres_, request.goal.pose.position(), request.goal.tolerance.xy, GridMetric::octile,
-                          deadline);
-  ObstacleDistance chebyshev(centres_, request.goal.pose.position(), request.goal.tolerance.xy, GridMetric::chebyshev,
-                             deadline);
-  const Heuristic::Distances distances{octile, chebyshev};
+  // Their tables are filled under the deadline too (16 M cells on the largest closed set).
+  std::optional<ObstacleDistance> octile, chebyshev;
+  try {
+    const Vec2 goal = request.goal.pose.position();
+    octile.emplace(centres_, goal, request.goal.tolerance.xy, GridMetric::octile, deadline);
+    chebyshev.emplace(centres_, goal, request.goal.tolerance.xy, GridMetric::chebyshev, deadline);
+  } catch (const TimeLimitReached& phase) {
+    return out_of_time(config_, phase, started);
+  }
+  const Heuristic::Distances distances{*octile, *chebyshev};
   // The search over every enabled mode and, with single_mode_search, the start mode alone, side by side (one
   // expansion each in turn): the second runs exactly as it would on its own, but ends as soon as it cannot beat
   // the first's path any more. Side by side, the main search stops at half of the time limit, so that the
