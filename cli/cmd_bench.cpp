@@ -175,7 +175,9 @@ void print_json(const std::vector<ScenarioBench>& benches, int repeat) {
 
 int run_bench(const Args& args) {
   const int repeat = args.integer("repeat").value_or(5);
-  if (repeat < 1) throw UsageError("--repeat: must be at least 1, got " + std::to_string(repeat));
+  // As the module's benchmarkPlan: a bench that cannot end in a working day is a typo, not a request.
+  if (repeat < 1 || repeat > 100000)
+    throw UsageError("--repeat: must be from 1 to 100000, got " + std::to_string(repeat));
 
   // Load everything first: a bad file stops the bench before any planning.
   std::vector<ScenarioBench> benches;

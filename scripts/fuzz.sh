@@ -10,15 +10,16 @@ seconds="${1:-60}"
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "usage: scripts/fuzz.sh [SECONDS] [TARGET ...]" >&2; exit 2; }
 shift || true
 targets=("$@")
+out="${QUADSTEER_FUZZ_DIR:-build/fuzz}"  # build and working folder (a second one lets two runs go side by side)
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario_reader fuzz_plan fuzz_curves)
 
 sanitizers="address,undefined,float-cast-overflow,float-divide-by-zero"
-CC=clang-14 CXX=clang++-14 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQUADSTEER_BUILD_FUZZERS=ON \
+CC=clang-14 CXX=clang++-14 cmake -S . -B "$out" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQUADSTEER_BUILD_FUZZERS=ON \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,$sanitizers -fno-sanitize-recover=all -fno-omit-frame-pointer" >/dev/null
-cmake --build build/fuzz -j"$(nproc 2>/dev/null || echo 2)" -- --no-print-directory >/dev/null
+cmake --build "$out" -j"$(nproc 2>/dev/null || echo 2)" -- --no-print-directory >/dev/null
 
 # Seed corpora from the repository's own inputs (the reader's first byte picks JSON, YAML or PGM).
-seeds=build/fuzz/seeds
+seeds="$out/seeds"
 rm -rf "$seeds" && mkdir -p "$seeds"/{fuzz_scenario_reader,fuzz_plan,fuzz_curves}
 for f in scenarios/*.json tests/bad-input/*.json; do
   [ -f "$f" ] || continue
@@ -40,25 +41,25 @@ node -e '
 
 status=0
 for t in "${targets[@]}"; do
-  bin="build/fuzz/$t"
+  bin="$out/$t"
   [ -x "$bin" ] || { echo "fuzz: no target $t" >&2; exit 2; }
   kept="fuzz/regressions/$t"
-  corpus="build/fuzz/corpus/$t"
+  corpus="$out/corpus/$t"
   mkdir -p "$kept" "$corpus"
   if compgen -G "$kept/*" >/dev/null; then
     echo "fuzz: $t: replaying $(ls "$kept" | wc -l) kept inputs"
-    "$bin" -runs=1 "$kept"/* >"build/fuzz/$t.replay.log" 2>&1 || { tail -40 "build/fuzz/$t.replay.log" >&2; status=1; continue; }
+    "$bin" -runs=1 "$kept"/* >"$out/$t.replay.log" 2>&1 || { tail -40 "$out/$t.replay.log" >&2; status=1; continue; }
   fi
   echo "fuzz: $t for ${seconds} s"
   if ! "$bin" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 -max_len=16384 -print_final_stats=1 \
-       -artifact_prefix="$kept/" "$corpus" "$seeds/$t" >"build/fuzz/$t.log" 2>&1; then
-    tail -60 "build/fuzz/$t.log" >&2
+       -artifact_prefix="$kept/" "$corpus" "$seeds/$t" >"$out/$t.log" 2>&1; then
+    tail -60 "$out/$t.log" >&2
     echo "fuzz: $t FOUND A PROBLEM; the input is in $kept/ (commit it once fixed)" >&2
     status=1
   fi
-  grep -E '^stat::(number_of_executed_units|average_exec_per_sec)' "build/fuzz/$t.log" | tr '\n' ' ' || true
+  grep -E '^stat::(number_of_executed_units|average_exec_per_sec)' "$out/$t.log" | tr '\n' ' ' || true
   echo
   printf '%s %s %s s %s\n' "$(date -u +%FT%TZ)" "$t" "$seconds" \
-    "$(grep -E '^stat::number_of_executed_units' "build/fuzz/$t.log" | awk '{print $2}')" >> build/fuzz/history.log
+    "$(grep -E '^stat::number_of_executed_units' "$out/$t.log" | awk '{print $2}')" >> "$out/history.log"
 done
 exit $status

@@ -54,4 +54,10 @@ mkdir scenarios && cp set/a-open.json scenarios/
 expect_exit 0 "$Q" bench --repeat 1
 [[ $(grep -c '^| bench-open |' out.txt) == 1 ]] || fail "default scenarios/ directory"
 
+
+# --repeat is bounded as the module's benchmarkPlan is: a typo must not start a bench that never ends.
+expect_exit 2 "$Q" bench "$SRC/scenarios/env2-s2.json" --repeat 1000000000
+grep -q -- '--repeat: must be from 1 to 100000, got 1000000000' err.txt || fail "repeat bound: $(cat err.txt)"
+expect_exit 2 "$Q" bench "$SRC/scenarios/env2-s2.json" --repeat 0
+
 echo "bench.sh: all checks passed"
