@@ -241,8 +241,6 @@ struct Range {
 };
 
 constexpr Range kAny{};
-constexpr Range kPositive{0.0, true};
-constexpr Range kNonNegative{0.0, false};
 
 /// One of the core's accepted ranges (limits.hpp).
 constexpr Range accepted(const limits::Range& r) { return Range{r.lo, false, r.hi, false}; }
