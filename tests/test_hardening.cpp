@@ -187,6 +187,24 @@ TEST(Hardening, PrimitiveSetUpIsCountedBeforeItIsBuiltAndRefusedAboveItsCap) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 1.0);
 }
 
+TEST(Hardening, AStepShorterThanAClosedSetCellIsRefusedNotReportedAsNoPath) {
+  // v_ref 0.01 m/s × dt 0.2 s = 2 mm steps over 10 cm cells: every straight step stayed in its closed cell and
+  // env2-s2 ended in a false no_path; 100 m cells on a 400 km map did the same with 0.2 m steps.
+  EXPECT_EQ(limits::step_problem(0.2, 0.1), "");
+  EXPECT_EQ(limits::step_problem(0.1, 0.1), "");
+  EXPECT_NE(limits::step_problem(0.002, 0.1).find("stay in its own closed cell"), std::string::npos);
+  const io::ValidationReport report = io::validate_scenario(
+      R"({"map": {"width": 6, "height": 4}, "start": {"x": 1, "y": 2, "theta": 0}, "goal": {"x": 4, "y": 2, "theta": 0},
+          "robot": {"v_ref": 0.01}})",
+      "x.json", "");
+  ASSERT_EQ(report.errors.size(), 1u);
+  EXPECT_EQ(report.errors[0].path, "planner.xy_resolution");
+  RobotParams slow;
+  slow.v_ref = 0.01;
+  const World world(empty_map(6, 4), slow);
+  EXPECT_EQ(what_of([&] { HybridAStar(world, PlannerConfig{}); }).rfind("planner.xy_resolution: is 0.1 m", 0), 0u);
+}
+
 // --- finding 5: conversions saturate ----------------------------------------------------------------------
 
 TEST(Hardening, SaturatingIntIsDefinedForEveryDouble) {

@@ -96,7 +96,7 @@ TEST(Planner, EnclosedGoalFailsWithNoPathWithinTheBudget) {
   const Scenario s = scenario_on(map, {2, 3, 0}, {6, 3, 0}, {Mode::ackermann, Mode::lateral, Mode::parallel});
   const World world(s.map, s.robot);
   PlannerConfig cfg = s.planner;
-  cfg.xy_resolution = 0.25;
+  cfg.xy_resolution = 0.2;
   cfg.theta_bins = 16;
   const PlanResult r = plan_in(world, cfg, s.start, s.goal);
   EXPECT_FALSE(r.success);

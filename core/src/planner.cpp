@@ -118,6 +118,8 @@ const PlannerConfig& HybridAStar::valid(const World& world, const PlannerConfig&
   require("planner.improvement_ratio", config.improvement_ratio, kImprovementRatio);
   require("planner.time_limit_ms", config.time_limit_ms, kTimeLimitMs);
   require("planner.max_expansions", config.max_expansions, Range{1.0, static_cast<double>(kMaxExpansions)});
+  if (const std::string step = step_problem(world.robot().step_length(), config.xy_resolution); !step.empty())
+    throw std::invalid_argument("planner.xy_resolution: " + step);
   const double cells_x = std::ceil(world.map().width() / config.xy_resolution - 1e-9);
   const double cells_y = std::ceil(world.map().height() / config.xy_resolution - 1e-9);
   if (cells_x > kMaxCellsPerSide || cells_y > kMaxCellsPerSide)

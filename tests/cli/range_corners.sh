@@ -23,10 +23,16 @@ const planner = {
 };
 const write = (name, s) => fs.writeFileSync(`${name}.json`, JSON.stringify(s));
 let n = 0;
+// The step v_ref·dt must be at least planner.xy_resolution (0.1 m here): the slowest speed and the shortest
+// sampling time are tried with the other at its top.
+const partner = { v_ref: { dt: 10 }, dt: { v_ref: 30 } };
 for (const [k, vs] of Object.entries(robot))
-  for (const v of vs) write(`robot-${k}-${v}`, { ...base, robot: { [k]: v } }), n++;
+  for (const v of vs) write(`robot-${k}-${v}`, { ...base, robot: { ...(v === vs[0] ? partner[k] : {}), [k]: v } }), n++;
 for (const [k, vs] of Object.entries(planner))
-  for (const v of vs) write(`planner-${k}-${v}`, { ...base, planner: { ...base.planner, [k]: v } }), n++;
+  for (const v of vs) {
+    const robot = k === 'xy_resolution' && v > 1 ? { v_ref: 30, dt: 10 } : undefined;  // a step as long as the cell
+    write(`planner-${k}-${v}`, { ...base, robot, planner: { ...base.planner, [k]: v } }), n++;
+  }
 for (const modes of [['spin'], ['parallel'], ['lateral'], ['ackermann', 'spin'], ['ackermann', 'lateral', 'parallel', 'spin']])
   write(`modes-${modes.join('-')}`, { ...base, start: { ...base.start, mode: modes[0] }, planner: { ...base.planner, modes } }), n++;
 console.log(n);

@@ -55,6 +55,11 @@ inline constexpr double kMaxGoalTolerance = 1.0e6;    ///< goal.tolerance.xy [m]
 /// robot that sweeps far per step over a fine map would otherwise need gigabytes before the search starts.
 inline constexpr long long kMaxPrimitiveChecks = 1LL << 20;
 
+/// Why a search step of `step` m cannot work with closed-set cells of `xy_resolution` m, or "" when it can: a
+/// step shorter than a cell's side stays in its own (closed) cell from most poses, so the search stalls and
+/// reports a false "no path" (Nav2's Smac planner makes its primitives at least a cell diagonal long).
+std::string step_problem(double step, double xy_resolution);
+
 /// "must be from 1 to 85, got 1e-12" — the text both the scenario reader and the core use.
 std::string range_text(const Range& range);
 

@@ -1022,7 +1022,11 @@ void consistency(Reader& r, const Scenario& s, const PartsOk& ok) {
     r.error("goal.mode", quote_text(std::string(mode_name(*s.goal_mode))) + " is not enabled in planner.modes (" +
                              mode_list(modes) + ")");
   }
-  // The set-up's size, once every value it depends on is known to be in range.
+  // The set-up's size and the step against the cells, once every value they depend on is known to be in range.
+  if (r.errors.empty() && ok.xy_resolution) {
+    const std::string problem = limits::step_problem(s.robot.v_ref * s.robot.dt, s.planner.xy_resolution);
+    if (!problem.empty()) r.error("planner.xy_resolution", problem);
+  }
   if (r.errors.empty() && ok.map && ok.xy_resolution) {
     const std::string problem =
         primitive_check_problem(primitive_check_count(s.robot, s.planner, s.map.resolution));
