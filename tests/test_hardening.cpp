@@ -205,6 +205,20 @@ TEST(Hardening, AStepShorterThanAClosedSetCellIsRefusedNotReportedAsNoPath) {
   EXPECT_EQ(what_of([&] { HybridAStar(world, PlannerConfig{}); }).rfind("planner.xy_resolution: is 0.1 m", 0), 0u);
 }
 
+TEST(Hardening, ACornerClippedBetweenTwoSamplesNoLongerBecomesAnInvalidPath) {
+  // Found by fuzz_plan: with the goal heading free by ±100°, the search accepted a parallel translation whose
+  // footprint corner clipped the block's corner between two of its samples; the planner's own check then refused
+  // the path (invalid_path, exit 1). The search now checks every waypoint make_path will put on a piece.
+  const io::ScenarioLoad load = io::parse_scenario(
+      R"({"map": {"width": 6, "height": 4, "resolution": 0.1, "obstacles": [{"type": "rect", "x": 2.8, "y": 0,
+          "w": 0.4, "h": 1.2}]}, "start": {"x": 1, "y": 2, "theta": 0},
+          "goal": {"x": 4.2, "y": 1.2, "theta": 0, "tolerance": {"theta_deg": 100}}})",
+      "clip.json", "");
+  const PlanResult r = plan_scenario(load.scenario);
+  EXPECT_NE(r.reason, FailureReason::invalid_path) << r.message;
+  testing::expect_valid_path(load.scenario, r, load.scenario.planner);
+}
+
 // --- finding 5: conversions saturate ----------------------------------------------------------------------
 
 TEST(Hardening, SaturatingIntIsDefinedForEveryDouble) {

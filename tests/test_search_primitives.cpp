@@ -162,7 +162,13 @@ TEST(MotionPrimitives, StepIsFreeAgreesWithPieceIsFreeOnRandomNodes) {
 bool all_samples_free(const World& world, const MotionPiece& piece) {
   const double sweep = (piece.translates ? piece.length() : 0.0) +
                        std::abs(piece.yaw_rate * piece.length()) * world.robot().circumscribed_radius();
-  const int n = std::max(1, static_cast<int>(std::ceil(sweep / world.map().resolution() - 1e-9)));
+  const int by_sweep = std::max(1, static_cast<int>(std::ceil(sweep / world.map().resolution() - 1e-9)));
+  // and a multiple of make_path's waypoint intervals (every 5 cm and 0.05 rad, docs/result-format.md), so that
+  // each waypoint is a pose the search checked.
+  const double rate = std::max(std::abs(piece.yaw_rate), std::abs(piece.course_rate));
+  const int waypoints =
+      std::max(1, static_cast<int>(std::ceil(std::max(piece.length() / 0.05, piece.length() * rate / 0.05) - 1e-9)));
+  const int n = waypoints * ((by_sweep + waypoints - 1) / waypoints);
   if (!world.footprint().is_free(piece.end())) return false;
   for (int k = 1; k < n; ++k)
     if (!world.footprint().is_free(piece.pose_at(piece.length() * k / n))) return false;

@@ -24,11 +24,15 @@ Waypoint waypoint_on(const MotionPiece& piece, double s, double path_s, const Ro
   return w;
 }
 
-int sample_count(const MotionPiece& piece, const WaypointSpacing& spacing) {
+}  // namespace
+
+int waypoint_intervals(const MotionPiece& piece, const WaypointSpacing& spacing) {
   const double rate = std::max(std::abs(piece.yaw_rate), std::abs(piece.course_rate));
   const double step = rate > 0 ? std::min(spacing.max_distance, spacing.max_turn / rate) : spacing.max_distance;
   return saturating_int(std::ceil(piece.length() / step - 1e-9), 1);
 }
+
+namespace {
 
 /// Starts a new segment for `m` after a switch or a change of mode or direction; otherwise extends the last.
 void add_segment(std::vector<PathSegment>& segments, const Motion& m, bool after_switch) {
@@ -85,7 +89,7 @@ Path make_path(const Pose& start, Mode start_mode, std::vector<PathElement> elem
     // The piece's first waypoint stands where the path is: after a switch it is the second waypoint of
     // the switch pair; otherwise it replaces the previous end, showing the new input from there on.
     const double travelled = path.metrics.length;
-    const int n = sample_count(piece, spacing);
+    const int n = waypoint_intervals(piece, spacing);
     for (int k = 0; k < n; ++k) {
       const Waypoint w = waypoint_on(piece, piece.length() * k / n, travelled, robot);
       if (k == 0 && !pending_switch) path.waypoints.back() = w;

@@ -61,6 +61,11 @@ struct WaypointSpacing {
   double max_turn = 0.05;      ///< and at most this much heading or course change [rad]
 };
 
+/// How many intervals make_path divides `piece` into: its waypoints are at k/n of its length, k = 1 … n. The
+/// search samples every step and curve at (a multiple of) these, so a path it accepts passes the planner's own
+/// check of its waypoints (path_check.hpp).
+int waypoint_intervals(const MotionPiece& piece, const WaypointSpacing& spacing = {});
+
 /// Derives segments, waypoints and metrics from the elements. Wheel speeds are those at v_ref.
 Path make_path(const Pose& start, Mode start_mode, std::vector<PathElement> elements, const Robot& robot,
                const CostModel& cost, const WaypointSpacing& spacing = {});

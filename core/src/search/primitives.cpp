@@ -6,6 +6,7 @@
 #include <string>
 
 #include "quadsteer/limits.hpp"
+#include "quadsteer/path.hpp"
 
 namespace quadsteer {
 
@@ -17,10 +18,14 @@ double sweep_of(const MotionPiece& piece, double circumscribed_radius) {
   return (piece.translates ? piece.length() : 0.0) + std::abs(piece.yaw_rate * piece.length()) * circumscribed_radius;
 }
 
-/// The number of poses checked along a piece so that no footprint point moves more than `resolution`
-/// between two of them (the start excluded, the end included).
-int checks_for(double sweep, double resolution) {
-  return saturating_int(std::ceil(sweep / resolution - 1e-9), 1);
+/// The number of poses checked along a piece (the start excluded, the end included): enough that no footprint
+/// point moves more than `resolution` between two of them, and a multiple of the piece's waypoint intervals, so
+/// that every waypoint make_path puts on it is one of the poses checked. (Fewer let a path through that the
+/// planner's own check then refused: a corner clipping a wall between two samples, found by fuzz_plan.)
+int checks_for(const MotionPiece& piece, double sweep, double resolution) {
+  const int by_sweep = saturating_int(std::ceil(sweep / resolution - 1e-9), 1);
+  const int waypoints = waypoint_intervals(piece);
+  return saturating_int(static_cast<double>(waypoints) * std::ceil(static_cast<double>(by_sweep) / waypoints), 1);
 }
 
 /// A step with its sweep and the poses that check it (piece_is_free's sampling, relative to the origin).
@@ -28,7 +33,7 @@ Primitive make_primitive(const MotionPiece& local, double sweep, double resoluti
   Primitive p;
   p.local = local;
   p.sweep = sweep;
-  const int checks = checks_for(p.sweep, resolution);
+  const int checks = checks_for(local, p.sweep, resolution);
   p.checks.push_back(OrientedPose::of(local.end()));
   for (int k = 1; k < checks; ++k) p.checks.push_back(OrientedPose::of(local.pose_at(local.length() * k / checks)));
   return p;
@@ -71,7 +76,7 @@ long long total_checks(const std::array<std::vector<MotionPiece>, kModeCount>& p
                        double resolution) {
   long long total = 0;
   for (const auto& mode_pieces : pieces)
-    for (const MotionPiece& piece : mode_pieces) total += checks_for(sweep_of(piece, robot.circumscribed_radius()), resolution);
+    for (const MotionPiece& piece : mode_pieces) total += checks_for(piece, sweep_of(piece, robot.circumscribed_radius()), resolution);
   return total;
 }
 
@@ -175,7 +180,7 @@ bool piece_is_free(const World& world, const MotionPiece& piece) {
   const double sweep = sweep_of(piece, world.robot().circumscribed_radius());
   const FootprintChecker& footprint = world.footprint();
   if (footprint.certainly_free_within(OrientedPose::of(piece.start), sweep)) return true;
-  const int checks = checks_for(sweep, world.map().resolution());
+  const int checks = checks_for(piece, sweep, world.map().resolution());
   // The end first: a step into an obstacle usually collides there, and is then rejected in one check.
   if (!footprint.is_free(piece.end())) return false;
   PieceSampler samples(piece, piece.length() / checks);

@@ -57,7 +57,8 @@ class MotionPrimitives {
 bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node);
 
 /// Whether the footprint stays free along a piece, sampled so that no point of the footprint moves
-/// more than the map resolution between two checks. The piece's start is assumed checked already.
+/// more than the map resolution between two checks, at a multiple of the piece's waypoint intervals (so every
+/// waypoint make_path puts on it is checked). The piece's start is assumed checked already.
 bool piece_is_free(const World& world, const MotionPiece& piece);
 
 }  // namespace quadsteer
