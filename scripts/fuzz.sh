@@ -51,6 +51,7 @@ for t in "${targets[@]}"; do
     "$bin" -runs=1 "$kept"/* >"$out/$t.replay.log" 2>&1 || { tail -40 "$out/$t.replay.log" >&2; status=1; continue; }
   fi
   echo "fuzz: $t for ${seconds} s"
+  started=$(date +%s)
   if ! "$bin" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 -max_len=16384 -print_final_stats=1 \
        -artifact_prefix="$kept/" "$corpus" "$seeds/$t" >"$out/$t.log" 2>&1; then
     tail -60 "$out/$t.log" >&2
@@ -59,7 +60,8 @@ for t in "${targets[@]}"; do
   fi
   grep -E '^stat::(number_of_executed_units|average_exec_per_sec)' "$out/$t.log" | tr '\n' ' ' || true
   echo
-  printf '%s %s %s s %s\n' "$(date -u +%FT%TZ)" "$t" "$seconds" \
+  # What ran, not what was asked: a run that finds a problem stops early.
+  printf '%s %s %s s %s executions\n' "$(date -u +%FT%TZ)" "$t" "$(( $(date +%s) - started ))" \
     "$(grep -E '^stat::number_of_executed_units' "$out/$t.log" | awk '{print $2}')" >> "$out/history.log"
 done
 exit $status
