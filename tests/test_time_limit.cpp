@@ -70,7 +70,9 @@ TEST(TimeLimit, IsHonouredInEveryPhaseOfAPlanOnTheLargestMap) {
     const double took = call_ms(s, result);
     EXPECT_LE(took, 1.1 * limit + kSlackMs) << "time_limit_ms " << limit << ": " << result.message;
     EXPECT_EQ(result.stopped_by(), StopCause::time) << "time_limit_ms " << limit;
-    if (!result.success) EXPECT_EQ(result.reason, FailureReason::budget_exhausted);
+    if (!result.success) {
+      EXPECT_EQ(result.reason, FailureReason::budget_exhausted);
+    }
     phases += result.message + "\n";
     std::printf("time_limit_ms %5.0f: returned after %6.1f ms, %s\n", limit, took,
                 result.message.empty() ? ("in the search, " + std::to_string(result.expansions) + " expansions").c_str()

@@ -56,13 +56,9 @@ ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal, dou
       step_lengths_{1, 1, 1, 1, 0, 0, 0, 0},
       distance_(),
       state_() {
-  assign_within(distance_, grid.blocked().size(), kInf, deadline, "setting up the heuristic's distance to the goal");
-  state_.reserve(grid.blocked().size());
-  for (std::size_t i = 0; i < grid.blocked().size(); i += std::size_t{1} << 16) {
-    deadline.enforce("setting up the heuristic's distance to the goal");
-    const auto from = grid.blocked().begin() + static_cast<std::ptrdiff_t>(i);
-    state_.insert(state_.end(), from, from + static_cast<std::ptrdiff_t>(std::min(grid.blocked().size() - i, std::size_t{1} << 16)));
-  }
+  const char* const phase = "setting up the heuristic's distance to the goal";
+  assign_within(distance_, grid.blocked().size(), kInf, deadline, phase);
+  copy_within(state_, grid.blocked(), deadline, phase);
   const double diagonal = metric == GridMetric::octile ? kSqrt2 : 1.0;
   for (int k = 4; k < 8; ++k) step_lengths_[k] = diagonal;
   const int g = grid.index_of(goal);

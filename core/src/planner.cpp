@@ -125,12 +125,11 @@ const PlannerConfig& HybridAStar::valid(const World& world, const PlannerConfig&
   if (cells_x > kMaxCellsPerSide || cells_y > kMaxCellsPerSide)
     throw std::invalid_argument("planner.xy_resolution: gives more than " + std::to_string(kMaxCellsPerSide) +
                                 " cells along a side of the map");
-  if (!(config.xy_resolution > 0) || config.theta_bins < 1 || config.steer_samples < 1 ||
-      config.parallel_directions < 1 || !(config.spin_step > 0))
+  if (config.theta_bins < 1 || config.steer_samples < 1 || config.parallel_directions < 1)
     throw std::invalid_argument("planner: discretization must be positive");
   if (config.connection_curves < 1 || config.connection_curves > rs::kMaxCheapest)
     throw std::invalid_argument("planner.connection_curves: must be from 1 to " + std::to_string(rs::kMaxCheapest));
-  if (!(config.improvement_ratio >= 0) || config.improvement_min_expansions < 0)
+  if (config.improvement_min_expansions < 0)
     throw std::invalid_argument("planner: the improvement budget must not be negative");
   return config;
 }
@@ -224,10 +223,6 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
   result.success = true;
   return finish();
 }
-
-}  // namespace quadsteer
-
-namespace quadsteer {
 
 PlanResult plan_scenario(const Scenario& scenario, bool record_trace) {
   const Clock::time_point started = Clock::now();

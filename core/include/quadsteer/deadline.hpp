@@ -66,4 +66,17 @@ void assign_within(std::vector<T>& out, std::size_t count, const T& value, const
   }
 }
 
+/// `out` = a copy of `from`, a chunk at a time with `deadline` checked between chunks (as assign_within).
+template <typename T>
+void copy_within(std::vector<T>& out, const std::vector<T>& from, const Deadline& deadline, const char* phase) {
+  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  out.clear();
+  out.reserve(from.size());
+  while (out.size() < from.size()) {
+    deadline.enforce(phase);
+    const auto begin = from.begin() + static_cast<std::ptrdiff_t>(out.size());
+    out.insert(out.end(), begin, begin + static_cast<std::ptrdiff_t>(std::min(kChunk, from.size() - out.size())));
+  }
+}
+
 }  // namespace quadsteer
