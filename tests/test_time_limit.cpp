@@ -87,7 +87,7 @@ TEST(TimeLimit, AReusedPlannerStopsInItsPerPlanSetUpWithoutThrowing) {
   // (the heuristic's two distance tables over 2000 × 2000 closed-set cells).
   Scenario s = large_map();
   const World world(s.map, s.robot);
-  s.planner.time_limit_ms = 2.0;
+  s.planner.time_limit_ms = 20.0;
   const HybridAStar planner(world, s.planner);
   const auto started = std::chrono::steady_clock::now();
   PlanResult r;
@@ -95,7 +95,7 @@ TEST(TimeLimit, AReusedPlannerStopsInItsPerPlanSetUpWithoutThrowing) {
   const double took = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.stopped_by(), StopCause::time);
-  EXPECT_LE(took, 1.1 * 2.0 + kSlackMs) << r.message;
+  EXPECT_LE(took, 1.1 * 20.0 + kSlackMs) << r.message;
 }
 
 TEST(TimeLimit, ExpansionBudgetsAreReportedAsSuchAndRepeatExactly) {

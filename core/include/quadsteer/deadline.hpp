@@ -57,7 +57,7 @@ class Deadline {
 /// a virtual machine), so a large table filled in one call would overrun the time limit by that much.
 template <typename T>
 void assign_within(std::vector<T>& out, std::size_t count, const T& value, const Deadline& deadline, const char* phase) {
-  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  constexpr std::size_t kChunk = std::size_t{1} << 14;
   out.clear();
   out.reserve(count);
   while (out.size() < count) {
@@ -69,7 +69,7 @@ void assign_within(std::vector<T>& out, std::size_t count, const T& value, const
 /// `out` = a copy of `from`, a chunk at a time with `deadline` checked between chunks (as assign_within).
 template <typename T>
 void copy_within(std::vector<T>& out, const std::vector<T>& from, const Deadline& deadline, const char* phase) {
-  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  constexpr std::size_t kChunk = std::size_t{1} << 14;
   out.clear();
   out.reserve(from.size());
   while (out.size() < from.size()) {
