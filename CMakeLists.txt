@@ -20,7 +20,7 @@ if(NOT EMSCRIPTEN)
 endif()
 
 # --- core: the planner library, free of I/O -------------------------------------------------------
-file(GLOB QUADSTEER_CORE_SOURCES CONFIGURE_DEPENDS core/src/*.cpp core/src/curves/*.cpp core/src/search/*.cpp)
+file(GLOB QUADSTEER_CORE_SOURCES CONFIGURE_DEPENDS core/src/*.cpp core/src/curves/*.cpp core/src/search/*.cpp core/src/trajectory/*.cpp)
 add_library(quadsteer_core STATIC ${QUADSTEER_CORE_SOURCES})
 target_include_directories(quadsteer_core PUBLIC core/include)
 target_link_libraries(quadsteer_core PUBLIC Eigen3::Eigen)

@@ -1,5 +1,7 @@
-// What the planner's own check of its path costs (path_check.hpp, on by default), next to the plan it checks:
-// each of the paper's six scenarios is planned once, then check_path and plan are timed on the same path.
+// What runs after the search, next to the plan itself: the planner's own check of its path (path_check.hpp, on by
+// default) and the trajectory back-end (trajectory/trajectory.hpp: segmentation, smoothing, time profile, samples
+// and metrics; budget: within 20 % of the planning time). Each of the paper's six scenarios is planned once, then
+// check_path, make_trajectory and plan are timed on the same path.
 //   build/native/bench_path_check --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -46,6 +48,17 @@ void BM_CheckPath(benchmark::State& state, const std::string& name) {
   state.counters["path_m"] = p.result.path.metrics.length;
 }
 
+void BM_Trajectory(benchmark::State& state, const std::string& name) {
+  const Planned& p = planned(name);
+  if (!p.result.success) state.SkipWithError("no path");
+  for (auto _ : state) {
+    trajectory::Trajectory t = trajectory::make_trajectory(p.result.path, *p.world, p.scenario.trajectory);
+    benchmark::DoNotOptimize(t);
+  }
+  state.counters["samples"] = static_cast<double>(
+      trajectory::make_trajectory(p.result.path, *p.world, p.scenario.trajectory).samples.size());
+}
+
 void BM_Plan(benchmark::State& state, const std::string& name) {
   const Planned& p = planned(name);
   for (auto _ : state) {
@@ -56,6 +69,7 @@ void BM_Plan(benchmark::State& state, const std::string& name) {
 
 #define QS_SCENARIO(name)                                                                   \
   BENCHMARK_CAPTURE(BM_CheckPath, name, std::string(#name).replace(4, 1, "-"))->Unit(benchmark::kMicrosecond); \
+  BENCHMARK_CAPTURE(BM_Trajectory, name, std::string(#name).replace(4, 1, "-"))->Unit(benchmark::kMicrosecond); \
   BENCHMARK_CAPTURE(BM_Plan, name, std::string(#name).replace(4, 1, "-"))->Unit(benchmark::kMillisecond)
 
 QS_SCENARIO(env1_s1);

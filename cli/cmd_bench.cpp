@@ -1,9 +1,11 @@
 // quadsteer bench: the paper's Table III over a set of scenarios — baseline Hybrid A* (ackermann only)
-// against the multi-modal planner, plus the multi-modal planner with mode_selection "all" and "heuristic".
+// against the multi-modal planner, plus the multi-modal planner with mode_selection "all" and "heuristic"; and for
+// each, its path's execution time as a trajectory (smoothed, and raw) and the back-end's share of the planning time.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,12 @@ struct Run {
   PlanResult result;             ///< the first run's result (the search is deterministic)
   std::vector<double> times_ms;  ///< steady_clock time around each plan() call
   double median_ms = 0.0;
+  /// The first result's trajectory, when it has a path and the scenario's trajectory.enabled is set.
+  std::optional<trajectory::Trajectory> trajectory;
+  std::vector<double> backend_times_ms;  ///< steady_clock time around each make_trajectory() call
+  double backend_median_ms = 0.0;
+  /// The back-end's median time over the plan's median time (0 when the plan took no measurable time).
+  double backend_share() const { return median_ms > 0 ? backend_median_ms / median_ms : 0.0; }
 };
 
 struct ScenarioBench {
@@ -41,6 +49,12 @@ Run run(const Scenario& s, const World& world, int repeat) {
   out.result = std::move(timed.first);
   out.times_ms = std::move(timed.times_ms);
   out.median_ms = median(out.times_ms);
+  if (out.result.success && s.trajectory.enabled) {
+    TimedTrajectories back_end = time_trajectories(out.result.path, world, s.trajectory, repeat);
+    out.trajectory = std::move(back_end.first);
+    out.backend_times_ms = std::move(back_end.times_ms);
+    out.backend_median_ms = median(out.backend_times_ms);
+  }
   return out;
 }
 
@@ -78,9 +92,22 @@ std::string fmt(const char* f, double v) {
 
 std::string ms_text(double ms) { return fmt(ms < 10 ? "%.2f" : "%.1f", ms); }
 
-/// The cells of one run: length, cost, [switches], [reversals], expansions, median ms. A failed plan shows
-/// its reason in place of the length.
-std::vector<std::string> cells(const Run& r, bool switches, bool reversals) {
+/// "–" without a trajectory (failed plan, or the scenario turns the back-end off).
+std::string seconds_text(const Run& r, double seconds) { return r.trajectory ? fmt("%.2f", seconds) : "–"; }
+
+/// The trajectory's cells: execution time [s], and with `details` the raw path's and the back-end's time and share.
+std::vector<std::string> trajectory_cells(const Run& r, bool details) {
+  const trajectory::TrajectoryMetrics* m = r.trajectory ? &r.trajectory->metrics : nullptr;
+  std::vector<std::string> c{seconds_text(r, m ? m->execution_time : 0.0)};
+  if (!details) return c;
+  c.push_back(seconds_text(r, m ? m->raw_execution_time : 0.0));
+  c.push_back(m ? ms_text(r.backend_median_ms) + " ms = " + fmt("%.1f", 100.0 * r.backend_share()) + " %" : "–");
+  return c;
+}
+
+/// The cells of one run: length, cost, [switches], [reversals], expansions, median ms, exec s, [raw exec s, back-end].
+/// A failed plan shows its reason in place of the length.
+std::vector<std::string> cells(const Run& r, bool switches, bool reversals, bool trajectory_details) {
   std::vector<std::string> c;
   const PlanResult& p = r.result;
   const PathMetrics& m = p.path.metrics;
@@ -97,6 +124,8 @@ std::vector<std::string> cells(const Run& r, bool switches, bool reversals) {
   }
   c.push_back(std::to_string(p.expansions));
   c.push_back(ms_text(r.median_ms));
+  const std::vector<std::string> t = trajectory_cells(r, trajectory_details);
+  c.insert(c.end(), t.begin(), t.end());
   return c;
 }
 
@@ -109,24 +138,31 @@ void print_row(const std::vector<std::string>& cells) {
 void print_markdown(const std::vector<ScenarioBench>& benches, int repeat) {
   const std::vector<std::string> header{
       "Scenario", "Hybrid A* length [m]", "cost", "reversals", "expansions", "median ms",
+      "exec [s]", "raw exec [s]", "back-end",
       "Multi-modal length [m]", "cost", "switches", "reversals", "expansions", "median ms",
-      "all: length", "all: cost", "all: switches", "all: expansions", "all: median ms",
-      "heuristic: length", "heuristic: cost", "heuristic: switches", "heuristic: expansions", "heuristic: median ms"};
+      "exec [s]", "raw exec [s]", "back-end",
+      "all: length", "all: cost", "all: switches", "all: expansions", "all: median ms", "all: exec [s]",
+      "heuristic: length", "heuristic: cost", "heuristic: switches", "heuristic: expansions", "heuristic: median ms",
+      "heuristic: exec [s]"};
   print_row(header);
   std::vector<std::string> rule{":---"};
   for (std::size_t i = 1; i < header.size(); ++i) rule.push_back("---:");
   print_row(rule);
   for (const ScenarioBench& b : benches) {
     std::vector<std::string> row{b.scenario.name};
-    for (const auto& part : {cells(b.baseline, false, true), cells(b.multimodal, true, true),
-                             cells(b.all, true, false), cells(b.heuristic, true, false)})
+    for (const auto& part : {cells(b.baseline, false, true, true), cells(b.multimodal, true, true, true),
+                             cells(b.all, true, false, false), cells(b.heuristic, true, false, false)})
       row.insert(row.end(), part.begin(), part.end());
     print_row(row);
   }
   std::cout << "\nHybrid A*: ackermann only. Multi-modal: each scenario's planner settings; \"all\" and \"heuristic\": "
                "the same with that planner.mode_selection. Times: median of "
             << repeat << (repeat == 1 ? " run" : " runs")
-            << " around plan(), after one untimed warm-up plan. A failed plan shows its reason in place of the length.\n";
+            << " around plan(), after one untimed warm-up plan. A failed plan shows its reason in place of the length.\n"
+               "exec: the path's execution time as a trajectory (smoothed per segment, within v_max, a_max and the "
+               "wheels' steering rate); raw exec: the raw path driven within the same limits; back-end: the median "
+               "time of make_trajectory() over as many runs (after one untimed), and its share of the median planning "
+               "time. \"–\": no path, or the scenario's trajectory.enabled is false.\n";
   std::cout.flush();
 }
 
@@ -134,6 +170,7 @@ void print_markdown(const std::vector<ScenarioBench>& benches, int repeat) {
 
 json run_json(const Run& r) {
   const PlanResult& p = r.result;
+  const std::optional<trajectory::Trajectory>& t = r.trajectory;
   return {{"success", p.success},
           {"reason", std::string(reason_name(p.reason))},
           {"length", p.path.metrics.length},
@@ -146,7 +183,13 @@ json run_json(const Run& r) {
           {"stopped_by", std::string(stop_name(p.stopped_by()))},
           {"produced_by", source_name(p.source)},
           {"median_ms", r.median_ms},
-          {"times_ms", r.times_ms}};
+          {"times_ms", r.times_ms},
+          {"execution_time", t ? json(t->metrics.execution_time) : json(nullptr)},
+          {"raw_execution_time", t ? json(t->metrics.raw_execution_time) : json(nullptr)},
+          {"smoothed_segments", t ? json(t->metrics.smoothed_segments) : json(nullptr)},
+          {"backend_median_ms", t ? json(r.backend_median_ms) : json(nullptr)},
+          {"backend_times_ms", r.backend_times_ms},
+          {"backend_share", t ? json(r.backend_share()) : json(nullptr)}};
 }
 
 json modes_json(const std::vector<Mode>& modes) {
@@ -212,10 +255,11 @@ Command bench_command() {
            "Benchmark scenarios as in the paper's Table III (baseline against multi-modal).\n"
            "For each scenario plan with the Ackermann-only baseline and with the multi-modal planner (its\n"
            "own settings, and with mode_selection \"all\" and \"heuristic\"); print length, cost, switches,\n"
-           "reversals, expansions and the median planning time as a Markdown table (or JSON). Default: every\n"
-           "*.json in scenarios/. Exit 0 when the bench ran (failed plans are rows with their reason), 2 on\n"
-           "bad input.",
-           {{"repeat", "N", "plan each configuration N times (after one untimed warm-up) and report the median time (default 5)"},
+           "reversals, expansions and the median planning time, and the path's execution time as a trajectory\n"
+           "(smoothed and raw) with the back-end's share of the planning time, as a Markdown table (or JSON).\n"
+           "Default: every *.json in scenarios/. Exit 0 when the bench ran (failed plans are rows with their\n"
+           "reason), 2 on bad input.",
+           {{"repeat", "N", "plan each configuration N times (after one untimed warm-up) and report the median time (default 5); the trajectory back-end likewise"},
             {"json", "", "print the results as JSON instead of a Markdown table"}},
            0,
            -1},

@@ -1,6 +1,7 @@
 // quadsteer plan: plan one scenario with the multi-modal planner (or the Ackermann-only baseline) and write
 // the result as JSON, CSV and an SVG figure that also shows the baseline.
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "quadsteer/io/path_csv.hpp"
 #include "quadsteer/io/result_json.hpp"
 #include "quadsteer/io/svg.hpp"
+#include "quadsteer/io/trajectory_csv.hpp"
 #include "quadsteer/planner.hpp"
 #include "quadsteer/world.hpp"
 
@@ -110,6 +112,12 @@ std::string plan_summary(const Scenario& s, const PlanResult& r) {
                   m.reversals == 1 ? "reversal" : "reversals", r.expansions, r.time_ms, r.first_cost, r.first_expansions,
                   r.first_expansions == 1 ? "expansion" : "expansions", stop_text(r).c_str(),
                   r.source == PathSource::single_mode ? "; the single-mode search's path was cheaper" : "");
+    if (r.trajectory) {
+      const trajectory::TrajectoryMetrics& t = r.trajectory->metrics;
+      const std::size_t used = std::strlen(buf);
+      std::snprintf(buf + used, sizeof buf - used, "; drives in %.2f s (raw path %.2f s), %d of %zu segments smoothed",
+                    t.execution_time, t.raw_execution_time, t.smoothed_segments, r.trajectory->segments.size());
+    }
   } else if (!r.message.empty()) {
     std::snprintf(buf, sizeof buf, "no path (%s: %s), %d expansions, %.1f ms", std::string(reason_name(r.reason)).c_str(),
                   r.message.c_str(), r.expansions, r.time_ms);
@@ -136,6 +144,10 @@ int run_plan(const Args& args) {
 
   Scenario multimodal = load.scenario;
   apply_overrides(multimodal, args, file);
+  if (args.flag("no-trajectory")) {
+    if (args.value("trajectory-csv")) throw UsageError("--trajectory-csv needs the trajectory: drop --no-trajectory");
+    multimodal.trajectory.enabled = false;
+  }
   const Scenario baseline = baseline_scenario(multimodal);
   const bool want_baseline = args.flag("baseline");
   const Scenario& planned = want_baseline ? baseline : multimodal;
@@ -147,6 +159,13 @@ int run_plan(const Args& args) {
   if (const auto out = args.value("out"))
     write_file("out", *out, io::plan_result_to_string(result, planned, want_baseline ? "baseline" : "multi-modal"));
   if (const auto csv = args.value("csv")) write_file("csv", *csv, io::path_to_csv(result.path));
+  if (const auto csv = args.value("trajectory-csv")) {
+    if (!result.trajectory && result.success)
+      throw UsageError("--trajectory-csv: the scenario turns the trajectory off (trajectory.enabled is false)");
+    // No path, no trajectory: the file holds the header only, as --csv does.
+    write_file("trajectory-csv", *csv,
+               result.trajectory ? io::trajectory_to_csv(*result.trajectory) : std::string(io::kTrajectoryCsvHeader) + "\n");
+  }
   if (const auto svg = args.value("svg")) {
     // The figure always compares the multi-modal path with the baseline.
     const PlanResult mm = want_baseline ? plan_scenario(multimodal, false) : result;
@@ -162,19 +181,23 @@ int run_plan(const Args& args) {
 Command plan_command() {
   return {{"plan",
            "quadsteer plan SCENARIO.json [--modes a,b,…] [--heuristic paper|cost|admissible] "
-           "[--mode-selection all|heuristic] [--out result.json] [--svg fig.svg] [--csv path.csv] [--trace] "
-           "[--baseline]",
+           "[--mode-selection all|heuristic] [--out result.json] [--svg fig.svg] [--csv path.csv] "
+           "[--trajectory-csv trajectory.csv] [--no-trajectory] [--trace] [--baseline]",
            "Plan one scenario; print a summary, write the result as JSON, CSV or an SVG figure.\n"
            "Plans with the multi-modal Hybrid A* (or --baseline: ackermann only) and prints one line: length,\n"
-           "cost, switches, reversals, expansions, time, the first path's cost and what ended the search. Exit 0\n"
-           "with a path, 3 when none was found (--out is still written, with success false and the reason), 2 on\n"
-           "bad input, 1 when the planner's own check rejected its path (a defect: the message says why).",
+           "cost, switches, reversals, expansions, time, the first path's cost and what ended the search, then the\n"
+           "trajectory's execution time (smoothed, timed within v_max, a_max and the wheels' steering rate;\n"
+           "docs/trajectory.md) against the raw path's. Exit 0 with a path, 3 when none was found (--out is still\n"
+           "written, with success false and the reason), 2 on bad input, 1 when the planner's own check rejected\n"
+           "its path (a defect: the message says why).",
            {{"modes", "LIST", "enabled modes, comma-separated (ackermann,lateral,parallel,spin); overrides planner.modes"},
             {"heuristic", "KIND", "paper, cost or admissible; overrides planner.heuristic"},
             {"mode-selection", "HOW", "all or heuristic; overrides planner.mode_selection"},
             {"out", "FILE", "write the result JSON (docs/result-format.md)"},
             {"svg", "FILE", "draw the path and the Ackermann-only baseline (planned for the figure) as SVG"},
             {"csv", "FILE", "write the waypoints as CSV"},
+            {"trajectory-csv", "FILE", "write the trajectory's samples as CSV (docs/result-format.md)"},
+            {"no-trajectory", "", "skip the trajectory back-end (no \"trajectory\" in the result)"},
             {"trace", "", "record the expanded nodes into the result JSON's \"trace\""},
             {"baseline", "", "plan the Ackermann-only baseline (paper's Hybrid A*) instead of the multi-modal planner"}},
            1,

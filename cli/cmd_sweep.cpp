@@ -70,6 +70,8 @@ Outcome run(const Scenario& s) {
   o.first_expansions = r.first_expansions;
   o.source = r.source;
   o.check = independent_check(s, r.path);
+  if (o.check.empty() && s.trajectory.enabled)
+    o.check = independent_trajectory_check(s, r.path, trajectory::make_trajectory(r.path, world, s.trajectory));
   return o;
 }
 
@@ -159,7 +161,8 @@ void print_markdown(const std::vector<Problem>& problems, bool with_reference, s
             << ". Cost change: multi-modal cost / baseline cost − 1 over the problems both solve (negative: cheaper). "
                "Time ratio: multi-modal plan() time / baseline plan() time, planned one after the other. Ackermann path kept: "
                "multi-modal plans whose single-mode search found the cheaper path. Failed checks: paths that a check "
-               "independent of the planner rejects (start, exact goal, exact obstacle geometry, spacing, cost terms).\n";
+               "independent of the planner rejects (start, exact goal, exact obstacle geometry, spacing, cost terms; and the "
+               "trajectory's limits, rest at cusps and switches, and exact geometry).\n";
 }
 
 json outcome_json(const Outcome& o) {

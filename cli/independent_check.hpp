@@ -16,4 +16,12 @@ namespace quadsteer::cli {
 /// is the sum of its terms. A path needs two waypoints unless it starts in the goal already.
 std::string independent_check(const Scenario& s, const Path& path);
 
+/// What is wrong with `t` as the trajectory of `path` (which passed independent_check), or "": its samples run from
+/// t = 0 at the path's start to the path's end, time increases, |v| ≤ v_max, and between samples the speed changes
+/// at most at a_max and every wheel turns at most at φ̇max (finite differences); the robot is at rest at every
+/// segment boundary; everything the smoother made is inside the map and touches no obstacle's exact shape (poses every
+/// centimetre, and every sample on it; the planner's own pieces are its path, whose waypoints independent_check
+/// checks); and it takes no longer than the raw path.
+std::string independent_trajectory_check(const Scenario& s, const Path& path, const trajectory::Trajectory& t);
+
 }  // namespace quadsteer::cli

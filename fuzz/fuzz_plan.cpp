@@ -30,7 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   s.planner.trace_limit = std::min(s.planner.trace_limit, 100);
   const PlanResult r = plan_scenario(s);
   if (r.success) {
-    const std::string wrong = cli::independent_check(s, r.path);
+    std::string wrong = cli::independent_check(s, r.path);
+    if (wrong.empty() && r.trajectory) wrong = cli::independent_trajectory_check(s, r.path, *r.trajectory);
     if (!wrong.empty()) {
       std::fprintf(stderr, "a successful plan of '%s' fails the independent check: %s\n", s.name.c_str(), wrong.c_str());
       std::abort();

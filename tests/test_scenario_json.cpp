@@ -315,6 +315,14 @@ Scenario everything_set() {
   p.max_expansions = 1234;
   p.time_limit_ms = 777.5;
   p.trace_limit = 55;
+  trajectory::TrajectoryOptions& t = s.trajectory;
+  t.enabled = false;
+  t.smooth = false;
+  t.v_max = 0.6;
+  t.sample_period = 0.02;
+  t.smoothing.smoothing_length = 0.4;
+  t.smoothing.knot_spacing = 0.08;
+  t.smoothing.free_clearance = 0.3;
   return s;
 }
 
@@ -370,6 +378,10 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(p.analytic_expansion_ratio, o.analytic_expansion_ratio);
   EXPECT_EQ(p.heuristic_weight, o.heuristic_weight);
   EXPECT_EQ(p.time_limit_ms, o.time_limit_ms);
+  const trajectory::TrajectoryOptions &t = a.trajectory, &u = b.trajectory;
+  EXPECT_EQ(std::tie(t.enabled, t.smooth, t.v_max, t.sample_period), std::tie(u.enabled, u.smooth, u.v_max, u.sample_period));
+  EXPECT_EQ(std::tie(t.smoothing.smoothing_length, t.smoothing.knot_spacing, t.smoothing.free_clearance),
+            std::tie(u.smoothing.smoothing_length, u.smoothing.knot_spacing, u.smoothing.free_clearance));
 }
 
 TEST(ScenarioRoundTrip, ScenarioToJsonAndBackPreservesEveryField) {
@@ -577,6 +589,16 @@ std::vector<BadCase> bad_cases() {
        "rotated maps are not supported", "scenarios/rotated.yaml"},
       {"image file of a ROS map missing", patched([](json& j) { j["map"] = {{"image", "missing-image.yaml"}}; }),
        "image", "cannot read image", "scenarios/missing-image.yaml"},
+      {"trajectory of the wrong type", patched([](json& j) { j["trajectory"] = true; }), "trajectory",
+       "must be an object, got a boolean"},
+      {"trajectory.smooth not a boolean", patched([](json& j) { j["trajectory"] = {{"smooth", 1}}; }),
+       "trajectory.smooth", "must be true or false"},
+      {"trajectory.v_max out of range", patched([](json& j) { j["trajectory"] = {{"v_max", 100}}; }),
+       "trajectory.v_max", "must be"},
+      {"trajectory.sample_period zero", patched([](json& j) { j["trajectory"] = {{"sample_period", 0}}; }),
+       "trajectory.sample_period", "must be"},
+      {"trajectory.knot_spacing too large", patched([](json& j) { j["trajectory"] = {{"knot_spacing", 5}}; }),
+       "trajectory.knot_spacing", "must be"},
   };
 }
 

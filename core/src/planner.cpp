@@ -230,7 +230,10 @@ PlanResult plan_scenario(const Scenario& scenario, bool record_trace) {
   try {
     const World world(scenario.map, scenario.robot, deadline);
     const HybridAStar planner(world, scenario.planner, deadline);
-    return planner.plan(plan_request(scenario, record_trace), started);
+    PlanResult result = planner.plan(plan_request(scenario, record_trace), started);
+    if (result.success && scenario.trajectory.enabled)
+      result.trajectory = trajectory::make_trajectory(result.path, world, scenario.trajectory);
+    return result;
   } catch (const TimeLimitReached& phase) {
     return out_of_time(scenario.planner, phase, started);
   }

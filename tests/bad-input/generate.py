@@ -217,6 +217,16 @@ case("steer-samples-0", setter(["planner", "steer_samples"], 0))
 case("connection-curves-5", setter(["planner", "connection_curves"], 5))
 case("trace-limit-negative", setter(["planner", "trace_limit"], -1))
 
+# --- trajectory -----------------------------------------------------------------------------------------------------
+case("trajectory-not-object", setter(["trajectory"], [1, 2]))
+case("trajectory-v-max-100", setter(["trajectory", "v_max"], 100))
+case("trajectory-v-max-nan-string", setter(["trajectory", "v_max"], "fast"))
+case("trajectory-sample-period-0", setter(["trajectory", "sample_period"], 0))
+case("trajectory-sample-period-1e999", setter(["trajectory", "sample_period"], raw("1e999")))
+case("trajectory-smooth-string", setter(["trajectory", "smooth"], "yes"))
+case("trajectory-knot-spacing-5e-324", setter(["trajectory", "knot_spacing"], raw("5e-324")))
+case("trajectory-smoothing-length-negative", setter(["trajectory", "smoothing_length"], -1))
+
 # --- map_server images ----------------------------------------------------------------------------------------------
 case("image-yaml-missing", image_map("no-such-map.yaml"))
 case("image-directory", variant(lambda d: d.__setitem__("map", {"image": "."})))

@@ -17,6 +17,14 @@ expect_exit() {
   [[ "$got" == "$want" ]] || { cat out.txt err.txt >&2; fail "exit $got, expected $want: $*"; }
 }
 
+# js EXPR…: evaluates each EXPR with `j` = the parsed result.json (one node process) and fails unless all are truthy.
+js() {
+  node -e '
+    const j = JSON.parse(require("fs").readFileSync("result.json", "utf8"));
+    for (const e of process.argv.slice(1)) if (!eval(e)) { console.error("false: " + e); process.exit(1); }
+  ' "$@" || fail "result.json check"
+}
+
 # The small scenarios the CLI tests plan, 6 m × 4 m at 0.1 m, written to stdout.
 # open_scenario NAME: a free path past one block.
 open_scenario() {

@@ -3,14 +3,6 @@
 # Usage: plan.sh QUADSTEER_BINARY SOURCE_DIR
 source "$(dirname "$0")/common.bash" "$@"
 
-# js EXPR…: evaluates each EXPR with `j` = the parsed result.json (one node process) and fails unless all are truthy.
-js() {
-  node -e '
-    const j = JSON.parse(require("fs").readFileSync("result.json", "utf8"));
-    for (const e of process.argv.slice(1)) if (!eval(e)) { console.error("false: " + e); process.exit(1); }
-  ' "$@" || fail "result.json check"
-}
-
 open_scenario tiny-open > open.json
 walled_scenario tiny-walled '{"xy_resolution": 0.2, "theta_bins": 36}' > walled.json
 sed 's/"theta": 0}, "goal"/"theta": 0, "mode": "lateral"}, "goal"/' open.json > lateral-start.json
@@ -18,7 +10,7 @@ sed 's/"theta": 0}, "goal"/"theta": 0, "mode": "lateral"}, "goal"/' open.json > 
 # --- success: exit 0, one summary line, JSON/CSV/SVG written --------------------------------------
 expect_exit 0 "$Q" plan open.json --out result.json --csv path.csv --svg fig.svg
 [[ $(wc -l < out.txt) == 1 ]] || fail "summary is not one line: $(cat out.txt)"
-grep -q '^tiny-open: success, length [0-9.]* m, cost [0-9.]*, [0-9]* switch\(es\)\?, [0-9]* reversals\?, [0-9]* expansions, [0-9.]* ms (first path [0-9.]* at [0-9]* expansions\?; [a-z ]*)$' out.txt \
+grep -q '^tiny-open: success, length [0-9.]* m, cost [0-9.]*, [0-9]* switch\(es\)\?, [0-9]* reversals\?, [0-9]* expansions, [0-9.]* ms (first path [0-9.]* at [0-9]* expansions\?; [a-z ]*); drives in [0-9.]* s (raw path [0-9.]* s), [0-9]* of [0-9]* segments smoothed$' out.txt \
   || fail "summary format: $(cat out.txt)"
 js "['format_version', 'success', 'reason', 'scenario', 'label', 'modes', 'metrics', 'segments', 'waypoints'].every(k => k in j)" \
    "j.success === true && j.reason === 'none' && j.scenario === 'tiny-open' && j.label === 'multi-modal'" \
@@ -36,7 +28,7 @@ js "['format_version', 'success', 'reason', 'scenario', 'label', 'modes', 'metri
    "['search', 'single_mode'].includes(j.metrics.produced_by)" \
    "JSON.stringify(j.searches.main.modes) === JSON.stringify(['ackermann', 'lateral', 'parallel'])" \
    "JSON.stringify(j.searches.single_mode.modes) === JSON.stringify(['ackermann'])"
-waypoints=$(grep -c '"wheels"' result.json)
+waypoints=$(node -e 'console.log(JSON.parse(require("fs").readFileSync("result.json", "utf8")).waypoints.length)')
 [[ $(head -1 path.csv) == "s,x,y,theta,mode,direction,steer,fl_angle,fl_speed,fr_angle,fr_speed,rl_angle,rl_speed,rr_angle,rr_speed" ]] \
   || fail "CSV header: $(head -1 path.csv)"
 [[ $(( $(wc -l < path.csv) - 1 )) == "$waypoints" ]] || fail "CSV rows $(( $(wc -l < path.csv) - 1 )) != $waypoints waypoints"
@@ -44,6 +36,31 @@ head -c 200 fig.svg | grep -q '<svg xmlns="http://www.w3.org/2000/svg"' || fail 
 grep -q 'class="run mode-' fig.svg || fail "SVG has no path run"
 grep -q 'class="baseline"' fig.svg || fail "SVG has no baseline"
 tail -1 fig.svg | grep -q '^</svg>$' || fail "SVG not closed"
+# The trajectory in the figure: outlined in its mode's colour and filled by speed on the map, the speed and steering-rate
+# plots below it, and the execution times of both planners, the multi-modal one as in result.json.
+grep -q 'class="trajectory-outline mode-' fig.svg || fail "SVG has no trajectory outline"
+grep -q 'class="trajectory-speed"' fig.svg || fail "SVG has no speed-coloured trajectory"
+grep -q 'class="speed-plot"' fig.svg && grep -q 'class="rate-plot"' fig.svg || fail "SVG has no speed and rate plots"
+[[ $(grep -c 'class="wheel-rate wheel-' fig.svg) == 4 ]] || fail "SVG: expected 4 wheel-rate lines"
+grep -q '>v_max 1.00 m/s<' fig.svg || fail "SVG has no v_max line label"
+grep -q '>+6.28 rad/s<' fig.svg || fail "SVG has no steering-rate limit label"
+grep -q '>time \[s\]<' fig.svg || fail "SVG: time axis not labelled"
+grep -Eq '>Execution time, Hybrid A\*: [0-9]+\.[0-9][0-9] s \(raw path [0-9]+\.[0-9][0-9] s' fig.svg || fail "SVG: baseline execution time"
+node -e '
+  const j = JSON.parse(require("fs").readFileSync("result.json", "utf8"));
+  const svg = require("fs").readFileSync("fig.svg", "utf8");
+  const m = svg.match(/>Execution time, Multi-modal Hybrid A\*: ([0-9.]+) s \(raw path ([0-9.]+) s/);
+  const t = j.trajectory.metrics;
+  if (!m || Math.abs(m[1] - t.execution_time) > 0.0051 || Math.abs(m[2] - t.raw_execution_time) > 0.0051 ||
+      !(+m[1] > 0 && +m[1] <= +m[2])) { console.error(m && m[0], t); process.exit(1); }
+' || fail "SVG execution time differs from result.json"
+# Without a trajectory (turned off, or no path) the figure is drawn as before: no trajectory, no plots.
+expect_exit 0 "$Q" plan open.json --no-trajectory --svg plain.svg
+grep -q 'class="run mode-' plain.svg || fail "SVG without trajectory has no path run"
+! grep -Eq 'class="(trajectory-|speed-plot|rate-plot)|Execution time' plain.svg || fail "SVG without trajectory shows one"
+expect_exit 3 "$Q" plan walled.json --svg failed.svg
+! grep -Eq 'class="(trajectory-|speed-plot|rate-plot)|Execution time' failed.svg || fail "SVG of a failed plan shows a trajectory"
+tail -1 failed.svg | grep -q '^</svg>$' || fail "SVG of a failed plan not closed"
 
 # --- overrides, --trace, --baseline ----------------------------------------------------------------
 expect_exit 0 "$Q" plan open.json --modes ackermann,parallel --heuristic admissible --mode-selection all --trace --out result.json

@@ -7,7 +7,9 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
-import { launchBrowser, loadModule, root, shot, startServer, waitForPlan } from './helpers.mjs';
+import {
+  launchBrowser, loadModule, replanAfter, root, shot, startServer, typeValue, waitForPlan,
+} from './helpers.mjs';
 
 let server, browser, page, qs;
 
@@ -25,18 +27,8 @@ after(async () => {
 
 const gen = () => page.evaluate(() => window.quadsteerDemo.gen);
 
-/** Does something that edits the scenario and waits for the re-planned result (of both planners). */
-async function edited(action) {
-  const before = await gen();
-  await action();
-  return waitForPlan(page, before);
-}
-
-/** Types a value into a field and presses Enter, as a person would. */
-async function type(selector, value) {
-  await page.fill(selector, String(value));
-  await page.press(selector, 'Enter');
-}
+const edited = (action) => replanAfter(page, action);
+const type = (selector, value) => typeValue(page, selector, value);
 
 /** The scenario texts the page sent for the plans on screen (the worker requests), parsed. */
 const sent = () => page.evaluate(() => {

@@ -122,3 +122,16 @@ export function footprintMeetsBox({ x, y, theta }, robot, box) {
   }
   return true;
 }
+
+/** Does something that edits the scenario and waits for the re-planned result (of both planners). */
+export async function replanAfter(page, action) {
+  const before = await page.evaluate(() => window.quadsteerDemo.gen);
+  await action();
+  return waitForPlan(page, before);
+}
+
+/** Types a value into a field and presses Enter, as a person would. */
+export async function typeValue(page, selector, value) {
+  await page.fill(selector, String(value));
+  await page.press(selector, 'Enter');
+}

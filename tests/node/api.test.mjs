@@ -77,9 +77,10 @@ test('results are plain JS values (no embind objects)', () => {
   const r = qs.plan(smallScenario);
   assert.equal(Object.getPrototypeOf(r), Object.prototype);
   assert.deepEqual(structuredClone(r.waypoints), r.waypoints, 'structured-cloneable, as posted from a worker');
+  assert.deepEqual(structuredClone(r.trajectory), r.trajectory);
   assert.deepEqual(Object.keys(r).sort(), [
     'format_version', 'label', 'metrics', 'modes', 'reason', 'scenario', 'searches', 'segments', 'success',
-    'warnings', 'waypointArray', 'waypoints',
+    'trajectory', 'warnings', 'waypointArray', 'waypoints',
   ]);
   assert.equal(r.label, 'multi-modal');
 });
@@ -161,4 +162,41 @@ test('benchmarkPlan(jsonText, repeat): the timing loop of quadsteer bench, on th
   }
   assert.throws(() => qs.benchmarkPlan('{', 2), (e) => e instanceof Error && /^scenario: /.test(e.message));
   assert.equal(qs.benchmarkPlan(text, 1).success, true);  // usable after the errors
+});
+
+test('plan() carries the trajectory: samples from rest at the start to rest at the goal, within the limits', () => {
+  const result = qs.plan(smallScenario);
+  assert.ok(result.success);
+  const t = result.trajectory;
+  assert.ok(t, 'trajectory present');
+  const { samples, limits, metrics } = t;
+  assert.equal(samples[0].t, 0);
+  assert.equal(samples.at(-1).t, metrics.execution_time);
+  // 1.5 m straight ahead from rest to rest at v_ref 1 m/s and a_max 2 m/s²: 1.5 s + 0.5 s.
+  assert.ok(Math.abs(metrics.execution_time - 2.0) < 1e-9, `${metrics.execution_time}`);
+  assert.equal(metrics.raw_execution_time, metrics.execution_time);
+  const last = result.waypoints.at(-1);
+  assert.ok(Math.hypot(samples.at(-1).x - last.x, samples.at(-1).y - last.y) < 1e-9);
+  for (const s of samples) {
+    assert.ok(Math.abs(s.v) <= limits.v_max + 1e-12);
+    assert.equal(s.wheels.length, 4);
+    for (const w of s.wheels) assert.ok(Math.abs(w.rate) <= limits.max_steer_rate * (1 + 1e-9));
+  }
+  assert.equal(t.segments.length, 1);
+  assert.equal(t.segments[0].smoothing, 'not_needed');
+});
+
+test('trajectory options come from the scenario: enabled false leaves it out, bad values throw an Error naming the key', () => {
+  const doc = JSON.parse(smallScenario);
+  assert.equal('trajectory' in qs.plan(JSON.stringify({ ...doc, trajectory: { enabled: false } })), false);
+  const slow = qs.plan(JSON.stringify({ ...doc, trajectory: { v_max: 0.5 } }));
+  assert.ok(Math.abs(slow.trajectory.metrics.execution_time - (1.5 / 0.5 + 0.5 / 2)) < 1e-9);
+  assert.throws(() => qs.plan(JSON.stringify({ ...doc, trajectory: { v_max: 100 } })),
+    (e) => e instanceof Error && /trajectory\.v_max/.test(e.message));
+  assert.throws(() => qs.plan(JSON.stringify({ ...doc, trajectory: { smooth: 'yes' } })),
+    (e) => e instanceof Error && /trajectory\.smooth/.test(e.message));
+  // The export keeps the section.
+  const exported = JSON.parse(qs.exportScenario(JSON.stringify({ ...doc, trajectory: { sample_period: 0.02 } })));
+  assert.equal(exported.trajectory.sample_period, 0.02);
+  assert.equal(exported.trajectory.v_max, null);
 });

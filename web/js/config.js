@@ -8,10 +8,14 @@ export const DEFAULT_MODES = ['ackermann', 'lateral', 'parallel'];
 export const WHEEL_NAMES = ['FL', 'FR', 'RL', 'RR'];
 export const DEG = Math.PI / 180;
 
+/** What the robot is doing, in words (a trajectory sample's phase). */
+export const PHASE_WORDS = { drive: 'driving', switch: 'switching mode', steer: 'turning wheels' };
+
 /**
- * A field: key (under robot or planner), label, unit, default, kind ('number' | 'integer' | 'select'),
- * a local check (min/max, exclusive or not) and a tip. The local checks repeat the documented rules so that
- * a value is refused at once; the module's validateScenario has the last word.
+ * A field: key (under robot, planner or trajectory), label, unit, default (def; null with defText and placeholder
+ * when the default is not a number), kind ('number' | 'integer' | 'select' | 'checkbox'), a local check (min/max,
+ * exclusive or not) and a tip. The local checks repeat the documented rules so that a value is refused at once;
+ * the module's validateScenario has the last word.
  */
 export const ROBOT_FIELDS = [
   { key: 'length', label: 'Body length 2l', unit: 'm', def: 1.0, gt: 0 },
@@ -58,6 +62,27 @@ export const PLANNER_FIELDS = [
   { key: 'max_expansions', label: 'Max expansions', unit: '', def: 200000, kind: 'integer', ge: 1, le: INT_MAX, tip: 'budget of each search: expanded nodes' },
   { key: 'time_limit_ms', label: 'Time limit', unit: 'ms', def: 5000, gt: 0, tip: 'budget of the whole plan (all its searches): wall-clock time' },
   { key: 'trace_limit', label: 'Trace limit', unit: 'nodes', def: 20000, kind: 'integer', ge: 0, le: INT_MAX, tip: 'most expanded nodes recorded for the search tree view' },
+];
+
+/**
+ * The trajectory back-end (the scenario's "trajectory" section): how the path is smoothed and timed into the motion
+ * the page animates. v_max has no number for a default: left empty, it is the robot's v_ref (placeholder).
+ */
+export const TRAJECTORY_FIELDS = [
+  { key: 'enabled', label: 'Compute trajectory', kind: 'checkbox', def: true,
+    tip: 'time the path within the limits below (off: no trajectory; the page then drives the path at v_ref with a fixed switch pause)' },
+  { key: 'smooth', label: 'Smooth', kind: 'checkbox', def: true,
+    tip: 'smooth each segment in its own mode (off: drive the raw path, stopping to turn the wheels at every steer step)' },
+  { key: 'v_max', label: 'Max speed v_max', unit: 'm/s', def: null, defText: 'v_ref', placeholder: 'v_ref', ge: 0.01, le: 30,
+    tip: 'speed limit of the trajectory (in spin: of the wheels’ rim); empty: the robot’s v_ref' },
+  { key: 'sample_period', label: 'Sample period', unit: 's', def: 0.05, ge: 0.001, le: 10,
+    tip: 'a sample every this many seconds, and at every phase boundary (start and end of every dwell and segment)' },
+  { key: 'smoothing_length', label: 'Smoothing length', unit: 'm', def: 0.25, ge: 0.01, le: 10,
+    tip: 'ℓ: the smoother flattens waves shorter than about 2π·ℓ (larger: smoother, farther from the raw path)' },
+  { key: 'knot_spacing', label: 'Knot spacing', unit: 'm', def: 0.1, ge: 0.01, le: 1,
+    tip: 'h: the smoother’s points, and the smoothed curve’s knots, every this many metres' },
+  { key: 'free_clearance', label: 'Free clearance', unit: 'm', def: 0.5, ge: 0.01, le: 10,
+    tip: 'where the raw footprint keeps this clearance the smoothed path may leave it freely; closer to obstacles it is held nearer, as (free_clearance / clearance)²' },
 ];
 
 /** The goal region (goal.tolerance); "any heading" is goal.theta = null. */

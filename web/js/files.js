@@ -1,5 +1,6 @@
-// Downloads and uploads: scenario JSON (the documented format), the path as CSV (the columns of
-// docs/result-format.md#csv, numbers written like the CLI), and the map view as PNG.
+// Downloads and uploads: scenario JSON (the documented format), the path and the trajectory as CSV (the columns
+// of the CLI's --csv and --trajectory-csv, docs/result-format.md, numbers written like the CLI), and the map view
+// as PNG.
 
 /** A double as C's %g with the least precision of 15, 16, 17 that reads back exactly (as io::path_to_csv). */
 export function formatNumber(x) {
@@ -33,6 +34,21 @@ export function pathToCsv(waypoints) {
   for (const w of waypoints || []) {
     const wheels = w.wheels.flatMap((h) => [f(h.angle), f(h.speed)]);
     lines.push([f(w.s), f(w.x), f(w.y), f(w.theta), w.mode, String(w.direction), f(w.steer), ...wheels].join(','));
+  }
+  return lines.join('\n') + '\n';
+}
+
+export const TRAJECTORY_CSV_HEADER = 't,x,y,theta,mode,direction,phase,segment,s,v,a,vx,vy,omega,' +
+  'fl_angle,fl_rate,fl_speed,fr_angle,fr_rate,fr_speed,rl_angle,rl_rate,rl_speed,rr_angle,rr_rate,rr_speed';
+
+/** A trajectory's samples as CSV (as io::trajectory_to_csv), one row each after the header line, "\n" line ends. */
+export function trajectoryToCsv(trajectory) {
+  const f = formatNumber;
+  const lines = [TRAJECTORY_CSV_HEADER];
+  for (const x of (trajectory && trajectory.samples) || []) {
+    const wheels = x.wheels.flatMap((w) => [f(w.angle), f(w.rate), f(w.speed)]);
+    lines.push([f(x.t), f(x.x), f(x.y), f(x.theta), x.mode, String(x.direction), x.phase, String(x.segment), f(x.s), f(x.v), f(x.a),
+      f(x.vx), f(x.vy), f(x.omega), ...wheels].join(','));
   }
   return lines.join('\n') + '\n';
 }

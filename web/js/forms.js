@@ -1,8 +1,8 @@
 // The parameter panels: map, start and goal (with the goal region: any heading, position and heading tolerance),
-// modes, robot (Table I), weights (Table II), planner. Each field shows its unit and default; a value is checked
-// locally, then in the scenario by the module's validateScenario (through the worker), and refused at the field
-// with the message when either says no.
-import { DEG, GOAL_TOLERANCE_FIELDS, MODES, PLANNER_FIELDS, ROBOT_FIELDS, WEIGHT_FIELDS, checkField } from './config.js';
+// modes, robot (Table I), weights (Table II), planner, trajectory. Each field shows its unit and default; a value is
+// checked locally, then in the scenario by the module's validateScenario (through the worker), and refused at the
+// field with the message when either says no.
+import { DEG, GOAL_TOLERANCE_FIELDS, MODES, PLANNER_FIELDS, ROBOT_FIELDS, TRAJECTORY_FIELDS, WEIGHT_FIELDS, checkField } from './config.js';
 import { anyHeading } from './state.js';
 
 export function getPath(obj, path) {
@@ -51,6 +51,7 @@ export class ParamForms {
     this.fields(q('#fields-robot'), ROBOT_FIELDS.map((f) => ({ ...f, path: `robot.${f.key}` })));
     this.fields(q('#fields-weights'), WEIGHT_FIELDS.map((f) => ({ ...f, path: `planner.${f.key}` })));
     this.fields(q('#fields-planner'), PLANNER_FIELDS.map((f) => ({ ...f, path: `planner.${f.key}` })));
+    this.fields(q('#fields-trajectory'), TRAJECTORY_FIELDS.map((f) => ({ ...f, path: `trajectory.${f.key}` })));
     // mode selectors for start and goal
     for (const name of ['start', 'goal']) {
       const sel = q(`#${name}-mode`);
@@ -106,10 +107,11 @@ export class ParamForms {
       unit.textContent = f.unit || '';
       const def = el('span', 'default');
       if (f.def !== undefined) {
-        def.textContent = `default ${fmt(f.def)}`;
+        // a default without a number (null) is written in words: v_max's is the robot's v_ref
+        def.textContent = `default ${f.defText ?? fmt(f.def)}`;
         def.title = 'click to reset to the default';
         def.addEventListener('click', () => {
-          if (f.kind === 'checkbox') input.checked = f.def; else input.value = fmt(f.def);
+          if (f.kind === 'checkbox') input.checked = f.def; else input.value = f.def === null ? '' : fmt(f.def);
           this.commitField(f, input);
         });
       }
@@ -284,7 +286,7 @@ export class ParamForms {
       let v = getPath(doc, path);
       if (v === undefined) v = field.def;
       if (field.kind === 'checkbox') { input.checked = !!v; continue; }
-      input.placeholder = '';
+      input.placeholder = field.placeholder || '';
       if (v === undefined || v === null) { input.value = ''; continue; }
       input.value = typeof v === 'number' ? fmt(field.scale ? +(v / field.scale).toFixed(2) : v) : v;
     }

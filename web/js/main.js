@@ -1,17 +1,18 @@
 // Wires the page together: the scenario state, the three workers (multi-modal plan, baseline plan, tools), the
 // map views and editor, the player and plots, the forms, the teaching tabs, files and the URL hash.
 import { animationTarget, buildScene } from './scene.js';
-import { BASELINE_COLOR, DEG, MODE_COLORS, WHEEL_NAMES, failureMessage } from './config.js';
+import { failureMessage } from './config.js';
 import { CurveExplorer } from './curves.js';
 import { TOOLS, WorldEditor } from './editor.js';
-import { download, pathToCsv, pickFile } from './files.js';
+import { download, pathToCsv, pickFile, trajectoryToCsv } from './files.js';
 import { ParamForms } from './forms.js';
 import { KinematicsPlayground } from './kinematics.js';
-import { escapeHtml, renderCostSplit, renderMetrics, renderSearch } from './metrics.js';
+import { escapeHtml, renderCostSplit, renderMetrics, renderSearch, renderTrajectory } from './metrics.js';
+import { nowCard, nowLine } from './now-readout.js';
 import { PlanRunner } from './planning.js';
 import { WheelPlots } from './plots.js';
 import { PrimitivesView } from './primitives.js';
-import { Player, buildTimeline, sampleAt } from './animation.js';
+import { Player, buildTimeline } from './animation.js';
 import { gridOf } from './raster.js';
 import { rasterImage } from './render.js';
 import { robotOf } from './robot-draw.js';
@@ -33,7 +34,7 @@ const app = {
   rows: { multi: { state: 'idle' }, baseline: { state: 'idle' } },
   gen: 0,
   planCount: 0,
-  ui: { compare: 'overlay', trace: false, footprints: false, arrows: false, animate: 'multi', tab: 'plan' },
+  ui: { compare: 'overlay', trace: false, footprints: false, arrows: false, raw: false, animate: 'multi', tab: 'plan' },
   perf: { firstPlanDrawnMs: null, replans: [] },
   presets: [],
   currentPreset: '',
@@ -135,7 +136,7 @@ function planDone(kind, job, { result, ms }, { stale } = {}) {
     app.rows[kind] = { state: 'invalid', error: 'invalid scenario' };
     if (kind === 'multi') showInvalid(result.errors);
   } else {
-    const timeline = result.success ? buildTimeline(result.waypoints, state.doc) : null;
+    const timeline = buildTimeline(result, state.doc);
     app.plans[kind] = { result, job, ms, timeline };
     app.rows[kind] = { state: 'done', result };
     if (kind === 'multi') multiArrived(job, stale);
@@ -240,6 +241,7 @@ function updateMetrics() {
   renderMetrics($('#metrics'), rows, `Scenario ${state.doc.name || 'untitled'}`, state.doc.planner);
   renderCostSplit($('#cost-split'), rows);
   renderSearch($('#search-summary'), rows, $('#produced-by'));
+  renderTrajectory($('#trajectory-summary'), rows);
   // why the baseline failed, unless the multi-modal plan failed the same way (its message stands above)
   const base = app.rows.baseline.state === 'done' && app.rows.baseline.result, multi = app.rows.multi.result;
   const why = base && !base.success && !(multi && !multi.success && multi.reason === base.reason);
@@ -255,7 +257,9 @@ function resetAnimation() {
   player.pause();
   const duration = target ? target.timeline.duration : 0;
   player.setDuration(duration);
-  plots.setPath(target ? target.result.waypoints : null, target ? target.timeline : null);
+  // the scrubber is the time itself, in seconds: its end is the trajectory's execution time
+  $('#scrubber').max = String(duration);
+  plots.setTimeline(target ? target.timeline : null);
   player.seek(0);
   if (target && (wasPlaying || app.autoplay !== false)) player.play();
 }
@@ -266,25 +270,17 @@ function onFrame(t) {
   const btn = $('#btn-play');
   btn.textContent = player.playing ? '❚❚' : '▶';
   btn.setAttribute('aria-label', player.playing ? 'Pause' : 'Play');
-  const scrub = $('#scrubber');
-  scrub.value = player.duration > 0 ? Math.round((t / player.duration) * 1000) : 0;
-  $('#time').textContent = `${t.toFixed(1)} / ${player.duration.toFixed(1)} s`;
+  $('#scrubber').value = String(t);
+  $('#time').textContent = `${t.toFixed(2)} / ${player.duration.toFixed(2)} s`;
   plots.setTime(t);
   mainView.invalidateOverlay();
   baseView.invalidateOverlay();
-  if (!target) { wheelView.draw(null); $('#now').innerHTML = ''; $('#wheel-readout').innerHTML = '<p class="muted">No path to animate yet.</p>'; return; }
-  const s = sampleAt(target.result.waypoints, target.timeline, t);
+  if (!target) { app.sample = null; wheelView.draw(null); $('#now').innerHTML = ''; $('#wheel-readout').innerHTML = '<p class="muted">No path to animate yet.</p>'; return; }
+  const s = target.timeline.sampleAt(t);
   app.sample = s;
   wheelView.draw(s, state.doc);
-  const pill = (m) => `<span class="pill" style="background:${MODE_COLORS[m]}">${m}</span>`;
-  $('#now').innerHTML = s.switching ? `${pill(s.switching.from)} → ${pill(s.switching.to)} switching` :
-    `${pill(s.mode)} ${s.direction < 0 ? 'reverse' : 'forward'} · s = ${s.s.toFixed(2)} m`;
-  const rows = s.wheels.map((w, i) => `<tr><th>${WHEEL_NAMES[i]}</th><td class="wheel-angle" data-wheel="${i}" data-angle="${w.angle}">${(w.angle / DEG).toFixed(1)}°</td><td class="wheel-speed">${w.speed.toFixed(2)}</td></tr>`).join('');
-  $('#wheel-readout').innerHTML = `<div>${s.switching ? pill(s.switching.from) + ' → ' + pill(s.switching.to) : pill(s.mode)}
-    <span class="muted">waypoint ${s.k + 1} of ${target.result.waypoints.length}</span></div>
-    <table class="kv"><tbody><tr><th>x, y</th><td>${s.x.toFixed(2)}, ${s.y.toFixed(2)} m</td></tr><tr><th>θ</th><td>${(s.theta / DEG).toFixed(1)}°</td></tr>
-    <tr><th>input φ</th><td>${(s.steer / DEG).toFixed(1)}°</td></tr></tbody></table>
-    <table class="kv" id="wheel-table"><thead><tr><th>wheel</th><th>angle</th><th>speed [m/s]</th></tr></thead><tbody>${rows}</tbody></table>`;
+  $('#now').innerHTML = nowLine(s);
+  $('#wheel-readout').innerHTML = nowCard(s, target.timeline);
 }
 
 // ---- state changes ------------------------------------------------------------------------------------------
@@ -351,6 +347,7 @@ function applyUi(ui) {
   $('#show-trace').checked = !!app.ui.trace;
   $('#show-footprints').checked = !!app.ui.footprints;
   $('#show-arrows').checked = !!app.ui.arrows;
+  $('#show-raw').checked = !!app.ui.raw;
   $('#animate-which').value = app.ui.animate;
   layoutCompare();
 }
@@ -418,6 +415,13 @@ function downloadCsv() {
   const target = animationTarget(app);
   if (!target) return toast('No path yet: nothing to download.');
   download(`${state.doc.name || 'path'}-${target.kind}.csv`, pathToCsv(target.result.waypoints), 'text/csv');
+}
+
+function downloadTrajectoryCsv() {
+  const target = animationTarget(app);
+  if (!target) return toast('No path yet: nothing to download.');
+  if (!target.result.trajectory) return toast('This plan has no trajectory (Compute trajectory is off under Trajectory).');
+  download(`${state.doc.name || 'path'}-${target.kind}-trajectory.csv`, trajectoryToCsv(target.result.trajectory), 'text/csv');
 }
 
 let toastTimer = 0;
@@ -494,6 +498,7 @@ $('#btn-link').addEventListener('click', async () => {
   catch { toast('The link is in the address bar.'); }
 });
 $('#btn-csv').addEventListener('click', downloadCsv);
+$('#btn-trajectory-csv').addEventListener('click', downloadTrajectoryCsv);
 $('#btn-png').addEventListener('click', downloadPng);
 $('#btn-cancel').addEventListener('click', () => {
   if (app.baselineJob) { app.baselineJob = null; app.rows.baseline = { state: 'cancelled', error: 'cancelled' }; }
@@ -507,9 +512,14 @@ $('#compare').addEventListener('change', (e) => { app.ui.compare = e.target.valu
 $('#show-trace').addEventListener('change', (e) => { app.ui.trace = e.target.checked; scheduleHash(); replan(); });
 $('#show-footprints').addEventListener('change', (e) => { app.ui.footprints = e.target.checked; invalidateViews(); scheduleHash(); });
 $('#show-arrows').addEventListener('change', (e) => { app.ui.arrows = e.target.checked; mainView.invalidateOverlay(); scheduleHash(); });
+$('#show-raw').addEventListener('change', (e) => { app.ui.raw = e.target.checked; invalidateViews(); scheduleHash(); });
 $('#animate-which').addEventListener('change', (e) => { app.ui.animate = e.target.value; resetAnimation(); scheduleHash(); });
 $('#btn-play').addEventListener('click', () => player.toggle());
-$('#scrubber').addEventListener('input', (e) => { player.pause(); player.seek((Number(e.target.value) / 1000) * player.duration); });
+$('#scrubber').addEventListener('input', (e) => {
+  const t = Number(e.target.value); // read first: pausing redraws the frame, which sets the scrubber to the old time
+  player.pause();
+  player.seek(t);
+});
 $('#speed').addEventListener('change', (e) => (player.speed = Number(e.target.value)));
 document.querySelectorAll('.tabs button').forEach((b) => b.addEventListener('click', () => showTab(b.dataset.tab)));
 window.addEventListener('hashchange', () => loadFromHash());
@@ -569,4 +579,5 @@ async function start() {
 app.ready = start();
 app.replan = replan;
 app.player = player;
+app.plots = plots;
 app.views = { main: mainView, base: baseView };

@@ -1,7 +1,9 @@
 // The comparison card: the table shaped like the paper's Table III (one row per planner — Hybrid A* baseline
 // and the multi-modal planner — columns length, cost, switches, reversals, expansions, time), the cost split
 // into its terms (metrics.cost_terms, numbers and a stacked bar on a common scale), and what each search did
-// (first path → final path, what stopped it, which search produced the path). docs/result-format.md#metrics.
+// (first path → final path, what stopped it, which search produced the path), and each plan's trajectory (how long
+// the smoothed motion and the raw path take to drive, the steering rate used against its limit, the clearance).
+// docs/result-format.md#metrics.
 import { failureMessage, stopWords, thousands } from './config.js';
 
 /** Milliseconds: one decimal below 100 ms, whole above (keeps the column narrow). */
@@ -166,6 +168,50 @@ export function renderSearch(table, rows, note) {
       note.innerHTML = `<span class="row-swatch multi"></span>Multi-modal: the ${escapeHtml(name)}-only search found the cheaper path` +
         (main && main.found ? ` (${single.best_cost.toFixed(2)}; the multi-modal search’s best was ${main.best_cost.toFixed(2)}).` : '.');
     }
+  }
+}
+
+const DEG_PER_RAD = 180 / Math.PI;
+
+/**
+ * The trajectory table: per planner the execution time of its smoothed trajectory and of its raw path (driven
+ * within the same limits, stopping at every steer step), the fastest wheel steering rate used against the limit,
+ * and the smallest clearance; the shorter execution time in bold. The caption states the limits.
+ */
+export function renderTrajectory(table, rows) {
+  const traj = (r) => r.state === 'done' && r.result && r.result.success && r.result.trajectory;
+  const head = '<thead><tr><th>Planner</th>' +
+    '<th data-key="execution_time" title="time to drive the smoothed trajectory, dwells included">Time<br>[s]</th>' +
+    '<th data-key="raw_execution_time" title="time to drive the raw path within the same limits, stopping to turn the wheels at every steer step">Raw<br>[s]</th>' +
+    '<th data-key="max_wheel_steer_rate" title="the fastest any wheel steers, against the robot’s max steer rate">Steer rate<br>[°/s]</th>' +
+    '<th data-key="min_clearance" title="the smallest distance from the footprint to an obstacle or the map border along the trajectory">Clear&shy;ance [m]</th></tr></thead>';
+  const body = rows.map((r) => {
+    const name = `<th scope="row"><span class="row-swatch ${r.key}"></span>${r.label}</th>`;
+    const tr = traj(r);
+    if (!tr) {
+      const why = r.state === 'done' && r.result && r.result.success ? 'trajectory off (“Compute trajectory” under Trajectory)' : noNumbers(r);
+      return `<tr data-planner="${r.key}" data-trajectory="false">${name}<td colspan="4" class="muted">${escapeHtml(why)}</td></tr>`;
+    }
+    const m = tr.metrics, limit = tr.limits.max_steer_rate;
+    const smoothed = `${m.smoothed_segments} of ${tr.segments.length} segment${tr.segments.length === 1 ? '' : 's'} smoothed; computed in ${ms(m.time_ms)} ms`;
+    return `<tr data-planner="${r.key}" data-trajectory="true">${name}` +
+      `<td data-key="execution_time" data-value="${m.execution_time}" title="${smoothed}">${m.execution_time.toFixed(2)}</td>` +
+      `<td data-key="raw_execution_time" data-value="${m.raw_execution_time}">${m.raw_execution_time.toFixed(2)}</td>` +
+      `<td data-key="max_wheel_steer_rate" data-value="${m.max_wheel_steer_rate}" data-limit="${limit}" title="limit φ̇max = ${(limit * DEG_PER_RAD).toFixed(1)}°/s">` +
+      `${(m.max_wheel_steer_rate * DEG_PER_RAD).toFixed(0)}<span class="muted"> / ${(limit * DEG_PER_RAD).toFixed(0)}</span></td>` +
+      `<td data-key="min_clearance" data-value="${m.min_clearance}" title="at t = ${m.min_clearance_time.toFixed(2)} s">${m.min_clearance.toFixed(3)}</td></tr>`;
+  }).join('');
+  const first = rows.map(traj).find(Boolean);
+  const l = first && first.limits;
+  const caption = l ? `<caption>Trajectory <span class="muted">— within v_max ${+l.v_max.toFixed(3)} m/s, a_max ${+l.a_max.toFixed(3)} m/s², φ̇max ${+(l.max_steer_rate * DEG_PER_RAD).toFixed(1)}°/s</span></caption>`
+    : '<caption>Trajectory</caption>';
+  const cols = '<colgroup><col style="width:27%"><col style="width:15%"><col style="width:15%"><col style="width:22%"><col style="width:21%"></colgroup>';
+  table.innerHTML = caption + cols + head + `<tbody>${body}</tbody>`;
+  // the faster trajectory in bold, as the better length and cost are
+  const both = rows.filter(traj);
+  if (both.length === 2) {
+    const [a, b] = both.map((r) => r.result.trajectory.metrics.execution_time);
+    if (a !== b) table.querySelector(`tr[data-planner="${both[a < b ? 0 : 1].key}"] td[data-key="execution_time"]`).classList.add('best');
   }
 }
 

@@ -133,63 +133,71 @@ export function drawTrace(ctx, vp, trace) {
   ctx.globalAlpha = 1;
 }
 
+/** The raw path's look: thin and dashed, dark so that it shows on top of the coloured trajectory. */
+export const RAW_PATH_STYLE = { color: '#111827', width: 1.4, dashAll: [4, 3], markers: false };
+
+/** The switch and cusp markers of a waypoint path: where the mode changes (two waypoints at one pose) or the direction. */
+export function waypointMarkers(waypoints) {
+  const out = [];
+  for (let k = 1; k < waypoints.length; k++) {
+    const p = waypoints[k - 1], w = waypoints[k];
+    if (p.mode !== w.mode) out.push({ kind: 'switch', x: w.x, y: w.y, color: MODE_COLORS[w.mode] });
+    else if (p.direction !== w.direction) out.push({ kind: 'cusp', x: w.x, y: w.y, color: MODE_COLORS[w.mode] });
+  }
+  return out;
+}
+
 /**
- * A planned path: runs of one mode and direction as polylines (reverse dashed), switch markers (white circles)
- * and cusp markers (diamonds). opts: color (one colour for all, e.g. the baseline), width, footprints (every
- * `footprints` metres), robot.
+ * A path: points ({x, y, mode, direction, s}: waypoints, or a trajectory's samples) in runs of one mode and
+ * direction as polylines (reverse dashed), switch markers (white circles) and cusp markers (diamonds). opts: color
+ * (one colour for all, e.g. the baseline), width, dash (forward runs), dashAll (every run: the raw path), markers
+ * (an array of {kind, x, y, color}, false for none, or left out: the waypoints' own), footprints (every
+ * `footprints` metres), robot. Returns what it drew: {points, markers}.
  */
-export function drawPath(ctx, vp, waypoints, opts = {}) {
-  if (!waypoints || waypoints.length < 2) return;
+export function drawPath(ctx, vp, points, opts = {}) {
+  if (!points || points.length < 2) return { points: 0, markers: 0 };
   vp.worldTransform(ctx);
   const width = opts.width ?? 3;
   ctx.lineCap = 'round';
   ctx.lineJoin = 'round';
   if (opts.footprints && opts.robot) {
     let next = 0;
-    for (const w of waypoints) {
+    for (const w of points) {
       if (w.s + 1e-9 >= next) {
         drawRobot(ctx, w, opts.robot, { color: opts.color || MODE_COLORS[w.mode], fill: 0, px: vp.px(1), lineWidth: 0.8 });
         next = w.s + opts.footprints;
       }
     }
   }
+  const px = (d) => d.map((v) => vp.px(v));
   let i = 0;
-  while (i < waypoints.length - 1) {
-    const a = waypoints[i];
+  while (i < points.length - 1) {
+    const a = points[i];
     let j = i + 1;
-    while (j < waypoints.length - 1 && waypoints[j].mode === a.mode && waypoints[j].direction === a.direction) j++;
+    while (j < points.length - 1 && points[j].mode === a.mode && points[j].direction === a.direction) j++;
     ctx.beginPath();
     ctx.moveTo(a.x, a.y);
-    for (let k = i + 1; k <= j; k++) ctx.lineTo(waypoints[k].x, waypoints[k].y);
+    for (let k = i + 1; k <= j; k++) ctx.lineTo(points[k].x, points[k].y);
     ctx.strokeStyle = opts.color || MODE_COLORS[a.mode] || '#000';
     ctx.lineWidth = vp.px(width);
-    ctx.setLineDash(a.direction < 0 ? [vp.px(7), vp.px(5)] : opts.dash ? opts.dash.map((d) => vp.px(d)) : []);
+    ctx.setLineDash(opts.dashAll ? px(opts.dashAll) : a.direction < 0 ? px([7, 5]) : opts.dash ? px(opts.dash) : []);
     ctx.stroke();
     i = j;
   }
   ctx.setLineDash([]);
-  if (opts.markers === false) return;
-  for (let k = 1; k < waypoints.length; k++) {
-    const p = waypoints[k - 1], w = waypoints[k];
-    if (p.mode !== w.mode) {
-      ctx.beginPath();
-      ctx.arc(w.x, w.y, vp.px(5), 0, 2 * Math.PI);
-      ctx.fillStyle = '#fff';
-      ctx.fill();
-      ctx.lineWidth = vp.px(2);
-      ctx.strokeStyle = MODE_COLORS[w.mode];
-      ctx.stroke();
-    } else if (p.direction !== w.direction) {
-      const r = vp.px(5);
-      ctx.beginPath();
-      ctx.moveTo(w.x, w.y + r); ctx.lineTo(w.x + r, w.y); ctx.lineTo(w.x, w.y - r); ctx.lineTo(w.x - r, w.y); ctx.closePath();
-      ctx.fillStyle = '#fff';
-      ctx.fill();
-      ctx.lineWidth = vp.px(1.5);
-      ctx.strokeStyle = opts.color || MODE_COLORS[w.mode];
-      ctx.stroke();
-    }
+  const markers = opts.markers === false ? [] : Array.isArray(opts.markers) ? opts.markers : waypointMarkers(points);
+  for (const m of markers) {
+    const r = vp.px(5);
+    ctx.beginPath();
+    if (m.kind === 'switch') ctx.arc(m.x, m.y, r, 0, 2 * Math.PI);
+    else { ctx.moveTo(m.x, m.y + r); ctx.lineTo(m.x + r, m.y); ctx.lineTo(m.x, m.y - r); ctx.lineTo(m.x - r, m.y); ctx.closePath(); }
+    ctx.fillStyle = '#fff';
+    ctx.fill();
+    ctx.lineWidth = vp.px(m.kind === 'switch' ? 2 : 1.5);
+    ctx.strokeStyle = m.kind === 'cusp' && opts.color ? opts.color : m.color;
+    ctx.stroke();
   }
+  return { points: points.length, markers: markers.length };
 }
 
 export const START_COLOR = '#0f766e';
@@ -354,22 +362,23 @@ export function drawScaleBar(ctx, vp) {
   ctx.fillText(metres >= 1 ? `${metres} m` : `${Math.round(metres * 100)} cm`, x + len / 2, y - 4);
 }
 
-/** Mode colours, the baseline, and the markers; at the top left of the canvas. */
-export function drawLegend(ctx, vp, modes, withBaseline) {
+/** Mode colours, the baseline, reverse and (given its style) the raw path; at the top left of the canvas. */
+export function drawLegend(ctx, vp, modes, withBaseline, raw = null) {
   vp.screenTransform(ctx);
   ctx.font = FONT;
-  const items = modes.map((m) => [m, MODE_COLORS[m], []]);
-  if (withBaseline) items.push(['baseline (Hybrid A*)', BASELINE_COLOR, [6, 4]]);
-  items.push(['reverse', '#555', [7, 5]]);
+  const items = modes.map((m) => [m, MODE_COLORS[m], [], 3]);
+  if (withBaseline) items.push(['baseline (Hybrid A*)', BASELINE_COLOR, [6, 4], 3]);
+  items.push(['reverse', '#555', [7, 5], 3]);
+  if (raw) items.push(['raw path (planner)', raw.color, raw.dashAll, raw.width]);
   let x = 10;
   const y = 12;
   const widths = items.map(([t]) => ctx.measureText(t).width + 34);
   const total = widths.reduce((a, b) => a + b, 0) + 10;
   ctx.fillStyle = 'rgba(255,255,255,0.88)';
   ctx.fillRect(6, 4, total, 20);
-  items.forEach(([text, color, dash], i) => {
+  items.forEach(([text, color, dash, width], i) => {
     ctx.strokeStyle = color;
-    ctx.lineWidth = 3;
+    ctx.lineWidth = width;
     ctx.setLineDash(dash);
     ctx.beginPath();
     ctx.moveTo(x + 2, y + 2);

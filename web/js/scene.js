@@ -1,7 +1,9 @@
-// What each map canvas shows, from the app's state: the paths to draw (overlaid or side by side), the search
+// What each map canvas shows, from the app's state: the paths to draw (overlaid or side by side) — each plan's
+// trajectory as driven (its samples) and, when asked, the planner's raw geometric path beside it — the search
 // tree, the legend, a title, and the animated robot at the player's time.
 import { BASELINE_COLOR } from './config.js';
-import { sampleAt } from './animation.js';
+import { RAW_PATH_STYLE } from './render.js';
+import { trajectoryMarkers } from './trajectory-timeline.js';
 
 /** The plan being animated: {kind, result, timeline} or null. */
 export function animationTarget(app) {
@@ -22,8 +24,25 @@ function summary(label, plan) {
 
 function robotAt(plan, t, arrows) {
   if (!plan || !plan.result.success || !plan.timeline) return null;
-  const s = sampleAt(plan.result.waypoints, plan.timeline, Math.min(t || 0, plan.timeline.duration));
+  const s = plan.timeline.sampleAt(Math.min(t || 0, plan.timeline.duration));
   return { pose: s, wheels: s.wheels, arrows: arrows ? 0.35 : 0 };
+}
+
+/**
+ * The paths a plan draws: its trajectory as driven (the samples' polyline, with a marker where each segment
+ * switches mode or reverses) — or its waypoints when it has no trajectory — and, with `raw`, the planner's
+ * waypoints beside it. `style` (colour, dash, width) applies to the main path; `planner` names it for the tests.
+ */
+function planPaths(plan, planner, { raw, footprints, style = {} }) {
+  const r = plan.result, tr = r.trajectory;
+  const out = [];
+  if (tr && tr.samples && tr.samples.length > 1) {
+    out.push({ points: tr.samples, markers: style.markers === false ? false : trajectoryMarkers(tr), footprints, ...style, planner, source: 'trajectory', role: 'path' });
+    if (raw) out.push({ points: r.waypoints, ...RAW_PATH_STYLE, planner, source: 'waypoints', role: 'raw' });
+  } else {
+    out.push({ points: r.waypoints, footprints, ...style, planner, source: 'waypoints', role: 'path' });
+  }
+  return out;
 }
 
 export function buildScene(app, which, raster) {
@@ -32,19 +51,23 @@ export function buildScene(app, which, raster) {
   const ok = (p) => p && p.result.success;
   const compare = app.ui.compare;
   const footprints = app.ui.footprints ? 1 : 0;
-  const scene = { doc, raster, paths: [], legend: app.state.modes, baseline: false };
+  const raw = !!app.ui.raw;
+  const scene = { doc, raster, paths: [], legend: app.state.modes, baseline: false, raw: false };
   if (which === 'base') {
-    if (ok(base)) scene.paths.push({ waypoints: base.result.waypoints, footprints });
+    if (ok(base)) scene.paths.push(...planPaths(base, 'baseline', { raw, footprints }));
     scene.legend = ['ackermann'];
     scene.title = summary('Hybrid A* (baseline)', base);
     scene.robot = robotAt(base, app.t, app.ui.arrows);
+    scene.raw = scene.paths.some((p) => p.role === 'raw');
     return scene;
   }
   if (compare === 'overlay' && ok(base)) {
-    scene.paths.push({ waypoints: base.result.waypoints, color: BASELINE_COLOR, dash: [6, 4], width: 2.5, markers: false });
+    scene.paths.push(...planPaths(base, 'baseline', { raw, style: { color: BASELINE_COLOR, dash: [6, 4], width: 2.5, markers: false } }));
     scene.baseline = true;
   }
-  if (ok(multi)) scene.paths.push({ waypoints: multi.result.waypoints, footprints });
+  if (ok(multi)) scene.paths.push(...planPaths(multi, 'multi', { raw, footprints }));
+  // the raw paths on top of every trajectory, so that they show where smoothing moved the path
+  scene.paths.sort((a, b) => (a.role === 'raw') - (b.role === 'raw'));
   if (app.ui.trace && multi && multi.result.trace) scene.trace = multi.result.trace;
   if (compare === 'side') {
     scene.title = summary('Multi-modal', multi);
@@ -53,5 +76,6 @@ export function buildScene(app, which, raster) {
     const target = app.ui.animate === 'baseline' && ok(base) ? base : multi;
     scene.robot = robotAt(target, app.t, app.ui.arrows);
   }
+  scene.raw = scene.paths.some((p) => p.role === 'raw');
   return scene;
 }

@@ -32,6 +32,7 @@ function tidy(d) {
   if (d.goal && d.goal.tolerance && typeof d.goal.tolerance === 'object' && !Object.keys(d.goal.tolerance).length) delete d.goal.tolerance;
   if (d.robot && !Object.keys(d.robot).length) delete d.robot;
   if (d.planner && !Object.keys(d.planner).length) delete d.planner;
+  if (d.trajectory && typeof d.trajectory === 'object' && !Object.keys(d.trajectory).length) delete d.trajectory;
   if (!d.description) delete d.description;
   return d;
 }

@@ -1,5 +1,5 @@
 // The robot of the animation, enlarged and in its own frame (front to the right): each wheel at its steering
-// angle with its speed arrow and its angle in degrees, the body coloured by mode.
+// angle with its speed arrow and its angle in degrees, the body coloured by mode, and what it is doing at rest.
 import { DEG, MODE_COLORS, WHEEL_NAMES } from './config.js';
 import { drawRobot, robotOf, wheelOffsets } from './robot-draw.js';
 import { Viewport } from './viewport.js';
@@ -13,7 +13,7 @@ export class WheelView {
     new ResizeObserver(() => { if (this.vp.resize() && this.last) this.draw(...this.last); }).observe(canvas);
   }
 
-  /** sample: animation.sampleAt's result (or null); doc: the scenario (robot). */
+  /** sample: a timeline's sampleAt(t) (timeline.js), or null; doc: the scenario (robot). */
   draw(sample, doc) {
     this.last = [sample, doc];
     const vp = this.vp, ctx = this.ctx;
@@ -39,11 +39,13 @@ export class WheelView {
       ctx.fillStyle = '#374151';
       ctx.fillText(`${WHEEL_NAMES[i]} ${(sample.wheels[i].angle / DEG).toFixed(1)}°`, x, y);
     });
-    if (sample.switching) {
+    if (sample.dwell) {
+      // at rest: say so, and how far through the dwell (the wheels turn at their max rate, then wait for t_switch)
       ctx.textAlign = 'center';
       ctx.fillStyle = '#111';
       ctx.font = '600 11px system-ui, sans-serif';
-      ctx.fillText(`switching: wheels turning (${Math.round(sample.switching.f * 100)}%)`, vp.width / 2, vp.height - 8);
+      const what = sample.dwell.phase === 'switch' ? 'switching mode at rest' : 'at rest, turning the wheels';
+      ctx.fillText(`${what} (${Math.round(sample.dwell.f * 100)} %)`, vp.width / 2, vp.height - 8);
     }
   }
 }

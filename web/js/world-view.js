@@ -1,12 +1,12 @@
 // One map canvas: a cached scene layer (grid, obstacles, search tree, paths, poses, legend, scale bar) redrawn
 // only when something in it changes, and per frame the tool overlay and the animated robot on top.
-import { drawBackground, drawGrid, drawLegend, drawObstacles, drawPath, drawPoses, drawScaleBar, drawTitle, drawTrace } from './render.js';
+import { RAW_PATH_STYLE, drawBackground, drawGrid, drawLegend, drawObstacles, drawPath, drawPoses, drawScaleBar, drawTitle, drawTrace } from './render.js';
 import { drawRobot, robotOf } from './robot-draw.js';
 import { MODE_COLORS } from './config.js';
 import { Viewport } from './viewport.js';
 
 export class WorldView {
-  /** getScene() → {doc, raster, trace, paths: [{waypoints, color, dash, width, footprints}], legend, baseline, title, titleColor, robot: {pose, wheels, color}} */
+  /** getScene() → {doc, raster, trace, paths: [{points, color, dash, dashAll, width, markers, footprints, planner, source, role}], legend, baseline, raw, title, titleColor, robot: {pose, wheels, color}} */
   constructor(canvas, getScene) {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
@@ -68,9 +68,10 @@ export class WorldView {
     if (s.trace && s.trace.length) drawTrace(ctx, vp, s.trace);
     drawObstacles(ctx, vp, s.doc.map, s.raster);
     const robot = robotOf(s.doc);
-    for (const p of s.paths || []) drawPath(ctx, vp, p.waypoints, { ...p, robot });
-    this.drawn = drawPoses(ctx, vp, s.doc, s.highlight); // what was drawn of start, goal and goal region (tests read it)
-    drawLegend(ctx, vp, s.legend || [], s.baseline);
+    const paths = (s.paths || []).map((p) => ({ planner: p.planner, source: p.source, role: p.role, ...drawPath(ctx, vp, p.points, { ...p, robot }) }));
+    // what was drawn of the paths, start, goal and goal region (tests read it)
+    this.drawn = { ...drawPoses(ctx, vp, s.doc, s.highlight), paths };
+    drawLegend(ctx, vp, s.legend || [], s.baseline, s.raw ? RAW_PATH_STYLE : null);
     if (s.title) drawTitle(ctx, vp, s.title, s.titleColor, 28); // below the legend
     drawScaleBar(ctx, vp);
   }

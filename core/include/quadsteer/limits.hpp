@@ -51,6 +51,12 @@ inline constexpr double kMaxCoordinate = 1.0e9;       ///< |x|, |y| of the origi
 inline constexpr double kMaxHeading = 1.0e6;          ///< |θ| [rad]: 2π's rounding error stays below 1e-9 rad
 inline constexpr double kMaxGoalTolerance = 1.0e6;    ///< goal.tolerance.xy [m]
 
+// --- trajectory back-end (trajectory::TrajectoryOptions) ----------------------------------------------
+inline constexpr Range kSamplePeriod{0.001, 10.0};     ///< trajectory.sample_period [s]
+inline constexpr Range kSmoothingLength{0.01, 10.0};   ///< trajectory.smoothing_length [m]
+inline constexpr Range kKnotSpacing{0.01, 1.0};        ///< trajectory.knot_spacing [m]
+inline constexpr Range kFreeClearance{0.01, 10.0};     ///< trajectory.free_clearance [m]
+
 /// The motion primitives' collision-check poses, summed over every step (a few hundred with Table I values): a
 /// robot that sweeps far per step over a fine map would otherwise need gigabytes before the search starts.
 inline constexpr long long kMaxPrimitiveChecks = 1LL << 20;

@@ -91,6 +91,9 @@ struct PlanResult {
   double first_cost = 0.0;   ///< that first path's cost
   double time_ms = 0.0;              ///< wall time of the whole plan() call: set-up, searches and the path [ms]
   std::vector<TraceNode> trace;      ///< the main search's expanded nodes in order (only when requested)
+  /// The path as a drivable trajectory: plan_scenario computes it for a successful plan unless the scenario's
+  /// trajectory.enabled is false; HybridAStar::plan leaves it empty (call trajectory::make_trajectory).
+  std::optional<trajectory::Trajectory> trajectory;
 
   /// The budget that stopped the main search, or the single-mode search's when the main one ended by itself.
   StopCause stopped_by() const;
@@ -144,7 +147,8 @@ class HybridAStar {
 };
 
 /// The one-shot plan of the CLI and the module: builds the world and the planner for `scenario` and plans its
-/// request, with planner.time_limit_ms counting from the call, set-up included (on a 4000 × 4000 map the
+/// request, with planner.time_limit_ms counting from the call, set-up included (the trajectory back-end, which runs
+/// after a successful plan, is not under the limit: its work is linear in the path's length) (on a 4000 × 4000 map the
 /// distance field alone takes a few hundred milliseconds). A set-up cut short by the limit returns a failed
 /// result (budget_exhausted, stopped by time, the phase in `message`). Throws std::invalid_argument as World and
 /// HybridAStar do.

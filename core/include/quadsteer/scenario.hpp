@@ -9,6 +9,7 @@
 #include "quadsteer/grid_map.hpp"
 #include "quadsteer/planner_config.hpp"
 #include "quadsteer/robot.hpp"
+#include "quadsteer/trajectory/trajectory.hpp"
 
 namespace quadsteer {
 
@@ -23,6 +24,7 @@ struct Scenario {
   GoalTolerance goal_tolerance;   ///< exact by default
   RobotParams robot;
   PlannerConfig planner;
+  trajectory::TrajectoryOptions trajectory;  ///< the back-end's options (plan_scenario)
 };
 
 }  // namespace quadsteer

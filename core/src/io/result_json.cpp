@@ -103,6 +103,71 @@ json trace_json(const std::vector<TraceNode>& trace) {
   return out;
 }
 
+json pose_json(const Pose& p) { return {{"x", p.x}, {"y", p.y}, {"theta", p.theta}}; }
+
+json trajectory_segment_json(const trajectory::TrajectorySegment& seg) {
+  const trajectory::DriveSegment& d = seg.drive;
+  return {{"mode", name_of(d.mode)},
+          {"direction", d.direction},
+          {"mode_before", name_of(seg.mode_before)},
+          {"switches", d.switches_before},
+          {"in_place", seg.in_place},
+          {"smoothing", std::string(trajectory::smoothing_status_name(seg.smoothing))},
+          {"start_time", seg.start_time},
+          {"dwell", seg.dwell},
+          {"depart_time", seg.depart_time()},
+          {"end_time", seg.end_time},
+          {"raw_duration", seg.raw_duration},
+          {"length", seg.length},
+          {"max_curvature", seg.max_curvature},
+          {"curvature_limit", finite_or_null(seg.curvature_limit)},
+          {"start", pose_json(d.start_pose)},
+          {"end", pose_json(d.end_pose)}};
+}
+
+json trajectory_sample_json(const trajectory::TrajectorySample& x) {
+  json wheels = json::array();
+  for (const trajectory::WheelSample& w : x.wheels) wheels.push_back({{"angle", w.angle}, {"rate", w.rate}, {"speed", w.speed}});
+  return {{"t", x.t},
+          {"x", x.pose.x},
+          {"y", x.pose.y},
+          {"theta", x.pose.theta},
+          {"mode", name_of(x.mode)},
+          {"direction", x.direction},
+          {"phase", std::string(trajectory::phase_name(x.phase))},
+          {"segment", x.segment},
+          {"s", x.s},
+          {"v", x.speed},
+          {"a", x.acceleration},
+          {"vx", x.twist.vx},
+          {"vy", x.twist.vy},
+          {"omega", x.twist.omega},
+          {"wheels", wheels}};
+}
+
+json trajectory_json(const trajectory::Trajectory& t) {
+  const trajectory::TrajectoryMetrics& m = t.metrics;
+  json segments = json::array(), samples = json::array();
+  for (const trajectory::TrajectorySegment& seg : t.segments) segments.push_back(trajectory_segment_json(seg));
+  for (const trajectory::TrajectorySample& x : t.samples) samples.push_back(trajectory_sample_json(x));
+  return {{"limits", {{"v_max", t.limits.v_max}, {"a_max", t.limits.a_max}, {"max_steer_rate", t.limits.steer_rate}}},
+          {"sample_period", t.sample_period},
+          {"requested_sample_period", t.requested_sample_period},
+          {"metrics",
+           {{"execution_time", m.execution_time},
+            {"raw_execution_time", m.raw_execution_time},
+            {"length", m.length},
+            {"max_speed", m.max_speed},
+            {"max_acceleration", m.max_acceleration},
+            {"max_wheel_steer_rate", m.max_wheel_steer_rate},
+            {"min_clearance", m.min_clearance},
+            {"min_clearance_time", m.min_clearance_time},
+            {"smoothed_segments", m.smoothed_segments},
+            {"time_ms", m.time_ms}}},
+          {"segments", segments},
+          {"samples", samples}};
+}
+
 }  // namespace
 
 nlohmann::json plan_result_to_json(const PlanResult& result, const Scenario& scenario, const std::string& label) {
@@ -124,6 +189,7 @@ nlohmann::json plan_result_to_json(const PlanResult& result, const Scenario& sce
   }
   j["segments"] = segments_json(result.path);
   j["waypoints"] = waypoints_json(result.path);
+  if (result.trajectory) j["trajectory"] = trajectory_json(*result.trajectory);
   if (!result.trace.empty()) j["trace"] = trace_json(result.trace);
   return j;
 }

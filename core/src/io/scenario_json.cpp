@@ -524,6 +524,38 @@ void read_robot(Reader& r, const json& j, const std::string& path, RobotParams& 
   }
 }
 
+/// The trajectory back-end's options (docs/scenario-format.md, "trajectory").
+void read_trajectory(Reader& r, const json& j, const std::string& path, trajectory::TrajectoryOptions& options) {
+  if (!r.object(j, path)) return;
+  r.unknown_keys(j, path, {"enabled", "smooth", "v_max", "sample_period", "smoothing_length", "knot_spacing", "free_clearance"});
+  for (const auto& [key, flag] : {std::pair<const char*, bool*>{"enabled", &options.enabled}, {"smooth", &options.smooth}}) {
+    const json* v = r.member(j, path, key, false);
+    if (!v) continue;
+    const std::string p = child(path, key);
+    if (v->is_boolean()) *flag = v->get<bool>();
+    else r.error(p, "must be true or false, got " + r.describe(*v, p));
+  }
+  if (const json* v = r.member(j, path, "v_max", false)) {
+    // null: the robot's v_ref, as when absent.
+    if (!v->is_null()) {
+      if (const auto d = r.number(*v, child(path, "v_max"), accepted(limits::kSpeed))) options.v_max = *d;
+    }
+  }
+  struct Real {
+    const char* key;
+    double* value;
+    Range range;
+  };
+  for (const Real& f : {Real{"sample_period", &options.sample_period, accepted(limits::kSamplePeriod)},
+                        Real{"smoothing_length", &options.smoothing.smoothing_length, accepted(limits::kSmoothingLength)},
+                        Real{"knot_spacing", &options.smoothing.knot_spacing, accepted(limits::kKnotSpacing)},
+                        Real{"free_clearance", &options.smoothing.free_clearance, accepted(limits::kFreeClearance)}}) {
+    const json* v = r.member(j, path, f.key, false);
+    if (!v) continue;
+    if (const auto d = r.number(*v, child(path, f.key), f.range)) *f.value = *d;
+  }
+}
+
 /// Which planner values are trustworthy for the cross-section checks.
 struct PlannerRead {
   bool modes_ok = false;
@@ -1094,7 +1126,7 @@ void read_document(Reader& r, std::string_view json_text_in, const std::string& 
 
   // 2. Sections.
   Scenario& s = out.scenario;
-  r.unknown_keys(doc, "", {"name", "description", "map", "start", "goal", "robot", "planner"});
+  r.unknown_keys(doc, "", {"name", "description", "map", "start", "goal", "robot", "planner", "trajectory"});
   s.name = default_name(r.file());
   if (const json* v = r.member(doc, "", "name", false)) {
     if (const auto name = r.string(*v, "name")) {
@@ -1131,6 +1163,8 @@ void read_document(Reader& r, std::string_view json_text_in, const std::string& 
     ok.modes = planner.modes_ok;
     ok.xy_resolution = planner.xy_resolution_ok;
   }
+
+  if (const json* v = r.member(doc, "", "trajectory", false)) read_trajectory(r, *v, "trajectory", s.trajectory);
 
   // 3. Relations between sections.
   consistency(r, s, ok);
@@ -1215,6 +1249,16 @@ nlohmann::json robot_to_json(const RobotParams& robot) {
   return j;
 }
 
+nlohmann::json trajectory_options_to_json(const trajectory::TrajectoryOptions& options) {
+  return {{"enabled", options.enabled},
+          {"smooth", options.smooth},
+          {"v_max", options.v_max ? json(*options.v_max) : json(nullptr)},
+          {"sample_period", options.sample_period},
+          {"smoothing_length", options.smoothing.smoothing_length},
+          {"knot_spacing", options.smoothing.knot_spacing},
+          {"free_clearance", options.smoothing.free_clearance}};
+}
+
 nlohmann::json planner_to_json(const PlannerConfig& planner) {
   PlannerConfig cfg = planner;  // the tables hand out non-const references
   json j = json::object();
@@ -1292,6 +1336,7 @@ nlohmann::json scenario_to_json(const Scenario& s) {
 
   j["robot"] = robot_to_json(s.robot);
   j["planner"] = planner_to_json(s.planner);
+  j["trajectory"] = trajectory_options_to_json(s.trajectory);
   return j;
 }
 

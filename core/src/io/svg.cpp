@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "quadsteer/trajectory/trajectory.hpp"
+
 namespace quadsteer::io {
 
 namespace {
@@ -331,14 +333,22 @@ std::string spin_arc_d(const Frame& f, const Vec2& centre, double from, double y
 // ---- Legend ----------------------------------------------------------------------------------------
 
 struct LegendItem {
-  enum class Kind { line, dashed, switch_marker, cusp, footprint, arrow, heading, row_break };
+  enum class Kind { line, dashed, switch_marker, cusp, footprint, arrow, heading, row_break, thin, band, ramp };
+  LegendItem(Kind kind_, std::string colour_, std::string label_, std::string low_ = "", std::string high_ = "")
+      : kind(kind_), colour(std::move(colour_)), label(std::move(label_)), low(std::move(low_)), high(std::move(high_)) {}
   Kind kind;
-  std::string colour;
+  std::string colour;  ///< ramp: the id of its linearGradient
   std::string label;
+  std::string low, high;  ///< ramp: the values at its ends; line: `high` its width, band: `low` its opacity (if set)
 };
+
+constexpr double kRampLength = 72.0;  ///< the legend's speed ramp [px]
 
 double legend_item_width(const LegendItem& item) {
   if (item.kind == LegendItem::Kind::heading) return text_width(item.label, kTextSize) + 8;
+  if (item.kind == LegendItem::Kind::ramp)
+    return text_width(item.label, kTextSize) + 6 + text_width(item.low, kSmallSize) + 4 + kRampLength + 4 +
+           text_width(item.high, kSmallSize) + 18;
   return 30 + text_width(item.label, kTextSize) + 18;
 }
 
@@ -362,7 +372,8 @@ double draw_legend(Svg& svg, double x, double y, double max_width, const std::ve
     switch (item.kind) {
       case LegendItem::Kind::line:
         svg.add("<line x1=\"" + num(cx) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(cx + 24) + "\" y2=\"" + num(cy) +
-                "\" stroke=\"" + c + "\" stroke-width=\"" + num(kPathWidth) + "\" stroke-linecap=\"round\"/>");
+                "\" stroke=\"" + c + "\" stroke-width=\"" + (item.high.empty() ? num(kPathWidth) : item.high) +
+                "\" stroke-linecap=\"round\"/>");
         break;
       case LegendItem::Kind::dashed:
         svg.add("<line x1=\"" + num(cx) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(cx + 24) + "\" y2=\"" + num(cy) +
@@ -385,6 +396,26 @@ double draw_legend(Svg& svg, double x, double y, double max_width, const std::ve
                 "\" stroke=\"" + c + "\" stroke-width=\"2.2\"/><polygon points=\"" + num(cx + 24) + "," + num(cy) + " " +
                 num(cx + 15) + "," + num(cy - 4.5) + " " + num(cx + 15) + "," + num(cy + 4.5) + "\" fill=\"" + c + "\"/>");
         break;
+      case LegendItem::Kind::thin:
+        svg.add("<line x1=\"" + num(cx) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(cx + 24) + "\" y2=\"" + num(cy) +
+                "\" stroke=\"" + c + "\" stroke-width=\"1.3\"/>");
+        break;
+      case LegendItem::Kind::band:
+        svg.add("<rect x=\"" + num(cx + 2) + "\" y=\"" + num(cy - 6) + "\" width=\"20\" height=\"12\" fill=\"" + c +
+                "\" fill-opacity=\"" + (item.low.empty() ? "0.3" : item.low) + "\" stroke=\"" + c +
+                "\" stroke-opacity=\"0.5\" stroke-width=\"0.8\"/>");
+        break;
+      case LegendItem::Kind::ramp: {  // "label  low ▬▬▬ high"
+        svg.text(cx, cy + 4.5, item.label, kTextSize);
+        double x = cx + text_width(item.label, kTextSize) + 6;
+        svg.text(x, cy + 4, item.low, kSmallSize, "fill=\"#555555\"");
+        x += text_width(item.low, kSmallSize) + 4;
+        svg.add("<rect x=\"" + num(x) + "\" y=\"" + num(cy - 5) + "\" width=\"" + num(kRampLength) +
+                "\" height=\"10\" fill=\"url(#" + c + ")\" stroke=\"#777777\" stroke-width=\"0.8\"/>");
+        svg.text(x + kRampLength + 4, cy + 4, item.high, kSmallSize, "fill=\"#555555\"");
+        cx += w;
+        continue;
+      }
       case LegendItem::Kind::heading:
         svg.text(cx, cy + 4.5, item.label, kTextSize, "font-weight=\"bold\"");
         cx += w;
@@ -401,7 +432,8 @@ double draw_legend(Svg& svg, double x, double y, double max_width, const std::ve
 
 // ---- Paths -----------------------------------------------------------------------------------------
 
-bool same_position(const Pose& a, const Pose& b) { return a.x == b.x && a.y == b.y; }
+/// Within rounding (a switch's two waypoints can differ in the last bit, as the path is integrated piece by piece).
+bool same_position(const Pose& a, const Pose& b) { return std::hypot(a.x - b.x, a.y - b.y) <= 1e-9; }
 
 bool is_switch(const std::vector<Waypoint>& w, std::size_t i) {
   return i + 1 < w.size() && w[i].mode != w[i + 1].mode && same_position(w[i].pose, w[i + 1].pose);
@@ -475,6 +507,383 @@ std::string_view mode_colour(Mode mode) {
   return "#000000";
 }
 
+// ---- The trajectory ----------------------------------------------------------------------------------
+
+namespace {
+
+using trajectory::Trajectory;
+using trajectory::TrajectorySample;
+using trajectory::TrajectorySegment;
+
+constexpr double kOutlineWidth = 8.6;  ///< the trajectory's outline in its mode's colour [px]
+constexpr double kTrackWidth = 3.4;    ///< the speed-coloured track inside it [px]
+constexpr double kRawWidth = 1.3;      ///< the raw path under it [px]
+constexpr int kSpeedBins = 20;
+constexpr const char* kSwitchBand = "#8c8c8c";
+constexpr const char* kSwitchOpacity = "0.3";
+constexpr const char* kModeBandOpacity = "0.13";
+constexpr const char* kLimitColour = "#b2182b";
+/// Wheel colours in the steering-rate plot (FL, FR, RL, RR): none of them a mode's.
+constexpr std::array<const char*, 4> kWheelColours{"#222222", "#ff7f0e", "#17becf", "#8c564b"};
+constexpr std::array<const char*, 4> kWheelNames{"FL", "FR", "RL", "RR"};
+/// Their widths: drawn widest first, so that wheels turning alike (all of them, in a switch) show as nested stripes.
+constexpr std::array<double, 4> kWheelWidths{1.1, 2.2, 3.4, 4.6};
+
+/// The speed ramp, 0 → v_max: pale yellow to orange (ColorBrewer YlOrBr without its dark end): a hue none of the
+/// modes has, and lighter than all of them, so the mode outline stays visible around it.
+constexpr std::array<std::array<int, 3>, 5> kRamp{{{255, 255, 212}, {254, 227, 145}, {254, 196, 79}, {254, 153, 41},
+                                                   {236, 112, 20}}};
+
+std::string ramp_colour(double fraction) {
+  const double x = std::clamp(fraction, 0.0, 1.0) * (kRamp.size() - 1);
+  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(x), kRamp.size() - 2);
+  const double u = x - static_cast<double>(i);
+  char buf[8];
+  int rgb[3];
+  for (int c = 0; c < 3; ++c) rgb[c] = static_cast<int>(std::lround(kRamp[i][c] + u * (kRamp[i + 1][c] - kRamp[i][c])));
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", rgb[0], rgb[1], rgb[2]);
+  return buf;
+}
+
+std::string ramp_gradient(const std::string& id) {
+  std::string out = "<defs><linearGradient id=\"" + id + "\" x1=\"0\" y1=\"0\" x2=\"1\" y2=\"0\">";
+  for (int k = 0; k <= 8; ++k)
+    out += "<stop offset=\"" + num(k / 8.0) + "\" stop-color=\"" + ramp_colour(k / 8.0) + "\"/>";
+  return out + "</linearGradient></defs>";
+}
+
+/// The speed shown for a sample: the centre's |v|, in spin (where the centre stands) the wheels' rim speed, which
+/// v_max bounds there.
+double shown_speed(const TrajectorySample& x) {
+  if (x.mode != Mode::spin) return std::abs(x.speed);
+  double rim = 0.0;
+  for (const trajectory::WheelSample& w : x.wheels) rim = std::max(rim, std::abs(w.speed));
+  return rim;
+}
+
+struct TrackPoint {
+  Vec2 p;
+  double speed = 0.0;
+};
+
+/// Points along the driven form of a translating segment, at most `step` metres apart, with the speed at each.
+std::vector<TrackPoint> track_of(const TrajectorySegment& seg, const Robot& robot, double step) {
+  std::vector<TrackPoint> out;
+  const double length = seg.drive.length(robot);
+  const int n = saturating_int(std::ceil(length / step), 1, 20000);
+  for (int i = 0; i <= n; ++i) {
+    const double s = length * i / n;
+    const double t = trajectory::time_at_distance(seg.profile, s);
+    out.push_back({trajectory::pose_at(seg.drive, robot, s).position(), trajectory::profile_state(seg.profile, t).speed});
+  }
+  return out;
+}
+
+/// The trajectory on the map: each drive segment outlined in its mode's colour, inside it the track coloured by
+/// speed (one <path> per speed band); spin segments, which do not move the centre, are the raw path's arcs.
+void draw_track(Svg& svg, const Frame& f, const Robot& robot, const Trajectory& tr) {
+  const double step = std::clamp(2.0 / f.ppm, 0.005, 0.05);
+  std::vector<std::vector<TrackPoint>> tracks;
+  for (const TrajectorySegment& seg : tr.segments) {
+    if (seg.in_place || !seg.drive.translates() || seg.length <= 0) continue;
+    std::vector<TrackPoint> track = track_of(seg, robot, step);
+    std::string d;
+    for (const TrackPoint& q : track) d += (d.empty() ? "M" : "L") + f.pt(q.p);
+    svg.add("<path class=\"trajectory-outline mode-" + std::string(mode_name(seg.drive.mode)) + "\" d=\"" + d +
+            "\" fill=\"none\" stroke=\"" + std::string(mode_colour(seg.drive.mode)) + "\" stroke-width=\"" +
+            num(kOutlineWidth) + "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>");
+    tracks.push_back(std::move(track));
+  }
+  // The track: runs of equal speed band, each from its first point to the next run's first point.
+  std::vector<std::string> bands(kSpeedBins);
+  const double v_max = std::max(tr.limits.v_max, 1e-9);
+  for (const std::vector<TrackPoint>& track : tracks) {
+    std::size_t first = 0;
+    int band = -1;
+    for (std::size_t i = 0; i + 1 < track.size(); ++i) {
+      const double v = 0.5 * (track[i].speed + track[i + 1].speed);
+      const int b = std::clamp(static_cast<int>(v / v_max * kSpeedBins), 0, kSpeedBins - 1);
+      if (b == band) continue;
+      if (band >= 0) {
+        std::string& d = bands[static_cast<std::size_t>(band)];
+        for (std::size_t k = first; k <= i; ++k) d += (k == first ? "M" : "L") + f.pt(track[k].p);
+      }
+      first = i;
+      band = b;
+    }
+    if (band >= 0) {
+      std::string& d = bands[static_cast<std::size_t>(band)];
+      for (std::size_t k = first; k < track.size(); ++k) d += (k == first ? "M" : "L") + f.pt(track[k].p);
+    }
+  }
+  // A thin white gap between the outline and the track keeps the two colours apart.
+  std::string gap;
+  for (const std::vector<TrackPoint>& track : tracks)
+    for (std::size_t k = 0; k < track.size(); ++k) gap += (k == 0 ? "M" : "L") + f.pt(track[k].p);
+  if (!gap.empty())
+    svg.add("<path class=\"trajectory-gap\" d=\"" + gap + "\" fill=\"none\" stroke=\"#ffffff\" stroke-width=\"" +
+            num(kTrackWidth + 1.6) + "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>");
+  for (int b = 0; b < kSpeedBins; ++b) {
+    if (bands[static_cast<std::size_t>(b)].empty()) continue;
+    svg.add("<path class=\"trajectory-speed\" d=\"" + bands[static_cast<std::size_t>(b)] + "\" fill=\"none\" stroke=\"" +
+            ramp_colour((b + 0.5) / kSpeedBins) + "\" stroke-width=\"" + num(kTrackWidth) +
+            "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>");
+  }
+}
+
+WheelStates wheels_of(const TrajectorySample& x) {
+  WheelStates out{};
+  for (int i = 0; i < 4; ++i) out[i] = {x.wheels[i].angle, x.wheels[i].speed};
+  return out;
+}
+
+/// Footprints on the trajectory, with the wheels as they stand: when the robot sets off, after every mode switch (in
+/// the new mode), every `spacing` metres of travel and at the end.
+void draw_trajectory_footprints(Svg& svg, const Frame& f, const Robot& robot, const Trajectory& tr, double spacing) {
+  std::vector<double> times;
+  double last = 0.0;
+  for (std::size_t k = 0; k < tr.segments.size(); ++k) {
+    const TrajectorySegment& seg = tr.segments[k];
+    if (seg.in_place) continue;
+    const double from = seg.distance_before, to = from + seg.length;
+    if (k == 0 || seg.drive.switches_before > 0) {
+      times.push_back(seg.depart_time());
+      last = from;
+    }
+    if (spacing <= 0 || !seg.drive.translates()) continue;
+    for (double next = last + spacing; next < to - 1e-6; next += spacing) {
+      if (next < from - 1e-9) continue;
+      times.push_back(seg.depart_time() + trajectory::time_at_distance(seg.profile, next - from));
+      last = next;
+    }
+  }
+  times.push_back(tr.metrics.execution_time);
+  for (const double t : times) {
+    const TrajectorySample x = trajectory::sample_at(tr, robot, t);
+    draw_footprint(svg, f, robot, x.pose, wheels_of(x), mode_colour(x.mode), 0.10);
+  }
+}
+
+/// A small time plot: time [s] right, a value up.
+struct Plot {
+  double left = 0, top = 0, width = 1, height = 1;
+  double t1 = 1, v0 = 0, v1 = 1;
+  double x(double t) const { return left + t / t1 * width; }
+  double y(double v) const { return top + (v1 - v) / (v1 - v0) * height; }
+};
+
+/// The plots' time series: every sample of the trajectory (each phase boundary among them) and one per pixel.
+std::vector<TrajectorySample> plot_series(const Trajectory& tr, const Robot& robot, double width_px) {
+  std::vector<double> times;
+  const double total = tr.metrics.execution_time;
+  const int n = saturating_int(std::ceil(width_px), 1, 5000);
+  for (int k = 0; k <= n; ++k) times.push_back(total * k / n);
+  for (const TrajectorySample& x : tr.samples) times.push_back(x.t);
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  std::vector<TrajectorySample> out;
+  out.reserve(times.size());
+  for (const double t : times) out.push_back(trajectory::sample_at(tr, robot, t));
+  return out;
+}
+
+/// Background bands: the mode of each stretch of time (its colour, light), a mode switch at rest in grey.
+void draw_bands(Svg& svg, const Plot& p, const std::vector<TrajectorySample>& series) {
+  std::size_t first = 0;
+  for (std::size_t i = 1; i <= series.size(); ++i) {
+    const TrajectorySample& a = series[first];
+    const bool same = i < series.size() && series[i].mode == a.mode &&
+                      (series[i].phase == trajectory::Phase::switch_mode) == (a.phase == trajectory::Phase::switch_mode);
+    if (same) continue;
+    const double t_end = i < series.size() ? series[i].t : series.back().t;
+    const bool switching = a.phase == trajectory::Phase::switch_mode;
+    const std::string colour = switching ? kSwitchBand : std::string(mode_colour(a.mode));
+    if (t_end > a.t)
+      svg.add("<rect class=\"band " + std::string(switching ? "switch" : "mode-" + std::string(mode_name(a.mode))) +
+              "\" x=\"" + num(p.x(a.t)) + "\" y=\"" + num(p.top) + "\" width=\"" + num(p.x(t_end) - p.x(a.t)) +
+              "\" height=\"" + num(p.height) + "\" fill=\"" + colour + "\" fill-opacity=\"" +
+              (switching ? kSwitchOpacity : kModeBandOpacity) + "\"/>");
+    first = i;
+  }
+}
+
+/// Frame, value ticks with labels, and time ticks (labelled when `time_labels`).
+void draw_plot_axes(Svg& svg, const Plot& p, double value_step, int value_decimals, double time_step,
+                    bool time_labels, const std::string& y_label) {
+  std::string grid, ticks;
+  for (long i = static_cast<long>(std::ceil(p.v0 / value_step - 1e-9)); i * value_step <= p.v1 + 1e-9; ++i) {
+    const double v = i * value_step, y = p.y(v);
+    grid += "M" + num(p.left) + "," + num(y) + "h" + num(p.width);
+    ticks += "M" + num(p.left) + "," + num(y) + "h-4";
+    svg.text(p.left - 6, y + 3.5, fixed(std::abs(v) < 1e-12 ? 0.0 : v, value_decimals), kSmallSize,
+             "text-anchor=\"end\" fill=\"#555\"");
+  }
+  for (long i = 0; i * time_step <= p.t1 + 1e-9; ++i) {
+    const double x = p.x(i * time_step);
+    grid += "M" + num(x) + "," + num(p.top) + "v" + num(p.height);
+    ticks += "M" + num(x) + "," + num(p.top + p.height) + "v4";
+    if (time_labels)
+      svg.text(x, p.top + p.height + 15, fixed(i * time_step, time_step < 1 ? 1 : 0), kSmallSize,
+               "text-anchor=\"middle\" fill=\"#555\"");
+  }
+  svg.add("<path d=\"" + grid + "\" stroke=\"" + kGridMinor + "\" stroke-width=\"0.8\" fill=\"none\"/>");
+  svg.add("<path d=\"" + ticks + "\" stroke=\"#555\" stroke-width=\"1\" fill=\"none\"/>");
+  svg.add("<rect x=\"" + num(p.left) + "\" y=\"" + num(p.top) + "\" width=\"" + num(p.width) + "\" height=\"" +
+          num(p.height) + "\" fill=\"none\" stroke=\"#9a9a9a\" stroke-width=\"1\"/>");
+  const double cx = p.left - 40, cy = p.top + p.height / 2;
+  svg.text(cx, cy, y_label, kSmallSize,
+           "text-anchor=\"middle\" transform=\"rotate(-90 " + num(cx) + " " + num(cy) + ")\"");
+}
+
+/// A horizontal limit line with its label at the right end, above the line (below when `below`).
+void draw_limit(Svg& svg, const Plot& p, double v, const std::string& label, bool below) {
+  const double y = p.y(v);
+  svg.add("<line class=\"limit\" x1=\"" + num(p.left) + "\" y1=\"" + num(y) + "\" x2=\"" + num(p.left + p.width) +
+          "\" y2=\"" + num(y) + "\" stroke=\"" + kLimitColour + "\" stroke-width=\"1.2\" stroke-dasharray=\"5 3\"/>");
+  if (!label.empty())
+    svg.text(p.left + p.width - 4, below ? y + 12 : y - 4, label, kSmallSize,
+             "text-anchor=\"end\" fill=\"" + std::string(kLimitColour) + "\"");
+}
+
+std::string series_d(const Plot& p, const std::vector<TrajectorySample>& series, int wheel) {
+  std::string d;
+  for (const TrajectorySample& x : series) {
+    const double v = wheel < 0 ? shown_speed(x) : x.wheels[static_cast<std::size_t>(wheel)].rate;
+    d += (d.empty() ? "M" : "L") + num(p.x(x.t)) + "," + num(p.y(v));
+  }
+  return d;
+}
+
+std::string seconds(double t) { return fixed(t, 2) + " s"; }
+
+/// "−6.6 %", "+6.8 %" (a typographic minus, as on the plots' axes).
+std::string signed_percent(double fraction) {
+  const std::string digits = fixed(std::abs(100.0 * fraction), 1);
+  return (fraction < 0 && digits != "0.0" ? "−" : "+") + digits + " %";
+}
+
+/// "7.97 s (raw path 8.53 s, −6.6 %), 1 of 2 segments smoothed"
+std::string execution_text(const Trajectory& tr) {
+  const trajectory::TrajectoryMetrics& m = tr.metrics;
+  std::string out = seconds(m.execution_time) + " (raw path " + seconds(m.raw_execution_time);
+  if (m.raw_execution_time > 0 && m.execution_time < m.raw_execution_time - 5e-3)
+    out += ", " + signed_percent(m.execution_time / m.raw_execution_time - 1.0);
+  int drives = 0;
+  for (const TrajectorySegment& seg : tr.segments) drives += seg.in_place ? 0 : 1;
+  return out + "), " + std::to_string(m.smoothed_segments) + " of " + std::to_string(drives) +
+         (drives == 1 ? " segment" : " segments") + " smoothed";
+}
+
+/// The trajectory's header lines: the limits, both planners' execution times, their difference.
+std::vector<std::string> trajectory_lines(const Trajectory& tr, const PlanResult* base,
+                                          const PlanFigureOptions& options) {
+  const trajectory::MotionLimits& l = tr.limits;
+  std::vector<std::string> lines;
+  lines.push_back("Trajectory: segments smoothed where it helps, timed within v_max " + fixed(l.v_max, 2) + " m/s, a_max " +
+                  fixed(l.a_max, 2) + " m/s², wheel steering rate " + fixed(l.steer_rate, 2) + " rad/s");
+  lines.push_back("Execution time, " + options.multimodal_label + ": " + execution_text(tr));
+  std::string b = "Execution time, " + options.baseline_label + ": ";
+  if (!base) b += "not planned";
+  else if (!base->success) b += "no path (" + std::string(reason_name(base->reason)) + ")";
+  else if (!base->trajectory) b += "no trajectory";
+  else b += execution_text(*base->trajectory);
+  lines.push_back(b);
+  if (base && base->success && base->trajectory) {
+    const double mm = tr.metrics.execution_time, bl = base->trajectory->metrics.execution_time;
+    if (bl > 0) {
+      const double change = mm - bl;
+      lines.push_back(options.multimodal_label + " drives " + fixed(std::abs(change), 2) + " s " +
+                      (change <= 0 ? "faster" : "slower") + " than " + options.baseline_label + " (" +
+                      signed_percent(change / bl) + ")");
+    }
+  }
+  return lines;
+}
+
+constexpr double kPlotHeight = 120.0;
+constexpr double kPlotGap = 14.0;
+constexpr double kPlotLeft = 62.0;  ///< room for the value labels and the rotated axis label
+
+/// The trajectory panel from `top` across `width`: header lines, speed over time, wheel steering rates over time, a
+/// legend. Returns its height.
+double draw_trajectory_panel(Svg& svg, double top, double width, const Robot& robot, const Trajectory& tr,
+                             const std::vector<std::string>& lines) {
+  double y = top;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    y += kTextSize + 5;
+    svg.text(kMargin, y, lines[i], kTextSize, i == 0 ? "font-weight=\"bold\"" : "");
+  }
+  const double total = tr.metrics.execution_time;
+  if (!(total > 0)) return y - top + 4;
+
+  Plot speed;
+  speed.left = kMargin + kPlotLeft;
+  speed.top = y + 16;
+  speed.width = std::max(100.0, width - speed.left - kMargin);
+  speed.height = kPlotHeight;
+  speed.t1 = total;
+  const double v_max = std::max(tr.limits.v_max, 1e-9);
+  speed.v1 = 1.25 * v_max;
+  Plot rate = speed;
+  rate.top = speed.top + speed.height + kPlotGap;
+  const double rate_max = std::max(tr.limits.steer_rate, 1e-9);
+  rate.v0 = -1.3 * rate_max, rate.v1 = 1.3 * rate_max;
+  const double time_step = nice_step(total * 55.0 / speed.width);
+
+  const std::vector<TrajectorySample> series = plot_series(tr, robot, speed.width);
+  bool spin = false;
+  for (const TrajectorySample& x : series) spin = spin || x.mode == Mode::spin;
+
+  for (const Plot* p : {&speed, &rate}) {
+    const std::string id = p == &speed ? "speed-plot-clip" : "rate-plot-clip";
+    svg.add("<defs><clipPath id=\"" + id + "\"><rect x=\"" + num(p->left) + "\" y=\"" + num(p->top) + "\" width=\"" +
+            num(p->width) + "\" height=\"" + num(p->height) + "\"/></clipPath></defs>");
+    svg.add("<g class=\"" + std::string(p == &speed ? "speed-plot" : "rate-plot") + "\">");
+    svg.add("<g clip-path=\"url(#" + id + ")\">");
+    draw_bands(svg, *p, series);
+    svg.add("</g>");
+    const double step = p == &speed ? nice_step(speed.v1 / 4) : nice_step(rate.v1 / 2.5);
+    const int decimals = step < 0.1 ? 2 : (step < 1 ? 1 : 0);
+    draw_plot_axes(svg, *p, step, decimals, time_step, p == &rate,
+                   p == &speed ? (spin ? "|v| (spin: rim) [m/s]" : "speed |v| [m/s]") : "steer rate [rad/s]");
+    svg.add("<g clip-path=\"url(#" + id + ")\">");
+    if (p == &speed) {
+      draw_limit(svg, speed, v_max, "v_max " + fixed(v_max, 2) + " m/s", false);
+      svg.add("<path class=\"speed\" d=\"" + series_d(speed, series, -1) + "\" fill=\"none\" stroke=\"" + kInk +
+              "\" stroke-width=\"1.6\" stroke-linejoin=\"round\"/>");
+    } else {
+      draw_limit(svg, rate, rate_max, "+" + fixed(rate_max, 2) + " rad/s", false);
+      draw_limit(svg, rate, -rate_max, "−" + fixed(rate_max, 2) + " rad/s", true);
+      for (int w = 3; w >= 0; --w)
+        svg.add("<path class=\"wheel-rate wheel-" + std::string(kWheelNames[static_cast<std::size_t>(w)]) + "\" d=\"" +
+                series_d(rate, series, w) + "\" fill=\"none\" stroke=\"" + kWheelColours[static_cast<std::size_t>(w)] +
+                "\" stroke-width=\"" + num(kWheelWidths[static_cast<std::size_t>(w)]) + "\" stroke-linejoin=\"round\"/>");
+    }
+    svg.add("</g></g>");
+  }
+  const double axis_y = rate.top + rate.height + 30;
+  svg.text(rate.left + rate.width / 2, axis_y, "time [s]", kSmallSize, "text-anchor=\"middle\"");
+
+  std::vector<LegendItem> legend;
+  std::vector<Mode> used;
+  for (const TrajectorySample& x : series)
+    if (std::find(used.begin(), used.end(), x.mode) == used.end()) used.push_back(x.mode);
+  for (const Mode m : kAllModes)
+    if (std::find(used.begin(), used.end(), m) != used.end())
+      legend.push_back({LegendItem::Kind::band, std::string(mode_colour(m)), std::string(mode_name(m)), kModeBandOpacity});
+  legend.push_back({LegendItem::Kind::band, kSwitchBand, "mode switch (at rest)", kSwitchOpacity});
+  legend.push_back({LegendItem::Kind::dashed, kLimitColour, "limit"});
+  legend.push_back({LegendItem::Kind::row_break, "", ""});
+  legend.push_back({LegendItem::Kind::line, kInk, "speed"});
+  for (std::size_t w = 0; w < 4; ++w)
+    legend.push_back({LegendItem::Kind::line, kWheelColours[w], std::string(kWheelNames[w]) + " wheel", "",
+                      num(kWheelWidths[w])});
+  const double legend_h = draw_legend(svg, rate.left, axis_y + 6, width - rate.left - kMargin, legend);
+  return axis_y + 6 + legend_h - top;
+}
+
+}  // namespace
+
 // ---- The plan figure ---------------------------------------------------------------------------------
 
 std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, const PlanResult* baseline,
@@ -489,6 +898,12 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
   const PlanResult* base = baseline;
   const std::string base_line = summary_text(options.baseline_label, "ackermann only", base);
   const std::string mm_line = summary_text(options.multimodal_label, modes_text(scenario.planner.modes), &multimodal);
+  // The trajectory, when the plan has one (and a path that moves or stands somewhere).
+  const Trajectory* traj = options.trajectory && multimodal.success && multimodal.trajectory &&
+                                   !multimodal.path.waypoints.empty()
+                               ? &*multimodal.trajectory
+                               : nullptr;
+  const std::vector<std::string> traj_lines = traj ? trajectory_lines(*traj, base, options) : std::vector<std::string>{};
 
   Frame f;
   f.x0 = map.origin.x();
@@ -501,7 +916,8 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
 
   const double header_width = std::max({text_width(title, kTitleSize), text_width(base_line, kTextSize),
                                         text_width(mm_line, kTextSize)}) + 2 * kMargin;
-  const double width = std::max({f.left + f.width() + kMargin, header_width, 560.0});
+  double width = std::max({f.left + f.width() + kMargin, header_width, 560.0});
+  for (const std::string& line : traj_lines) width = std::max(width, text_width(line, kTextSize) + 2 * kMargin);
 
   Svg svg;
   svg.text(kMargin, kMargin + kTitleSize - 2, title, kTitleSize, "font-weight=\"bold\"");
@@ -535,9 +951,11 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
   bool any_cusp = base && base->success && !cusps_of(base->path.waypoints).empty();
   if (multimodal.success && !multimodal.path.waypoints.empty()) {
     const std::vector<Waypoint>& w = multimodal.path.waypoints;
-    // Footprints: at the start, at every switch (in the new mode), every footprint_spacing, at the end.
+    // Footprints: at the start, at every switch (in the new mode), every footprint_spacing, at the end; on the
+    // trajectory when there is one.
+    if (traj) draw_trajectory_footprints(svg, f, robot, *traj, options.footprint_spacing);
     double last_s = w.front().s;
-    for (std::size_t i = 0; i < w.size(); ++i) {
+    for (std::size_t i = 0; i < w.size() && !traj; ++i) {
       const bool first = i == 0, end = i + 1 == w.size();
       const bool after_switch = i > 0 && is_switch(w, i - 1);
       const bool spaced = options.footprint_spacing > 0 && w[i].s - last_s >= options.footprint_spacing - 1e-9;
@@ -545,7 +963,8 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
       draw_footprint(svg, f, robot, w[i].pose, w[i].wheels, mode_colour(w[i].mode), 0.10);
       last_s = w[i].s;
     }
-    // One path element per mode run.
+    // One path element per mode run. Under a trajectory the raw path is thin (where smoothing moved the path it
+    // shows beside the trajectory's outline), except in spin, which the trajectory leaves to it.
     std::vector<Mode> used;
     std::size_t first = 0;
     for (std::size_t i = 0; i < w.size(); ++i) {
@@ -557,10 +976,12 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
       std::string d = m == Mode::spin ? spin_arc_d(f, w[first].pose.position(), w[first].pose.theta,
                                                     yaw_travelled(w, first, i), 0.45 * robot.inscribed_radius())
                                       : polyline_d(f, w, first, i);
+      const double run_width = traj && m != Mode::spin ? kRawWidth : kPathWidth;
       svg.add("<path class=\"run mode-" + std::string(mode_name(m)) + "\" d=\"" + d + "\" fill=\"none\" stroke=\"" +
-              colour + "\" stroke-width=\"" + num(kPathWidth) + "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>");
+              colour + "\" stroke-width=\"" + num(run_width) + "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>");
       first = i + 1;
     }
+    if (traj) draw_track(svg, f, robot, *traj);
     const std::vector<Vec2> cusps = cusps_of(w);
     draw_cusps(svg, f, cusps, kInk);
     any_cusp = any_cusp || !cusps.empty();
@@ -575,6 +996,13 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
         legend.push_back({LegendItem::Kind::line, std::string(mode_colour(m)), std::string(mode_name(m))});
     if (multimodal.path.metrics.switches > 0) legend.push_back({LegendItem::Kind::switch_marker, kInk, "mode switch"});
     legend.push_back({LegendItem::Kind::row_break, "", ""});
+    if (traj) {
+      svg.add(ramp_gradient("speed-ramp"));
+      legend.push_back({LegendItem::Kind::ramp, "speed-ramp", "trajectory (outline: mode), speed |v|", "0",
+                        fixed(traj->limits.v_max, 2) + " m/s"});
+      legend.push_back({LegendItem::Kind::thin, "#777777", "raw path"});
+      legend.push_back({LegendItem::Kind::row_break, "", ""});
+    }
   } else {
     const WheelStates start_wheels = robot.inverse_kinematics(scenario.start_mode, 0.0, 0.0);
     draw_footprint(svg, f, robot, scenario.start, start_wheels, kInk, 0.0);
@@ -598,7 +1026,8 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
   const double bar = draw_scale_bar(svg, kMargin, below + 20, ppm);
   const double legend_x = kMargin + bar + 24;
   const double legend_h = draw_legend(svg, legend_x, below + 2, width - legend_x - kMargin, legend);
-  const double height = below + std::max(legend_h, 24.0) + kMargin;
+  double height = below + std::max(legend_h, 24.0) + kMargin;
+  if (traj) height += draw_trajectory_panel(svg, height, width, robot, *traj, traj_lines) + kMargin;
   return svg.finish(width, height);
 }
 

@@ -57,5 +57,7 @@ void check_scenario(const Scenario& scenario, const std::string& label);
 nlohmann::json scenario_to_json(const Scenario& scenario);
 nlohmann::json robot_to_json(const RobotParams& robot);
 nlohmann::json planner_to_json(const PlannerConfig& planner);
+/// The "trajectory" section of a scenario, with every option.
+nlohmann::json trajectory_options_to_json(const trajectory::TrajectoryOptions& options);
 
 }  // namespace quadsteer::io

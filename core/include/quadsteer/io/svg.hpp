@@ -21,6 +21,7 @@ struct PlanFigureOptions {
   double footprint_spacing = 1.0;  ///< footprint every this much travel [m]; ≤ 0: only at switches and ends
   std::string baseline_label = "Hybrid A*";
   std::string multimodal_label = "Multi-modal Hybrid A*";
+  bool trajectory = true;  ///< draw the multi-modal result's trajectory when it has one
 };
 
 /// The plan figure for `scenario`: obstacles (exact shapes, and raster cells merged into rectangles), map
@@ -28,6 +29,11 @@ struct PlanFigureOptions {
 /// `baseline` is null or failed), the multi-modal path as one <path class="run mode-NAME"> per mode run,
 /// footprints with wheels, a marker at each mode switch, start and goal arrows, a legend and a title with
 /// both planners' length and cost (or failure reason).
+/// When `multimodal` carries a trajectory (PlanResult::trajectory) the figure shows it too: on the map its driven
+/// path outlined in each segment's mode colour and filled by speed (a ramp 0 … v_max, <path
+/// class="trajectory-speed">), the raw path thin beneath it, footprints on the trajectory; below the map a panel with
+/// both planners' execution times (smoothed and raw path; the baseline's from `baseline->trajectory`), |v| over time
+/// with the v_max line and mode bands, and the four wheels' steering rates with the ±max_steer_rate lines.
 std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, const PlanResult* baseline,
                      const PlanFigureOptions& options = {});
 

@@ -1,0 +1,22 @@
+// How far the robot's footprint stays from the obstacles: the smoother's obstacle term and the trajectory's
+// minimum-clearance metric. Obstacles are the map's occupied cells (closed squares) and the map border, as for
+// FootprintChecker.
+#pragma once
+
+#include <limits>
+
+#include "quadsteer/collision.hpp"
+
+namespace quadsteer::trajectory {
+
+/// A cheap lower bound on footprint_clearance: the footprint covered by discs along its length, each disc's
+/// clearance from the distance field minus its radius (0 when that is negative).
+double clearance_lower_bound(const FootprintChecker& footprint, const Pose& pose);
+
+/// The exact distance [m] from the footprint rectangle at `pose` to the nearest occupied cell's square or to the
+/// map border; 0 when it touches or overlaps one — or `at_most` when the clearance is larger than that. Searches the
+/// cells within min(at_most, the distance field's bound on the nearest one) of the footprint.
+double footprint_clearance(const FootprintChecker& footprint, const Pose& pose,
+                           double at_most = std::numeric_limits<double>::infinity());
+
+}  // namespace quadsteer::trajectory
