@@ -52,21 +52,20 @@ void CurvatureCurve::integrate(int j, double u, Vec2& position, double& course) 
       const double c = c0 + 0.5 * turn;
       position += u * Vec2(std::cos(c), std::sin(c));
     } else {
-      double s0, k0c, s1, k1c;
-      sin_cos(c0, s0, k0c);
-      sin_cos(c0 + turn, s1, k1c);
-      position += Vec2(s1 - s0, k0c - k1c) / in.k0;
+      position += Vec2(std::sin(c0 + turn) - std::sin(c0), std::cos(c0) - std::cos(c0 + turn)) / in.k0;
     }
     return;
   }
-  Vec2 sum = Vec2::Zero();
+  // std::cos and std::sin, not sin_cos: em++ -O3 -msimd128 (Emscripten 3.1.6) miscompiles this loop with sincos,
+  // giving cosines off by 2e-4 (found by the native-vs-WASM parity test; a chord came out longer than its arc).
+  double sum_cos = 0.0, sum_sin = 0.0;
   for (std::size_t i = 0; i < kNodes.size(); ++i) {
     const double w = kNodes[i] * u;
-    double sine, cosine;
-    sin_cos(c0 + in.k0 * w + 0.5 * slope * w * w, sine, cosine);
-    sum += kWeights[i] * Vec2(cosine, sine);
+    const double angle = c0 + in.k0 * w + 0.5 * slope * w * w;
+    sum_cos += kWeights[i] * std::cos(angle);
+    sum_sin += kWeights[i] * std::sin(angle);
   }
-  position += u * sum;
+  position += u * Vec2(sum_cos, sum_sin);
 }
 
 Vec2 CurvatureCurve::position(double s, int interval) const {

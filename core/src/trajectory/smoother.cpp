@@ -26,6 +26,8 @@ constexpr double kFineTurn = 0.01;
 /// smoothed form is given up.
 constexpr double kClosure = 1e-10;
 constexpr int kMaxCorrections = 20;
+/// Curvatures within this fraction of κ_max of the bound count as at the bound.
+constexpr double kBoundTolerance = 1e-9;
 /// A smoothed form is tried with smoothing_length, then half and a quarter of it, before the raw form is kept.
 constexpr std::array<double, 3> kSmoothingScales{1.0, 0.5, 0.25};
 /// Rounds of re-solving with the points pushed towards obstacles held harder.
@@ -206,7 +208,11 @@ std::optional<Profile> curvature_profile(const DriveSegment& segment, const std:
     w = 0.5 * (out.lengths[static_cast<std::size_t>(k) - 1] + out.lengths[static_cast<std::size_t>(k)]);
     if (k == 1) w += 0.5 * out.lengths.front();
     if (k == n - 1) w += 0.5 * out.lengths.back();
-    out.curvature[static_cast<std::size_t>(k)] = turn / w;
+    double kappa = turn / w;
+    // An arc at the limit (the front-end's curves use κ_max) gives κ_max to rounding: make it exactly that, so that
+    // no decision below depends on the last bits.
+    if (std::abs(std::abs(kappa) - kappa_max) <= kBoundTolerance * kappa_max) kappa = std::copysign(kappa_max, kappa);
+    out.curvature[static_cast<std::size_t>(k)] = kappa;
   }
   keep_within_limit(out.curvature, share, kappa_max);
   out.curvature[0] = out.curvature[1];
@@ -276,7 +282,9 @@ std::optional<CurvatureCurve> close_on_end(const DriveSegment& segment, Profile 
       settled = true;
       for (int k = 0; k <= n; ++k) {
         const double kappa = profile.curvature[static_cast<std::size_t>(k)] + trial(k);
-        if (is_free(k) == 0.0 || std::abs(kappa) <= kappa_max) continue;
+        // A knot at the bound whose step goes out by rounding alone stays free (and is clamped after the step):
+        // otherwise which knots are held would depend on the last bit of the arithmetic, and so would the curve.
+        if (is_free(k) == 0.0 || std::abs(kappa) <= kappa_max * (1.0 + kBoundTolerance)) continue;
         step(k) = std::clamp(kappa, -kappa_max, kappa_max) - profile.curvature[static_cast<std::size_t>(k)];
         is_free(k) = 0.0;
         settled = false;

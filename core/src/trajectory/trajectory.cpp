@@ -17,8 +17,6 @@ using Flips = std::array<bool, 4>;
 
 /// Poses for the clearance metric: every ≤ 0.05 m of travel and ≤ 0.05 rad of turning.
 constexpr double kClearanceSpacing = 0.05;
-/// How far above the best so far an exact clearance is computed, to rule out the poses after it [m].
-constexpr double kLipschitzMargin = 0.5;
 
 Angles physical(const WheelStates& ik, const Flips& flipped) {
   Angles out{};
