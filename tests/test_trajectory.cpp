@@ -321,7 +321,7 @@ TEST_P(ScenarioTrajectory, StartsAtTheStartEndsAtTheGoalAndKeepsEveryLimit) {
     EXPECT_LE(std::abs(std::abs(x[i].speed) - std::abs(x[i - 1].speed)) / dt, lim.a_max * (1 + 1e-9) + 1e-9) << i;
     for (int w = 0; w < 4; ++w)
       EXPECT_LE(std::abs(wheel_turn(x[i - 1].wheels[w].angle, x[i].wheels[w].angle)) / dt,
-                lim.steer_rate * (1 + 1e-9) + 1e-9)
+                lim.steer_rate * (1 + 1e-9) + 1e-12 / dt)
           << "sample " << i << " wheel " << w;
   }
 }

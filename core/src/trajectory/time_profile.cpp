@@ -7,8 +7,9 @@ namespace quadsteer::trajectory {
 
 namespace {
 
-/// Wheel angles closer than this across a node count as continuous there [rad].
-constexpr double kAngleJump = 1e-9;
+/// Wheel angles closer than this across a node count as continuous there [rad]: a smoothed stretch meets a kept raw
+/// piece with its wheel angles equal to about 1e-8 rad, not worth a stop.
+constexpr double kAngleJump = 1e-6;
 /// The steering-rate cap keeps this fraction in reserve for rounding.
 constexpr double kSlopeReserve = 1e-9;
 
