@@ -17,6 +17,10 @@ double box_distance(double x, double y, double a, double b) {
 
 }  // namespace
 
+double centre_clearance_bound(const FootprintChecker& footprint, const Pose& pose) {
+  return footprint.distance_field().clearance(pose.x, pose.y) - footprint.circumscribed_radius();
+}
+
 double clearance_lower_bound(const FootprintChecker& footprint, const Pose& pose) {
   const double length = footprint.length(), width = footprint.width();
   const int discs = std::max(1, saturating_int(std::ceil(2.0 * length / width)));
@@ -29,6 +33,11 @@ double clearance_lower_bound(const FootprintChecker& footprint, const Pose& pose
     bound = std::min(bound, footprint.distance_field().clearance(pose.x + c * along, pose.y + s * along) - radius);
   }
   return std::max(0.0, bound);
+}
+
+double clearance_bound_above(const FootprintChecker& footprint, const Pose& pose, double enough) {
+  const double quick = centre_clearance_bound(footprint, pose);
+  return quick > enough ? quick : std::max(quick, clearance_lower_bound(footprint, pose));
 }
 
 double footprint_clearance(const FootprintChecker& footprint, const Pose& pose, double at_most) {

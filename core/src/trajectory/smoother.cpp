@@ -58,8 +58,7 @@ RawSamples sample_raw(const DriveSegment& segment, const World& world, const Smo
     raw.points.push_back(pose.position());
     // Beyond free_clearance the bound only needs to say so: the centre's clearance less the circumscribed radius
     // (one look-up) often does, before the disc cover's tighter bound.
-    const double quick = world.footprint().distance_field().clearance(pose.x, pose.y) - world.footprint().circumscribed_radius();
-    raw.clearance.push_back(quick >= options.free_clearance ? quick : std::max(quick, clearance_lower_bound(world.footprint(), pose)));
+    raw.clearance.push_back(clearance_bound_above(world.footprint(), pose, options.free_clearance));
     raw.hold.push_back(std::max(1.0, std::pow(options.free_clearance / std::max(raw.clearance.back(), 1e-3), 2)));
   }
   return raw;
@@ -147,7 +146,7 @@ bool hold_points_pushed_to_obstacles(const DriveSegment& segment, const World& w
     const double theta = segment.mode == Mode::parallel ? segment.start_pose.theta
                                                         : std::atan2(along.y(), along.x()) - segment.heading_offset;
     const FootprintChecker& footprint = world.footprint();
-    if (footprint.distance_field().clearance(p[i].x(), p[i].y()) - footprint.circumscribed_radius() >= raw.clearance[i] - 1e-3)
+    if (centre_clearance_bound(footprint, {p[i].x(), p[i].y(), theta}) >= raw.clearance[i] - 1e-3)
       continue;  // the quick bound already shows it is no closer
     if (clearance_lower_bound(footprint, {p[i].x(), p[i].y(), theta}) < raw.clearance[i] - 1e-3) pushed.push_back(k);
   }
@@ -335,16 +334,10 @@ std::optional<double> first_collision(const DriveSegment& segment, const World& 
   if (!segment.translates()) return std::nullopt;
   const CurvatureCurve& c = segment.curve;
   const double reach = footprint.circumscribed_radius();
-  // A lower bound on a pose's clearance: first the centre's distance-field clearance less the circumscribed radius
-  // (one look-up), the disc cover's tighter bound only where that one is too small to matter.
-  const auto bound_at = [&](const Pose& p, double needed) {
-    const double quick = footprint.distance_field().clearance(p.x, p.y) - reach;
-    return quick > needed ? quick : std::max(quick, clearance_lower_bound(footprint, p));
-  };
   const double typical_move = kCheckDistance + reach * kCheckTurn;
   Pose a = pose_at(segment, robot, 0.0, 0);
   if (!footprint.is_free(a)) return 0.0;
-  double a_bound = bound_at(a, 0.5 * typical_move);
+  double a_bound = clearance_bound_above(footprint, a, 0.5 * typical_move);
   for (int j = 0; j < c.interval_count(); ++j) {
     const CurveInterval& in = c.intervals()[static_cast<std::size_t>(j)];
     const double turn = segment.mode == Mode::parallel ? 0.0 : std::max(std::abs(in.k0), std::abs(in.k1)) * in.length;
@@ -354,7 +347,7 @@ std::optional<double> first_collision(const DriveSegment& segment, const World& 
       const double s1 = c.knot(j) + step * i;
       const Pose b = pose_at(segment, robot, s1, j);
       if (!footprint.is_free(b)) return s1;
-      const double b_bound = bound_at(b, 0.5 * typical_move);
+      const double b_bound = clearance_bound_above(footprint, b, 0.5 * typical_move);
       // Every footprint point moves at most `moved` between a and b, so every pose between them is within moved/2
       // of one of them: free if both keep that much clearance. Otherwise check every centimetre in between.
       const double moved = step + reach * turn / m;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include "quadsteer/deadline.hpp"
 #include "quadsteer/trajectory/clearance.hpp"
@@ -305,7 +304,7 @@ void measure_clearance(const std::vector<TrajectorySegment>& segments, const Wor
       const double s = length * i / n;
       const Pose pose = pose_at(seg.drive, robot, s);
       // The centre's clearance less the circumscribed radius: a looser bound than the disc cover's, but one look-up.
-      const double quick = footprint.distance_field().clearance(pose.x, pose.y) - footprint.circumscribed_radius();
+      const double quick = centre_clearance_bound(footprint, pose);
       poses.push_back({quick, pose, seg.depart_time() + time_at_distance(seg.profile, s)});
     }
   }

@@ -9,9 +9,17 @@
 
 namespace quadsteer::trajectory {
 
+/// The cheapest lower bound on footprint_clearance, one distance-field look-up: the centre's clearance less the
+/// circumscribed radius (negative near obstacles).
+double centre_clearance_bound(const FootprintChecker& footprint, const Pose& pose);
+
 /// A cheap lower bound on footprint_clearance: the footprint covered by discs along its length, each disc's
 /// clearance from the distance field minus its radius (0 when that is negative).
 double clearance_lower_bound(const FootprintChecker& footprint, const Pose& pose);
+
+/// A lower bound on footprint_clearance only as tight as telling it from `enough` needs: centre_clearance_bound when
+/// that exceeds `enough`, otherwise the better of it and clearance_lower_bound.
+double clearance_bound_above(const FootprintChecker& footprint, const Pose& pose, double enough);
 
 /// The exact distance [m] from the footprint rectangle at `pose` to the nearest occupied cell's square or to the
 /// map border; 0 when it touches or overlaps one — or `at_most` when the clearance is larger than that. Searches the
