@@ -41,6 +41,8 @@ std::string issues_text(const InputError& e) {
   return out;
 }
 
+}  // namespace
+
 /// Applies --modes, --heuristic and --mode-selection through the scenario reader's planner rules, so
 /// they are validated exactly like a scenario's "planner" keys. Problems are usage errors naming the option.
 void apply_overrides(Scenario& s, const Args& args, const std::string& label) {
@@ -77,8 +79,6 @@ void apply_overrides(Scenario& s, const Args& args, const std::string& label) {
   }
   throw InputError(issues);
 }
-
-}  // namespace
 
 /// The paper's baseline for scenario `s`: the same search with ackermann as its only mode. The start and
 /// a set goal mode are forced to ackermann (the baseline robot starts in ackermann whatever start.mode says).

@@ -5,7 +5,8 @@
 namespace quadsteer::cli {
 
 const std::vector<Command>& all_commands() {
-  static const std::vector<Command> commands{check_command(), curve_command(), plan_command(), bench_command(), sweep_command()};
+  static const std::vector<Command> commands{check_command(), curve_command(), plan_command(), bench_command(), sweep_command(),
+                                                import_command(), bench_external_command()};
   return commands;
 }
 

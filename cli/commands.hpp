@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "args.hpp"
+#include "quadsteer/io/benchmark_import.hpp"
 #include "quadsteer/io/scenario_json.hpp"
 
 namespace quadsteer::cli {
@@ -27,6 +28,21 @@ Command curve_command();
 Command plan_command();
 Command bench_command();
 Command sweep_command();
+Command import_command();
+Command bench_external_command();
+
+/// Applies --modes, --heuristic and --mode-selection (those of them `args` has) to `s` through the scenario
+/// reader's planner rules; problems are usage errors naming the option.
+void apply_overrides(Scenario& s, const Args& args, const std::string& label);
+
+/// The set named on the command line; UsageError for an unknown name.
+io::BenchmarkSet benchmark_set_argument(const std::string& name);
+/// --robot, --scale and --index as import options.
+io::ImportOptions import_options(const Args& args);
+/// Imports one benchmark case and reads the scenario back through the scenario reader (what `import` writes is
+/// what `plan` reads); with `report_warnings` the importer's and the reader's warnings go to stderr.
+io::ImportedScenario checked_import(io::BenchmarkSet set, const std::string& file, const io::ImportOptions& options,
+                                   bool report_warnings);
 
 /// The scenario as the Ackermann-only baseline plans it (modes = [ackermann], start and goal modes ackermann).
 Scenario baseline_scenario(const Scenario& s);

@@ -33,6 +33,15 @@ done
 for f in scenarios/maps/*.pgm tests/data/*.pgm tests/bad-input/*.pgm; do
   [ -f "$f" ] && { printf '\2'; head -c 4096 "$f"; } > "$seeds/fuzz_scenario_reader/pgm-$(basename "$f")"
 done
+# The benchmark formats (docs/benchmarks.md): one small file of each.
+ext=benchmarks/external
+for f in "$ext"/tpcap/Case1.csv "$ext"/tpcap/Case13.csv "$ext"/benchmr/parking1_0.csv; do
+  { printf '\3'; cat "$f"; } > "$seeds/fuzz_scenario_reader/vector-$(basename "$f")"
+done
+{ printf '\4'; head -c 2048 "$ext"/barn/world_0_cylinders.csv; } > "$seeds/fuzz_scenario_reader/cylinders"
+{ printf '\4'; cat "$ext"/benchmr/robot_car.csv; } > "$seeds/fuzz_scenario_reader/outline"
+{ printf '\5'; cat "$ext"/movingai/maze-32-32-4.map; } > "$seeds/fuzz_scenario_reader/grid-map"
+{ printf '\6'; head -c 2048 "$ext"/movingai/maze-32-32-4-random-1.scen; } > "$seeds/fuzz_scenario_reader/grid-scen"
 node -e '
   const fs = require("fs");
   const poses = [[1, 0.62, 30, 360, 1, 0, 0, 0, 3, 1, 1.5, 0.2], [0.68, 0.52, 85, 1, 0.01, -2, 5, 3, 2, -1, -3, 3.1],

@@ -4,6 +4,7 @@
 // the way a caller sees it: within 10 % + 5 ms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <random>
@@ -63,8 +64,14 @@ TEST(TimeLimit, IsHonouredInEveryPhaseOfAPlanOnTheLargestMap) {
   }
   const double setup_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - setup_started).count();
+  // And the map's rasterization alone, so that the first limit ends in it on a fast machine too (a fixed 20 ms did
+  // not on one that rasterizes this map in 15 ms).
+  (void)GridMap::build(s.map);  // warm: the timed build below runs as the plan's does, after the set-up above
+  const auto map_started = std::chrono::steady_clock::now();
+  (void)GridMap::build(s.map);
+  const double map_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - map_started).count();
   std::string phases;
-  for (double limit : {20.0, 0.5 * setup_ms, setup_ms + 20.0, setup_ms + 100.0, setup_ms + 400.0}) {
+  for (double limit : {std::max(1.0, 0.5 * map_ms), 0.5 * setup_ms, setup_ms + 20.0, setup_ms + 100.0, setup_ms + 400.0}) {
     s.planner.time_limit_ms = limit;
     PlanResult result;
     const double took = call_ms(s, result);

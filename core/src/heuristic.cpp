@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 
 namespace quadsteer {
 
@@ -54,11 +55,11 @@ ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal, dou
       neighbour_offsets_{1, -1, grid.stride(), -grid.stride(), grid.stride() + 1, -grid.stride() + 1,
                          grid.stride() - 1, -grid.stride() - 1},
       step_lengths_{1, 1, 1, 1, 0, 0, 0, 0},
-      distance_(),
-      state_() {
-  const char* const phase = "setting up the heuristic's distance to the goal";
-  assign_within(distance_, grid.blocked().size(), kInf, deadline, phase);
-  copy_within(state_, grid.blocked(), deadline, phase);
+      distance_(new double[grid.blocked().size()]),
+      state_(static_cast<std::uint8_t*>(std::calloc(grid.blocked().size(), 1))),
+      blocked_(grid.blocked().data()) {
+  if (!state_) throw std::bad_alloc();
+  deadline.enforce("setting up the heuristic's distance to the goal");
   const double diagonal = metric == GridMetric::octile ? kSqrt2 : 1.0;
   for (int k = 4; k < 8; ++k) step_lengths_[k] = diagonal;
   const int g = grid.index_of(goal);
@@ -75,19 +76,20 @@ ObstacleDistance::ObstacleDistance(const CentreGrid& grid, const Vec2& goal, dou
     for (int c = c0; c <= c1; ++c) {
       const Vec2 centre = origin + Vec2((c + 0.5) * cell, (r + 0.5) * cell);
       const int i = (r + 1) * grid.stride() + c + 1;
-      if ((centre - goal).norm() <= reach && state_[i] == kOpen && distance_[i] != 0.0) add_source(i);
+      if ((centre - goal).norm() <= reach && !blocked_[i] && state_[i] == kOpen) add_source(i);
     }
 }
 
 void ObstacleDistance::add_source(int index) {
   distance_[index] = 0.0;
+  state_[index] = kReached;
   bucket_cells_[0].push_back(index);
   bucket_sizes_[0] = bucket_cells_[0].size();
 }
 
 double ObstacleDistance::operator()(const Vec2& p) {
   const int i = grid_.index_of(p);
-  if (i < 0 || state_[i] == kBlocked) return kInf;  // the search never enters a blocked cell
+  if (i < 0 || blocked_[i]) return kInf;  // the search never enters a blocked cell
   if (state_[i] != kSettled) settle_until(i);
   return distance_[i] * grid_.cell_size();  // kept in cells while settling
 }
@@ -105,8 +107,9 @@ int* room_for(std::vector<int>& cells, std::size_t count) {
 void ObstacleDistance::settle_until(int target) {
   // Locals, not members: the byte stores into `state` may alias anything, so the compiler would otherwise
   // reload members after each of them (V8 does not recover from that as a native CPU's store forwarding does).
-  std::uint8_t* const state = state_.data();
-  double* const distance = distance_.data();
+  std::uint8_t* const state = state_.get();
+  const std::uint8_t* const blocked = blocked_;
+  double* const distance = distance_.get();
   const std::array<int, 8> offsets = neighbour_offsets_;
   const std::array<double, 8> steps = step_lengths_;
   while (state[target] != kSettled && (bucket_sizes_[0] | bucket_sizes_[1] | bucket_sizes_[2]) != 0) {
@@ -127,10 +130,13 @@ void ObstacleDistance::settle_until(int target) {
       int* const far_cells = room_for(bucket_cells_[far], far_size + 8);
       for (int k = 0; k < 8; ++k) {
         const int n = i + offsets[k];
-        if (state[n] != kOpen) continue;  // settled, blocked, or the ring around the grid
+        if (blocked[n]) continue;  // including the ring around the grid
+        const std::uint8_t seen = state[n];
+        if (seen == kSettled) continue;
         const double nd = d + steps[k];
-        if (nd < distance[n]) {
+        if (seen == kOpen || nd < distance[n]) {
           distance[n] = nd;
+          state[n] = kReached;
           if (nd < far_from) near_cells[near_size++] = n;
           else far_cells[far_size++] = n;
         }
@@ -141,7 +147,8 @@ void ObstacleDistance::settle_until(int target) {
     bucket_sizes_[far] = far_size;
     ++current_bucket_;
   }
-  state[target] = kSettled;  // if the buckets ran out first, the target is unreachable and stays +inf
+  if (state[target] == kOpen) distance[target] = kInf;  // the buckets ran out first: unreachable
+  state[target] = kSettled;
 }
 
 Heuristic::Heuristic(const World& world, const PlannerConfig& config, const std::vector<Mode>& modes,

@@ -14,6 +14,8 @@
 
 #include <array>
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -75,7 +77,12 @@ class ObstacleDistance {
   double cell_size() const { return grid_.cell_size(); }
 
  private:
-  enum CellState : std::uint8_t { kOpen = 0, kBlocked = 1, kSettled = 2 };
+  /// kOpen: not reached yet (its distance_ entry is unset); kReached: a tentative distance is set. Whether a cell
+  /// is blocked is the CentreGrid's to say.
+  enum CellState : std::uint8_t { kOpen = 0, kSettled = 1, kReached = 2 };
+  struct FreeDeleter {
+    void operator()(std::uint8_t* p) const { std::free(p); }
+  };
 
   void add_source(int index);
   void settle_until(int index);
@@ -84,8 +91,13 @@ class ObstacleDistance {
   Deadline deadline_;
   std::array<int, 8> neighbour_offsets_;  ///< the 4 straight neighbours, then the 4 diagonal ones
   std::array<double, 8> step_lengths_;    ///< in cells, in the same order
-  std::vector<double> distance_;          ///< in cells (× cell size on the way out); bordered layout
-  std::vector<std::uint8_t> state_;       ///< CellState per cell, starting as a copy of grid.blocked()
+  /// In cells (× cell size on the way out); bordered layout. Left uninitialised and written only where a cell
+  /// is reached: a plan touches the part of a large map its search needs, not all of it (a 256 m street map at
+  /// 0.1 m is 6.6 M cells, 52 MB a table, which filling took most of a short plan's time).
+  std::unique_ptr<double[]> distance_;
+  /// CellState per cell, from calloc: zero (kOpen) pages the system maps only where a cell is written.
+  std::unique_ptr<std::uint8_t[], FreeDeleter> state_;
+  const std::uint8_t* blocked_;  ///< grid.blocked()
   /// Bucket k holds cells whose tentative distance is in [k, k+1) cells. Edges are 1 or √2 cells, so a cell
   /// settled from bucket k lands in k+1 or k+2: three buckets in a ring, reused, are all that is ever live.
   /// Each bucket is bucket_sizes_[b] cells of bucket_cells_[b], whose size() is only its capacity: cells are
