@@ -11,6 +11,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # Same floating-point results natively and in WebAssembly: no fused multiply-add contraction.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
+# npm test and CI (scripts/build.sh) build with warnings as errors: a warning is fixed, not scrolled past.
+option(QUADSTEER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+if(QUADSTEER_WARNINGS_AS_ERRORS)
+  add_compile_options(-Werror)
+endif()
 
 # Under emcmake, find_package cannot see the host's packages; wasm/CMakeLists.txt defines the two header-only
 # targets itself (docs/wasm.md).

@@ -231,7 +231,8 @@ int run_bench(const Args& args) {
     benches.push_back(std::move(b));
   }
 
-  for (ScenarioBench& b : benches) {
+  for (std::size_t i = 0; i < benches.size(); ++i) {
+    ScenarioBench& b = benches[i];
     const Scenario& s = b.scenario;
     const World world(s.map, s.robot);
     b.baseline = run(baseline_scenario(s), world, repeat);
@@ -241,6 +242,12 @@ int run_bench(const Args& args) {
     b.all = run(all, world, repeat);
     b.heuristic = run(heuristic, world, repeat);
     b.multimodal = s.planner.mode_selection == ModeSelection::all ? b.all : b.heuristic;
+    // A bench of the nine scenarios runs tens of seconds: a line per scenario as it finishes.
+    std::fprintf(stderr, "[%zu/%zu] %s: Hybrid A* %s %s ms, multi-modal %s %s ms\n", i + 1, benches.size(), s.name.c_str(),
+                 b.baseline.result.success ? "ok" : std::string(reason_name(b.baseline.result.reason)).c_str(),
+                 ms_text(b.baseline.median_ms).c_str(),
+                 b.multimodal.result.success ? "ok" : std::string(reason_name(b.multimodal.result.reason)).c_str(),
+                 ms_text(b.multimodal.median_ms).c_str());
   }
 
   if (args.flag("json")) print_json(benches, repeat);

@@ -148,7 +148,7 @@ int run_curve(const Args& args) {
 
 Command curve_command() {
   return {{"curve",
-           "quadsteer curve --batch < lines | quadsteer curve --mode MODE --from x,y,th --to x,y,th [options]",
+           "quadsteer curve --batch < lines | quadsteer curve --from x,y,th --to x,y,th [--mode MODE] [options]",
            "Analytic curves. With --batch, read lines 'x0 y0 th0 x1 y1 th1 R' from stdin and print one\n"
            "'LENGTH WORD' line each (the shortest Reeds–Shepp path for turning radius R; LENGTH in metres with\n"
            "9 decimals, WORD like L+S+R-, '-' for an empty path); blank lines are skipped, a malformed line\n"

@@ -27,7 +27,7 @@ void print_overview(std::ostream& out) {
     name.resize(12, ' ');
     out << name << first_sentence(c.spec.summary) << "\n";
   }
-  out << "\n`quadsteer SUBCOMMAND --help` describes every option.\n"
+  out << "\n`quadsteer SUBCOMMAND --help` (or `quadsteer help SUBCOMMAND`) describes every option.\n"
          "exit codes: 0 success, 1 internal error, 2 bad input, 3 valid problem without a solution\n";
 }
 
@@ -40,6 +40,17 @@ int main(int argc, char** argv) {
   }
   const std::string sub = argv[1];
   if (sub == "--help" || sub == "-h" || sub == "help") {
+    // `quadsteer help plan` is `quadsteer plan --help`.
+    if (sub == "help" && argc > 2) {
+      for (const Command& c : all_commands())
+        if (c.spec.name == argv[2]) {
+          std::cout << help_text(c.spec);
+          return kExitOk;
+        }
+      std::cerr << "error: unknown subcommand '" << argv[2] << "'\n\n";
+      print_overview(std::cerr);
+      return kExitBadInput;
+    }
     print_overview(std::cout);
     return kExitOk;
   }

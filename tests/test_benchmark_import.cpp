@@ -30,6 +30,15 @@ constexpr double kRearToCentre = 1.4155;
 
 std::string tpcap(int n) { return kData + "/tpcap/Case" + std::to_string(n) + ".csv"; }
 
+ImportOptions options(std::optional<ImportRobot> robot, std::optional<double> scale = std::nullopt,
+                      std::optional<int> index = std::nullopt) {
+  ImportOptions o;
+  o.robot = robot;
+  o.scale = scale;
+  o.index = index;
+  return o;
+}
+
 ImportedScenario import(BenchmarkSet set, const std::string& file, ImportOptions options = {}) {
   return import_benchmark(set, file, options);
 }
@@ -154,7 +163,7 @@ TEST(TpcapImport, EveryCaseHasFreeStartAndGoalFootprints) {
 }
 
 TEST(TpcapImport, OurRobotScalesTheSceneToItsWidth) {
-  const ImportedScenario imported = import(BenchmarkSet::tpcap, tpcap(1), {ImportRobot::quadsteer, {}, {}});
+  const ImportedScenario imported = import(BenchmarkSet::tpcap, tpcap(1), options(ImportRobot::quadsteer));
   const Scenario& s = imported.scenario;
   const double k = 0.62 / 1.942;
   EXPECT_NEAR(imported.scale, k, 1e-12);
@@ -195,7 +204,7 @@ TEST(BenchMrImport, WarehouseUsesTheWarehouseRobotAndTheBenchmarkVehicleIsItsOut
   EXPECT_NEAR(ours.scale, 0.62 / (2 * 1.803484), 1e-12);
   EXPECT_EQ(ours.scenario.map.obstacles.size(), 88u);
   const ImportedScenario theirs =
-      import(BenchmarkSet::benchmr, kData + "/benchmr/warehouse_0.csv", {ImportRobot::benchmark, {}, {}});
+      import(BenchmarkSet::benchmr, kData + "/benchmr/warehouse_0.csv", options(ImportRobot::benchmark));
   EXPECT_NEAR(theirs.scenario.robot.length, 2 * 1.889387, 1e-12);
   EXPECT_NEAR(theirs.scenario.robot.width, 2 * 1.803484, 1e-12);
   // warehouse_0.csv: start (-2.5, 4.55, -1.58), the first vertex (11.404823, -9.985486), unscaled.
@@ -248,7 +257,7 @@ TEST(BarnImport, World0HasItsCylindersAndTheChallengesQueryWithA1mGoal) {
 
 TEST(BarnImport, AScaleScalesCylindersPosesAndTheGoalRegion) {
   const Scenario s =
-      import(BenchmarkSet::barn, kData + "/barn/world_15_cylinders.csv", {ImportRobot::quadsteer, 2.0, {}}).scenario;
+      import(BenchmarkSet::barn, kData + "/barn/world_15_cylinders.csv", options(ImportRobot::quadsteer, 2.0)).scenario;
   EXPECT_EQ(s.map.obstacles.size(), 197u);  // scenarios.csv: n_cylinders 197
   const auto& first = std::get<CircleObstacle>(s.map.obstacles.front());
   EXPECT_DOUBLE_EQ(first.r, 0.15);
@@ -288,7 +297,7 @@ TEST(MovingAiImport, MapsParseWithTheirCellCountsAndCrlfLineEnds) {
 
 TEST(MovingAiImport, CellsBecomeARasterWithRowZeroAtTheBottomAndPosesAtCellCentres) {
   const std::string scen = kData + "/movingai/maze-32-32-4-random-1.scen";
-  const ImportedScenario imported = import(BenchmarkSet::movingai, scen, {{}, {}, 0});
+  const ImportedScenario imported = import(BenchmarkSet::movingai, scen, options(std::nullopt, std::nullopt, 0));
   const Scenario& s = imported.scenario;
   // Line 2: start (28, 13), goal (27, 15) on the 32 × 32 map at 0.4 m per cell.
   EXPECT_DOUBLE_EQ(imported.scale, 0.4);
@@ -327,9 +336,9 @@ TEST(MovingAiImport, TheStartHeadingFollowsTheFirstStepOfAnOptimalGridPath) {
 
 TEST(MovingAiImport, RefusesTheBenchmarkRobotAndAnIndexOutOfRange) {
   const std::string scen = kData + "/movingai/maze-32-32-4-random-1.scen";
-  EXPECT_THROW(import(BenchmarkSet::movingai, scen, {ImportRobot::benchmark, {}, {}}), InputError);
+  EXPECT_THROW(import(BenchmarkSet::movingai, scen, options(ImportRobot::benchmark)), InputError);
   try {
-    import(BenchmarkSet::movingai, scen, {{}, {}, 395});  // 395 queries: 0 … 394
+    import(BenchmarkSet::movingai, scen, options(std::nullopt, std::nullopt, 395));  // 395 queries: 0 … 394
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.issues().at(0).path, "index");
@@ -375,10 +384,11 @@ TEST(BenchmarkFormats, BadGridsAndCylindersAreNamedByLine) {
 }
 
 TEST(BenchmarkFormats, OptionsThatDoNotApplyAreRefused) {
-  EXPECT_EQ(first_issue([] { import(BenchmarkSet::tpcap, tpcap(1), {ImportRobot::benchmark, 0.5, {}}); }).path,
+  EXPECT_EQ(first_issue([] { import(BenchmarkSet::tpcap, tpcap(1), options(ImportRobot::benchmark, 0.5)); }).path,
             "scale");
-  EXPECT_EQ(first_issue([] { import(BenchmarkSet::tpcap, tpcap(1), {{}, {}, 3}); }).path, "index");
-  EXPECT_EQ(first_issue([] { import(BenchmarkSet::tpcap, tpcap(1), {ImportRobot::quadsteer, -1.0, {}}); }).path,
+  EXPECT_EQ(first_issue([] { import(BenchmarkSet::tpcap, tpcap(1), options(std::nullopt, std::nullopt, 3)); }).path,
+            "index");
+  EXPECT_EQ(first_issue([] { import(BenchmarkSet::tpcap, tpcap(1), options(ImportRobot::quadsteer, -1.0)); }).path,
             "scale");
   const InputIssue missing = first_issue([] { import(BenchmarkSet::tpcap, kData + "/tpcap/Case99.csv"); });
   EXPECT_NE(missing.message.find("cannot read"), std::string::npos);

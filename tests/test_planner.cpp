@@ -115,6 +115,9 @@ TEST(Planner, GoalBehindAGapNarrowerThanTheRobotExhaustsTheOpenList) {
   PlannerConfig cfg = s.planner;
   cfg.xy_resolution = 0.2;
   cfg.theta_bins = 24;
+  // The search must end by exhausting its nodes, not by the clock: a loaded machine under the sanitizers took
+  // more than the default 5 s.
+  cfg.time_limit_ms = 600000;
   const PlanResult r = plan_in(world, cfg, s.start, s.goal);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.reason, FailureReason::no_path);

@@ -85,8 +85,27 @@ TEST(TimeLimit, IsHonouredInEveryPhaseOfAPlanOnTheLargestMap) {
                 result.message.empty() ? ("in the search, " + std::to_string(result.expansions) + " expansions").c_str()
                                        : result.message.c_str());
   }
-  // The set-up phases are named in the result when the limit ends them.
-  EXPECT_NE(phases.find("reached while building the map"), std::string::npos) << phases;
+  // A limit that ends in the set-up names its phase (which one depends on this machine's speed: the map's
+  // rasterization takes 1–20 ms; PhasesAreNamed below pins the names down).
+  EXPECT_NE(phases.find("reached while building the"), std::string::npos) << phases;
+}
+
+TEST(TimeLimit, APassedDeadlineStopsEachSetUpPhaseUnderItsName) {
+  const Scenario s = large_map();
+  const Deadline passed = Deadline::after(Clock::now() - std::chrono::hours(1), 1.0);
+  try {
+    (void)GridMap::build(s.map, passed);
+    FAIL() << "the map was built past its deadline";
+  } catch (const TimeLimitReached& e) {
+    EXPECT_STREQ(e.what(), "building the map");
+  }
+  const GridMap map = GridMap::build(s.map);
+  try {
+    const FootprintChecker checker(map, s.robot.length, s.robot.width, passed);
+    FAIL() << "the checker was built past its deadline";
+  } catch (const TimeLimitReached& e) {
+    EXPECT_NE(std::string(e.what()).find("distance field"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TimeLimit, AReusedPlannerStopsInItsPerPlanSetUpWithoutThrowing) {

@@ -70,8 +70,15 @@ while IFS= read -r line || [[ -n "$line" ]]; do
       failures+=("$file: bad input but stdout is not empty: $(head -c 200 "$OUT/out.txt")")
     fi
   fi
-  if ((ms > 5000)); then
-    failures+=("$file: took $ms ms (more than 5 s)")
+  # A hang guard, not a timing test: 5 s, or for a case that sets its own planner.time_limit_ms, that limit honoured
+  # (1.5 × it + 1 s: a loaded machine under the sanitizers still returns within it).
+  bound=5000
+  own="$(grep -ao '"time_limit_ms": *[0-9.]*' "$DIR/$file" | head -1 | grep -ao '[0-9.]*$' || true)"
+  if [[ -n "$own" ]]; then
+    bound=$(awk -v t="$own" -v b="$bound" 'BEGIN { v = 1.5 * t + 1000; print (v > b ? int(v) : b) }')
+  fi
+  if ((ms > bound)); then
+    failures+=("$file: took $ms ms (more than $bound ms)")
   fi
 done <"$DIR/expected.tsv"
 
