@@ -1,7 +1,7 @@
 // planner.time_limit_ms is honoured in every phase of a one-shot plan on a large map: building the map, the
 // distance field and the checker's tables, the heuristic's grid and Dijkstra, the search (issue 11, finding 4:
 // the lazy Dijkstra ran 500 ms past a 100 ms limit between two checks). The limit is measured around the call,
-// the way a caller sees it: within 10 % + 5 ms.
+// the way a caller sees it: within 10 % + 25 ms (kSlackMs).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,19 +30,22 @@ Scenario large_map() {
   return s;
 }
 
-/// How far past the limit a plan may return: 10 % + 5 ms. Under AddressSanitizer every large allocation and
-/// release also poisons its shadow memory in one go (an eighth of the table, before the first check of the
-/// phase can run), which adds tens of milliseconds on a 4000 × 4000 map: there the slack is 10 % + 50 ms.
+/// How far past the limit a plan may return: 10 % + 25 ms. The limit is checked between chunks of work of well under
+/// a millisecond, so an honoured limit overshoots by far less; the slack is for a loaded machine, where the process
+/// can wait its turn for the CPU (a fresh clone's npm test beside a parallel build overshot a 20 ms limit by 8 ms).
+/// What this catches is a phase that does not check the limit: hundreds of milliseconds. Under AddressSanitizer
+/// every large allocation and release also poisons its shadow memory in one go, which adds tens of milliseconds on
+/// a 4000 × 4000 map: there the slack is 10 % + 75 ms.
 #if defined(__SANITIZE_ADDRESS__)
-constexpr double kSlackMs = 50.0;
+constexpr double kSlackMs = 75.0;
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-constexpr double kSlackMs = 50.0;
+constexpr double kSlackMs = 75.0;
 #else
-constexpr double kSlackMs = 5.0;
+constexpr double kSlackMs = 25.0;
 #endif
 #else
-constexpr double kSlackMs = 5.0;
+constexpr double kSlackMs = 25.0;
 #endif
 
 double call_ms(const Scenario& s, PlanResult& result) {
@@ -53,7 +56,7 @@ double call_ms(const Scenario& s, PlanResult& result) {
 
 TEST(TimeLimit, IsHonouredInEveryPhaseOfAPlanOnTheLargestMap) {
   // From a limit that ends in building the map to ones that end in the heuristic's Dijkstra and the search: each
-  // stops within 10 % + 5 ms.
+  // stops within 10 % + kSlackMs.
   Scenario s = large_map();
   // The set-up's own time on this machine now, so that the later limits end in the heuristic and the search
   // however loaded the machine is.

@@ -6,7 +6,7 @@
 namespace quadsteer {
 
 double Goal::position_residual(const Pose& p) const {
-  return std::max(0.0, std::hypot(p.x - pose.x, p.y - pose.y) - tolerance.xy);
+  return std::max(0.0, portable_hypot(p.x - pose.x, p.y - pose.y) - tolerance.xy);
 }
 
 double Goal::heading_residual(double theta) const {

@@ -25,9 +25,9 @@ AxleSteer counter_steer(double base, double track, double t) {
   const double right_num = base * t, right_den = base + track * t;
   AxleSteer a{};
   a.left_angle = std::atan2(left_num, left_den);
-  a.left_factor = std::hypot(left_num, left_den) / base;
+  a.left_factor = portable_hypot(left_num, left_den) / base;
   a.right_angle = std::atan2(right_num, right_den);
-  a.right_factor = std::hypot(right_num, right_den) / base;
+  a.right_factor = portable_hypot(right_num, right_den) / base;
   return a;
 }
 
@@ -88,9 +88,9 @@ Vec2 Robot::wheel_position(int i) const {
   return {x, y};
 }
 
-double Robot::wheel_circle_radius() const { return 0.5 * std::hypot(params_.wheelbase, params_.track); }
+double Robot::wheel_circle_radius() const { return 0.5 * portable_hypot(params_.wheelbase, params_.track); }
 double Robot::inscribed_radius() const { return 0.5 * std::min(params_.length, params_.width); }
-double Robot::circumscribed_radius() const { return 0.5 * std::hypot(params_.length, params_.width); }
+double Robot::circumscribed_radius() const { return 0.5 * portable_hypot(params_.length, params_.width); }
 
 BodyTwist Robot::commanded_twist(Mode mode, double v, double phi) const {
   switch (mode) {

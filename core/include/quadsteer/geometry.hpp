@@ -22,6 +22,11 @@ constexpr int saturating_int(double v, int lo = -2147483647 - 1, int hi = 214748
 }
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 
+/// √(x² + y²) from the correctly rounded sqrt, the same bits in every C library: std::hypot may differ in the last
+/// bit between glibc and the musl of the WebAssembly build, and one bit in a cost reorders a search (a spin preset
+/// expanded 24 102 nodes natively and 24 101 in WebAssembly). Arguments here are far from overflow (< 1e150).
+inline double portable_hypot(double x, double y) { return std::sqrt(x * x + y * y); }
+
 /// Wraps an angle into (-π, π].
 inline double normalize_angle(double a) {
   const double magnitude = std::fabs(a);

@@ -173,9 +173,9 @@ double ModalConnector::length(Mode mode, const Pose& from, const Pose& to, doubl
     case Mode::lateral: return solver(mode).distance(solver_frame(mode, from), solver_frame(mode, to));
     case Mode::parallel:
       if (std::abs(angle_difference(to.theta, from.theta)) > heading_tolerance + kParallelHeadingSlack) return kInf;
-      return std::hypot(to.x - from.x, to.y - from.y);
+      return portable_hypot(to.x - from.x, to.y - from.y);
     case Mode::spin:
-      if (std::hypot(to.x - from.x, to.y - from.y) > kSpinPositionTolerance) return kInf;
+      if (portable_hypot(to.x - from.x, to.y - from.y) > kSpinPositionTolerance) return kInf;
       return std::abs(angle_difference(to.theta, from.theta)) * robot_.wheel_circle_radius();
   }
   return kInf;
@@ -228,7 +228,7 @@ ModalCurve ModalConnector::parallel_curve(const Pose& from, const Pose& to, cons
 
 ModalCurve ModalConnector::spin_curve(const Pose& from, const Pose& to) const {
   ModalCurve curve;
-  if (std::hypot(to.x - from.x, to.y - from.y) > kSpinPositionTolerance) return curve;
+  if (portable_hypot(to.x - from.x, to.y - from.y) > kSpinPositionTolerance) return curve;
   curve.exists = true;
   curve.word = "spin";
   const double yaw = angle_difference(to.theta, from.theta);

@@ -12,7 +12,7 @@ namespace {
 
 /// Distance from a point to the closed box [−a, a] × [−b, b] (0 inside).
 double box_distance(double x, double y, double a, double b) {
-  return std::hypot(std::max(std::abs(x) - a, 0.0), std::max(std::abs(y) - b, 0.0));
+  return portable_hypot(std::max(std::abs(x) - a, 0.0), std::max(std::abs(y) - b, 0.0));
 }
 
 }  // namespace
@@ -25,7 +25,7 @@ double clearance_lower_bound(const FootprintChecker& footprint, const Pose& pose
   const double length = footprint.length(), width = footprint.width();
   const int discs = std::max(1, saturating_int(std::ceil(2.0 * length / width)));
   const double piece = length / discs;
-  const double radius = 0.5 * std::hypot(piece, width);
+  const double radius = 0.5 * portable_hypot(piece, width);
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   double bound = std::numeric_limits<double>::infinity();
   for (int i = 0; i < discs; ++i) {
