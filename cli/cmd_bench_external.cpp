@@ -41,6 +41,7 @@ struct Attempt {
 
 struct CaseRun {
   std::string label, file, name;
+  Scenario scenario;  ///< as planned (for the figures)
   /// Why no planner could start: the start or goal footprint collides or leaves the map where the importer put
   /// it (MovingAI's point-agent cells next to walls); empty for a case a planner can be asked.
   std::string infeasible;
@@ -101,11 +102,11 @@ std::string attempt_text(const Attempt& a) {
   return buf;
 }
 
-CaseRun run_case(io::BenchmarkSet set, const io::BenchmarkCase& c, const io::ImportOptions& options,
-                 const BenchSettings& settings, std::size_t number, std::size_t total) {
-  const io::ImportedScenario imported = prepared(set, c, options, settings);
+CaseRun run_case(io::BenchmarkSet set, const io::BenchmarkCase& c, const io::ImportedScenario& imported,
+                 std::size_t number, std::size_t total) {
   const Scenario& s = imported.scenario;
   CaseRun run;
+  run.scenario = s;
   run.label = c.label;
   run.file = c.file;
   run.name = s.name;
@@ -306,8 +307,7 @@ void print_json(const std::vector<SetRun>& sets, const BenchSettings& settings) 
 // ---- Figures ---------------------------------------------------------------------------------------------------
 
 /// The set's hardest cases, drawn: every case a planner failed, then the slowest multi-modal plans, `count` in all.
-void write_figures(const SetRun& set, const io::ImportOptions& options, const BenchSettings& settings,
-                   const std::string& dir, int count) {
+void write_figures(const SetRun& set, const std::string& dir, int count) {
   std::vector<const CaseRun*> order;
   for (const CaseRun& c : set.cases)
     if (c.infeasible.empty()) order.push_back(&c);
@@ -319,17 +319,12 @@ void write_figures(const SetRun& set, const io::ImportOptions& options, const Be
   fs::create_directories(dir);
   for (int i = 0; i < count && i < static_cast<int>(order.size()); ++i) {
     const CaseRun& c = *order[i];
-    io::ImportOptions o = options;
-    const std::vector<io::BenchmarkCase> cases = io::benchmark_cases(set.set, fs::path(c.file).parent_path().string(), 1 << 20);
-    const auto found = std::find_if(cases.begin(), cases.end(), [&](const auto& k) { return k.label == c.label; });
-    if (found == cases.end()) continue;
-    const Scenario s = prepared(set.set, *found, o, settings).scenario;
     std::string name = std::string(io::benchmark_set_name(set.set)) + "-" + c.label;
     for (const std::string from : {" #", " ", "#"})  // "Berlin_0_256 #3" → "Berlin_0_256-3"
       for (std::size_t at; (at = name.find(from)) != std::string::npos;) name.replace(at, from.size(), "-");
     const std::string path = (fs::path(dir) / (name + ".svg")).string();
     std::ofstream f(path, std::ios::binary);
-    f << io::plan_svg(s, c.multimodal.result, &c.baseline.result);
+    f << io::plan_svg(c.scenario, c.multimodal.result, &c.baseline.result);
     if (!f.flush()) throw UsageError("--figures: cannot write '" + path + "'");
     std::fprintf(stderr, "wrote %s\n", path.c_str());
   }
@@ -493,19 +488,25 @@ int run_bench_external(const Args& args) {
   const io::ImportOptions options = import_options(args);
   if (options.index) throw UsageError("--index picks one query for `import`; bench-external runs --queries per map");
 
-  // Every case is imported before any planning: a bad file stops the bench at once.
-  std::vector<std::pair<io::BenchmarkSet, std::vector<io::BenchmarkCase>>> work;
+  // Every case is imported before any planning, and planned as imported: a bad file stops the bench at once.
+  struct SetWork {
+    io::BenchmarkSet set;
+    std::vector<io::BenchmarkCase> cases;
+    std::vector<io::ImportedScenario> imported;
+  };
+  std::vector<SetWork> work;
   for (const io::BenchmarkSet set : sets) {
     const std::string dir = args.value("dir").value_or("benchmarks/external/" + std::string(io::benchmark_set_name(set)));
-    work.emplace_back(set, io::benchmark_cases(set, dir, queries));
-    for (const io::BenchmarkCase& c : work.back().second) prepared(set, c, options, settings);
+    SetWork w{set, io::benchmark_cases(set, dir, queries), {}};
+    for (const io::BenchmarkCase& c : w.cases) w.imported.push_back(prepared(set, c, options, settings));
+    work.push_back(std::move(w));
   }
   std::vector<SetRun> runs;
-  for (const auto& [set, cases] : work) {
-    SetRun run{set, {}};
-    for (std::size_t i = 0; i < cases.size(); ++i)
-      run.cases.push_back(run_case(set, cases[i], options, settings, i + 1, cases.size()));
-    if (const auto dir = args.value("figures")) write_figures(run, options, settings, *dir, args.integer("figure-count").value_or(3));
+  for (const SetWork& w : work) {
+    SetRun run{w.set, {}};
+    for (std::size_t i = 0; i < w.cases.size(); ++i)
+      run.cases.push_back(run_case(w.set, w.cases[i], w.imported[i], i + 1, w.cases.size()));
+    if (const auto dir = args.value("figures")) write_figures(run, *dir, args.integer("figure-count").value_or(3));
     runs.push_back(std::move(run));
   }
   if (args.flag("json")) print_json(runs, settings);
