@@ -6,7 +6,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
-import { dragOnMap, footprintMeetsBox, launchBrowser, loadModule, root, shot, shotDir, startServer, waitForPlan } from './helpers.mjs';
+import { closeSuite, dragOnMap, footprintMeetsBox, openSuite, root, shot, shotDir, waitForPlan } from './helpers.mjs';
 
 const PRESET = 'env1-s1';
 const presetText = fs.readFileSync(path.join(root, 'scenarios', `${PRESET}.json`), 'utf8');
@@ -16,13 +16,11 @@ let server, browser, page, qs;
 const perf = {};
 
 before(async () => {
-  [server, browser, qs] = await Promise.all([startServer(), launchBrowser(), loadModule()]);
-  page = browser.page;
+  ({ server, browser, page, qs } = await openSuite());
 });
 
 after(async () => {
-  if (browser) await browser.close();
-  if (server) await server.stop();
+  await closeSuite({ server, browser });
   fs.writeFileSync(path.join(shotDir, 'perf.json'), JSON.stringify(perf, null, 2) + '\n');
   console.log(`# performance (headless Chromium): ${JSON.stringify(perf)}`);
 });
@@ -64,21 +62,28 @@ test('the page loads, offers every generated preset, and plans Env1-S1 as the mo
 test('the animation advances and the wheel angles shown change; keys pause and step', async () => {
   await page.selectOption('#speed', '2');
   // from the start, playing: the wheels turn at every mode switch (the path has one, asserted above) and in
-  // every curve, so the angles shown change as it plays — waited for, not slept on
-  const wheels = () => page.$$eval('#wheel-table td.wheel-angle', (tds) => tds.map((td) => td.textContent).join(' '));
-  await page.evaluate(() => { const p = window.quadsteerDemo.player; p.seek(0); p.play(); });
-  const t0 = await page.evaluate(() => window.quadsteerDemo.t);
-  const a0 = await wheels();
-  await page.waitForFunction(([t0, a0]) => {
-    const shown = [...document.querySelectorAll('#wheel-table td.wheel-angle')].map((td) => td.textContent).join(' ');
-    return window.quadsteerDemo.t > t0 && shown !== a0;
-  }, [t0, a0]);
-  const t1 = await page.evaluate(() => window.quadsteerDemo.t);
-  assert.ok(t1 > t0, `time advances (${t0} → ${t1})`);
-  assert.notEqual(await wheels(), a0, 'the wheel angles shown change');
+  // every curve, so the angles shown change as it plays — waited for, not slept on. What is asserted is what the
+  // page showed when the wait ended (read in the same frame): read again later, on a loaded machine the robot may
+  // have driven on to where its wheels stand straight again (0.0° each, as at the start).
+  const start = await page.evaluate(() => {
+    const app = window.quadsteerDemo;
+    app.player.seek(0);
+    app.player.play();
+    return { t: app.t, wheels: [...document.querySelectorAll('#wheel-table td.wheel-angle')].map((td) => td.textContent).join(' ') };
+  });
+  assert.match(start.wheels, /^(\S+° ){3}\S+°$/, `four wheel angles are shown: ${start.wheels}`);
+  const moved = await (await page.waitForFunction((start) => {
+    const t = window.quadsteerDemo.t;
+    const wheels = [...document.querySelectorAll('#wheel-table td.wheel-angle')].map((td) => td.textContent).join(' ');
+    return t > start.t && wheels !== start.wheels && { t, wheels };
+  }, start)).jsonValue();
+  assert.ok(moved.t > start.t, `time advances (${start.t} → ${moved.t})`);
+  assert.notEqual(moved.wheels, start.wheels, 'the wheel angles shown change');
   await shot(page, '02-animating');
 
-  // Space pauses; → steps 0.1 s; the scrubber follows
+  // Space pauses; → steps 0.1 s; the scrubber follows. Played from the start again first: however long the above
+  // took on a busy machine, the animation is still running when Space is pressed (at its end Space would start it).
+  await page.evaluate(() => { const p = window.quadsteerDemo.player; p.seek(0); p.play(); });
   await page.focus('#map');
   await page.keyboard.press('Space');
   const paused = await page.evaluate(() => ({ playing: window.quadsteerDemo.player.playing, t: window.quadsteerDemo.t }));

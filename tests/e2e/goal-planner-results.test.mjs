@@ -7,23 +7,17 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
-import {
-  launchBrowser, loadModule, replanAfter, root, shot, startServer, typeValue, waitForPlan,
-} from './helpers.mjs';
+import { closeSuite, openSuite, replanAfter, root, shot, typeValue, waitForPlan } from './helpers.mjs';
 
 let server, browser, page, qs;
 
 before(async () => {
-  [server, browser, qs] = await Promise.all([startServer(), launchBrowser(), loadModule()]);
-  page = browser.page;
+  ({ server, browser, page, qs } = await openSuite());
   await page.goto(`${server.url}#preset=env1-s1`);
   await waitForPlan(page);
 });
 
-after(async () => {
-  if (browser) await browser.close();
-  if (server) await server.stop();
-});
+after(() => closeSuite({ server, browser }));
 
 const gen = () => page.evaluate(() => window.quadsteerDemo.gen);
 

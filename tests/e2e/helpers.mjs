@@ -135,3 +135,16 @@ export async function typeValue(page, selector, value) {
   await page.fill(selector, String(value));
   await page.press(selector, 'Enter');
 }
+
+/** What every browser suite starts with: the page server, the browser and its page, and the WASM module in Node
+ *  (the reference the page is compared with) unless `withModule` is false. */
+export async function openSuite({ withModule = true } = {}) {
+  const [server, browser, qs] = await Promise.all([startServer(), launchBrowser(), withModule ? loadModule() : null]);
+  return { server, browser, page: browser.page, qs };
+}
+
+/** Closes what openSuite opened, as much of it as was opened. */
+export async function closeSuite({ server, browser } = {}) {
+  if (browser) await browser.close();
+  if (server) await server.stop();
+}

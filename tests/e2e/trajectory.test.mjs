@@ -9,9 +9,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
-import {
-  launchBrowser, loadModule, replanAfter, root, shot, startServer, typeValue, waitForPlan,
-} from './helpers.mjs';
+import { closeSuite, openSuite, replanAfter, root, shot, typeValue, waitForPlan } from './helpers.mjs';
 
 const PRESET = 'env1-s1';
 const presetText = fs.readFileSync(path.join(root, 'web', 'scenarios', `${PRESET}.json`), 'utf8');
@@ -19,8 +17,7 @@ const presetText = fs.readFileSync(path.join(root, 'web', 'scenarios', `${PRESET
 let server, browser, page, qs, ref;
 
 before(async () => {
-  [server, browser, qs] = await Promise.all([startServer(), launchBrowser(), loadModule()]);
-  page = browser.page;
+  ({ server, browser, page, qs } = await openSuite());
   ref = qs.plan(presetText);
   assert.equal(ref.success, true);
   assert.ok(ref.trajectory, 'the module returns a trajectory for the preset');
@@ -28,10 +25,7 @@ before(async () => {
   await waitForPlan(page);
 });
 
-after(async () => {
-  if (browser) await browser.close();
-  if (server) await server.stop();
-});
+after(() => closeSuite({ server, browser }));
 
 const gen = () => page.evaluate(() => window.quadsteerDemo.gen);
 

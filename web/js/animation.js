@@ -44,10 +44,21 @@ export class Player {
     this.onFrame(this.t);
   }
 
+  /**
+   * Pauses at t, with one frame drawn, at t: the scrubber and the step keys. (pause() then seek() would draw the
+   * old time first, which sets the scrubber back to it while its own new value is being applied.)
+   */
+  scrub(t) {
+    this.playing = false;
+    cancelAnimationFrame(this.raf);
+    this.seek(t);
+  }
+
   tick(now) {
     if (!this.playing) return;
-    const dt = Math.min(0.1, (now - this.last) / 1000);
-    this.last = now;
+    // a frame's time stamp can be earlier than the play() that asked for it: time never runs backwards (below 0)
+    const dt = Math.min(0.1, Math.max(0, now - this.last) / 1000);
+    this.last = Math.max(this.last, now);
     this.t = Math.min(this.duration, this.t + dt * this.speed);
     if (this.t >= this.duration) this.playing = false;
     this.onFrame(this.t);

@@ -82,6 +82,7 @@ export class CurveExplorer {
     vp.fit(-0.5, -0.5, 7, 4.5, 12);
     paintPlainGrid(vp, ctx);
     const robot = robotOf(this.getDoc());
+    const drawn = [];
     for (const c of this.result || []) {
       if (!c.exists || this.hidden.has(c.mode) || c.waypoints.length < 2) continue;
       const color = MODE_COLORS[c.mode];
@@ -90,18 +91,28 @@ export class CurveExplorer {
       ctx.globalAlpha = 0.3;
       for (const w of c.waypoints) if (w.s >= next) { drawRobot(ctx, w, robot, { color, fill: 0, wheels: w.wheels, px: vp.px(1), lineWidth: 0.8 }); next = w.s + 1.0; }
       ctx.globalAlpha = 1;
-      for (let i = 0; i + 1 < c.waypoints.length; i++) {
-        const a = c.waypoints[i], b = c.waypoints[i + 1];
+      // one polyline per run of one direction, so that the dash pattern runs on along it (stroked segment by
+      // segment, every few-pixel segment would start a new dash: reverse would look solid)
+      const pts = c.waypoints;
+      for (let i = 0; i + 1 < pts.length;) {
+        const dir = pts[i].direction;
+        let j = i + 1;
+        while (j + 1 < pts.length && pts[j].direction === dir) j++;
+        const dash = dir < 0 ? [6, 4] : [];
         ctx.beginPath();
-        ctx.moveTo(a.x, a.y);
-        ctx.lineTo(b.x, b.y);
+        ctx.moveTo(pts[i].x, pts[i].y);
+        for (let k = i + 1; k <= j; k++) ctx.lineTo(pts[k].x, pts[k].y);
         ctx.strokeStyle = color;
         ctx.lineWidth = vp.px(3);
-        ctx.setLineDash(a.direction < 0 ? [vp.px(6), vp.px(4)] : []);
+        ctx.setLineDash(dash.map((d) => vp.px(d)));
         ctx.stroke();
+        drawn.push({ mode: c.mode, direction: dir, dash, points: pts.slice(i, j + 1).map((w) => vp.toScreen(w.x, w.y)) });
+        i = j;
       }
       ctx.setLineDash([]);
     }
+    // what the last draw showed (for the tests): each run of one direction in CSS px, and its dash pattern
+    this.canvas.drawn = { runs: drawn, scale: vp.scale };
     for (const [name, color] of [['from', '#0f766e'], ['to', '#b45309']]) {
       const p = this.poses[name];
       drawRobot(ctx, p, robot, { color, fill: 0.15, px: vp.px(1), lineWidth: 2, dashed: name === 'to' });
@@ -114,8 +125,11 @@ export class CurveExplorer {
     ctx.fillStyle = '#4b5563';
     ctx.textAlign = 'left';
     ctx.textBaseline = 'top';
-    ctx.fillText('Drag a robot to move it, its round handle to turn it. Dashed: reverse.', 10, 8);
-    if (this.error) { ctx.fillStyle = '#b91c1c'; ctx.fillText(this.error, 10, 26); }
+    // on two lines where one does not fit the canvas
+    const hint = ['Drag a robot to move it, its round handle to turn it.', 'Dashed: reverse.'];
+    const lines = ctx.measureText(hint.join(' ')).width + 20 <= vp.width ? [hint.join(' ')] : hint;
+    lines.forEach((t, i) => ctx.fillText(t, 10, 8 + 16 * i));
+    if (this.error) { ctx.fillStyle = '#b91c1c'; ctx.fillText(this.error, 10, 8 + 16 * lines.length + 2); }
   }
 
   renderTable() {

@@ -23,7 +23,7 @@ export class WorldEditor extends EventTarget {
     c.addEventListener('pointerdown', (e) => this.down(e));
     c.addEventListener('pointermove', (e) => this.move(e));
     c.addEventListener('pointerup', (e) => this.up(e));
-    c.addEventListener('pointercancel', () => { this.gesture = null; });
+    c.addEventListener('pointercancel', () => { this.gesture = null; this.view.hold(false); });
     c.addEventListener('pointerleave', () => { this.hover = null; this.view.invalidateOverlay(); });
     c.addEventListener('dblclick', (e) => { if (this.tool === 'polygon') { e.preventDefault(); this.closePolygon(); } });
     c.addEventListener('contextmenu', (e) => e.preventDefault());
@@ -81,6 +81,7 @@ export class WorldEditor extends EventTarget {
     const [x, y] = this.view.vp.toWorld(px, py);
     this.view.canvas.setPointerCapture(e.pointerId);
     this.view.canvas.focus({ preventScroll: true });
+    this.view.hold(true); // the map stays put under the pointer until it lets go
     if (e.button === 1 || e.button === 2) { this.gesture = { kind: 'pan', px, py }; return; }
     const tool = this.tool;
     if (tool === 'move') {
@@ -149,6 +150,7 @@ export class WorldEditor extends EventTarget {
   up(e) {
     const g = this.gesture;
     this.gesture = null;
+    this.view.hold(false);
     if (!g) return;
     if (g.kind === 'drag' || g.kind === 'heading' || g.kind === 'place') {
       if (g.moved) this.commit(g.before, 'pose');
@@ -156,12 +158,23 @@ export class WorldEditor extends EventTarget {
       if (g.changed) this.commit(g.before, 'paint');
     } else if (g.kind === 'rect') {
       const res = gridOf(this.state.doc.map).res;
-      const x0 = snap(Math.min(g.x0, g.x1), res), x1 = snap(Math.max(g.x0, g.x1), res);
-      const y0 = snap(Math.min(g.y0, g.y1), res), y1 = snap(Math.max(g.y0, g.y1), res);
+      const r = this.clipToMap(g);
       this.view.invalidateOverlay();
+      if (!r) return;
+      const m = this.state.doc.map, [ox, oy] = m.origin || [0, 0];
+      const x0 = Math.max(ox, snap(r.x0, res)), x1 = Math.min(ox + m.width, snap(r.x1, res));
+      const y0 = Math.max(oy, snap(r.y0, res)), y1 = Math.min(oy + m.height, snap(r.y1, res));
       if (x1 - x0 >= res / 2 && y1 - y0 >= res / 2)
         this.state.edit((d) => d.map.obstacles.push({ type: 'rect', x: x0, y: y0, w: round(x1 - x0), h: round(y1 - y0) }), 'obstacle');
     }
+  }
+
+  /** A rectangle gesture's box clipped to the map ({x0, y0, x1, y1}), or null when none of it is on the map. */
+  clipToMap(g) {
+    const m = this.state.doc.map, [ox, oy] = m.origin || [0, 0];
+    const x0 = Math.max(ox, Math.min(g.x0, g.x1)), x1 = Math.min(ox + m.width, Math.max(g.x0, g.x1));
+    const y0 = Math.max(oy, Math.min(g.y0, g.y1)), y1 = Math.min(oy + m.height, Math.max(g.y0, g.y1));
+    return x1 > x0 && y1 > y0 ? { x0, y0, x1, y1 } : null;
   }
 
   /** Records an edit made live since `before` as one undo step. */
@@ -216,13 +229,17 @@ export class WorldEditor extends EventTarget {
     vp.worldTransform(ctx);
     const g = this.gesture;
     if (g && g.kind === 'rect') {
-      ctx.fillStyle = 'rgba(61,68,81,0.45)';
+      // the dragged box thin and dashed; what it adds (its part on the map) filled
       ctx.strokeStyle = '#1f2430';
       ctx.lineWidth = vp.px(1);
       ctx.setLineDash([vp.px(4), vp.px(3)]);
-      ctx.fillRect(Math.min(g.x0, g.x1), Math.min(g.y0, g.y1), Math.abs(g.x1 - g.x0), Math.abs(g.y1 - g.y0));
       ctx.strokeRect(Math.min(g.x0, g.x1), Math.min(g.y0, g.y1), Math.abs(g.x1 - g.x0), Math.abs(g.y1 - g.y0));
       ctx.setLineDash([]);
+      const r = this.clipToMap(g);
+      if (r) {
+        ctx.fillStyle = 'rgba(61,68,81,0.45)';
+        ctx.fillRect(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+      }
     }
     if (this.polygon) {
       const pts = this.hover ? [...this.polygon, this.hover] : this.polygon;

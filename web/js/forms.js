@@ -3,6 +3,7 @@
 // checked locally, then in the scenario by the module's validateScenario (through the worker), and refused at the
 // field with the message when either says no.
 import { DEG, GOAL_TOLERANCE_FIELDS, MODES, PLANNER_FIELDS, ROBOT_FIELDS, TRAJECTORY_FIELDS, WEIGHT_FIELDS, checkField } from './config.js';
+import { ROBOT_DEFAULTS } from './robot-draw.js';
 import { anyHeading } from './state.js';
 
 export function getPath(obj, path) {
@@ -32,6 +33,15 @@ const poseFields = (name) => [
 
 const ANY_HEADING = 'goal.any_heading'; // the checkbox's key in this.inputs (not a scenario path)
 
+/**
+ * Accepted but worth a warning at the field (the module's validateScenario warns the same): a wheelbase longer
+ * than the body or a track wider than it puts the wheels outside the body, and the planner checks only the body.
+ */
+const BODY_CHECKS = {
+  'robot.wheelbase': { body: 'length', words: 'body length' },
+  'robot.track': { body: 'width', words: 'body width' },
+};
+
 export class ParamForms {
   /** validate(text) → Promise<{ok, errors, warnings}> */
   constructor(root, state, validate) {
@@ -39,6 +49,8 @@ export class ParamForms {
     this.state = state;
     this.validate = validate;
     this.inputs = new Map(); // path → {field, input, msg}
+    this.refused = new Map(); // path → the text refused there: its message stands while the field still shows it
+    this.commits = new Map(); // path → the number of its newest commit or typing: an older answer is not applied
     this.build();
   }
 
@@ -118,13 +130,15 @@ export class ParamForms {
       const msg = el('div', 'msg');
       if (f.kind === 'checkbox') row.classList.add('checkbox');
       row.append(label, input, unit, def, msg);
+      if (BODY_CHECKS[f.path]) row.append(el('div', 'warn'));
       container.append(row);
       this.inputs.set(f.path, { field: f, input, msg });
       input.addEventListener('change', () => this.commitField(f, input));
       input.addEventListener('keydown', (e) => { if (e.key === 'Enter') { e.preventDefault(); this.commitField(f, input); } });
       input.addEventListener('input', () => {
+        this.supersede(f.path); // newer text: the answer to an earlier commit of this field no longer applies
         const err = checkField(f, input.value);
-        this.mark(f.path, err);
+        this.refuse(f.path, err);
       });
     }
   }
@@ -177,12 +191,12 @@ export class ParamForms {
     }
     const raw = input.value.trim();
     const err = checkField(f, raw);
-    if (err) return this.mark(f.path, err);
+    if (err) { this.supersede(f.path); return this.refuse(f.path, err); }
     let value;
     if (f.kind === 'select') value = raw;
     else if (raw === '') value = f.def === undefined ? NaN : undefined;
     else value = Number(raw) * (f.scale || 1);
-    if (Number.isNaN(value)) return this.mark(f.path, 'required');
+    if (Number.isNaN(value)) { this.supersede(f.path); return this.refuse(f.path, 'required'); }
     if (f.def !== undefined && (value === f.def || value === undefined)) value = undefined; // the default: leave the key out
     this.commit(f.path, value, input);
   }
@@ -197,20 +211,26 @@ export class ParamForms {
       else setPath(d, path, value);
     });
     const mine = opts.errorPaths || [path];
-    if (path === 'planner.modes' && value.length === 0) return this.mark(path, 'enable at least one mode');
+    const serial = this.supersede(path);
+    const typed = textOf(input);
+    if (path === 'planner.modes' && value.length === 0) return this.refuse(path, 'enable at least one mode');
     const text = this.state.candidateText(apply);
     if (text === this.state.toText()) { this.mark(path, ''); this.refresh(path); return; } // nothing changes
     let report;
     try {
       report = await this.validate(text);
     } catch (e) {
-      return this.mark(path, e.message);
+      if (this.commits.get(path) === serial) this.refuse(path, e.message, typed);
+      return;
     }
+    // Validation takes a moment (the first one loads the module): meanwhile the field may have been typed in or set
+    // again — back to its value, say. Then this answer is about a value no longer there: neither marked nor applied.
+    if (this.commits.get(path) !== serial) return;
     if (!report.ok) {
       const own = report.errors.filter((e) => mine.some((p) => e.path === p || e.path.startsWith(p + '[') || e.path.startsWith(p + '.')));
       const shown = (own.length ? own : report.errors).map((e) => (own.length ? e.message : `${e.path}: ${e.message}`));
-      this.mark(path, `refused: ${shown.join('; ')}`);
-      this.refresh(path);
+      this.refresh(path); // the value in force again; the message says why the one typed was not taken
+      this.refuse(path, `refused: ${shown.join('; ')}`, typed);
       return;
     }
     this.mark(path, '');
@@ -221,9 +241,24 @@ export class ParamForms {
     }
   }
 
+  /** A newer commit (or newer text) of a field: returns its number, which an answer must still match. */
+  supersede(path) {
+    const n = (this.commits.get(path) || 0) + 1;
+    this.commits.set(path, n);
+    return n;
+  }
+
+  /** A message refusing the text `typed` (by default the field's) at the field; '' clears it. */
+  refuse(path, message, typed) {
+    this.mark(path, message);
+    const item = this.inputs.get(path);
+    if (message && item) this.refused.set(path, typed ?? textOf(item.input));
+  }
+
   mark(path, message) {
     const item = this.inputs.get(path);
     if (!item) return;
+    if (!message) this.refused.delete(path);
     item.msg.textContent = message;
     item.input.classList.toggle('invalid', !!message);
     item.input.setAttribute('aria-invalid', message ? 'true' : 'false');
@@ -235,7 +270,7 @@ export class ParamForms {
     this.scenarioMarks = new Set();
   }
 
-  /** Clears the marks that showErrors placed (a refused value keeps its message until the field is edited). */
+  /** Clears the marks that showErrors placed (a refused value's message goes as refresh() says). */
   clearMarks() {
     for (const p of this.scenarioMarks || []) this.mark(p, '');
     this.scenarioMarks = new Set();
@@ -252,9 +287,21 @@ export class ParamForms {
     return rest;
   }
 
-  /** Shows the state's values (all fields, or one path restored after a refusal). */
+  /**
+   * Shows the state's values (all fields, or one path restored after a refusal). After an edit, undo or load (all
+   * fields), a refusal no longer applies where the field shows the value in force again: its message goes. Only
+   * the field being typed in that still holds the refused text keeps it (and its message).
+   */
   refresh(only = null) {
     const doc = this.state.doc;
+    bodyWarnings(this.inputs, doc);
+    if (!only) {
+      for (const [path, typed] of [...this.refused]) {
+        const item = this.inputs.get(path);
+        const kept = item && document.activeElement === item.input && typed !== undefined && item.input.value === typed;
+        if (!kept) this.mark(path, '');
+      }
+    }
     const modes = this.state.modes;
     const any = anyHeading(doc.goal);
     // with any heading, the goal's θ and heading tolerance do not apply
@@ -290,6 +337,23 @@ export class ParamForms {
       if (v === undefined || v === null) { input.value = ''; continue; }
       input.value = typeof v === 'number' ? fmt(field.scale ? +(v / field.scale).toFixed(2) : v) : v;
     }
+  }
+}
+
+/** The text a field holds (a checkbox or the mode box: none, their state is the value in force once refreshed). */
+function textOf(input) {
+  return input && input.type !== 'checkbox' && typeof input.value === 'string' ? input.value : undefined;
+}
+
+/** The warnings of BODY_CHECKS under their fields (.warn), for the robot in force; inputs: path → {input}. */
+function bodyWarnings(inputs, doc) {
+  const robot = { ...ROBOT_DEFAULTS, ...(doc && doc.robot) };
+  for (const [path, { body, words }] of Object.entries(BODY_CHECKS)) {
+    const item = inputs.get(path);
+    const warn = item && item.input.closest('.field').querySelector('.warn');
+    if (!warn) continue;
+    const v = robot[path.slice('robot.'.length)], b = robot[body];
+    warn.textContent = v > b ? `⚠ ${fmt(v)} m exceeds the ${words} ${fmt(b)} m: the wheels lie outside the collision footprint (the planner checks the body only)` : '';
   }
 }
 

@@ -17,7 +17,7 @@ import { gridOf } from './raster.js';
 import { rasterImage } from './render.js';
 import { robotOf } from './robot-draw.js';
 import { ScenarioState, blankScenario } from './state.js';
-import { decodeHash, encodeHash } from './url-hash.js';
+import { decodeHash, encodeHash, presetHash } from './url-hash.js';
 import { WheelView } from './wheel-view.js';
 import { WorldView } from './world-view.js';
 import { PlannerWorker } from './worker-client.js';
@@ -42,6 +42,9 @@ const app = {
   errors: [],
 };
 window.quadsteerDemo = app;
+// the view options as the page starts: a preset link names only those that differ (url-hash.js presetHash)
+const UI_DEFAULTS = { ...app.ui };
+const LINK_UI = ['compare', 'trace', 'footprints', 'arrows', 'raw', 'animate'];
 
 /** A scenario carrying only the robot and the curve weights: for curve() and wheelStates(), which read no map. */
 function robotScenarioText() {
@@ -90,6 +93,18 @@ const wheelView = new WheelView($('#wheel-view'));
 
 function invalidateViews() { mainView.invalidateScene(); baseView.invalidateScene(); }
 
+// What the page says about what came in from outside — an imported file, a link — stands at the top of the
+// Comparison card, apart from the plan's own message (which each plan rewrites), until the next import or the
+// scenario changes. (Made here, not in index.html, which is laid out elsewhere.)
+const notice = document.createElement('p');
+notice.className = 'message bad';
+notice.id = 'notice';
+notice.setAttribute('role', 'alert');
+const comparisonHeading = $('#metrics').closest('.card')?.querySelector('h2');
+if (comparisonHeading) comparisonHeading.after(notice); else $('#message').before(notice);
+function showNotice(html) { notice.innerHTML = html; }
+function clearNotice() { if (notice.textContent) notice.textContent = ''; }
+
 // ---- planning -----------------------------------------------------------------------------------------------
 const runners = {
   multi: new PlanRunner(workers.multi, { onDone: (j, a, o) => planDone('multi', j, a, o), onFail: (j, e) => planFailed('multi', j, e), onBusy: busyChanged }),
@@ -115,12 +130,13 @@ function replan() {
   pendingEditAt = 0;
   const submittedAt = performance.now();
   const text = state.toText();
+  const world = state.worldKey(); // what the results belong to: they are drawn only while it is the one shown
   app.rows.multi = { state: 'pending' };
   app.rows.baseline = { state: 'pending' };
-  runners.multi.submit({ gen, editAt, submittedAt, op: 'plan', args: [{ text, trace: app.ui.trace }] });
+  runners.multi.submit({ gen, world, editAt, submittedAt, op: 'plan', args: [{ text, trace: app.ui.trace }] });
   // The baseline starts when the multi-modal plan has answered (or after a moment): on two cores the plan the
   // user looks at first should not share its core with the baseline's.
-  const baseJob = { gen, editAt, submittedAt, op: 'plan', args: [{ text: baselineText() }] };
+  const baseJob = { gen, world, editAt, submittedAt, op: 'plan', args: [{ text: baselineText() }] };
   clearTimeout(baselineTimer);
   app.baselineJob = baseJob;
   baselineTimer = setTimeout(submitBaseline, 300);
@@ -131,6 +147,9 @@ function replan() {
 function planDone(kind, job, { result, ms }, { stale } = {}) {
   if (!app.perf[`first-answer-${kind}`]) mark(`first-answer-${kind}`);
   if (kind === 'multi' && app.baselineJob && app.baselineJob.gen === job.gen) submitBaseline();
+  // planned for a map, start or goal no longer shown (a preset left, an edit since): not this world's result —
+  // its row stays pending, as the re-plan of what is shown is on its way (the edit scheduled it)
+  if (job.world !== state.worldKey()) return;
   if (result.invalid) {
     app.plans[kind] = null;
     app.rows[kind] = { state: 'invalid', error: 'invalid scenario' };
@@ -251,8 +270,10 @@ function updateMetrics() {
 }
 
 // ---- animation ----------------------------------------------------------------------------------------------
+let animatedWorld = null; // the world of the plan the player and plots show (null: none)
 function resetAnimation() {
   const target = animationTarget(app);
+  animatedWorld = target ? state.worldKey() : null;
   const wasPlaying = player.playing;
   player.pause();
   const duration = target ? target.timeline.duration : 0;
@@ -290,8 +311,11 @@ state.addEventListener('change', (e) => {
   (app.changeLog ||= []).push(`${kind}@${Math.round(performance.now())}`); // for tests and debugging
   if (app.changeLog.length > 50) app.changeLog.shift();
   invalidateViews();
+  // the plan animated belongs to the world before the edit: no robot, Now card or plots of it on this one
+  if (animatedWorld !== null && animatedWorld !== state.worldKey()) resetAnimation();
   if (kind === 'preview-paint') return;
-  if (kind === 'load') forms.clearAllMarks();
+  clearNotice(); // what was said about an import or a link no longer applies to the scenario as it is now
+  if (kind === 'load') { app.scenarioLoaded = true; forms.clearAllMarks(); }
   forms.refresh();
   $('#btn-undo').disabled = !state.undoStack.length;
   $('#btn-redo').disabled = !state.redoStack.length;
@@ -317,20 +341,40 @@ let hashTimer = 0;
 function scheduleHash() {
   clearTimeout(hashTimer);
   hashTimer = setTimeout(async () => {
-    const hash = app.currentPreset && !state.undoStack.length ? `#preset=${encodeURIComponent(app.currentPreset)}`
+    // A preset as it was loaded is named; anything else is written whole. Whether it is unchanged is the text's
+    // to say, not the undo history's: choosing a preset after other scenarios keeps them undoable.
+    const pristine = app.currentPreset && app.presetText === state.toText();
+    const hash = pristine ? presetHash(app.currentPreset, Object.fromEntries(LINK_UI.map((k) => [k, app.ui[k]])), UI_DEFAULTS)
       : await encodeHash({ scenario: state.toDoc(), ui: app.ui });
     if (hash !== location.hash) history.replaceState(null, '', hash);
   }, 300);
 }
 
+/** The view options of a preset link (text) as values, those the page knows and offers only. */
+function linkUi(params = {}) {
+  const ui = {}, selects = { compare: '#compare', animate: '#animate-which' };
+  for (const k of LINK_UI) {
+    const v = params[k];
+    if (v === undefined) continue;
+    if (typeof UI_DEFAULTS[k] === 'boolean') ui[k] = v === '1' || v === 'true';
+    else if ([...$(selects[k]).options].some((o) => o.value === v)) ui[k] = v;
+  }
+  return ui;
+}
+
+const presetNames = () => app.presets.map((p) => `<code>${escapeHtml(p.name)}</code>`).join(', ');
+
 async function loadFromHash() {
-  let decoded;
+  let decoded, unreadable = '';
   try {
     decoded = await decodeHash(location.hash);
   } catch (e) {
-    toast(`This link could not be read (${e.message}); showing the default preset.`);
+    unreadable = e.message;
   }
-  if (decoded && decoded.preset) return loadPreset(decoded.preset);
+  if (decoded && decoded.preset !== undefined) {
+    applyUi({ ...Object.fromEntries(LINK_UI.map((k) => [k, UI_DEFAULTS[k]])), ...linkUi(decoded.ui) });
+    if (await loadPreset(decoded.preset)) return true;
+  }
   if (decoded && decoded.scenario) {
     if (decoded.ui) applyUi(decoded.ui);
     app.currentPreset = ''; // a scenario of its own, not the preset picked before
@@ -338,7 +382,20 @@ async function loadFromHash() {
     state.load(decoded.scenario, { keepHistory: false });
     return true;
   }
-  return loadPreset(app.presets.some((p) => p.name === DEFAULT_PRESET) ? DEFAULT_PRESET : (app.presets[0] || {}).name);
+  // A link that shows nothing of its own says so where it stays visible (a toast would be gone before it is read):
+  // on a fresh page the default preset stands in, later the scenario shown is kept.
+  const first = !app.scenarioLoaded;
+  if (first) await loadPreset(app.presets.some((p) => p.name === DEFAULT_PRESET) ? DEFAULT_PRESET : (app.presets[0] || {}).name);
+  if (first && !app.scenarioLoaded) state.load(blankScenario(), { keepHistory: false }); // no presets at all
+  const shown = first ? (app.currentPreset ? `Showing <code>${escapeHtml(app.currentPreset)}</code> instead.` : 'Showing an empty map instead.')
+    : 'The scenario shown is unchanged.';
+  if (decoded && decoded.preset !== undefined) {
+    showNotice(`This link asks for the preset <code>${escapeHtml(decoded.preset)}</code>, which does not exist. ` +
+      (app.presets.length ? `The presets are ${presetNames()}. ` : 'No presets are available. ') + shown);
+  } else if (unreadable) {
+    showNotice(`This link could not be read (${escapeHtml(unreadable)}). ${shown}`);
+  }
+  return false;
 }
 
 function applyUi(ui) {
@@ -366,13 +423,15 @@ async function loadPresetIndex() {
   }
 }
 
+/** Loads a preset by name; false (and nothing changes) when there is none of that name. */
 async function loadPreset(name) {
   const p = app.presets.find((q) => q.name === name);
-  if (!p) { if (!state.doc) state.load(blankScenario(), { keepHistory: false }); return false; }
+  if (!p) return false;
   const doc = await (await fetch(`scenarios/${p.file}`)).json();
   app.currentPreset = name;
   state.load(doc, { keepHistory: state.undoStack.length > 0 || app.planCount > 0 });
   app.currentPreset = name;
+  app.presetText = state.toText(); // the preset as loaded: while the scenario is this text, the link names it
   $('#preset').value = name;
   $('#preset').title = p.description;
   scheduleHash();
@@ -382,17 +441,16 @@ async function loadPreset(name) {
 async function importScenario() {
   const text = await pickFile();
   if (text === null) return;
+  clearNotice(); // a new file: what was said about the last one no longer applies
+  const refuse = (why) => showNotice(`Not imported: ${why}`);
   let doc;
-  try { doc = JSON.parse(text); } catch (e) { return toast(`Not JSON: ${e.message}`); }
+  try { doc = JSON.parse(text); } catch (e) { return refuse(`the file is not JSON (${escapeHtml(e.message)}).`); }
   if (doc && doc.map && doc.map.image !== undefined)
-    return toast('This scenario reads a ROS map image (map.image), which a browser cannot open. Export it with the map embedded (map.raster) first.');
-  const report = await validate(text);
-  if (!report.ok) {
-    const m = $('#message');
-    m.classList.add('bad');
-    m.innerHTML = 'Not imported, the scenario is invalid:<br>' + report.errors.map((e) => `<code>${escapeHtml(e.path)}</code>: ${escapeHtml(e.message)}`).join('<br>');
-    return;
-  }
+    return refuse('this scenario reads a ROS map image (map.image), which a browser cannot open. Export it with the map embedded (map.raster) first.');
+  let report;
+  try { report = await validate(text); } catch (e) { return refuse(escapeHtml(e.message)); }
+  if (!report.ok)
+    return refuse('the scenario is invalid:<br>' + report.errors.map((e) => `<code>${escapeHtml(e.path || '(top)')}</code>: ${escapeHtml(e.message)}`).join('<br>'));
   state.load(doc);
   if (report.warnings.length) toast(report.warnings.map((w) => `${w.path}: ${w.message}`).join(' · '));
 }
@@ -515,20 +573,39 @@ $('#show-arrows').addEventListener('change', (e) => { app.ui.arrows = e.target.c
 $('#show-raw').addEventListener('change', (e) => { app.ui.raw = e.target.checked; invalidateViews(); scheduleHash(); });
 $('#animate-which').addEventListener('change', (e) => { app.ui.animate = e.target.value; resetAnimation(); scheduleHash(); });
 $('#btn-play').addEventListener('click', () => player.toggle());
-$('#scrubber').addEventListener('input', (e) => {
-  const t = Number(e.target.value); // read first: pausing redraws the frame, which sets the scrubber to the old time
-  player.pause();
-  player.seek(t);
-});
+// dragging, a click on the track and the slider's own keys (arrows, PageUp/PageDown, Home/End) all come as input
+$('#scrubber').addEventListener('input', (e) => player.scrub(Number(e.target.value)));
 $('#speed').addEventListener('change', (e) => (player.speed = Number(e.target.value)));
 document.querySelectorAll('.tabs button').forEach((b) => b.addEventListener('click', () => showTab(b.dataset.tab)));
 window.addEventListener('hashchange', () => loadFromHash());
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
+const SLIDER_KEYS = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'PageUp', 'PageDown', 'Home', 'End']);
+
+/**
+ * Does the focused element use this key itself? Then the page's shortcuts leave it alone: every key of a text
+ * field, select or text area; a slider's arrows, PageUp/PageDown and Home/End (the scrubber's move the time);
+ * Space on a checkbox; Space and the arrows on a radio button; Space and Enter on a button or a panel's summary;
+ * Enter on a link. Other keys (Space on a slider, the tool letters on a button, …) are still shortcuts.
+ */
+function ownsKey(el, e) {
+  if (!(el instanceof HTMLElement)) return false;
+  if (el.isContentEditable || el instanceof HTMLSelectElement || el instanceof HTMLTextAreaElement) return true;
+  const space = e.key === ' ', enter = e.key === 'Enter';
+  if (el instanceof HTMLInputElement) {
+    if (el.type === 'range') return SLIDER_KEYS.has(e.key);
+    if (el.type === 'checkbox') return space;
+    if (el.type === 'radio') return space || e.key.startsWith('Arrow');
+    if (['button', 'submit', 'reset', 'file', 'image', 'color'].includes(el.type)) return space || enter;
+    return true; // text, number, …
+  }
+  if (el instanceof HTMLButtonElement || el.localName === 'summary' || el.getAttribute('role') === 'button') return space || enter;
+  if (el instanceof HTMLAnchorElement && el.hasAttribute('href')) return enter;
+  return false;
+}
+
 document.addEventListener('keydown', (e) => {
-  const t = e.target;
-  if (t instanceof HTMLInputElement && t.type !== 'range' && t.type !== 'checkbox' && t.type !== 'radio') return;
-  if (t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement) return;
+  if (e.defaultPrevented || ownsKey(e.target, e)) return;
   if (editors.some((ed) => ed.key(e))) { e.preventDefault(); return; }
   const ctrl = e.ctrlKey || e.metaKey;
   if (ctrl && e.key.toLowerCase() === 'z') { e.preventDefault(); if (e.shiftKey) state.redo(); else state.undo(); return; }
@@ -537,8 +614,8 @@ document.addEventListener('keydown', (e) => {
   const step = e.shiftKey ? 1 : 0.1;
   switch (e.key) {
     case ' ': e.preventDefault(); player.toggle(); return;
-    case 'ArrowRight': e.preventDefault(); player.pause(); player.seek(player.t + step); return;
-    case 'ArrowLeft': e.preventDefault(); player.pause(); player.seek(player.t - step); return;
+    case 'ArrowRight': e.preventDefault(); player.scrub(player.t + step); return;
+    case 'ArrowLeft': e.preventDefault(); player.scrub(player.t - step); return;
     case 'ArrowUp': case 'ArrowDown': {
       e.preventDefault();
       const i = SPEEDS.indexOf(player.speed);
@@ -547,8 +624,8 @@ document.addEventListener('keydown', (e) => {
       toast(`Speed ${player.speed}×`);
       return;
     }
-    case 'Home': player.pause(); player.seek(0); return;
-    case 'End': player.pause(); player.seek(player.duration); return;
+    case 'Home': player.scrub(0); return;
+    case 'End': player.scrub(player.duration); return;
     case 'f': case 'F': mainView.fitMap(); return;
   }
   const tool = { v: 'move', b: 'brush', e: 'erase', r: 'rect', p: 'polygon', s: 'start', g: 'goal' }[e.key.toLowerCase()];

@@ -6,8 +6,8 @@
 // docs/result-format.md#metrics.
 import { failureMessage, stopWords, thousands } from './config.js';
 
-/** Milliseconds: one decimal below 100 ms, whole above (keeps the column narrow). */
-const ms = (v) => (v < 100 ? v.toFixed(1) : v.toFixed(0));
+/** Milliseconds: one decimal below 100 ms, whole above (keeps the column narrow), thousands separated. */
+const ms = (v) => (v < 100 ? v.toFixed(1) : thousands(v.toFixed(0)));
 
 const COLUMNS = [
   ['length', 'Length<br>[m]', (v) => v.toFixed(2), 'total arc length of the path'],

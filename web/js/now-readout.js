@@ -10,9 +10,20 @@ const num = (v, digits, unit = '') => (v === null || v === undefined ? '—' : `
 /** The mode, or the switch under way: "ackermann → lateral". */
 function modeHtml(s) { return s.switching ? `${pill(s.switching.from)} → ${pill(s.switching.to)}` : pill(s.mode); }
 
+/**
+ * Which way a spin turns: the yaw rate's sign, or — on a path without a trajectory, which has none (its spin
+ * waypoints all say direction +1) — the sense the four wheels' velocities turn the body about its centre.
+ */
+function spinSense(s) {
+  if (s.omega) return Math.sign(s.omega);
+  const corner = [[1, 1], [1, -1], [-1, 1], [-1, -1]]; // FL, FR, RL, RR: signs of the wheel offsets (x, y)
+  const turn = s.wheels.reduce((a, w, i) => a + w.speed * (corner[i][0] * Math.sin(w.angle) - corner[i][1] * Math.cos(w.angle)), 0);
+  return Math.sign(turn);
+}
+
 function phaseHtml(s) {
   const words = s.phase !== 'drive' ? PHASE_WORDS[s.phase]
-    : s.mode === 'spin' ? ((s.omega ?? s.direction) < 0 ? 'spinning clockwise' : 'spinning counter-clockwise')
+    : s.mode === 'spin' ? `turning in place, ${spinSense(s) < 0 ? 'clockwise' : 'counter-clockwise'}`
     : s.direction < 0 ? 'reverse' : 'forward';
   return `<span class="phase" data-phase="${s.phase}">${words}</span>`;
 }

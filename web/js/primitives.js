@@ -105,6 +105,8 @@ export class PrimitivesView {
     const pw = W / cols, ph = H / rows;
     const reach = ds * depth * 1.2;
     const hx = Math.max(reach, robot.length / 2 + 0.05), hy = Math.max(reach, robot.width / 2 + 0.05);
+    const pl = { ...PLANNER_DEFAULTS, ...(doc.planner || {}) };
+    const drawn = [];
     MODES.forEach((mode, i) => {
       const box = { x: (i % cols) * pw, y: Math.floor(i / cols) * ph, w: pw, h: ph };
       const vp = new Viewport(c);
@@ -140,6 +142,26 @@ export class PrimitivesView {
         ctx.fillStyle = color;
         ctx.fill();
       }
+      if (mode === 'spin') {
+        // which way each spin successor turns, at the end of its arc
+        const rr = robot.length * 0.55;
+        ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+        ctx.font = '11px system-ui, sans-serif';
+        ctx.fillStyle = color;
+        ctx.textAlign = 'right';
+        const step = +(+pl.spin_step_deg).toFixed(2);
+        for (const e of edges) if (e.level === 1) {
+          const [sx, sy] = vp.toScreen(rr * Math.cos(e.to.theta), rr * Math.sin(e.to.theta));
+          const ccw = e.d > 0;
+          const text = ccw ? `↺ +${step}° counter-clockwise` : `↻ −${step}° clockwise`;
+          const w = ctx.measureText(text).width, y = ccw ? sy - 18 : sy + 4;
+          ctx.fillStyle = 'rgba(255,255,255,0.9)';
+          ctx.fillRect(sx - 9 - w, y, w + 6, 14);
+          ctx.fillStyle = color;
+          ctx.textBaseline = 'top';
+          ctx.fillText(text, sx - 6, y + 1);
+        }
+      }
       ctx.restore();
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       ctx.font = '600 12px system-ui, sans-serif';
@@ -147,12 +169,18 @@ export class PrimitivesView {
       ctx.textAlign = 'left';
       ctx.textBaseline = 'top';
       const n1 = edges.filter((e) => e.level === 1).length;
-      ctx.fillText(`${mode}: ${n1} successors per node`, box.x + 10, box.y + 8);
+      const title = `${mode}: ${n1} successors per node`;
+      ctx.fillText(title, box.x + 10, box.y + 8);
       ctx.font = '11px system-ui, sans-serif';
       ctx.fillStyle = '#6b7280';
-      ctx.fillText(`${edges.length} edges in ${depth} level${depth > 1 ? 's' : ''} · Δs = ${ds.toFixed(2)} m`, box.x + 10, box.y + 24);
+      // a spin step turns in place: it is measured by its rotation, not by a distance driven
+      const step = mode === 'spin' ? `Δθ = ±${+(+pl.spin_step_deg).toFixed(2)}°, turning in place` : `Δs = ${ds.toFixed(2)} m`;
+      const caption = `${edges.length} edges in ${depth} level${depth > 1 ? 's' : ''} · ${step}`;
+      ctx.fillText(caption, box.x + 10, box.y + 24);
+      drawn.push({ mode, title, caption });
       ctx.strokeStyle = '#e3e6ec';
       ctx.strokeRect(box.x + 0.5, box.y + 0.5, box.w - 1, box.h - 1);
     });
+    this.canvas.drawn = { panels: drawn }; // what the last draw wrote (for the tests)
   }
 }

@@ -19,6 +19,7 @@ export function drawBackground(ctx, vp, map) {
   ctx.fillRect(ox, oy, map.width, map.height);
 }
 
+/** Draws the grid and the axis labels; returns the labels' boxes in screen px ({x: [...], y: [...]}, each {x0, y0, x1, y1}). */
 export function drawGrid(ctx, vp, map) {
   const [ox, oy] = map.origin || [0, 0];
   const step = niceStep(48 / vp.scale), major = step * 5;
@@ -45,18 +46,26 @@ export function drawGrid(ctx, vp, map) {
   ctx.textAlign = 'center';
   ctx.textBaseline = 'top';
   const [, bottom] = vp.toScreen(0, oy);
+  const labels = { x: [], y: [] };
   for (let x = Math.ceil(ox / lab) * lab; x <= ox + map.width + 1e-9; x += lab) {
     const [sx] = vp.toScreen(x, 0);
-    ctx.fillText(x.toFixed(digits), sx, Math.min(bottom + 3, vp.height - 14));
+    const text = x.toFixed(digits), w = ctx.measureText(text).width, ty = Math.min(bottom + 3, vp.height - 14);
+    ctx.fillText(text, sx, ty);
+    labels.x.push({ text, x0: sx - w / 2, y0: ty, x1: sx + w / 2, y1: ty + 12 });
   }
   ctx.textAlign = 'right';
   ctx.textBaseline = 'middle';
   const [left] = vp.toScreen(ox, 0);
   for (let y = Math.ceil(oy / lab) * lab; y <= oy + map.height + 1e-9; y += lab) {
     const [, sy] = vp.toScreen(0, y);
-    ctx.fillText(y.toFixed(digits), Math.max(left - 4, 22), sy);
+    const text = y.toFixed(digits), w = ctx.measureText(text).width, tx = Math.max(left - 4, 22);
+    ctx.fillText(text, tx, sy);
+    labels.y.push({ text, x0: tx - w, y0: sy - 6, x1: tx, y1: sy + 6 });
   }
+  return labels;
 }
+
+const overlap = (a, b) => Math.max(0, Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0)) * Math.max(0, Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0));
 
 /** An offscreen canvas, one pixel per raster cell, occupied cells opaque. */
 export function rasterImage(cells, g) {
@@ -301,7 +310,7 @@ export function goalLabel(goal) {
 
 /**
  * Start (solid) and goal (dashed) footprints with heading arrows and labels, and the goal region under the goal;
- * a goal with any heading is a heading-free ring. Returns {goal: what drawGoalRegion drew, goalMarker}.
+ * a goal with any heading is a heading-free ring. Returns {goal: what drawGoalRegion drew, goalMarker, labels}.
  */
 export function drawPoses(ctx, vp, doc, highlight = null) {
   const robot = robotOf(doc);
@@ -325,31 +334,80 @@ export function drawPoses(ctx, vp, doc, highlight = null) {
     arrow(ctx, p.x, p.y, hx, hy, vp.px(1), color, 2.2, 9);
     headingHandle(ctx, hx, hy, highlight === name + '-heading' ? 7 : 4.5, vp.px(1), color);
   }
-  vp.screenTransform(ctx);
-  ctx.font = '600 11px system-ui, sans-serif';
-  ctx.textAlign = 'center';
-  ctx.textBaseline = 'bottom';
-  for (const [name, p, color] of items) {
-    if (!p) continue;
-    const [sx, sy] = vp.toScreen(p.x, p.y);
-    let off = (Math.max(robot.length, robot.width) / 2) * vp.scale + 6;
-    if (name === 'goal') off = Math.max(off, goalRegion(p).xy * vp.scale + 4);
-    const label = name === 'start' ? `start · ${p.mode || 'ackermann'}` : goalLabel(p);
-    ctx.lineWidth = 3;
-    ctx.strokeStyle = 'rgba(255,255,255,0.9)';
-    ctx.strokeText(label, sx, sy - off);
-    ctx.fillStyle = color;
-    ctx.fillText(label, sx, sy - off);
-  }
+  drawn.labels = drawPoseLabels(ctx, vp, items.filter(([, p]) => p), robot);
   return drawn;
 }
 
-export function drawScaleBar(ctx, vp) {
+const LABEL_H = 16;
+
+/**
+ * The start and goal labels, each on a light background with a rim of its colour (readable over obstacles), placed
+ * beside its pose where it covers neither pose, heading arrow nor the other label: above, else right, left, below
+ * or a corner — the place that covers least. Returns the boxes drawn: [{name, text, x0, y0, x1, y1}] in screen px.
+ */
+function drawPoseLabels(ctx, vp, items, robot) {
+  vp.screenTransform(ctx);
+  ctx.font = '600 11px system-ui, sans-serif';
+  const reach = (Math.max(robot.length, robot.width) / 2) * vp.scale;
+  // what a label must not cover: each robot (a square round its centre) and its heading arrow with the handle
+  const keepClear = items.flatMap(([name, p]) => {
+    const [sx, sy] = vp.toScreen(p.x, p.y);
+    const r = name === 'goal' && anyHeading(p) ? Math.max(ringRadius(robot) * vp.scale, 8) : reach;
+    const out = [{ x0: sx - r, y0: sy - r, x1: sx + r, y1: sy + r }];
+    if (!(name === 'goal' && anyHeading(p))) {
+      const len = headingLength(vp, robot) * vp.scale;
+      const hx = sx + len * Math.cos(p.theta), hy = sy - len * Math.sin(p.theta);
+      out.push({ x0: Math.min(sx, hx) - 8, y0: Math.min(sy, hy) - 8, x1: Math.max(sx, hx) + 8, y1: Math.max(sy, hy) + 8 });
+    }
+    return out;
+  });
+  const placed = [];
+  for (const [name, p, color] of items) {
+    const [sx, sy] = vp.toScreen(p.x, p.y);
+    let off = reach + 5;
+    if (name === 'goal') off = Math.max(off, goalRegion(p).xy * vp.scale + 4);
+    const text = name === 'start' ? `start · ${p.mode || 'ackermann'}` : goalLabel(p);
+    const w = ctx.measureText(text).width + 10, h = LABEL_H, d = off * Math.SQRT1_2;
+    const at = (cx, cy) => ({ x0: cx - w / 2, y0: cy - h / 2, x1: cx + w / 2, y1: cy + h / 2 });
+    const candidates = [at(sx, sy - off - h / 2), at(sx + off + w / 2, sy), at(sx - off - w / 2, sy), at(sx, sy + off + h / 2),
+      at(sx + d + w / 2, sy - d - h / 2), at(sx - d - w / 2, sy - d - h / 2), at(sx + d + w / 2, sy + d + h / 2), at(sx - d - w / 2, sy + d + h / 2)];
+    const area = w * h;
+    const cost = (b) => placed.reduce((c, q) => c + 10 * overlap(b, q), 0) + keepClear.reduce((c, q) => c + overlap(b, q), 0) +
+      2 * (area - overlap(b, { x0: 0, y0: 0, x1: vp.width, y1: vp.height }));
+    let best = candidates[0], bestCost = cost(best);
+    for (const b of candidates.slice(1)) { const c = cost(b); if (c < bestCost - 1e-6) { best = b; bestCost = c; } }
+    ctx.beginPath();
+    ctx.roundRect(best.x0, best.y0, w, h, 4);
+    ctx.fillStyle = 'rgba(255,255,255,0.94)';
+    ctx.fill();
+    ctx.lineWidth = 1;
+    ctx.strokeStyle = color;
+    ctx.globalAlpha = 0.55;
+    ctx.stroke();
+    ctx.globalAlpha = 1;
+    ctx.fillStyle = color;
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.fillText(text, (best.x0 + best.x1) / 2, (best.y0 + best.y1) / 2 + 0.5);
+    placed.push({ name, text, ...best });
+  }
+  return placed;
+}
+
+/**
+ * The scale bar at the bottom right, lifted above the x-axis labels where it would cover them (`avoid`: boxes in
+ * screen px). Returns its box {x0, y0, x1, y1}.
+ */
+export function drawScaleBar(ctx, vp, avoid = []) {
   vp.screenTransform(ctx);
   const metres = niceStep(110 / vp.scale), len = metres * vp.scale;
-  const x = vp.width - len - 18, y = vp.height - 22;
+  const x = vp.width - len - 18;
+  let y = vp.height - 22;
+  const box = () => ({ x0: x - 8, y0: y - 17, x1: x + len + 8, y1: y + 11 });
+  for (const a of avoid) if (overlap(box(), a) > 0) y = Math.min(y, a.y0 - 13);
+  const b = box();
   ctx.fillStyle = 'rgba(255,255,255,0.85)';
-  ctx.fillRect(x - 8, y - 17, len + 16, 28);
+  ctx.fillRect(b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0);
   ctx.strokeStyle = '#111';
   ctx.lineWidth = 2;
   ctx.beginPath();
@@ -360,6 +418,7 @@ export function drawScaleBar(ctx, vp) {
   ctx.textAlign = 'center';
   ctx.textBaseline = 'bottom';
   ctx.fillText(metres >= 1 ? `${metres} m` : `${Math.round(metres * 100)} cm`, x + len / 2, y - 4);
+  return b;
 }
 
 /** Mode colours, the baseline, reverse and (given its style) the raw path; at the top left of the canvas. */
@@ -398,6 +457,9 @@ export function drawTitle(ctx, vp, text, color = '#111', top = 4) {
   ctx.font = '600 12px system-ui, sans-serif';
   ctx.textAlign = 'right';
   ctx.textBaseline = 'top';
+  // a narrow map (side by side in a small window): smaller, and cut with an ellipsis rather than off the canvas
+  if (ctx.measureText(text).width > vp.width - 20) ctx.font = '600 11px system-ui, sans-serif';
+  while (text.length > 4 && ctx.measureText(text).width > vp.width - 20) text = text.slice(0, -2).trimEnd() + '…';
   const w = ctx.measureText(text).width;
   ctx.fillStyle = 'rgba(255,255,255,0.88)';
   ctx.fillRect(vp.width - w - 16, top, w + 12, 20);

@@ -13,9 +13,19 @@ export function wheelOffsets(robot) {
   return [[L, W], [L, -W], [-L, W], [-L, -W]];
 }
 
+/** The drawn wheel's length and width [m]. */
+export function wheelSize(robot) {
+  const wl = Math.min(0.22, robot.wheelbase * 0.3);
+  return [wl, wl * 0.38];
+}
+
+/** The colour of a wheel's rim when the wheel stands outside the body (the collision footprint does not cover it). */
+export const OUTSIDE_WHEEL = '#d97706';
+
 /**
  * opts: color, fill (alpha of the body fill), wheels (4 × {angle, speed} or null), px (metres per CSS px),
- * arrows (speed arrows, metres per m/s), dashed, label.
+ * arrows (speed arrows, metres per m/s), dashed, label. Each wheel is drawn where it is, also when a wheelbase or
+ * track longer than the body puts it outside: then with an amber rim, as it is not inside the collision footprint.
  */
 export function drawRobot(ctx, pose, robot, opts = {}) {
   const { color = '#1f77b4', fill = 0.18, wheels = null, px = 0.02, arrows = 0, dashed = false, lineWidth = 1.5 } = opts;
@@ -47,7 +57,7 @@ export function drawRobot(ctx, pose, robot, opts = {}) {
   ctx.stroke();
   if (wheels) {
     const offsets = wheelOffsets(robot);
-    const wl = Math.min(0.22, robot.wheelbase * 0.3), ww = wl * 0.38;
+    const [wl, ww] = wheelSize(robot);
     wheels.forEach((w, i) => {
       const [wx, wy] = offsets[i];
       ctx.save();
@@ -57,6 +67,11 @@ export function drawRobot(ctx, pose, robot, opts = {}) {
       ctx.beginPath();
       ctx.rect(-wl / 2, -ww / 2, wl, ww);
       ctx.fill();
+      if (Math.abs(wx) > hl || Math.abs(wy) > hw) {
+        ctx.strokeStyle = OUTSIDE_WHEEL;
+        ctx.lineWidth = 2 * px;
+        ctx.stroke();
+      }
       // the axle direction tick makes the angle readable at small scales
       ctx.strokeStyle = '#fff';
       ctx.lineWidth = 1 * px;

@@ -1,14 +1,25 @@
 // What each map canvas shows, from the app's state: the paths to draw (overlaid or side by side) — each plan's
 // trajectory as driven (its samples) and, when asked, the planner's raw geometric path beside it — the search
-// tree, the legend, a title, and the animated robot at the player's time.
+// tree, the legend, a title, and the animated robot at the player's time — of the plans made for the world shown
+// (currentPlan), never of another.
 import { BASELINE_COLOR } from './config.js';
 import { RAW_PATH_STYLE } from './render.js';
 import { trajectoryMarkers } from './trajectory-timeline.js';
 
+/**
+ * The plan of a kind if it was planned for the world shown now (state.worldKey(): map, start, goal), else null.
+ * Until the re-plan of an edit or a new scenario answers, the old result belongs to another world: drawing its
+ * path, trace or robot there (or animating it) would show a path that does not fit the map.
+ */
+export function currentPlan(app, kind) {
+  const p = app.plans[kind];
+  return p && p.job && p.job.world === app.state.worldKey() ? p : null;
+}
+
 /** The plan being animated: {kind, result, timeline} or null. */
 export function animationTarget(app) {
   const pick = (kind) => {
-    const p = app.plans[kind];
+    const p = currentPlan(app, kind);
     return p && p.result.success && p.timeline ? { kind, result: p.result, timeline: p.timeline } : null;
   };
   return app.ui.animate === 'baseline' ? pick('baseline') || pick('multi') : pick('multi') || null;
@@ -47,7 +58,7 @@ function planPaths(plan, planner, { raw, footprints, style = {} }) {
 
 export function buildScene(app, which, raster) {
   const doc = app.state.doc;
-  const multi = app.plans.multi, base = app.plans.baseline;
+  const multi = currentPlan(app, 'multi'), base = currentPlan(app, 'baseline');
   const ok = (p) => p && p.result.success;
   const compare = app.ui.compare;
   const footprints = app.ui.footprints ? 1 : 0;

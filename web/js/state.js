@@ -20,7 +20,9 @@ export function blankScenario() {
     map: { width: 12, height: 8, resolution: 0.05, obstacles: [] },
     start: { x: 1.5, y: 1.5, theta: 0, mode: 'ackermann' },
     goal: { x: 10, y: 6, theta: Math.PI / 2 },
-    planner: { modes: ['ackermann', 'lateral', 'parallel'] },
+    // The time limit is a safety net well beyond what the expansion budget takes, so that the result is the same on
+    // every machine (docs/web.md, "Deterministic results").
+    planner: { modes: ['ackermann', 'lateral', 'parallel'], time_limit_ms: 20000 },
   };
 }
 
@@ -70,6 +72,7 @@ export class ScenarioState extends EventTarget {
     }
     this.doc = d;
     this.rasterVersion = (this.rasterVersion || 0) + 1;
+    this.worldCache = null;
   }
 
   get grid() { return gridOf(this.doc.map); }
@@ -134,7 +137,24 @@ export class ScenarioState extends EventTarget {
     return true;
   }
 
-  changed(kind) { this.dispatchEvent(new CustomEvent('change', { detail: { kind } })); }
+  changed(kind) {
+    this.worldCache = null; // every edit (live previews included) goes through here: the world key is computed anew
+    this.dispatchEvent(new CustomEvent('change', { detail: { kind } }));
+  }
+
+  /**
+   * What a plan's result belongs to: the map (obstacles and brushed cells), the start and the goal (its region too).
+   * A result planned for another key shows a path of another world, so it is never drawn (main.js, scene.js);
+   * other settings (robot, weights, planner) change the path but not where it may be drawn. Cached until the next
+   * change, as the scene asks for it every frame.
+   */
+  worldKey() {
+    if (this.worldCache === null) {
+      const { map, start, goal } = this.toDoc();
+      this.worldCache = JSON.stringify({ map, start, goal });
+    }
+    return this.worldCache;
+  }
 
   /** The text with a field replaced, for validating a value before it is accepted. */
   candidateText(mutate) {

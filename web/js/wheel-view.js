@@ -1,7 +1,7 @@
 // The robot of the animation, enlarged and in its own frame (front to the right): each wheel at its steering
 // angle with its speed arrow and its angle in degrees, the body coloured by mode, and what it is doing at rest.
 import { DEG, MODE_COLORS, WHEEL_NAMES } from './config.js';
-import { drawRobot, robotOf, wheelOffsets } from './robot-draw.js';
+import { drawRobot, robotOf, wheelOffsets, wheelSize } from './robot-draw.js';
 import { Viewport } from './viewport.js';
 
 export class WheelView {
@@ -13,31 +13,58 @@ export class WheelView {
     new ResizeObserver(() => { if (this.vp.resize() && this.last) this.draw(...this.last); }).observe(canvas);
   }
 
-  /** sample: a timeline's sampleAt(t) (timeline.js), or null; doc: the scenario (robot). */
+  /**
+   * sample: a timeline's sampleAt(t) (timeline.js), or null; doc: the scenario (robot). The view fits the body, the
+   * wheels where they are (outside the body too), the speed arrows of the fastest wheel speed the robot can reach
+   * (speedBound) and the angle labels, so that nothing is cut off; `canvas.drawn` says where they went (CSS px).
+   */
   draw(sample, doc) {
     this.last = [sample, doc];
     const vp = this.vp, ctx = this.ctx;
     vp.resize();
     vp.screenTransform(ctx);
     ctx.clearRect(0, 0, vp.width, vp.height);
+    this.canvas.drawn = null;
     if (!sample) return;
     const robot = robotOf(doc);
-    const hx = robot.length / 2 + 0.42, hy = robot.width / 2 + 0.2;
-    vp.fit(-hx, -hy, hx, hy, 4);
+    const offsets = wheelOffsets(robot);
+    const [wl] = wheelSize(robot);
+    // the arrows reach at most `reach` metres from a wheel's centre, in any direction: the fastest wheel speed
+    // possible (or shown) maps to it
+    const reach = 0.36 * Math.max(robot.length, robot.width);
+    const fastest = Math.max(speedBound(robot, doc), ...sample.wheels.map((w) => Math.abs(w.speed)));
+    const perSpeed = Math.min(0.3, reach / fastest); // metres of arrow per m/s
+    const ex = Math.max(robot.length / 2, robot.wheelbase / 2 + Math.max(wl / 2, reach));
+    const ey = Math.max(robot.width / 2, robot.track / 2 + Math.max(wl / 2, reach));
+    ctx.font = '11px system-ui, sans-serif';
+    const labels = sample.wheels.map((w, i) => `${WHEEL_NAMES[i]} ${(w.angle / DEG).toFixed(1)}°`);
+    const labelW = Math.max(ctx.measureText('RR -180.0°').width, ...labels.map((t) => ctx.measureText(t).width)) + 4;
+    const bottom = 16; // the line under the robot at rest
+    vp.scale = Math.max(1e-3, Math.min((vp.width - 2 * labelW - 8) / (2 * ex), (vp.height - bottom - 8) / (2 * ey)));
+    vp.ox = vp.width / 2;
+    vp.oy = (vp.height - bottom) / 2;
     vp.worldTransform(ctx);
     const color = MODE_COLORS[sample.switching ? sample.switching.to : sample.mode];
     drawRobot(ctx, { x: 0, y: 0, theta: 0 }, robot, { color, fill: 0.16, wheels: sample.wheels, px: vp.px(1), lineWidth: 2,
-      arrows: 0.3, arrowColor: '#e07b00' });
+      arrows: perSpeed, arrowColor: '#e07b00' });
     vp.screenTransform(ctx);
-    ctx.font = '11px system-ui, sans-serif';
     ctx.textBaseline = 'middle';
-    wheelOffsets(robot).forEach(([wx, wy], i) => {
+    const drawn = { t: sample.t, width: vp.width, height: vp.height, scale: vp.scale, perSpeed, wheels: [], arrows: [], labels: [],
+      robot: { length: robot.length, width: robot.width, wheelbase: robot.wheelbase, track: robot.track } };
+    offsets.forEach(([wx, wy], i) => {
       const [sx, sy] = vp.toScreen(wx, wy);
+      const w = sample.wheels[i];
+      const [tx, ty] = vp.toScreen(wx + w.speed * perSpeed * Math.cos(w.angle), wy + w.speed * perSpeed * Math.sin(w.angle));
+      drawn.wheels.push({ x: sx, y: sy });
+      drawn.arrows.push({ x0: sx, y0: sy, x1: tx, y1: ty });
+      // the angle beside its wheel, outside the arrows' reach: front wheels on the right, rear ones on the left
       const dx = wx > 0 ? 1 : -1;
+      const x = vp.width / 2 + dx * (ex * vp.scale + 2), y = sy + (wy > 0 ? -9 : 9);
       ctx.textAlign = dx > 0 ? 'left' : 'right';
-      const x = sx + dx * 0.2 * vp.scale, y = sy + (wy > 0 ? -10 : 10);
       ctx.fillStyle = '#374151';
-      ctx.fillText(`${WHEEL_NAMES[i]} ${(sample.wheels[i].angle / DEG).toFixed(1)}°`, x, y);
+      ctx.fillText(labels[i], x, y);
+      const tw = ctx.measureText(labels[i]).width;
+      drawn.labels.push({ text: labels[i], x0: dx > 0 ? x : x - tw, x1: dx > 0 ? x + tw : x, y0: y - 6, y1: y + 6 });
     });
     if (sample.dwell) {
       // at rest: say so, and how far through the dwell (the wheels turn at their max rate, then wait for t_switch)
@@ -47,5 +74,18 @@ export class WheelView {
       const what = sample.dwell.phase === 'switch' ? 'switching mode at rest' : 'at rest, turning the wheels';
       ctx.fillText(`${what} (${Math.round(sample.dwell.f * 100)} %)`, vp.width / 2, vp.height - 8);
     }
+    this.canvas.drawn = drawn;
   }
+}
+
+/**
+ * The fastest any wheel can roll: the body's speed limit (the trajectory's v_max, else v_ref) times
+ * 1 + κmax·r, r the wheels' distance from the centre and κmax = 2·tan φmax / min(L, W) the sharpest curvature
+ * (ackermann and lateral); in parallel every wheel rolls at v, and in spin at the rim speed, which v_max bounds.
+ */
+export function speedBound(robot, doc) {
+  const tr = (doc && doc.trajectory) || {};
+  const v = typeof tr.v_max === 'number' ? tr.v_max : robot.v_ref;
+  const kappa = (2 * Math.tan((robot.max_steer_deg * Math.PI) / 180)) / Math.min(robot.wheelbase, robot.track);
+  return v * (1 + kappa * Math.hypot(robot.wheelbase / 2, robot.track / 2));
 }

@@ -19,12 +19,23 @@ export class WorldView {
     this.overlays = [];
     this.linked = [];
     this.fitted = false;
-    new ResizeObserver(() => {
-      if (this.vp.resize()) {
-        if (!this.fitted) this.fitMap();
-        this.invalidateScene();
-      }
-    }).observe(canvas);
+    // While the view is as fitMap left it (no pan or zoom since), a new size (the window, the failure banner under
+    // the map) fits the map again — but never under a pointer that holds something: then once it lets go.
+    this.autoFit = true;
+    this.holding = false;
+    this.refitPending = false;
+    this.fitSize = '';
+    new ResizeObserver(() => { if (this.resize()) this.invalidateScene(); }).observe(canvas);
+  }
+
+  /** Matches the viewport to the canvas's size (true when it changed), and fits the map again if it should. */
+  resize() {
+    const changed = this.vp.resize();
+    const shown = !this.canvas.hidden && this.vp.width > 1 && this.vp.height > 1;
+    if (shown && (!this.fitted || this.autoFit) && `${this.vp.width}x${this.vp.height}` !== this.fitSize) {
+      if (this.holding) this.refitPending = true; else this.fitMap();
+    }
+    return changed;
   }
 
   fitMap() {
@@ -33,18 +44,30 @@ export class WorldView {
     const m = s.doc.map, [ox, oy] = m.origin || [0, 0];
     this.vp.resize();
     this.vp.fit(ox, oy, ox + m.width, oy + m.height, 30);
+    this.fitSize = `${this.vp.width}x${this.vp.height}`;
     this.fitted = true;
+    this.autoFit = true;
+    this.refitPending = false;
     this.syncLinked();
     this.invalidateScene();
   }
 
-  zoomAt(px, py, f) { this.vp.zoomAt(px, py, f); this.syncLinked(); this.invalidateScene(); }
-  pan(dx, dy) { this.vp.pan(dx, dy); this.syncLinked(); this.invalidateScene(); }
+  /** A pointer holds something on the map (editor gestures): no refit until it lets go. */
+  hold(on) {
+    this.holding = on;
+    if (!on && this.refitPending) this.fitMap();
+  }
+
+  zoomAt(px, py, f) { this.vp.zoomAt(px, py, f); this.autoFit = false; this.syncLinked(); this.invalidateScene(); }
+  pan(dx, dy) { this.vp.pan(dx, dy); this.autoFit = false; this.syncLinked(); this.invalidateScene(); }
 
   syncLinked() {
     for (const v of this.linked) {
       v.vp.resize();
       Object.assign(v.vp, { scale: this.vp.scale, ox: this.vp.ox, oy: this.vp.oy });
+      v.autoFit = this.autoFit;
+      v.fitSize = this.fitSize;
+      v.refitPending = false;
       v.invalidateScene();
     }
   }
@@ -64,22 +87,22 @@ export class WorldView {
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, L.width, L.height);
     drawBackground(ctx, vp, s.doc.map);
-    drawGrid(ctx, vp, s.doc.map);
+    const axisLabels = drawGrid(ctx, vp, s.doc.map);
     if (s.trace && s.trace.length) drawTrace(ctx, vp, s.trace);
     drawObstacles(ctx, vp, s.doc.map, s.raster);
     const robot = robotOf(s.doc);
     const paths = (s.paths || []).map((p) => ({ planner: p.planner, source: p.source, role: p.role, ...drawPath(ctx, vp, p.points, { ...p, robot }) }));
     // what was drawn of the paths, start, goal and goal region (tests read it)
-    this.drawn = { ...drawPoses(ctx, vp, s.doc, s.highlight), paths };
+    this.drawn = { ...drawPoses(ctx, vp, s.doc, s.highlight), paths, axisLabels };
     drawLegend(ctx, vp, s.legend || [], s.baseline, s.raw ? RAW_PATH_STYLE : null);
     if (s.title) drawTitle(ctx, vp, s.title, s.titleColor, 28); // below the legend
-    drawScaleBar(ctx, vp);
+    this.drawn.scaleBar = drawScaleBar(ctx, vp, axisLabels.x);
   }
 
   draw() {
     const s = this.getScene();
     if (!s || !s.doc) return;
-    this.vp.resize();
+    this.resize();
     if (this.sceneDirty) { this.drawScene(s); this.sceneDirty = false; }
     const ctx = this.ctx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);

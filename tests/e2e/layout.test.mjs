@@ -1,0 +1,560 @@
+// The demo page's layout and drawing (docs/web.md, "Layout and drawing fixes"), in the window sizes people use:
+// nothing moves the map while a plan runs, every control is reachable and uncovered at 1024×700 and 1366×768 (the
+// map at least half the window's height), nothing is tiny at 1920×1080, the Curves tab dashes reverse pieces, the
+// comparison tables keep their numbers apart, and the small things: scale bar, mode selects, pose labels, the
+// mode-refusal message, rectangles clipped to the map, the failure banner, the wheelbase warning, the Now card's
+// arrows and the spin primitives' wording. Every wait is on a condition, never on a fixed time.
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+
+import { closeSuite, mapPoint, openSuite, replanAfter, root, shotDir, typeValue, waitForPlan } from './helpers.mjs';
+
+let server, browser, page, qs;
+
+before(async () => {
+  ({ server, browser, page, qs } = await openSuite());
+});
+
+after(() => closeSuite({ server, browser }));
+
+const gen = () => page.evaluate(() => window.quadsteerDemo.gen);
+
+/** A fresh page (not a hash change in the same document) at `hash`, its first plan shown. */
+async function fresh(hash, timeout = 60000) {
+  await page.goto('about:blank');
+  await page.goto(`${server.url}${hash}`);
+  try {
+    return await waitForPlan(page, 0, timeout);
+  } catch (e) {
+    const seen = await page.evaluate(() => {
+      const a = window.quadsteerDemo;
+      return a && { gen: a.gen, rows: [a.rows.multi.state, a.rows.baseline.state], baselineJob: !!a.baselineJob,
+        shown: a.plans.multi && a.plans.multi.job.gen, changes: a.changeLog, status: document.querySelector('#plan-status').textContent };
+    }).catch((err) => err.message);
+    throw new Error(`${e.message}\nthe page: ${JSON.stringify(seen)}`);
+  }
+}
+
+/** Waits until the main map's scene was drawn for the document as it is now; returns views.main.drawn. */
+async function drawnNow() {
+  await page.waitForFunction(() => {
+    const v = window.quadsteerDemo.views.main;
+    return v.drawn && !v.sceneDirty && !v.frameQueued;
+  });
+  return page.evaluate(() => window.quadsteerDemo.views.main.drawn);
+}
+
+const meets = (a, b) => Math.min(a.x1, b.x1) > Math.max(a.x0, b.x0) && Math.min(a.y1, b.y1) > Math.max(a.y0, b.y0);
+const box = (r) => ({ x0: r.left ?? r.x, y0: r.top ?? r.y, x1: (r.left ?? r.x) + r.width, y1: (r.top ?? r.y) + r.height });
+
+test('the map does not move while a plan runs and Cancel shows; a dragged goal lands where the pointer lets go', async () => {
+  await page.setViewportSize({ width: 1400, height: 900 });
+  await fresh('#preset=env1-s1');
+  // every frame, the map's box and whether Cancel shows, from before demo-sideways (whose plans take seconds) loads
+  await page.evaluate(() => {
+    const rec = (window.__mapBoxes = []);
+    const map = document.querySelector('#map'), cancel = document.querySelector('#btn-cancel');
+    const tick = () => {
+      const r = map.getBoundingClientRect();
+      rec.push({ x: r.x, y: r.y, w: r.width, h: r.height, cancel: !cancel.hidden && cancel.checkVisibility({ visibilityProperty: true }) });
+      if (window.__recording !== false) requestAnimationFrame(tick);
+    };
+    tick();
+  });
+  const g0 = await gen();
+  await page.selectOption('#preset', 'demo-sideways');
+  await page.waitForFunction(() => window.__mapBoxes.some((b) => b.cancel), null, { timeout: 20000 });
+  await waitForPlan(page, g0, 60000);
+  const boxes = await page.evaluate(() => { window.__recording = false; return window.__mapBoxes; });
+  assert.ok(boxes.some((b) => b.cancel), 'Cancel showed while the plan ran');
+  assert.ok(boxes.some((b) => !b.cancel), 'and was hidden before and after');
+  const moved = boxes.filter((b) => ['x', 'y', 'w', 'h'].some((k) => Math.abs(b[k] - boxes[0][k]) > 0.01));
+  assert.equal(moved.length, 0, `the map's box stays ${JSON.stringify(boxes[0])}; it became ${JSON.stringify(moved[0])}`);
+
+  // a goal dragged while a (slow) plan runs: nudged within its parking gap first, which plans for seconds, so
+  // Cancel comes up mid-drag; then on out of the gap — the goal ends where the pointer lets go
+  const goal = await page.evaluate(() => ({ ...window.quadsteerDemo.state.doc.goal }));
+  const target = [5.4, 2.6];
+  const a = await mapPoint(page, goal.x, goal.y), nudge = await mapPoint(page, goal.x + 0.05, goal.y), b = await mapPoint(page, ...target);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  await page.mouse.move(nudge.x, nudge.y, { steps: 2 });
+  await page.waitForFunction(() => !document.querySelector('#btn-cancel').hidden, null, { timeout: 30000 });
+  await page.mouse.move(b.x, b.y, { steps: 4 });
+  await page.mouse.up();
+  const landed = await page.evaluate(() => window.quadsteerDemo.state.doc.goal);
+  const off = Math.hypot(landed.x - target[0], landed.y - target[1]);
+  assert.ok(off < 0.01, `the goal landed at (${landed.x}, ${landed.y}), ${off.toFixed(3)} m from where the pointer let go`);
+  await waitForPlan(page, g0 + 1, 60000);
+});
+
+/**
+ * Problems with the controls of the page as it is: horizontal overflow (of the page or of a scrolling column), and
+ * each visible control (opened panels included) that, once scrolled into view, is not wholly in the window or is
+ * covered at one of five points by another element.
+ */
+const controlProblems = () => page.evaluate(() => {
+  const problems = [];
+  const name = (el) => (el ? `${el.tagName.toLowerCase()}${el.id ? '#' + el.id : ''}${el.className && typeof el.className === 'string' ? '.' + el.className.trim().split(/\s+/).join('.') : ''}` +
+    `${el.dataset && el.dataset.tool ? `[${el.dataset.tool}]` : ''}${el.textContent && el.children.length === 0 ? ` "${el.textContent.trim().slice(0, 20)}"` : ''}` : 'nothing');
+  const root = document.documentElement;
+  if (root.scrollWidth > innerWidth + 0.5) problems.push(`the page is ${root.scrollWidth} px wide in a ${innerWidth} px window`);
+  for (const el of document.querySelectorAll('.sidebar, .results, .card, .main, .tabbar, .viewbar, .player, .topbar')) {
+    if (el.scrollWidth > el.clientWidth + 1) problems.push(`${name(el)} overflows sideways (${el.scrollWidth} > ${el.clientWidth})`);
+  }
+  const controls = [...document.querySelectorAll('button, select, input, summary, canvas.map, canvas.plots')]
+    .filter((el) => el.checkVisibility({ opacityProperty: true, visibilityProperty: true }) && el.getBoundingClientRect().width > 0);
+  for (const el of controls) {
+    el.scrollIntoView({ block: 'center', inline: 'center' });
+    const r = el.getBoundingClientRect();
+    if (r.left < -0.5 || r.top < -0.5 || r.right > innerWidth + 0.5 || r.bottom > innerHeight + 0.5) {
+      problems.push(`${name(el)} is not wholly in the window when scrolled to: ${[r.left, r.top, r.right, r.bottom].map(Math.round)}`);
+      continue;
+    }
+    for (const [fx, fy] of [[0.5, 0.5], [0.12, 0.5], [0.88, 0.5], [0.5, 0.15], [0.5, 0.85]]) {
+      const x = r.left + r.width * fx, y = r.top + r.height * fy;
+      const hit = document.elementFromPoint(x, y);
+      if (hit !== el && !el.contains(hit)) { problems.push(`${name(el)} is covered by ${name(hit)} at (${Math.round(x)}, ${Math.round(y)})`); break; }
+    }
+  }
+  window.scrollTo(0, 0);
+  for (const el of document.querySelectorAll('.sidebar, .results')) el.scrollTop = 0;
+  return { problems, count: controls.length };
+});
+
+/** The main map's box, and how much of its canvas the fitted map fills (1: to the fit margins). */
+const mapFill = () => page.evaluate(() => {
+  const v = window.quadsteerDemo.views.main, m = window.quadsteerDemo.state.doc.map, [ox, oy] = m.origin || [0, 0];
+  const [x0, y1] = v.vp.toScreen(ox, oy + m.height), [x1, y0] = v.vp.toScreen(ox + m.width, oy);
+  const r = v.canvas.getBoundingClientRect();
+  return { width: r.width, height: r.height, fill: Math.max((x1 - x0) / (r.width - 60), (y0 - y1) / (r.height - 60)) };
+});
+
+test('at 1024×700 and 1366×768 every control is reachable and uncovered, and the map is at least half the window high; at 1920×1080 nothing is tiny', async () => {
+  for (const [width, height] of [[1024, 700], [1366, 768], [1400, 900], [1920, 1080]]) {
+    await page.setViewportSize({ width, height });
+    await fresh('#preset=env1-s1');
+    await page.evaluate(() => document.querySelectorAll('details.panel').forEach((d) => (d.open = true)));
+    const { problems, count } = await controlProblems();
+    assert.ok(count > 60, `${count} controls checked`);
+    assert.deepEqual(problems, [], `${width}×${height}:\n${problems.join('\n')}`);
+    const map = await mapFill();
+    assert.ok(map.height >= height / 2, `${width}×${height}: the map is ${map.height} px high`);
+    assert.ok(map.fill > 0.99, `${width}×${height}: the map fills its canvas (${map.fill})`);
+    await page.evaluate(() => document.querySelectorAll('details.panel').forEach((d, i) => (d.open = i < 3)));
+    await drawnNow();
+    await page.screenshot({ path: path.join(shotDir, `layout-${width}x${height}.png`) });
+    await page.screenshot({ path: path.join(shotDir, `layout-${width}x${height}-page.png`), fullPage: true });
+    if (width === 1920) {
+      assert.ok(map.width >= width / 2, `the map is ${map.width} px wide`);
+      const sizes = await page.evaluate(() => ({
+        plots: document.querySelector('#plots').getBoundingClientRect().height,
+        wheelView: document.querySelector('#wheel-view').getBoundingClientRect().height,
+        smallestFont: Math.min(...[...document.querySelectorAll('body *')].filter((el) => el.checkVisibility() && [...el.childNodes].some((n) => n.nodeType === 3 && n.textContent.trim()))
+          .map((el) => parseFloat(getComputedStyle(el).fontSize))),
+      }));
+      assert.ok(sizes.plots >= 250, `the plots are ${sizes.plots} px high`);
+      assert.ok(sizes.wheelView >= 170, `the Now card's robot view is ${sizes.wheelView} px high`);
+      assert.ok(sizes.smallestFont >= 10.5, `no text smaller than 10.5 px (${sizes.smallestFont})`);
+    }
+  }
+  // a window made larger keeps the map fitted (not drawn at the small window's scale in a corner)
+  await page.setViewportSize({ width: 1024, height: 700 });
+  await fresh('#preset=env1-s1');
+  await page.setViewportSize({ width: 1920, height: 1080 });
+  await page.waitForFunction(() => window.quadsteerDemo.views.main.vp.width > 1200);
+  const grown = await mapFill();
+  assert.ok(grown.fill > 0.99, `after the window grew the map fills its canvas again (${grown.fill})`);
+});
+
+test('the Curves tab draws reverse pieces dashed, forward pieces solid', async () => {
+  await page.setViewportSize({ width: 1400, height: 900 });
+  await fresh('#preset=env1-s1');
+  await page.click('[data-tab="curves"]');
+  await page.waitForSelector('#curve-table tr[data-mode="spin"]');
+  const only = async (mode) => {
+    for (const m of ['ackermann', 'lateral', 'parallel', 'spin']) {
+      const sel = `#curve-table input[data-mode="${m}"]`;
+      if (await page.$(sel)) await page.setChecked(sel, m === mode);
+    }
+  };
+  /**
+   * Along `mode`'s pieces of direction `dir` between the poses `from` → `to` (the module's curve in Node, placed as
+   * the explorer places its view; away from the two robots and their arrows): the share of the canvas drawn in the
+   * mode's colour, and the gaps in it.
+   */
+  const dashes = async (mode, dir, from, to) => {
+    const c = qs.curve(mode, from, to);
+    assert.ok(c.exists);
+    const segments = [];
+    for (let i = 0; i + 1 < c.waypoints.length; i++) {
+      const a = c.waypoints[i], b = c.waypoints[i + 1];
+      if (a.direction === dir) segments.push([[a.x, a.y], [b.x, b.y]]);
+    }
+    assert.ok(segments.length > 10, `${mode} has pieces of direction ${dir}`);
+    return (await page.waitForFunction(([mode, segments, poses]) => {
+      const canvas = document.querySelector('#curve-canvas'), r = canvas.getBoundingClientRect();
+      const W = Math.round(r.width), H = Math.round(r.height), dpr = devicePixelRatio;
+      if (canvas.width !== Math.round(W * dpr)) return false;
+      // the explorer's view: [-0.5, 7] × [-0.5, 4.5] m fitted with a 12 px margin
+      const s = Math.min((W - 24) / 7.5, (H - 24) / 5), ox = (W - 7.5 * s) / 2 + 0.5 * s, oy = (H + 5 * s) / 2 - 0.5 * s;
+      const img = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      const colour = { ackermann: [31, 119, 180], lateral: [214, 39, 40] }[mode];
+      let on = 0, n = 0, gaps = 0, off = 0;
+      for (const [[ax, ay], [bx, by]] of segments) {
+        const len = Math.hypot(bx - ax, by - ay) * s;
+        for (let t = 0; t < len; t += 0.5) {
+          const x = ax + ((bx - ax) * t) / len, y = ay + ((by - ay) * t) / len;
+          if (poses.some(([px, py]) => Math.hypot(x - px, y - py) < 0.95)) continue; // under the robots and their arrows
+          const k = 4 * (Math.round((oy - y * s) * dpr) * canvas.width + Math.round((ox + x * s) * dpr));
+          n++;
+          if (colour.every((v, j) => Math.abs(img[k + j] - v) < 45)) { if (off >= 3) gaps++; off = 0; on++; } else off++;
+        }
+      }
+      return n > 100 && on > 0 && { share: on / n, gaps, samples: n };
+    }, [mode, segments, [from, to]])).jsonValue();
+  };
+  const A = [1.2, 1.2, 0], B = [4.6, 2.6, 0]; // the explorer's poses
+
+  // lateral between the default poses is L−S−R−: all reverse, dashed as the legend says
+  await only('lateral');
+  assert.match(await page.textContent('#curve-table tr[data-mode="lateral"]'), /L-S-R-/);
+  const lateral = await dashes('lateral', -1, A, B);
+  assert.ok(lateral.gaps >= 8 && lateral.share < 0.85 && lateral.share > 0.35,
+    `lateral reverse is dashed: ${lateral.gaps} gaps, ${(lateral.share * 100).toFixed(0)} % drawn (${lateral.samples} samples)`);
+  // ackermann L+S+R+ is forward: solid
+  await only('ackermann');
+  const forward = await dashes('ackermann', 1, A, B);
+  assert.ok(forward.gaps <= 1 && forward.share > 0.95, `ackermann forward is solid: ${forward.gaps} gaps, ${(forward.share * 100).toFixed(0)} %`);
+  // swapped, ackermann is R−S−L−: dashed
+  await page.click('#curve-swap');
+  await page.waitForFunction(() => /R-S-L-/.test(document.querySelector('#curve-table tr[data-mode="ackermann"]').textContent));
+  const reverse = await dashes('ackermann', -1, B, A);
+  assert.ok(reverse.gaps >= 8 && reverse.share < 0.85, `ackermann reverse is dashed: ${reverse.gaps} gaps, ${(reverse.share * 100).toFixed(0)} %`);
+  await page.screenshot({ path: path.join(shotDir, 'layout-curves-reverse-dashed.png') });
+  for (const m of ['ackermann', 'lateral', 'parallel', 'spin']) await page.setChecked(`#curve-table input[data-mode="${m}"]`, true);
+  await page.click('[data-tab="plan"]');
+});
+
+test('the comparison tables keep adjacent numbers apart and write thousands with separators', async () => {
+  for (const [width, height] of [[1366, 768], [1024, 700]]) {
+    await page.setViewportSize({ width, height });
+    // demo-sideways: the baseline searches 10⁴–10⁵ nodes for seconds, next to the multi-modal plan's numbers
+    await fresh('#preset=demo-sideways', 120000);
+    const report = await page.evaluate(() => {
+      const text = (el) => { const r = document.createRange(); r.selectNodeContents(el); return r.getBoundingClientRect(); };
+      const close = [], spilled = [];
+      for (const tr of document.querySelectorAll('.results table.metrics tr')) {
+        const cells = [...tr.children].filter((c) => c.textContent.trim());
+        cells.forEach((c, i) => {
+          const t = text(c), r = c.getBoundingClientRect();
+          if (t.left < r.left - 0.5 || t.right > r.right + 0.5) spilled.push(`${c.textContent.trim()} (${tr.closest('table').id})`);
+          if (i > 0) {
+            const gap = t.left - text(cells[i - 1]).right;
+            if (gap < 6) close.push(`${cells[i - 1].textContent.trim()}|${c.textContent.trim()}: ${gap.toFixed(1)} px (${tr.closest('table').id})`);
+          }
+        });
+      }
+      const card = document.querySelector('.results .card');
+      const big = [...document.querySelectorAll('#metrics td[data-key="expansions"], #metrics td[data-key="time_ms"]')]
+        .map((td) => ({ value: Number(td.dataset.value ?? NaN), text: td.textContent.trim() }));
+      return { close, spilled, big, overflow: card.scrollWidth - card.clientWidth };
+    });
+    assert.deepEqual(report.close, [], `${width}×${height}: adjacent cells closer than 6 px`);
+    assert.deepEqual(report.spilled, [], `${width}×${height}: text running out of its cell`);
+    assert.ok(report.overflow <= 0, `the tables fit their card (${report.overflow} px over)`);
+    const shown = report.big.map((b) => b.text);
+    assert.ok(shown.some((t) => /^\d{1,3}(,\d{3})+$/.test(t)), `thousands separated: ${shown.join(' ')}`);
+    for (const t of shown) assert.match(t, /^\d{1,3}(,\d{3})*(\.\d)?$/, `a number written with separators: ${t}`);
+    const card = await page.$('.results .card');
+    await card.screenshot({ path: path.join(shotDir, `layout-comparison-${width}x${height}.png`) });
+  }
+});
+
+test('the scale bar leaves the x-axis labels readable', async () => {
+  await page.setViewportSize({ width: 1400, height: 900 });
+  await fresh('#preset=env1-s1');
+  // a map of the canvas's own shape fills it to the margins: its last x labels stand where the scale bar goes
+  const c = await page.evaluate(() => { const v = window.quadsteerDemo.views.main.vp; return { w: v.width, h: v.height }; });
+  const doc = JSON.parse(fs.readFileSync(path.join(root, 'web', 'scenarios', 'env1-s1.json'), 'utf8'));
+  doc.map.width = 20;
+  doc.map.height = Math.round((20 * (c.h - 60)) / (c.w - 60) * 20) / 20;
+  doc.map.obstacles = [];
+  doc.start = { x: 2, y: 2, theta: 0 };
+  doc.goal = { x: 6, y: 3, theta: 0 };
+  await fresh(`#json=${encodeURIComponent(JSON.stringify(doc))}`);
+  await drawnNow();
+  // the last label, "20" under the map's east end, is drawn: its grey text is on the canvas
+  const last = await page.evaluate(() => {
+    const vp = window.quadsteerDemo.views.main.vp, m = window.quadsteerDemo.state.doc.map;
+    const [sx, bottom] = vp.toScreen(m.width, 0), y = Math.min(bottom + 3, vp.height - 14);
+    return { text: String(m.width), x0: sx - 8, x1: sx + 8, y0: y, y1: y + 11 };
+  });
+  const grey = await page.evaluate((l) => {
+    const v = window.quadsteerDemo.views.main, dpr = v.vp.dpr, ctx = v.canvas.getContext('2d');
+    const img = ctx.getImageData(Math.floor(l.x0 * dpr), Math.floor(l.y0 * dpr), Math.ceil((l.x1 - l.x0) * dpr), Math.ceil((l.y1 - l.y0) * dpr)).data;
+    let n = 0;
+    for (let k = 0; k < img.length; k += 4) if (img[k] < 170 && Math.abs(img[k] - img[k + 2]) < 40 && img[k + 2] > img[k]) n++;
+    return n;
+  }, last);
+  assert.ok(grey >= 5, `the label "${last.text}" is drawn (${grey} grey pixels)`);
+  // and what the renderer says it drew: the bar clear of every x label
+  const drawn = await drawnNow();
+  const bar = drawn.scaleBar, labels = drawn.axisLabels.x;
+  assert.ok(labels.length >= 3);
+  for (const l of labels) assert.ok(!meets(bar, l), `the scale bar ${JSON.stringify(bar)} covers the label ${l.text} ${JSON.stringify(l)}`);
+});
+
+test('the start and goal mode selects show their options whole', async () => {
+  for (const width of [1024, 1400]) {
+    await page.setViewportSize({ width, height: 800 });
+    await fresh('#preset=env1-s1');
+    const cut = await page.evaluate(() => {
+      const ctx = document.createElement('canvas').getContext('2d');
+      return ['#start-mode', '#goal-mode'].flatMap((sel) => {
+        const s = document.querySelector(sel), cs = getComputedStyle(s);
+        ctx.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+        const room = s.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight) - 18; // the arrow
+        return [...s.options].filter((o) => ctx.measureText(o.text).width > room).map((o) => `${sel} "${o.text}" (${room.toFixed(0)} px)`);
+      });
+    });
+    assert.deepEqual(cut, [], `${width} px: options cut off`);
+  }
+});
+
+test('start and goal labels have a background, stay clear of each other and of the robots', async () => {
+  await page.setViewportSize({ width: 1400, height: 900 });
+  // Env1-S1 as it is: the start's label stands over the maze wall north of the start
+  await fresh('#preset=env1-s1');
+  let drawn = await drawnNow();
+  const obstacleUnder = await page.evaluate((labels) => {
+    const app = window.quadsteerDemo, vp = app.views.main.vp;
+    return labels.filter((l) => {
+      const [x0, y1] = vp.toWorld(l.x0, l.y0), [x1, y0] = vp.toWorld(l.x1, l.y1);
+      return app.state.doc.map.obstacles.some((o) => o.type === 'rect' && o.x < x1 && o.x + o.w > x0 && o.y < y1 && o.y + o.h > y0);
+    }).map((l) => l.name);
+  }, drawn.labels);
+  assert.ok(obstacleUnder.length >= 1, 'a label stands over an obstacle');
+  const dark = await page.evaluate((labels) => {
+    const v = window.quadsteerDemo.views.main, dpr = v.vp.dpr, ctx = v.layer.getContext('2d');
+    return labels.map((l) => {
+      const img = ctx.getImageData(Math.ceil(l.x0 * dpr) + 2, Math.ceil(l.y0 * dpr) + 2, Math.floor((l.x1 - l.x0) * dpr) - 4, Math.floor((l.y1 - l.y0) * dpr) - 4).data;
+      let n = 0;
+      for (let k = 0; k < img.length; k += 4) if (Math.abs(img[k] - 61) < 14 && Math.abs(img[k + 1] - 68) < 14 && Math.abs(img[k + 2] - 81) < 14) n++;
+      return { name: l.name, obstaclePixels: n };
+    });
+  }, drawn.labels);
+  for (const d of dark) assert.equal(d.obstaclePixels, 0, `no obstacle shows through the ${d.name} label`);
+
+  // start and goal close together: the labels part
+  const g = await gen();
+  await page.evaluate(() => window.quadsteerDemo.state.edit((d) => { d.goal = { x: d.start.x + 0.3, y: d.start.y + 0.25, theta: 0 }; }, 'param'));
+  await waitForPlan(page, g);
+  drawn = await drawnNow();
+  const [a, b] = drawn.labels;
+  assert.equal(drawn.labels.length, 2);
+  assert.ok(!meets(a, b), `the labels ${JSON.stringify(a)} and ${JSON.stringify(b)} do not overlap`);
+  const poses = await page.evaluate(() => {
+    const app = window.quadsteerDemo, vp = app.views.main.vp, d = app.state.doc;
+    return ['start', 'goal'].map((n) => { const [x, y] = vp.toScreen(d[n].x, d[n].y); return { x, y }; });
+  });
+  for (const l of drawn.labels) for (const p of poses)
+    assert.ok(!(p.x > l.x0 && p.x < l.x1 && p.y > l.y0 && p.y < l.y1), `the ${l.name} label is off the robots' centres`);
+  const clip = await page.$eval('#map', (c) => { const r = c.getBoundingClientRect(); return { x: r.x, y: r.y, width: r.width, height: r.height }; });
+  await page.screenshot({ path: path.join(shotDir, 'layout-labels-close-poses.png'), clip });
+});
+
+test('the mode-refusal message stands under the mode checkboxes, not between them', async () => {
+  await page.setViewportSize({ width: 1400, height: 900 });
+  await fresh('#preset=env1-s1');
+  await page.click('#mode-ackermann'); // the start's mode: refused
+  await page.waitForFunction(() => document.querySelector('#fields-modes .msg').textContent !== '');
+  const layout = await page.evaluate(() => {
+    const msg = document.querySelector('#fields-modes .msg').getBoundingClientRect();
+    const boxes = [...document.querySelectorAll('#fields-modes .mode-check')].map((l) => l.getBoundingClientRect());
+    return { msgTop: msg.top, lowest: Math.max(...boxes.map((b) => b.bottom)), rows: new Set(boxes.map((b) => Math.round(b.top))).size };
+  });
+  assert.equal(layout.rows, 2, 'the four modes in two rows');
+  assert.ok(layout.msgTop >= layout.lowest, `the message (top ${layout.msgTop}) is below every checkbox (bottom ${layout.lowest})`);
+});
+
+test('a rectangle drawn across the map border is clipped to the map', async () => {
+  await page.setViewportSize({ width: 1400, height: 900 });
+  await fresh('#preset=env1-s1');
+  const map = await page.evaluate(() => window.quadsteerDemo.state.doc.map);
+  await page.click('.tools button[data-tool="rect"]');
+  const drag = async (from, to) => {
+    const a = await mapPoint(page, ...from), b = await mapPoint(page, ...to);
+    await page.mouse.move(a.x, a.y);
+    await page.mouse.down();
+    await page.mouse.move(b.x, b.y, { steps: 6 });
+    await page.mouse.up();
+  };
+  const count = map.obstacles.length;
+  const g = await gen();
+  await drag([18.5, 12.0], [map.width + 0.6, 13.0]); // from inside out past the east border
+  await waitForPlan(page, g);
+  const obstacles = await page.evaluate(() => window.quadsteerDemo.state.doc.map.obstacles);
+  assert.equal(obstacles.length, count + 1);
+  assert.deepEqual(obstacles.at(-1), { type: 'rect', x: 18.5, y: 12, w: +(map.width - 18.5).toFixed(4), h: 1 });
+  // wholly outside: nothing added
+  await drag([map.width + 0.2, 5], [map.width + 0.5, 6]);
+  assert.equal((await page.evaluate(() => window.quadsteerDemo.state.doc.map.obstacles)).length, count + 1);
+  await page.click('.tools button[data-tool="move"]');
+});
+
+test('the failure banner stands under the map, not over it', async () => {
+  await page.setViewportSize({ width: 1400, height: 900 });
+  await fresh('#preset=env1-s1');
+  const g = await gen();
+  await page.evaluate(() => window.quadsteerDemo.state.edit((d) => {
+    const wall = d.map.obstacles.find((o) => o.type === 'rect' && o.h > 1.5 && o.w < 0.5 && o.x > 3 && o.y > 3); // into an inner wall
+    d.goal = { ...d.goal, x: wall.x + wall.w / 2, y: wall.y + wall.h / 2 };
+  }, 'param'));
+  const plan = await waitForPlan(page, g);
+  assert.equal(plan.success, false);
+  await page.waitForFunction(() => !document.querySelector('#banner').hidden);
+  // the map fitted again into the shorter canvas (Cancel or not, no pointer holds it)
+  await page.waitForFunction(() => {
+    const v = window.quadsteerDemo.views.main, m = window.quadsteerDemo.state.doc.map;
+    const [, yBottom] = v.vp.toScreen(0, 0), [, yTop] = v.vp.toScreen(0, m.height);
+    return !v.sceneDirty && yBottom <= v.vp.height - 29 && yTop >= 29 && Math.abs(v.canvas.getBoundingClientRect().height - v.vp.height) < 1;
+  });
+  const geo = await page.evaluate(() => {
+    const v = window.quadsteerDemo.views.main, m = window.quadsteerDemo.state.doc.map, c = v.canvas.getBoundingClientRect();
+    const [x0, y1] = v.vp.toScreen(0, m.height), [x1, y0] = v.vp.toScreen(m.width, 0);
+    return { banner: document.querySelector('#banner').getBoundingClientRect().toJSON(), map: { x0: c.left + x0, y0: c.top + y1, x1: c.left + x1, y1: c.top + y0 }, canvas: c.toJSON(), text: document.querySelector('#banner').textContent };
+  });
+  assert.match(geo.text, /goal pose collides with an obstacle/);
+  assert.ok(!meets(box(geo.banner), geo.map), `the banner ${JSON.stringify(geo.banner)} covers the map ${JSON.stringify(geo.map)}`);
+  assert.ok(!meets(box(geo.banner), box(geo.canvas)), 'the banner is outside the map canvas');
+  const labels = await page.evaluate(() => {
+    const v = window.quadsteerDemo.views.main, c = v.canvas.getBoundingClientRect();
+    return v.drawn.axisLabels.x.map((l) => ({ x0: c.left + l.x0, y0: c.top + l.y0, x1: c.left + l.x1, y1: c.top + l.y1 }));
+  });
+  for (const l of labels) assert.ok(!meets(box(geo.banner), l), 'nor over an axis label');
+  await page.screenshot({ path: path.join(shotDir, 'layout-failure-banner.png') });
+});
+
+const OPEN = { name: 'open', map: { width: 12, height: 8, resolution: 0.05, obstacles: [] },
+  start: { x: 2, y: 2, theta: 0 }, goal: { x: 8, y: 5, theta: 0 } };
+
+test('a wheelbase longer than the body is warned about at its field, and the wheels are drawn where they are', async () => {
+  await page.setViewportSize({ width: 1400, height: 900 });
+  await fresh(`#json=${encodeURIComponent(JSON.stringify(OPEN))}`);
+  await page.click('.panel summary:has-text("Robot")');
+  const warn = '.field:has(#f-robot-wheelbase) .warn';
+  assert.equal(await page.isVisible(warn), false, 'no warning for the default robot');
+  await replanAfter(page, () => typeValue(page, '#f-robot-wheelbase', '1.4'));
+  await page.waitForSelector(warn, { state: 'visible' });
+  assert.match(await page.textContent(warn), /1\.4 m exceeds the body length 1 m/);
+  const near = await page.evaluate((sel) => {
+    const w = document.querySelector(sel).getBoundingClientRect(), i = document.querySelector('#f-robot-wheelbase').getBoundingClientRect();
+    return { gap: w.top - i.bottom, overlapX: Math.min(w.right, i.right) - Math.max(w.left, i.left) };
+  }, warn);
+  assert.ok(near.gap >= 0 && near.gap < 30 && near.overlapX > 0, `the warning is right under the field (${JSON.stringify(near)})`);
+  // the Now card: each wheel 0.7 m ahead or behind the centre, outside the 1 m body, and inside the picture
+  await page.evaluate(() => { const p = window.quadsteerDemo.player; p.pause(); p.seek(0.5); });
+  const drawn = await page.waitForFunction(() => {
+    const d = document.querySelector('#wheel-view').drawn;
+    return d && d.robot && d.robot.wheelbase === 1.4 && d;
+  }).then((h) => h.jsonValue());
+  const [fl, , rl] = drawn.wheels;
+  assert.ok(Math.abs(fl.x - rl.x - 1.4 * drawn.scale) < 0.5, `front and rear wheels ${((fl.x - rl.x) / drawn.scale).toFixed(3)} m apart`);
+  for (const w of drawn.wheels) assert.ok(w.x > 0 && w.x < drawn.width && w.y > 0 && w.y < drawn.height, 'each wheel is in the picture');
+  await page.locator('#wheel-view').screenshot({ path: path.join(shotDir, 'layout-now-long-wheelbase.png') });
+  await replanAfter(page, () => typeValue(page, '#f-robot-wheelbase', '0.68'));
+  assert.equal(await page.isVisible(warn), false, 'the warning goes with the long wheelbase');
+  await page.click('.panel summary:has-text("Robot")');
+});
+
+test('the Now card never cuts off a speed arrow or a wheel label', async () => {
+  await page.setViewportSize({ width: 1366, height: 768 });
+  await fresh('#preset=env1-s1');
+  // the time of the fastest wheel
+  const t = await page.evaluate(() => {
+    const tl = window.quadsteerDemo.plans.multi.timeline;
+    let best = 0, bestT = 0;
+    for (let t = 0; t <= tl.duration; t += 0.05) {
+      const v = Math.max(...tl.sampleAt(t).wheels.map((w) => Math.abs(w.speed)));
+      if (v > best) { best = v; bestT = t; }
+    }
+    return bestT;
+  });
+  for (const at of [1.0, t]) { // 1 s: lateral at full speed, its arrows across the body; then the fastest wheel
+    await page.evaluate((at) => { const p = window.quadsteerDemo.player; p.pause(); p.seek(at); }, at);
+    await page.waitForFunction((at) => (document.querySelector('#wheel-readout') || {}).textContent.includes(`t = ${at.toFixed(2)} s`), at);
+    // no arrow orange on the picture's rim: no arrow runs out of it
+    const rim = await page.evaluate(() => {
+      const c = document.querySelector('#wheel-view'), img = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let y = 0; y < c.height; y++) for (let x = 0; x < c.width; x++) {
+        if (x > 1 && y > 1 && x < c.width - 2 && y < c.height - 2) continue;
+        const k = 4 * (y * c.width + x);
+        if (img[k + 3] > 60 && img[k] > 180 && img[k + 1] > 70 && img[k + 1] < 170 && img[k + 2] < 80) n++;
+      }
+      return n;
+    });
+    assert.equal(rim, 0, `at t = ${at}: ${rim} arrow pixels on the edge of the Now card's picture`);
+    const d = await page.waitForFunction((at) => {
+      const d = document.querySelector('#wheel-view').drawn;
+      return d && Math.abs(d.t - at) < 1e-9 && d;
+    }, at).then((h) => h.jsonValue());
+    const inside = (x, y) => x >= 0 && x <= d.width && y >= 0 && y <= d.height;
+    for (const a of d.arrows) assert.ok(inside(a.x1, a.y1), `the arrow to (${a.x1.toFixed(1)}, ${a.y1.toFixed(1)}) is inside ${d.width}×${d.height}`);
+    for (const l of d.labels) assert.ok(l.x0 >= 0 && l.x1 <= d.width && l.y0 >= 0 && l.y1 <= d.height, `the label ${l.text} is inside`);
+    const longest = Math.max(...d.arrows.map((a) => Math.hypot(a.x1 - a.x0, a.y1 - a.y0)));
+    assert.ok(longest > 10, `the arrows are drawn (${longest.toFixed(1)} px)`);
+  }
+  await page.locator('#wheel-view').screenshot({ path: path.join(shotDir, 'layout-now-arrows.png') });
+});
+
+const SPIN = {
+  name: 'spin-closet',
+  map: { width: 7.0, height: 4.0, resolution: 0.05, obstacles: [
+    { type: 'rect', x: 0.8, y: 1.1, w: 0.2, h: 1.8 }, { type: 'rect', x: 0.8, y: 1.1, w: 1.75, h: 0.2 },
+    { type: 'rect', x: 0.8, y: 2.7, w: 1.75, h: 0.2 }, { type: 'rect', x: 2.35, y: 2.45, w: 0.2, h: 0.45 },
+    { type: 'rect', x: 2.35, y: 1.1, w: 0.2, h: 0.45 }] },
+  start: { x: 5.5, y: 2.0, theta: 3.14159265, mode: 'ackermann' },
+  goal: { x: 1.675, y: 2.0, theta: 0.0 },
+  planner: { modes: ['ackermann', 'lateral', 'parallel', 'spin'], time_limit_ms: 20000 },
+};
+
+test('spin is a turn in place: primitives labelled by their rotation, the Now card says which way it turns', async () => {
+  await page.setViewportSize({ width: 1400, height: 900 });
+  for (const trajectory of [true, false]) {
+    const doc = trajectory ? SPIN : { ...SPIN, trajectory: { enabled: false } };
+    await fresh(`#json=${encodeURIComponent(JSON.stringify(doc))}`, 120000);
+    const spin = await page.evaluate(() => {
+      const app = window.quadsteerDemo, r = app.plans.multi.result, w = r.waypoints;
+      const k = w.findIndex((p, i) => i > 0 && p.mode === 'spin' && w[i - 1].mode === 'spin');
+      const dTheta = Math.atan2(Math.sin(w[k].theta - w[k - 1].theta), Math.cos(w[k].theta - w[k - 1].theta));
+      const tl = app.plans.multi.timeline;
+      let t = null;
+      for (let s = 0; s <= tl.duration && t === null; s += 0.02) { const x = tl.sampleAt(s); if (x.mode === 'spin' && x.phase === 'drive' && Math.abs(x.wheels[0].speed) > 0.05) t = s + 0.1; }
+      return { dTheta, t };
+    });
+    assert.ok(spin.t !== null, 'the plan spins');
+    await page.evaluate((t) => { const p = window.quadsteerDemo.player; p.pause(); p.seek(t); }, spin.t);
+    const words = spin.dTheta < 0 ? 'turning in place, clockwise' : 'turning in place, counter-clockwise';
+    await page.waitForFunction((w) => document.querySelector('#wheel-readout .now-head') && document.querySelector('#wheel-readout .now-head').textContent.includes(w), words);
+    assert.ok((await page.textContent('#now')).includes(words), `the line under the scrubber says "${words}"`);
+    assert.ok(!/forward|reverse/.test(await page.textContent('#wheel-readout .now-head')), 'not "forward" or "reverse"');
+  }
+  await page.click('[data-tab="primitives"]');
+  const panels = await page.waitForFunction(() => { const d = document.querySelector('#prim-canvas').drawn; return d && d.panels.length === 4 && d.panels; })
+    .then((h) => h.jsonValue());
+  const spinPanel = panels.find((p) => p.mode === 'spin');
+  assert.match(spinPanel.caption, /Δθ = ±5°/);
+  assert.match(spinPanel.caption, /in place/);
+  assert.doesNotMatch(spinPanel.caption, /Δs/);
+  for (const p of panels.filter((q) => q.mode !== 'spin')) assert.match(p.caption, /Δs = 0\.20 m/);
+  await page.screenshot({ path: path.join(shotDir, 'layout-primitives-spin.png') });
+  await page.click('[data-tab="plan"]');
+});
+
+test('no console errors, page errors or unhandled rejections', () => {
+  assert.deepEqual(browser.problems, []);
+});
