@@ -62,14 +62,14 @@ TEST(NormalizeAngle, EqualsTheFmodDefinitionBitForBit) {
   EXPECT_TRUE(std::isnan(normalize_angle(std::numeric_limits<double>::infinity())));
 }
 
-TEST(SinCos, GivesTheValuesOfSinAndCos) {
+TEST(SinCos, GivesTheValuesOfThePortableSinAndCos) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> a(-20.0, 20.0);
   for (int i = 0; i < 100000; ++i) {
     const double x = a(rng);
     double s, c;
     sin_cos(x, s, c);
-    ASSERT_TRUE(same_bits(s, std::sin(x)) && same_bits(c, std::cos(x))) << x;
+    ASSERT_TRUE(same_bits(s, portable::sin(x)) && same_bits(c, portable::cos(x))) << x;
   }
 }
 

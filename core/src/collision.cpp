@@ -93,9 +93,9 @@ FootprintChecker::FootprintChecker(const GridMap& map, double length, double wid
     throw std::invalid_argument("FootprintChecker: length and width must be finite and > 0");
   }
   // Radius of the grown rectangle's circumscribed circle: the quick accept and the border test use it.
-  grown_circumscribed_ = portable_hypot(half_length_ + margin_, half_width_ + margin_);
+  grown_circumscribed_ = portable::hypot(half_length_ + margin_, half_width_ + margin_);
   disc_count_ = saturating_int(std::ceil(half_length_ / half_width_) + 1.0, 1, 1 << 20);
-  disc_radius_ = portable_hypot((half_length_ + margin_) / disc_count_, half_width_ + margin_);
+  disc_radius_ = portable::hypot((half_length_ + margin_) / disc_count_, half_width_ + margin_);
 
   // Accept when D − res·√2/2 (occupied square's extent) − res·√2/2 (point to its cell centre) > R, i.e.
   // √d² > R/res + √2; the 1e-9 absorbs rounding of this threshold.

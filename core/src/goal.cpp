@@ -6,7 +6,7 @@
 namespace quadsteer {
 
 double Goal::position_residual(const Pose& p) const {
-  return std::max(0.0, portable_hypot(p.x - pose.x, p.y - pose.y) - tolerance.xy);
+  return std::max(0.0, portable::hypot(p.x - pose.x, p.y - pose.y) - tolerance.xy);
 }
 
 double Goal::heading_residual(double theta) const {
@@ -21,7 +21,7 @@ bool Goal::reached_by(const Pose& p) const {
 int goal_targets(const Goal& goal, const Pose& from, std::array<Pose, 3>& out) {
   const double x = goal.pose.x, y = goal.pose.y;
   if (goal.tolerance.any_heading) {
-    const double bearing = std::atan2(y - from.y, x - from.x);
+    const double bearing = portable::atan2(y - from.y, x - from.x);
     out = {Pose{x, y, from.theta}, Pose{x, y, bearing}, Pose{x, y, normalize_angle(bearing + kPi)}};
     return 3;
   }

@@ -17,7 +17,7 @@ double wheelbase_of(const Robot& robot, Mode mode) {
 
 MotionPiece MotionPiece::steered(const Robot& robot, Mode mode, const Pose& start, int direction, double steer,
                                  double length) {
-  const double curvature = 2.0 * std::tan(steer) / wheelbase_of(robot, mode);
+  const double curvature = 2.0 * portable::tan(steer) / wheelbase_of(robot, mode);
   MotionPiece p = with_curvature(robot, mode, start, direction, curvature, length);
   p.motion.steer = steer;  // exact input, not re-derived through atan
   return p;
@@ -26,7 +26,7 @@ MotionPiece MotionPiece::steered(const Robot& robot, Mode mode, const Pose& star
 MotionPiece MotionPiece::with_curvature(const Robot& robot, Mode mode, const Pose& start, int direction,
                                         double curvature, double length) {
   MotionPiece p;
-  p.motion = {mode, direction, std::atan(0.5 * curvature * wheelbase_of(robot, mode)), length};
+  p.motion = {mode, direction, portable::atan(0.5 * curvature * wheelbase_of(robot, mode)), length};
   p.start = start;
   p.course = normalize_angle(start.theta + forward_axis_offset(mode) + (direction < 0 ? kPi : 0.0));
   // Driving backwards along a left-turning arc turns the heading clockwise.
@@ -65,11 +65,11 @@ Pose MotionPiece::pose_at(double s) const {
   if (!(std::abs(turn) >= 1e-9)) {  // a NaN turn (an infinite s) too: no division by a zero rate
     // Second-order expansion of the arc: exact to rounding for tiny turns, no 0/0.
     const double c = course + 0.5 * turn;
-    q.x += s * std::cos(c);
-    q.y += s * std::sin(c);
+    q.x += s * portable::cos(c);
+    q.y += s * portable::sin(c);
   } else {
-    q.x += (std::sin(course + turn) - std::sin(course)) / course_rate;
-    q.y += (std::cos(course) - std::cos(course + turn)) / course_rate;
+    q.x += (portable::sin(course + turn) - portable::sin(course)) / course_rate;
+    q.y += (portable::cos(course) - portable::cos(course + turn)) / course_rate;
   }
   return q;
 }

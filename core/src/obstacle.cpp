@@ -27,7 +27,7 @@ ConvexQuad quad_of(const AlignedBox& b) {
 }
 
 ConvexQuad quad_of(const OrientedRect& r) {
-  const double c = std::cos(r.theta), s = std::sin(r.theta);
+  const double c = portable::cos(r.theta), s = portable::sin(r.theta);
   return {r.corners(), Vec2{c, s}, Vec2{-s, c}};
 }
 
@@ -179,7 +179,7 @@ struct BoundingBox {
 }  // namespace
 
 std::array<Vec2, 4> OrientedRect::corners() const {
-  const double c = std::cos(theta), s = std::sin(theta);
+  const double c = portable::cos(theta), s = portable::sin(theta);
   const Vec2 along{c * half_length, s * half_length};
   const Vec2 across{-s * half_width, c * half_width};
   return {center + along - across, center + along + across, center - along + across, center - along - across};

@@ -20,7 +20,7 @@ std::string pose_text(const Pose& p) {
 bool finite(const Pose& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
 
 bool same_pose(const Pose& a, const Pose& b) {
-  return portable_hypot(a.x - b.x, a.y - b.y) <= kJoinTolerance &&
+  return portable::hypot(a.x - b.x, a.y - b.y) <= kJoinTolerance &&
          std::abs(angle_difference(a.theta, b.theta)) <= kJoinTolerance;
 }
 

@@ -198,18 +198,28 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
   auto path_of = [&](std::vector<PathElement> elements) {
     return make_path(request.start, request.start_mode, std::move(elements), world_.robot(), cost);
   };
-  if (main.report.found) result.path = path_of(std::move(main.elements));
+  double main_path_cost = 0.0, single_path_cost = 0.0;
+  if (main.report.found) {
+    result.path = path_of(std::move(main.elements));
+    main_path_cost = result.path.metrics.cost;
+  }
   if (single && single->report.found) {
     Path alone = path_of(std::move(single->elements));
+    single_path_cost = alone.metrics.cost;
     if (!main.report.found || alone.metrics.cost < result.path.metrics.cost) {
       result.path = std::move(alone);
       result.source = PathSource::single_mode;
     }
   }
   // The first path: the multi-modal search's, or the single-mode search's when only that one found a path.
-  const SearchReport& first = main.report.found || !single ? main.report : single->report;
+  const bool first_from_main = main.report.found || !single;
+  const SearchReport& first = first_from_main ? main.report : single->report;
   result.first_expansions = first.first_expansions;
-  result.first_cost = first.first_cost;
+  // When the first path is also that search's last, its cost is reported as every cost is, evaluated on the
+  // path: the search's sum g + connection can differ from that in the last bit, and the first path would then
+  // look cheaper than itself as the final one.
+  const bool first_is_final = first.found && first.first_cost == first.best_cost;
+  result.first_cost = first_is_final ? (first_from_main ? main_path_cost : single_path_cost) : first.first_cost;
   if (!main.report.found && !(single && single->report.found)) {
     const bool budget = main.report.stopped_by != StopCause::none || (single && single->report.stopped_by != StopCause::none);
     result.reason = budget ? FailureReason::budget_exhausted : FailureReason::no_path;

@@ -127,7 +127,7 @@ Sizing sizing_for(const RobotParams& robot) {
   return s;
 }
 
-double diagonal(double x, double y) { return portable_hypot(x, y); }
+double diagonal(double x, double y) { return portable::hypot(x, y); }
 
 /// A map side: 10.0 … 40.0 m in steps of 0.1 m (k/10 is the nearest double to the decimal).
 double random_side(Random& rng) { return rng.integer(kSideMin, kSideMax) / 10.0; }

@@ -24,10 +24,10 @@ AxleSteer counter_steer(double base, double track, double t) {
   const double left_num = base * t, left_den = base - track * t;
   const double right_num = base * t, right_den = base + track * t;
   AxleSteer a{};
-  a.left_angle = std::atan2(left_num, left_den);
-  a.left_factor = portable_hypot(left_num, left_den) / base;
-  a.right_angle = std::atan2(right_num, right_den);
-  a.right_factor = portable_hypot(right_num, right_den) / base;
+  a.left_angle = portable::atan2(left_num, left_den);
+  a.left_factor = portable::hypot(left_num, left_den) / base;
+  a.right_angle = portable::atan2(right_num, right_den);
+  a.right_factor = portable::hypot(right_num, right_den) / base;
   return a;
 }
 
@@ -69,8 +69,8 @@ Robot::Robot(const RobotParams& params) : params_(params) {}
 
 double Robot::max_curvature(Mode mode) const {
   switch (mode) {
-    case Mode::ackermann: return 2.0 * std::tan(params_.max_steer) / params_.wheelbase;
-    case Mode::lateral: return 2.0 * std::tan(params_.max_steer) / params_.track;
+    case Mode::ackermann: return 2.0 * portable::tan(params_.max_steer) / params_.wheelbase;
+    case Mode::lateral: return 2.0 * portable::tan(params_.max_steer) / params_.track;
     case Mode::parallel: return params_.max_steer_rate / params_.v_ref;
     case Mode::spin: return std::numeric_limits<double>::infinity();
   }
@@ -88,15 +88,15 @@ Vec2 Robot::wheel_position(int i) const {
   return {x, y};
 }
 
-double Robot::wheel_circle_radius() const { return 0.5 * portable_hypot(params_.wheelbase, params_.track); }
+double Robot::wheel_circle_radius() const { return 0.5 * portable::hypot(params_.wheelbase, params_.track); }
 double Robot::inscribed_radius() const { return 0.5 * std::min(params_.length, params_.width); }
-double Robot::circumscribed_radius() const { return 0.5 * portable_hypot(params_.length, params_.width); }
+double Robot::circumscribed_radius() const { return 0.5 * portable::hypot(params_.length, params_.width); }
 
 BodyTwist Robot::commanded_twist(Mode mode, double v, double phi) const {
   switch (mode) {
-    case Mode::ackermann: return {v, 0.0, v * 2.0 * std::tan(phi) / params_.wheelbase};
-    case Mode::lateral: return {0.0, -v, v * 2.0 * std::tan(phi) / params_.track};
-    case Mode::parallel: return {v * std::cos(phi), v * std::sin(phi), 0.0};
+    case Mode::ackermann: return {v, 0.0, v * 2.0 * portable::tan(phi) / params_.wheelbase};
+    case Mode::lateral: return {0.0, -v, v * 2.0 * portable::tan(phi) / params_.track};
+    case Mode::parallel: return {v * portable::cos(phi), v * portable::sin(phi), 0.0};
     case Mode::spin: return {0.0, 0.0, v / wheel_circle_radius()};
   }
   return {};
@@ -107,7 +107,7 @@ WheelStates Robot::inverse_kinematics(Mode mode, double v, double phi) const {
   WheelStates w{};
   switch (mode) {
     case Mode::ackermann: {
-      const AxleSteer a = counter_steer(L, W, std::tan(phi));
+      const AxleSteer a = counter_steer(L, W, portable::tan(phi));
       w[0] = folded(a.left_angle, v * a.left_factor);
       w[1] = folded(a.right_angle, v * a.right_factor);
       w[2] = folded(-a.left_angle, v * a.left_factor);
@@ -118,7 +118,7 @@ WheelStates Robot::inverse_kinematics(Mode mode, double v, double phi) const {
       // Virtual vehicle driving along the body's right side (frame θ − π/2): its wheelbase is the track W,
       // its track the wheelbase L. Its front axle is the body's right side (FR = its front-left,
       // RR = its front-right), its rear axle the body's left side; angles rotate back by −π/2.
-      const AxleSteer a = counter_steer(W, L, std::tan(phi));
+      const AxleSteer a = counter_steer(W, L, portable::tan(phi));
       w[1] = {normalize_angle(a.left_angle - kPi / 2), v * a.left_factor};
       w[3] = {normalize_angle(a.right_angle - kPi / 2), v * a.right_factor};
       w[0] = {normalize_angle(-a.left_angle - kPi / 2), v * a.left_factor};
@@ -132,7 +132,7 @@ WheelStates Robot::inverse_kinematics(Mode mode, double v, double phi) const {
       // Each wheel rolls tangentially to the wheel circle: direction ⟂ to its position vector.
       for (int i = 0; i < 4; ++i) {
         const Vec2 p = wheel_position(i);
-        w[i] = folded(std::atan2(p.x(), -p.y()), v);
+        w[i] = folded(portable::atan2(p.x(), -p.y()), v);
       }
       break;
     }
@@ -146,7 +146,7 @@ BodyTwist Robot::forward_kinematics(const WheelStates& wheels) const {
   BodyTwist t{};
   for (int i = 0; i < 4; ++i) {
     const Vec2 p = wheel_position(i);
-    const double c = std::cos(wheels[i].angle), s = std::sin(wheels[i].angle), v = wheels[i].speed;
+    const double c = portable::cos(wheels[i].angle), s = portable::sin(wheels[i].angle), v = wheels[i].speed;
     t.vx += 0.25 * v * c;
     t.vy += 0.25 * v * s;
     t.omega += v * (-p.y() * c + p.x() * s) / (4.0 * p.squaredNorm());

@@ -1,7 +1,11 @@
 // The WebAssembly module plans every scenario exactly as the native CLI does: `plan()` returns the object of
-// `quadsteer plan FILE --out` (numbers within 1e-9: the builds share -ffp-contract=off but not their libm), and
-// `planWithTrace()` that of `--trace`. The native results are produced here, in this run.
+// `quadsteer plan FILE --out`, number for number (the builds share -ffp-contract=off and the core's portable
+// trigonometry, so the same input gives the same bits), and `planWithTrace()` that of `--trace`. The native results
+// are produced here, in this run.
 import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
 import { test } from 'node:test';
 
 import { assertClose, nativePlan, qs, readText, scenarioFiles } from './helpers.mjs';
@@ -18,8 +22,8 @@ function assertSameResult(wasm, native) {
     native.segments.map((s) => [s.mode, s.direction]),
     'segment list',
   );
-  // Everything else, field by field (time_ms is a measurement, not a result).
-  assertClose(wasm, native, { ignore: ['time_ms', ...JS_EXTRAS] });
+  // Everything else, field by field and exactly (time_ms is a measurement, not a result).
+  assertClose(wasm, native, { tol: 0, ignore: ['time_ms', ...JS_EXTRAS] });
 }
 
 function assertWaypointArray(result) {
@@ -66,4 +70,49 @@ test('overrides are the CLI options: {modes: ["ackermann"]} = --modes ackermann,
     const wasm = qs.plan(readText(file), overrides, { file });
     assertSameResult(wasm, native);
   }
+});
+
+/** Deterministic pseudo-random numbers in [0, 1) (mulberry32): the same problems on every run. */
+function randomSource(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/** A 12 m × 8 m room with a few random boxes, start and goal at random poses and modes: nobody tuned these. */
+function randomScenario(seed) {
+  const r = randomSource(seed);
+  const between = (lo, hi) => lo + (hi - lo) * r();
+  const modes = ['ackermann', 'lateral', 'parallel', 'spin'];
+  const obstacles = Array.from({ length: 2 + Math.floor(r() * 5) }, () => ({
+    type: 'rect', x: between(3, 9), y: between(0, 7), w: between(0.2, 1.5), h: between(0.2, 2),
+  }));
+  return JSON.stringify({
+    name: `random-${seed}`,
+    map: { width: 12, height: 8, resolution: 0.05, obstacles },
+    start: { x: between(0.8, 2.2), y: between(1, 7), theta: between(-Math.PI, Math.PI), mode: modes[Math.floor(r() * 4)] },
+    goal: { x: between(9.8, 11.2), y: between(1, 7), theta: between(-Math.PI, Math.PI) },
+    planner: { modes, max_expansions: 20000, time_limit_ms: 60000 },
+  });
+}
+
+test('random problems: the module and the CLI give the same bits (12 seeded rooms, all four modes)', () => {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'qs-parity-'));
+  let planned = 0;
+  for (let seed = 1; seed <= 12; ++seed) {
+    const file = path.join(dir, `random-${seed}.json`);
+    const text = randomScenario(seed);
+    fs.writeFileSync(file, text);
+    const native = nativePlan(file).result;
+    const wasm = qs.plan(text, undefined, { file });
+    assertSameResult(wasm, native);
+    if (native.success) ++planned;
+  }
+  fs.rmSync(dir, { recursive: true, force: true });
+  assert.ok(planned >= 6, `most random rooms have a path (${planned} of 12)`);
 });

@@ -54,7 +54,7 @@ class FootprintChecker {
   double length() const { return 2.0 * half_length_; }
   double width() const { return 2.0 * half_width_; }
   double inscribed_radius() const { return std::min(half_length_, half_width_); }
-  double circumscribed_radius() const { return portable_hypot(half_length_, half_width_); }
+  double circumscribed_radius() const { return portable::hypot(half_length_, half_width_); }
 
   const GridMap& map() const { return *map_; }
   const DistanceField& distance_field() const { return field_; }

@@ -4,7 +4,8 @@
 
 #include <Eigen/Core>
 #include <cmath>
-#include <math.h>  // ::sincos
+
+#include "quadsteer/portable_math.hpp"
 
 namespace quadsteer {
 
@@ -22,11 +23,6 @@ constexpr int saturating_int(double v, int lo = -2147483647 - 1, int hi = 214748
 }
 constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 
-/// √(x² + y²) from the correctly rounded sqrt, the same bits in every C library: std::hypot may differ in the last
-/// bit between glibc and the musl of the WebAssembly build, and one bit in a cost reorders a search (a spin preset
-/// expanded 24 102 nodes natively and 24 101 in WebAssembly). Arguments here are far from overflow (< 1e150).
-inline double portable_hypot(double x, double y) { return std::sqrt(x * x + y * y); }
-
 /// Wraps an angle into (-π, π].
 inline double normalize_angle(double a) {
   const double magnitude = std::fabs(a);
@@ -40,17 +36,9 @@ inline double normalize_angle(double a) {
   return a;
 }
 
-/// The sine and cosine of one angle with one argument reduction: the same values as std::sin and std::cos.
-/// GCC merges those two calls into sincos by itself; clang for WebAssembly does not. sincos is a GNU
-/// extension that glibc and musl (Emscripten's libc) both declare under _GNU_SOURCE, which g++ and em++ define.
-inline void sin_cos(double a, double& sine, double& cosine) {
-#if defined(_GNU_SOURCE)
-  ::sincos(a, &sine, &cosine);
-#else
-  sine = std::sin(a);
-  cosine = std::cos(a);
-#endif
-}
+/// The sine and cosine of one angle with one argument reduction, the same bits natively and in WebAssembly
+/// (portable_math.hpp says why the C library's are not used).
+inline void sin_cos(double a, double& sine, double& cosine) { portable::sin_cos(a, sine, cosine); }
 
 /// The signed smallest rotation taking angle `from` to angle `to`, in (-π, π].
 inline double angle_difference(double to, double from) { return normalize_angle(to - from); }

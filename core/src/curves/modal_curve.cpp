@@ -33,13 +33,13 @@ struct TurnThenStraight {
 TurnThenStraight turn_then_straight(const Vec2& p0, double c0, const Vec2& p1, double radius) {
   TurnThenStraight best;
   for (double sign : {1.0, -1.0}) {
-    const Vec2 centre = p0 + sign * radius * Vec2(-std::sin(c0), std::cos(c0));
+    const Vec2 centre = p0 + sign * radius * Vec2(-portable::sin(c0), portable::cos(c0));
     const Vec2 to_target = p1 - centre;
     const double d2 = to_target.squaredNorm(), r2 = radius * radius;
     if (d2 < r2) continue;  // the target lies inside this turning circle
     const double tangent = std::sqrt(d2 - r2);
-    const double bearing = std::atan2(to_target.y(), to_target.x());
-    const double course = bearing + sign * std::atan2(radius, tangent);
+    const double bearing = portable::atan2(to_target.y(), to_target.x());
+    const double course = bearing + sign * portable::atan2(radius, tangent);
     const double arc = positive_angle(sign * (course - c0));
     const double length = radius * arc + tangent;
     if (length < best.length) best = {sign, arc, tangent, normalize_angle(course), length};
@@ -173,9 +173,9 @@ double ModalConnector::length(Mode mode, const Pose& from, const Pose& to, doubl
     case Mode::lateral: return solver(mode).distance(solver_frame(mode, from), solver_frame(mode, to));
     case Mode::parallel:
       if (std::abs(angle_difference(to.theta, from.theta)) > heading_tolerance + kParallelHeadingSlack) return kInf;
-      return portable_hypot(to.x - from.x, to.y - from.y);
+      return portable::hypot(to.x - from.x, to.y - from.y);
     case Mode::spin:
-      if (portable_hypot(to.x - from.x, to.y - from.y) > kSpinPositionTolerance) return kInf;
+      if (portable::hypot(to.x - from.x, to.y - from.y) > kSpinPositionTolerance) return kInf;
       return std::abs(angle_difference(to.theta, from.theta)) * robot_.wheel_circle_radius();
   }
   return kInf;
@@ -210,7 +210,7 @@ ModalCurve ModalConnector::parallel_curve(const Pose& from, const Pose& to, cons
   if (distance == 0.0) return curve;
   const bool rolling = previous && previous->mode == Mode::parallel;
   if (!rolling) {  // from rest the wheels can point anywhere: a straight translation
-    const double course = std::atan2(p1.y() - p0.y(), p1.x() - p0.x());
+    const double course = portable::atan2(p1.y() - p0.y(), p1.x() - p0.x());
     curve.word = "S";
     curve.pieces.push_back(MotionPiece::parallel(from, normalize_angle(course - from.theta), 0.0, distance));
     return curve;
@@ -228,7 +228,7 @@ ModalCurve ModalConnector::parallel_curve(const Pose& from, const Pose& to, cons
 
 ModalCurve ModalConnector::spin_curve(const Pose& from, const Pose& to) const {
   ModalCurve curve;
-  if (portable_hypot(to.x - from.x, to.y - from.y) > kSpinPositionTolerance) return curve;
+  if (portable::hypot(to.x - from.x, to.y - from.y) > kSpinPositionTolerance) return curve;
   curve.exists = true;
   curve.word = "spin";
   const double yaw = angle_difference(to.theta, from.theta);

@@ -61,10 +61,10 @@ struct CentreLink {
 double direction_angle(double dx, double dy, double length) {
   if (!(length > 0.0)) return 0.0;
   if (std::fabs(dx) >= std::fabs(dy)) {
-    const double a = std::asin(dy / length);
+    const double a = portable::asin(dy / length);
     return dx >= 0.0 ? a : kPi - a;
   }
-  return std::copysign(kHalfPi - std::asin(dx / length), dy);
+  return std::copysign(kHalfPi - portable::asin(dx / length), dy);
 }
 
 CentreLink make_link(double dx, double dy) {
@@ -77,7 +77,7 @@ CentreLink make_link(double dx, double dy) {
   if (link.crossing) {
     link.tangent = std::sqrt(std::max(0.0, link.dist_sq - 4.0));
     // atan2(2, tangent), by the cheaper acos/asin each where it is well conditioned (its argument away from 1).
-    link.tangent_turn = link.dist_sq < 8.0 ? std::acos(link.tangent / link.dist) : std::asin(2.0 / link.dist);
+    link.tangent_turn = link.dist_sq < 8.0 ? portable::acos(link.tangent / link.dist) : portable::asin(2.0 / link.dist);
   }
   return link;
 }
@@ -200,7 +200,7 @@ template <class Keep>
 QUADSTEER_RS_INLINE void lrl(const Image& im, Symmetry sym, Keep& keep) {
   const CentreLink& a = im.left_left;
   if (a.dist_sq > 16.0 + kDomainSlack) return;
-  const double u = -2.0 * std::asin(std::min(1.0, 0.25 * a.dist));
+  const double u = -2.0 * portable::asin(std::min(1.0, 0.25 * a.dist));
   const double t = first_arc(a, 0.5 * u + kPi, im.phi + u);
   keep({BaseWord::lrl, sym, {t, u, wrap(im.phi - t + u)}});
 }
@@ -211,7 +211,7 @@ template <class Keep>
 QUADSTEER_RS_INLINE void lrlr_cusp_between_equal_arcs(const Image& im, Symmetry sym, Keep& keep) {
   const CentreLink& b = im.left_right;
   if (b.dist_sq > 4.0 + kDomainSlack) return;
-  const double u = std::acos(std::min(1.0, 0.25 * (2.0 + b.dist)));
+  const double u = portable::acos(std::min(1.0, 0.25 * (2.0 + b.dist)));
   const double t = first_arc(b, kHalfPi + u, 2.0 * u + im.phi);
   keep({BaseWord::lrlr1, sym, {t, u, -u, wrap(t - 2.0 * u - im.phi)}});
 }
@@ -224,8 +224,8 @@ QUADSTEER_RS_INLINE void lrlr_cusps_around_equal_arcs(const Image& im, Symmetry 
   if (b.dist_sq < 4.0 - kDomainSlack || b.dist_sq > 20.0 + kDomainSlack) return;
   const double cos_u = std::clamp((20.0 - b.dist_sq) / 16.0, 0.0, 1.0);
   const double sin_u = -std::sqrt(1.0 - cos_u * cos_u);
-  const double u = -std::acos(cos_u);
-  const double t = wrap(b.angle + kHalfPi - std::atan2(sin_u, 2.0 - cos_u));
+  const double u = -portable::acos(cos_u);
+  const double t = wrap(b.angle + kHalfPi - portable::atan2(sin_u, 2.0 - cos_u));
   keep({BaseWord::lrlr2, sym, {t, u, u, wrap(t - im.phi)}});
 }
 
@@ -422,7 +422,7 @@ QUADSTEER_RS_INLINE void search(const Goal& g, Keep& keep) {
 
 Goal goal_in_start_frame(const Pose& from, const Pose& to, double radius) {
   const Pose local = to_local(from, to);
-  return {local.x / radius, local.y / radius, local.theta, std::sin(local.theta), std::cos(local.theta)};
+  return {local.x / radius, local.y / radius, local.theta, portable::sin(local.theta), portable::cos(local.theta)};
 }
 
 Steer mirrored(Steer s) { return s == Steer::left ? Steer::right : s == Steer::right ? Steer::left : s; }
@@ -515,9 +515,9 @@ class KeepEveryWord {
 Pose advance(const Pose& p, Steer steer, double length, double radius) {
   const double kappa = curvature(steer, radius);
   const double turn = kappa * length;
-  const double chord = steer == Steer::straight ? length : 2.0 * radius * std::sin(0.5 * length / radius);
+  const double chord = steer == Steer::straight ? length : 2.0 * radius * portable::sin(0.5 * length / radius);
   const double mean_heading = p.theta + 0.5 * turn;
-  return {p.x + chord * std::cos(mean_heading), p.y + chord * std::sin(mean_heading),
+  return {p.x + chord * portable::cos(mean_heading), p.y + chord * portable::sin(mean_heading),
           normalize_angle(p.theta + turn)};
 }
 

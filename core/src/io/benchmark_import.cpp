@@ -228,7 +228,7 @@ ImportedScenario polygon_scene(const PolygonCase& c, const RobotChoice& choice, 
   auto place = [&](const Vec2& p) -> Vec2 { return choice.scale * (p - shift); };
   auto centre_pose = [&](const Pose& p) {
     const Vec2 at = place(p.position());
-    const double ct = std::cos(p.theta), st = std::sin(p.theta);
+    const double ct = portable::cos(p.theta), st = portable::sin(p.theta);
     return Pose{at.x() + ct * to_centre.x() - st * to_centre.y(), at.y() + st * to_centre.x() + ct * to_centre.y(),
                 normalize_angle(p.theta)};
   };

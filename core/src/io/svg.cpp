@@ -125,13 +125,13 @@ std::string points_attr(const Frame& f, const std::vector<Vec2>& points) {
 }
 
 Vec2 body_to_world(const Pose& pose, double bx, double by) {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double c = portable::cos(pose.theta), s = portable::sin(pose.theta);
   return {pose.x + c * bx - s * by, pose.y + s * bx + c * by};
 }
 
 /// A rectangle of half sizes (hl, hw) about body point (cx, cy), rotated by `angle` relative to the body.
 std::vector<Vec2> body_rect(const Pose& pose, double cx, double cy, double angle, double hl, double hw) {
-  const double c = std::cos(angle), s = std::sin(angle);
+  const double c = portable::cos(angle), s = portable::sin(angle);
   std::vector<Vec2> out;
   for (const auto& [a, b] : std::array<std::pair<double, double>, 4>{{{hl, -hw}, {hl, hw}, {-hl, hw}, {-hl, -hw}}})
     out.push_back(body_to_world(pose, cx + c * a - s * b, cy + s * a + c * b));
@@ -288,7 +288,7 @@ void draw_footprint(Svg& svg, const Frame& f, const Robot& robot, const Pose& po
 void draw_arrow(Svg& svg, const Frame& f, const Pose& pose, double length, std::string_view colour,
                 const std::string& css_class) {
   const double x0 = f.px(pose.x), y0 = f.py(pose.y);
-  const double dx = std::cos(pose.theta), dy = -std::sin(pose.theta);  // pixel space, y down
+  const double dx = portable::cos(pose.theta), dy = -portable::sin(pose.theta);  // pixel space, y down
   const double len = std::max(length * f.ppm, 18.0), head = 9.0, half = 4.5;
   const double x1 = x0 + dx * len, y1 = y0 + dy * len;
   const double bx = x1 - dx * head, by = y1 - dy * head;
@@ -302,7 +302,7 @@ void draw_arrow(Svg& svg, const Frame& f, const Pose& pose, double length, std::
 
 /// A label next to a pose, placed on the side opposite its heading arrow.
 void draw_pose_label(Svg& svg, const Frame& f, const Pose& pose, const std::string& label, double offset_px) {
-  const double dx = -std::cos(pose.theta), dy = std::sin(pose.theta);
+  const double dx = -portable::cos(pose.theta), dy = portable::sin(pose.theta);
   const double x = f.px(pose.x) + dx * offset_px, y = f.py(pose.y) + dy * offset_px + 4;
   const char* anchor = dx > 0.35 ? "start" : (dx < -0.35 ? "end" : "middle");
   svg.text(x, y, label, kTextSize,
@@ -319,12 +319,12 @@ std::string spin_arc_d(const Frame& f, const Vec2& centre, double from, double y
   const int n = saturating_int(std::ceil(std::abs(yaw) / 0.1), 8, 100000);
   for (int k = 0; k <= n; ++k) {
     const double a = from + yaw * k / n;
-    d += (k == 0 ? "M" : "L") + num(f.px(centre.x()) + r * std::cos(a)) + "," + num(f.py(centre.y()) - r * std::sin(a));
+    d += (k == 0 ? "M" : "L") + num(f.px(centre.x()) + r * portable::cos(a)) + "," + num(f.py(centre.y()) - r * portable::sin(a));
   }
   // Arrowhead at the end, tangent to the arc.
   const double a = from + yaw, sgn = yaw > 0 ? 1.0 : -1.0;
-  const double ex = f.px(centre.x()) + r * std::cos(a), ey = f.py(centre.y()) - r * std::sin(a);
-  const double tx = -std::sin(a) * sgn, ty = -std::cos(a) * sgn;  // pixel-space tangent
+  const double ex = f.px(centre.x()) + r * portable::cos(a), ey = f.py(centre.y()) - r * portable::sin(a);
+  const double tx = -portable::sin(a) * sgn, ty = -portable::cos(a) * sgn;  // pixel-space tangent
   d += "M" + num(ex - tx * 6 - ty * 4) + "," + num(ey - ty * 6 + tx * 4) + "L" + num(ex) + "," + num(ey) + "L" +
        num(ex - tx * 6 + ty * 4) + "," + num(ey - ty * 6 - tx * 4);
   return d;
@@ -433,7 +433,7 @@ double draw_legend(Svg& svg, double x, double y, double max_width, const std::ve
 // ---- Paths -----------------------------------------------------------------------------------------
 
 /// Within rounding (a switch's two waypoints can differ in the last bit, as the path is integrated piece by piece).
-bool same_position(const Pose& a, const Pose& b) { return std::hypot(a.x - b.x, a.y - b.y) <= 1e-9; }
+bool same_position(const Pose& a, const Pose& b) { return portable::hypot(a.x - b.x, a.y - b.y) <= 1e-9; }
 
 bool is_switch(const std::vector<Waypoint>& w, std::size_t i) {
   return i + 1 < w.size() && w[i].mode != w[i + 1].mode && same_position(w[i].pose, w[i + 1].pose);

@@ -139,7 +139,7 @@ class PieceSampler {
       : position_(piece.start.x, piece.start.y), theta0_(piece.start.theta), yaw_step_(piece.yaw_rate * step),
         translates_(piece.translates) {
     const double turn = piece.course_rate * step;
-    chord_ = std::abs(turn) < 1e-9 ? step : 2.0 * std::sin(0.5 * turn) / piece.course_rate;
+    chord_ = std::abs(turn) < 1e-9 ? step : 2.0 * portable::sin(0.5 * turn) / piece.course_rate;
     double s, c;
     sin_cos(piece.course + 0.5 * turn, s, c);
     chord_direction_ = {c, s};

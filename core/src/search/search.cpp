@@ -366,7 +366,7 @@ class Search {
   // --- terminal connection ----------------------------------------------------------------------
   bool should_try_connection(int n) {
     const Node& node = nodes_[n];
-    const double distance = portable_hypot(goal_.pose.x - node.pose.x, goal_.pose.y - node.pose.y);
+    const double distance = portable::hypot(goal_.pose.x - node.pose.x, goal_.pose.y - node.pose.y);
     if (distance <= config_.analytic_expansion_distance + goal_.tolerance.xy) return true;
     // Farther out, every N expansions, N shrinking with the heuristic (as Nav2's analytic expansion ratio).
     const int interval = saturating_int(std::floor(last_h_ / config_.analytic_expansion_ratio), 1);

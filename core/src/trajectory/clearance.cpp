@@ -12,7 +12,7 @@ namespace {
 
 /// Distance from a point to the closed box [−a, a] × [−b, b] (0 inside).
 double box_distance(double x, double y, double a, double b) {
-  return portable_hypot(std::max(std::abs(x) - a, 0.0), std::max(std::abs(y) - b, 0.0));
+  return portable::hypot(std::max(std::abs(x) - a, 0.0), std::max(std::abs(y) - b, 0.0));
 }
 
 }  // namespace
@@ -25,8 +25,8 @@ double clearance_lower_bound(const FootprintChecker& footprint, const Pose& pose
   const double length = footprint.length(), width = footprint.width();
   const int discs = std::max(1, saturating_int(std::ceil(2.0 * length / width)));
   const double piece = length / discs;
-  const double radius = 0.5 * portable_hypot(piece, width);
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double radius = 0.5 * portable::hypot(piece, width);
+  const double c = portable::cos(pose.theta), s = portable::sin(pose.theta);
   double bound = std::numeric_limits<double>::infinity();
   for (int i = 0; i < discs; ++i) {
     const double along = -0.5 * length + (i + 0.5) * piece;
@@ -63,7 +63,7 @@ double footprint_clearance(const FootprintChecker& footprint, const Pose& pose, 
   const int r_hi = std::min(map.rows() - 1, saturating_int(std::floor((pose.y + reach - y0) / res)));
   // A cell whose centre lies at distance d from the rectangle is at least d − res·√2/2 from it: most cells of the
   // window are ruled out by that before the exact polygon distance.
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double c = portable::cos(pose.theta), s = portable::sin(pose.theta);
   const double half_diagonal = res * std::sqrt(0.5);
   const std::uint8_t* cells = map.cells().data();
   for (int r = r_lo; r <= r_hi; ++r) {

@@ -50,20 +50,20 @@ void CurvatureCurve::integrate(int j, double u, Vec2& position, double& course) 
     const double turn = in.k0 * u;
     if (!(std::abs(turn) >= 1e-9)) {
       const double c = c0 + 0.5 * turn;
-      position += u * Vec2(std::cos(c), std::sin(c));
+      position += u * Vec2(portable::cos(c), portable::sin(c));
     } else {
-      position += Vec2(std::sin(c0 + turn) - std::sin(c0), std::cos(c0) - std::cos(c0 + turn)) / in.k0;
+      position += Vec2(portable::sin(c0 + turn) - portable::sin(c0), portable::cos(c0) - portable::cos(c0 + turn)) / in.k0;
     }
     return;
   }
-  // std::cos and std::sin, not sin_cos: em++ -O3 -msimd128 (Emscripten 3.1.6) miscompiles this loop with sincos,
+  // cos and sin, not sin_cos: em++ -O3 -msimd128 (Emscripten 3.1.6) miscompiled this loop with the libc sincos,
   // giving cosines off by 2e-4 (found by the native-vs-WASM parity test; a chord came out longer than its arc).
   double sum_cos = 0.0, sum_sin = 0.0;
   for (std::size_t i = 0; i < kNodes.size(); ++i) {
     const double w = kNodes[i] * u;
     const double angle = c0 + in.k0 * w + 0.5 * slope * w * w;
-    sum_cos += kWeights[i] * std::cos(angle);
-    sum_sin += kWeights[i] * std::sin(angle);
+    sum_cos += kWeights[i] * portable::cos(angle);
+    sum_sin += kWeights[i] * portable::sin(angle);
   }
   position += u * Vec2(sum_cos, sum_sin);
 }

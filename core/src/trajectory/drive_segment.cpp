@@ -106,7 +106,7 @@ double steer_at(const DriveSegment& segment, const Robot& robot, double s, int i
   switch (segment.mode) {
     case Mode::ackermann:
     case Mode::lateral:
-      return std::atan(0.5 * segment.direction * segment.curve.curvature(s, interval) *
+      return portable::atan(0.5 * segment.direction * segment.curve.curvature(s, interval) *
                        wheelbase_of(robot, segment.mode));
     case Mode::parallel: return normalize_angle(segment.curve.course(s, interval) - segment.start_pose.theta);
     case Mode::spin: return 0.0;

@@ -40,7 +40,7 @@ constexpr int kCollisionRetries = 3;
 constexpr int kMaxSplits = 4;
 
 Vec2 rot90(const Vec2& v) { return {-v.y(), v.x()}; }
-Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+Vec2 unit(double angle) { return {portable::cos(angle), portable::sin(angle)}; }
 
 /// The raw segment sampled every h, and how strongly each point is held to it.
 struct RawSamples {
@@ -59,7 +59,8 @@ RawSamples sample_raw(const DriveSegment& segment, const World& world, const Smo
     // Beyond free_clearance the bound only needs to say so: the centre's clearance less the circumscribed radius
     // (one look-up) often does, before the disc cover's tighter bound.
     raw.clearance.push_back(clearance_bound_above(world.footprint(), pose, options.free_clearance));
-    raw.hold.push_back(std::max(1.0, std::pow(options.free_clearance / std::max(raw.clearance.back(), 1e-3), 2)));
+    const double clearance_ratio = options.free_clearance / std::max(raw.clearance.back(), 1e-3);
+    raw.hold.push_back(std::max(1.0, clearance_ratio * clearance_ratio));
   }
   return raw;
 }
@@ -94,7 +95,8 @@ class PointSmoother {
     std::vector<Vec2> p = fixed_;
     if (unknowns_ == 0) return p;
     const int n = static_cast<int>(p.size()) - 1;
-    const double w_s = std::pow(smoothing_length / raw_.h, 4);
+    const double length_ratio = smoothing_length / raw_.h;
+    const double w_s = (length_ratio * length_ratio) * (length_ratio * length_ratio);
     std::vector<std::array<double, 3>> band(static_cast<std::size_t>(unknowns_), {0.0, 0.0, 0.0});
     Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(unknowns_, 2);
     for (int k = first_; k <= last_; ++k) {
@@ -144,7 +146,7 @@ bool hold_points_pushed_to_obstacles(const DriveSegment& segment, const World& w
     if (raw.clearance[i] >= options.free_clearance) continue;
     const Vec2 along = p[i + 1] - p[i - 1];
     const double theta = segment.mode == Mode::parallel ? segment.start_pose.theta
-                                                        : std::atan2(along.y(), along.x()) - segment.heading_offset;
+                                                        : portable::atan2(along.y(), along.x()) - segment.heading_offset;
     const FootprintChecker& footprint = world.footprint();
     if (centre_clearance_bound(footprint, {p[i].x(), p[i].y(), theta}) >= raw.clearance[i] - 1e-3)
       continue;  // the quick bound already shows it is no closer
@@ -202,7 +204,7 @@ std::optional<Profile> curvature_profile(const DriveSegment& segment, const std:
   for (int k = 1; k < n; ++k) {
     const Vec2& a = chord[static_cast<std::size_t>(k) - 1];
     const Vec2& b = chord[static_cast<std::size_t>(k)];
-    const double turn = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+    const double turn = portable::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
     double& w = share[static_cast<std::size_t>(k)];
     w = 0.5 * (out.lengths[static_cast<std::size_t>(k) - 1] + out.lengths[static_cast<std::size_t>(k)]);
     if (k == 1) w += 0.5 * out.lengths.front();
@@ -218,7 +220,7 @@ std::optional<Profile> curvature_profile(const DriveSegment& segment, const std:
   out.curvature[static_cast<std::size_t>(n)] = out.curvature[static_cast<std::size_t>(n) - 1];
   if (segment.mode == Mode::parallel) {
     // The chord leaves at the start course plus half the first interval's turn.
-    out.start_course = std::atan2(chord[0].y(), chord[0].x()) - 0.5 * out.curvature[0] * out.lengths[0];
+    out.start_course = portable::atan2(chord[0].y(), chord[0].x()) - 0.5 * out.curvature[0] * out.lengths[0];
     out.start_course = segment.curve.start_course() + angle_difference(out.start_course, segment.curve.start_course());
   } else {
     out.start_course = segment.curve.start_course();
