@@ -100,15 +100,28 @@ function serve() {
         }
         file = path.join(file, 'index.html');
       }
-      fs.stat(file, (err2, st2) => {
-        if (err2 || !st2.isFile()) return send(res, 404, `not found: ${pathname}\n`);
-        res.writeHead(200, {
-          'Content-Type': MIME[path.extname(file).toLowerCase()] || 'application/octet-stream',
-          'Content-Length': st2.size,
-          'Cache-Control': 'no-cache',
+      // Opened first, then measured and read through the same descriptor: a file replaced or removed meanwhile
+      // (build-web.mjs rewrites web/scenarios/) is a 404 or the old file whole, never a crash of the server.
+      fs.open(file, 'r', (err2, fd) => {
+        if (err2) return send(res, 404, `not found: ${pathname}\n`);
+        fs.fstat(fd, (err3, st2) => {
+          if (err3 || !st2.isFile()) {
+            fs.close(fd, () => {});
+            return send(res, 404, `not found: ${pathname}\n`);
+          }
+          res.writeHead(200, {
+            'Content-Type': MIME[path.extname(file).toLowerCase()] || 'application/octet-stream',
+            'Content-Length': st2.size,
+            'Cache-Control': 'no-cache',
+          });
+          if (req.method === 'HEAD') {
+            fs.close(fd, () => {});
+            return res.end();
+          }
+          const stream = fs.createReadStream(null, { fd });
+          stream.on('error', () => res.destroy());
+          stream.pipe(res);
         });
-        if (req.method === 'HEAD') return res.end();
-        fs.createReadStream(file).pipe(res);
       });
     });
   });

@@ -88,9 +88,12 @@ test('the animation advances and the wheel angles shown change; keys pause and s
   await page.keyboard.press('Space');
   const paused = await page.evaluate(() => ({ playing: window.quadsteerDemo.player.playing, t: window.quadsteerDemo.t }));
   assert.equal(paused.playing, false);
+  // From a known instant (where the pause landed depends on the machine's speed, and at the end there is no step).
+  await page.evaluate(() => window.quadsteerDemo.player.seek(1.0));
   await page.keyboard.press('ArrowRight');
-  const stepped = await page.evaluate(() => window.quadsteerDemo.t);
-  assert.ok(Math.abs(stepped - Math.min(paused.t + 0.1, 1e9)) < 1e-6 || stepped === paused.t, 'ArrowRight steps 0.1 s');
+  const stepped = await page.evaluate(() => ({ t: window.quadsteerDemo.t, playing: window.quadsteerDemo.player.playing }));
+  assert.ok(Math.abs(stepped.t - 1.1) < 1e-6, `ArrowRight steps 0.1 s (1.0 → ${stepped.t})`);
+  assert.equal(stepped.playing, false, 'and stays paused');
   await page.keyboard.press('Home');
   assert.equal(await page.evaluate(() => window.quadsteerDemo.t), 0);
 });

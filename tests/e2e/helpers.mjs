@@ -148,3 +148,16 @@ export async function closeSuite({ server, browser } = {}) {
   if (browser) await browser.close();
   if (server) await server.stop();
 }
+
+/** A fresh page (not a hash change in the same document) at `hash`, its first plan shown; returns waitForPlan's. */
+export async function loadFresh(page, url, hash, timeout = 60000) {
+  await page.goto('about:blank');
+  await page.goto(`${url}${hash}`);
+  return waitForPlan(page, 0, timeout);
+}
+
+/** The scenario texts the page sent for the plans it shows: {multi, baseline} (the workers' requests). */
+export const plannedTexts = (page) => page.evaluate(() => {
+  const { plans } = window.quadsteerDemo;
+  return { multi: plans.multi.job.args[0].text, baseline: plans.baseline.job.args[0].text };
+});

@@ -1,6 +1,8 @@
 // The curve explorer (paper Fig. 3): every mode's analytic curve between two draggable poses, as the planner
-// computes it (WASM curve("all", from, to, scenario), through the worker); reverse pieces dashed.
+// computes it (WASM curve("all", from, to, scenario), through the worker); reverse pieces dashed; beside them the
+// key to the words and each mode's curvature for the robot shown (curve-key.js).
 import { MODE_COLORS, MODES } from './config.js';
+import { renderCurveKey } from './curve-key.js';
 import { escapeHtml } from './metrics.js';
 import { arrow, drawRobot, headingHandle, robotOf } from './robot-draw.js';
 import { Viewport, paintPlainGrid } from './viewport.js';
@@ -15,6 +17,7 @@ export class CurveExplorer {
     this.ctx = this.canvas.getContext('2d');
     this.vp = new Viewport(this.canvas);
     this.table = root.querySelector('#curve-table');
+    this.key = root.querySelector('#curve-key');
     this.poses = { from: { x: 1.2, y: 1.2, theta: 0 }, to: { x: 4.6, y: 2.6, theta: 0 } };
     this.hidden = new Set();
     this.result = null;
@@ -61,6 +64,7 @@ export class CurveExplorer {
   }
 
   async update() {
+    renderCurveKey(this.key, this.getDoc()); // the robot may have changed
     if (this.inflight) { this.again = true; this.draw(); return; }
     this.inflight = true;
     try {

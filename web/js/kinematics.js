@@ -1,8 +1,9 @@
 // The kinematics playground (paper Fig. 1 and the wheel equations): pick a mode, drag the steering input, and see
 // the four wheels turn to their own angles as the planner computes them (WASM wheelStates, through the worker),
 // the instantaneous centre of rotation, each wheel's speed arrow and the body motion that results (paper eq. 2).
-import { DEG, MODE_COLORS, WHEEL_NAMES } from './config.js';
+import { DEG, MODE_COLORS } from './config.js';
 import { arrow, drawRobot, robotOf, wheelOffsets } from './robot-draw.js';
+import { wheelName } from './robot-labels.js';
 import { Viewport, paintPlainGrid } from './viewport.js';
 
 /** Body twist from the four wheel states, paper eq. 2 in the body frame: {vx, vy, omega}. */
@@ -20,7 +21,7 @@ export function bodyTwist(wheels, robot) {
 
 const EQUATIONS = {
   ackermann: 'cot φ₁ = −cot φ₃ = cot φ − W/L;  cot φ₂ = −cot φ₄ = cot φ + W/L;  v₁ = v₃ = v·tan φ / sin φ₁;  v₂ = v₄ = v·tan φ / sin φ₂',
-  lateral: 'Ackermann with the right side as forward: L and W exchange roles; the centre moves perpendicular to the heading',
+  lateral: 'Ackermann with the right side as forward: L and W exchange roles; the centre moves perpendicular to the heading. The wheels stand near −90° (the right side) and steer from there, so their angles read beyond ±90°: φᵢ is measured from the body’s front (+x), counter-clockwise positive, in (−180°, 180°]',
   parallel: 'φᵢ = φ (the travel direction) and vᵢ = v for every wheel: pure translation, the heading never changes',
   spin: 'φ₁ = φ₄ = −atan(L/W),  φ₂ = φ₃ = atan(L/W);  v₂ = v₄ = −v₁ = −v₃ = v: every wheel tangent to the circle through the four; turns in place',
 };
@@ -171,7 +172,7 @@ export class KinematicsPlayground {
     off.forEach(([wx, wy], i) => {
       const [sx, sy] = vp.toScreen(wx * 1.45, wy * 1.6);
       ctx.fillStyle = '#333';
-      ctx.fillText(WHEEL_NAMES[i], sx, sy);
+      ctx.fillText(wheelName(i), sx, sy);
     });
     if (icr) {
       const [sx, sy] = vp.toScreen(icr[0], icr[1]);
@@ -182,7 +183,7 @@ export class KinematicsPlayground {
   }
 
   renderReadout(tw, icr) {
-    const rows = this.wheels.map((w, i) => `<tr><th>${WHEEL_NAMES[i]}</th><td data-wheel="${i}" data-angle="${w.angle}">${(w.angle / DEG).toFixed(2)}°</td><td>${w.speed.toFixed(3)}</td></tr>`).join('');
+    const rows = this.wheels.map((w, i) => `<tr><th>${wheelName(i)}</th><td data-wheel="${i}" data-angle="${w.angle}">${(w.angle / DEG).toFixed(2)}°</td><td>${w.speed.toFixed(3)}</td></tr>`).join('');
     const R = icr ? Math.hypot(icr[0], icr[1]) : Infinity;
     this.readout.innerHTML = `<table class="kv"><thead><tr><th>wheel</th><th>angle φᵢ</th><th>speed vᵢ [m/s]</th></tr></thead><tbody>${rows}</tbody></table>
       <table class="kv"><tbody>

@@ -1,13 +1,16 @@
 // Wires the page together: the scenario state, the three workers (multi-modal plan, baseline plan, tools), the
-// map views and editor, the player and plots, the forms, the teaching tabs, files and the URL hash.
-import { animationTarget, buildScene } from './scene.js';
+// map views and editor, the player and plots, the forms, the teaching tabs and dialogs, files and the URL hash.
+import { animationTarget, buildScene, currentPlan } from './scene.js';
 import { failureMessage } from './config.js';
+import { CostBreakdown, termWeights } from './cost-breakdown.js';
 import { CurveExplorer } from './curves.js';
 import { TOOLS, WorldEditor } from './editor.js';
 import { download, pathToCsv, pickFile, trajectoryToCsv } from './files.js';
 import { ParamForms } from './forms.js';
+import { Intro } from './intro.js';
 import { KinematicsPlayground } from './kinematics.js';
 import { escapeHtml, renderCostSplit, renderMetrics, renderSearch, renderTrajectory } from './metrics.js';
+import { modalOpen } from './modal.js';
 import { nowCard, nowLine } from './now-readout.js';
 import { PlanRunner } from './planning.js';
 import { WheelPlots } from './plots.js';
@@ -252,22 +255,35 @@ function busyChanged() {
   else { $('#btn-cancel').hidden = true; finalStatus(); }
 }
 
+const breakdown = new CostBreakdown($('#why-won'), $('#btn-why'), $('#why-dialog'));
+
 function updateMetrics() {
-  const rows = [
-    { key: 'baseline', label: 'Hybrid A*', ...app.rows.baseline },
-    { key: 'multi', label: 'Multi-modal', ...app.rows.multi },
-  ];
+  const rows = shownRows();  // a result of another world is never shown as this one's (docs/web.md)
   renderMetrics($('#metrics'), rows, `Scenario ${state.doc.name || 'untitled'}`, state.doc.planner);
-  renderCostSplit($('#cost-split'), rows);
+  renderCostSplit($('#cost-split'), rows, termWeights(state.doc));
+  breakdown.update(rows, state.doc);
   renderSearch($('#search-summary'), rows, $('#produced-by'));
   renderTrajectory($('#trajectory-summary'), rows);
   // why the baseline failed, unless the multi-modal plan failed the same way (its message stands above)
-  const base = app.rows.baseline.state === 'done' && app.rows.baseline.result, multi = app.rows.multi.result;
+  const [baseRow, multiRow] = rows;
+  const base = baseRow.state === 'done' && baseRow.result, multi = multiRow.state === 'done' && multiRow.result;
   const why = base && !base.success && !(multi && !multi.success && multi.reason === base.reason);
   const el = $('#baseline-message');
   el.textContent = why ? `Hybrid A*: ${failureMessage(base, state.doc.planner)}` : '';
   el.dataset.reason = why ? base.reason : '';
 }
+
+/**
+ * The planners' rows for the world shown: a result planned for another world (an edit whose re-plan has not
+ * answered yet) counts as pending, never as this world's numbers.
+ */
+function shownRows() {
+  return [['baseline', 'Hybrid A*'], ['multi', 'Multi-modal']].map(([key, label]) => {
+    const row = app.rows[key];
+    return { key, label, ...(row.state === 'done' && !currentPlan(app, key) ? { state: 'pending' } : row) };
+  });
+}
+
 
 // ---- animation ----------------------------------------------------------------------------------------------
 let animatedWorld = null; // the world of the plan the player and plots show (null: none)
@@ -314,6 +330,7 @@ state.addEventListener('change', (e) => {
   // the plan animated belongs to the world before the edit: no robot, Now card or plots of it on this one
   if (animatedWorld !== null && animatedWorld !== state.worldKey()) resetAnimation();
   if (kind === 'preview-paint') return;
+  updateMetrics(); // the numbers of the world before the edit are not this one's: every table drops them at once
   clearNotice(); // what was said about an import or a link no longer applies to the scenario as it is now
   if (kind === 'load') { app.scenarioLoaded = true; forms.clearAllMarks(); }
   forms.refresh();
@@ -495,6 +512,7 @@ function toast(text) {
 const kin = new KinematicsPlayground($('#tab-kinematics'), (mode, v, phi) => workers.tools.call('wheelStates', mode, v, phi, robotScenarioText()), () => state.doc);
 const curves = new CurveExplorer($('#tab-curves'), (from, to) => workers.tools.call('curve', 'all', from, to, robotScenarioText()), () => state.doc);
 const prims = new PrimitivesView($('#tab-primitives'), () => state.doc);
+const intro = new Intro($('#intro-dialog'), $('#btn-intro'), (mode, v, phi) => workers.tools.call('wheelStates', mode, v, phi, robotScenarioText()), () => state.doc);
 
 function refreshTeachingViews() {
   if (app.ui.tab === 'kinematics') kin.setMode(kin.mode);
@@ -605,7 +623,8 @@ function ownsKey(el, e) {
 }
 
 document.addEventListener('keydown', (e) => {
-  if (e.defaultPrevented || ownsKey(e.target, e)) return;
+  // a dialog has the keys (Escape closes it); nothing behind it plays, seeks or edits
+  if (e.defaultPrevented || modalOpen() || ownsKey(e.target, e)) return;
   if (editors.some((ed) => ed.key(e))) { e.preventDefault(); return; }
   const ctrl = e.ctrlKey || e.metaKey;
   if (ctrl && e.key.toLowerCase() === 'z') { e.preventDefault(); if (e.shiftKey) state.redo(); else state.undo(); return; }
@@ -658,3 +677,4 @@ app.replan = replan;
 app.player = player;
 app.plots = plots;
 app.views = { main: mainView, base: baseView };
+app.teaching = { intro, breakdown };

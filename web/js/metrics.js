@@ -18,14 +18,21 @@ const COLUMNS = [
   ['time_ms', 'Time<br>[ms]', ms, 'the planner’s own time for this plan'],
 ];
 
-/** The cost terms in the order of metrics.cost_terms' documentation, with their colours in the stacked bar. */
+/**
+ * The cost terms in the order of metrics.cost_terms' documentation, with their colours in the stacked bar, the
+ * paper's term of g(n) ("Cost and Heuristic Functions") and what a sentence calls them (cost-breakdown.js).
+ */
 export const COST_TERMS = [
-  { key: 'length', head: 'Length', tip: 'length: 1 per metre driven', color: '#a3adbd' },
-  { key: 'reverse', head: 'Rev.', tip: 'reverse: C_reverse per step driven in Ackermann reverse', color: '#f28e2b' },
-  { key: 'steer', head: 'Steer', tip: 'steer: C_steer × |φ| per step', color: '#76b7b2' },
-  { key: 'steer_change', head: 'Steer Δ', tip: 'steer change: C_steer-change × |Δφ| per change of input', color: '#3f8f8a' },
-  { key: 'direction_change', head: 'Dir. Δ', tip: 'direction change: C_direction-change per cusp', color: '#ff9da7' },
-  { key: 'switch', head: 'Switch', tip: 'switch: C_switch per mode switch', color: '#edc948' },
+  { key: 'length', head: 'Length', tip: 'length: 1 per metre driven', color: '#a3adbd', name: 'Length', formula: 'Σ Δs', noun: 'length' },
+  { key: 'reverse', head: 'Rev.', tip: 'reverse: C_reverse per step driven in Ackermann reverse', color: '#f28e2b',
+    name: 'Reverse', formula: 'C_reverse·𝟙[d = −1]', noun: 'reversing' },
+  { key: 'steer', head: 'Steer', tip: 'steer: C_steer × |φ| per step', color: '#76b7b2', name: 'Steer', formula: 'C_steer·|φ|', noun: 'steering' },
+  { key: 'steer_change', head: 'Steer Δ', tip: 'steer change: C_steer-change × |Δφ| per change of input', color: '#3f8f8a',
+    name: 'Steer change', formula: 'C_steer-change·|Δφ|', noun: 'steer changes' },
+  { key: 'direction_change', head: 'Dir. Δ', tip: 'direction change: C_direction-change per cusp', color: '#ff9da7',
+    name: 'Direction change', formula: 'C_direction-change·𝟙[d ≠ d_prev]', noun: 'direction changes' },
+  { key: 'switch', head: 'Switch', tip: 'switch: C_switch per mode switch', color: '#edc948',
+    name: 'Mode switch', formula: 'C_switch·𝟙[m ≠ m_prev]', noun: 'mode switches' },
 ];
 
 /**
@@ -87,14 +94,15 @@ function noNumbers(r) {
 
 /**
  * The cost split: per planner a name with a stacked bar (common scale for both planners), and under it the
- * terms in columns ending with "= Cost". The shown terms add up to the shown cost (roundedTerms).
+ * terms in columns ending with "= Cost". The shown terms add up to the shown cost (roundedTerms). weights: per term
+ * the weight in force, for its heading's tooltip (cost-breakdown.js termWeights).
  */
-export function renderCostSplit(table, rows) {
+export function renderCostSplit(table, rows, weights = {}) {
   const ok = (r) => r.state === 'done' && r.result && r.result.success && r.result.metrics.cost_terms;
   const scale = Math.max(0, ...rows.filter(ok).map((r) => r.result.metrics.cost));
   const n = COST_TERMS.length + 1;
   const head = `<thead><tr>${COST_TERMS.map((t) =>
-    `<th data-term="${t.key}" title="${t.tip}" style="border-bottom-color:${t.color}">${t.head}</th>`).join('')}` +
+    `<th data-term="${t.key}" title="${escapeHtml(weights[t.key] ? `${t.tip}; ${weights[t.key]}` : t.tip)}" style="border-bottom-color:${t.color}">${t.head}</th>`).join('')}` +
     '<th data-key="cost" title="the cost: the sum of the terms">= Cost</th></tr></thead>';
   const body = rows.map((r) => {
     const name = `<span class="bar-name"><span class="row-swatch ${r.key}"></span>${r.label}</span>`;

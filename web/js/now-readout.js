@@ -1,7 +1,8 @@
 // The *Now* card's numbers and the player's one-line summary, for the sample the animation shows: what the robot
 // is doing (driving, switching mode, turning its wheels at rest), where, how fast, and each wheel's angle, steering
 // rate and speed. A path without a trajectory has no rates or accelerations: those read "—".
-import { DEG, MODE_COLORS, PHASE_WORDS, WHEEL_NAMES } from './config.js';
+import { DEG, MODE_COLORS, PHASE_WORDS } from './config.js';
+import { wheelName } from './robot-labels.js';
 import { drivenSpeed } from './timeline.js';
 
 const pill = (m) => `<span class="pill" style="background:${MODE_COLORS[m]}">${m}</span>`;
@@ -40,7 +41,7 @@ export function nowCard(s, timeline) {
   const trajectory = timeline.kind === 'trajectory';
   const where = trajectory ? `sample ${s.index + 1} of ${s.count}` : `waypoint ${s.index + 1} of ${s.count}`;
   const speedName = s.mode === 'spin' ? 'rim speed' : 'speed v';
-  const rows = s.wheels.map((w, i) => `<tr><th>${WHEEL_NAMES[i]}</th>` +
+  const rows = s.wheels.map((w, i) => `<tr><th>${wheelName(i)}</th>` +
     `<td class="wheel-angle" data-wheel="${i}" data-angle="${w.angle}">${(w.angle / DEG).toFixed(1)}°</td>` +
     `<td class="wheel-rate" data-wheel="${i}" data-rate="${w.rate ?? ''}">${w.rate === null ? '—' : (w.rate / DEG).toFixed(0)}</td>` +
     `<td class="wheel-speed" data-wheel="${i}" data-speed="${w.speed}">${w.speed.toFixed(2)}</td></tr>`).join('');
@@ -52,5 +53,5 @@ export function nowCard(s, timeline) {
     <tr><th>acceleration</th><td data-key="a" data-value="${s.a ?? ''}">${num(s.a, 2, ' m/s²')}</td></tr>
     ${trajectory ? `<tr><th>yaw rate ω</th><td>${num(s.omega === null ? null : s.omega / DEG, 1, '°/s')}</td></tr>` : `<tr><th>input φ</th><td>${num(s.steer / DEG, 1, '°')}</td></tr>`}
     </tbody></table>
-    <table class="kv" id="wheel-table"><thead><tr><th>wheel</th><th>angle</th><th>rate [°/s]</th><th>speed [m/s]</th></tr></thead><tbody>${rows}</tbody></table>`;
+    <table class="kv" id="wheel-table"><thead><tr><th>wheel</th><th>angle φᵢ</th><th>rate [°/s]</th><th>speed [m/s]</th></tr></thead><tbody>${rows}</tbody></table>`;
 }

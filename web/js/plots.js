@@ -3,7 +3,8 @@
 // speed with the ±v_max limit (the a_max ramps are its straight slopes). For a path without a trajectory: the
 // wheel angles and wheel speeds at v_ref. Behind them the mode bands, and the dwells shaded (at rest switching
 // mode, darker; at rest turning the wheels, lighter). `drawn` says what the last draw showed (for the tests).
-import { MODE_COLORS, WHEEL_NAMES } from './config.js';
+import { MODE_COLORS } from './config.js';
+import { wheelName } from './robot-labels.js';
 import { angleDiff, drivenSpeed, wheelTurn } from './timeline.js';
 import { fitCanvasToCss, niceStep } from './viewport.js';
 
@@ -215,7 +216,7 @@ function degreeStep(target) {
   return niceStep(target);
 }
 
-const wheelLegend = () => WHEEL_NAMES.map((text, i) => ({ text, color: WHEEL_COLORS[i] }));
+const wheelLegend = () => WHEEL_COLORS.map((color, i) => ({ text: wheelName(i), color }));
 const dwellLegend = (dwells) => [
   ...(dwells.some((d) => d.phase === 'switch') ? [{ text: 'switching mode', color: DWELL_FILL.switch, swatch: 'box' }] : []),
   ...(dwells.some((d) => d.phase === 'steer') ? [{ text: 'turning wheels', color: DWELL_FILL.steer, swatch: 'box' }] : []),

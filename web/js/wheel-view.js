@@ -1,8 +1,13 @@
 // The robot of the animation, enlarged and in its own frame (front to the right): each wheel at its steering
-// angle with its speed arrow and its angle in degrees, the body coloured by mode, and what it is doing at rest.
-import { DEG, MODE_COLORS, WHEEL_NAMES } from './config.js';
+// angle with its speed arrow, named as the paper numbers it (φ₁ FL … φ₄ RR) with its angle in degrees, the
+// wheelbase L and the track W dimensioned, the body coloured by mode, and what it is doing at rest.
+import { DEG, MODE_COLORS } from './config.js';
 import { drawRobot, robotOf, wheelOffsets, wheelSize } from './robot-draw.js';
+import { LABEL_FONT, drawDimensions, drawWheelLabels, wheelName } from './robot-labels.js';
 import { Viewport } from './viewport.js';
+
+const DIM_TOP = 20; // the band above the robot for the L dimension [CSS px]
+const DIM_LEFT = 18; // the band left of it for the W dimension, between the robot and the rear wheels' labels
 
 export class WheelView {
   constructor(canvas) {
@@ -17,9 +22,10 @@ export class WheelView {
    * sample: a timeline's sampleAt(t) (timeline.js), or null; doc: the scenario (robot). The view fits the body, the
    * wheels where they are (outside the body too), the speed arrows of the fastest wheel speed the robot can reach
    * (speedBound) and the angle labels, so that nothing is cut off; `canvas.drawn` says where they went (CSS px).
+   * opts.color: the body's colour instead of the mode's (a drawing of no mode in particular).
    */
-  draw(sample, doc) {
-    this.last = [sample, doc];
+  draw(sample, doc, opts = {}) {
+    this.last = [sample, doc, opts];
     const vp = this.vp, ctx = this.ctx;
     vp.resize();
     vp.screenTransform(ctx);
@@ -36,36 +42,31 @@ export class WheelView {
     const perSpeed = Math.min(0.3, reach / fastest); // metres of arrow per m/s
     const ex = Math.max(robot.length / 2, robot.wheelbase / 2 + Math.max(wl / 2, reach));
     const ey = Math.max(robot.width / 2, robot.track / 2 + Math.max(wl / 2, reach));
-    ctx.font = '11px system-ui, sans-serif';
-    const labels = sample.wheels.map((w, i) => `${WHEEL_NAMES[i]} ${(w.angle / DEG).toFixed(1)}°`);
-    const labelW = Math.max(ctx.measureText('RR -180.0°').width, ...labels.map((t) => ctx.measureText(t).width)) + 4;
+    ctx.font = LABEL_FONT;
+    const labels = sample.wheels.map((w, i) => `${wheelName(i)} ${(w.angle / DEG).toFixed(1)}°`);
+    const labelW = Math.max(ctx.measureText('φ₄ RR -180.0°').width, ...labels.map((t) => ctx.measureText(t).width)) + 4;
     const bottom = 16; // the line under the robot at rest
-    vp.scale = Math.max(1e-3, Math.min((vp.width - 2 * labelW - 8) / (2 * ex), (vp.height - bottom - 8) / (2 * ey)));
-    vp.ox = vp.width / 2;
-    vp.oy = (vp.height - bottom) / 2;
+    vp.scale = Math.max(1e-3, Math.min((vp.width - 2 * labelW - DIM_LEFT - 8) / (2 * ex), (vp.height - DIM_TOP - bottom - 8) / (2 * ey)));
+    vp.ox = (vp.width + DIM_LEFT) / 2;
+    vp.oy = DIM_TOP + (vp.height - DIM_TOP - bottom) / 2;
     vp.worldTransform(ctx);
-    const color = MODE_COLORS[sample.switching ? sample.switching.to : sample.mode];
+    const color = opts.color || MODE_COLORS[sample.switching ? sample.switching.to : sample.mode];
     drawRobot(ctx, { x: 0, y: 0, theta: 0 }, robot, { color, fill: 0.16, wheels: sample.wheels, px: vp.px(1), lineWidth: 2,
       arrows: perSpeed, arrowColor: '#e07b00' });
     vp.screenTransform(ctx);
-    ctx.textBaseline = 'middle';
     const drawn = { t: sample.t, width: vp.width, height: vp.height, scale: vp.scale, perSpeed, wheels: [], arrows: [], labels: [],
       robot: { length: robot.length, width: robot.width, wheelbase: robot.wheelbase, track: robot.track } };
+    // L above the drawing's reach, W left of it: the arrows and labels never run into them
+    drawn.dimensions = drawDimensions(ctx, vp, robot, { lineY: DIM_TOP / 2, lineX: vp.ox - ex * vp.scale - DIM_LEFT / 2 - 1 });
     offsets.forEach(([wx, wy], i) => {
       const [sx, sy] = vp.toScreen(wx, wy);
       const w = sample.wheels[i];
       const [tx, ty] = vp.toScreen(wx + w.speed * perSpeed * Math.cos(w.angle), wy + w.speed * perSpeed * Math.sin(w.angle));
       drawn.wheels.push({ x: sx, y: sy });
       drawn.arrows.push({ x0: sx, y0: sy, x1: tx, y1: ty });
-      // the angle beside its wheel, outside the arrows' reach: front wheels on the right, rear ones on the left
-      const dx = wx > 0 ? 1 : -1;
-      const x = vp.width / 2 + dx * (ex * vp.scale + 2), y = sy + (wy > 0 ? -9 : 9);
-      ctx.textAlign = dx > 0 ? 'left' : 'right';
-      ctx.fillStyle = '#374151';
-      ctx.fillText(labels[i], x, y);
-      const tw = ctx.measureText(labels[i]).width;
-      drawn.labels.push({ text: labels[i], x0: dx > 0 ? x : x - tw, x1: dx > 0 ? x + tw : x, y0: y - 6, y1: y + 6 });
     });
+    // the angle beside its wheel, outside the arrows' reach: front wheels on the right, rear ones on the left
+    drawn.labels = drawWheelLabels(ctx, vp, robot, labels, ex, { leftGap: DIM_LEFT });
     if (sample.dwell) {
       // at rest: say so, and how far through the dwell (the wheels turn at their max rate, then wait for t_switch)
       ctx.textAlign = 'center';

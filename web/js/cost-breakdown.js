@@ -1,0 +1,285 @@
+// "Why this path won": the cost of each planner's path — the multi-modal planner's and the Ackermann-only
+// baseline's — term by term (the six terms of g(n), each with the paper's symbol and the weight in force) and segment
+// by segment, side by side, and one sentence computed from them saying which terms make the difference; also when
+// the multi-modal path is not cheaper, and when either planner found none. From each result's metrics.cost_terms
+// and segments[] (docs/result-format.md); the shown numbers add up (table-rounding.js). The sentence stands in the
+// Comparison card under the cost split, the tables in a dialog opened from there.
+import { stopWords } from './config.js';
+import { COST_TERMS, escapeHtml, roundedTerms } from './metrics.js';
+import { Modal } from './modal.js';
+import { costWeights, num, robotSymbols } from './paper-symbols.js';
+import { apportion, apportionRows, roundTable } from './table-rounding.js';
+
+const Q = 100; // shown to hundredths
+const unitsOf = (v) => Math.round(Number(v.toFixed(2)) * Q); // a cost as shown, in hundredths
+const shown = (u) => (u / Q).toFixed(2);
+const plural = (n, word, many = `${word}es`) => `${n} ${n === 1 ? word : many}`;
+
+/** What each term of g(n) charges, with the weight in force (the scenario's, else the default). */
+export function termWeights(doc) {
+  const w = costWeights(doc), q = robotSymbols(doc);
+  return {
+    length: `1 per metre (one step Δs = v_ref·Δt = ${num(q.ds)} m)`,
+    reverse: `C_reverse = ${num(w.reverse)} per step driven in Ackermann reverse`,
+    steer: `C_steer = ${num(w.steer)} per radian of |φ|, per step (ackermann, lateral)`,
+    steer_change: `C_steer-change = ${num(w.steer_change)} per radian the input changes`,
+    direction_change: `C_direction-change = ${num(w.direction_change)} per cusp`,
+    switch: `C_switch = v_ref·t_switch + v_ref²/a_max = ${num(q.cSwitch)} per switch (${num(q.cSwitchStart)} at the start)`,
+  };
+}
+
+const solved = (r) => r.state === 'done' && r.result && r.result.success && !!r.result.metrics.cost_terms;
+const waiting = (r) => r.state === 'pending' || r.state === 'idle';
+const who = (r) => (r.key === 'multi' ? 'the multi-modal plan' : 'the Hybrid A* baseline');
+
+/** A solved row's path as shown: its cost and its terms (COST_TERMS order) in hundredths, adding up. */
+function shownPath(r) {
+  const m = r.result.metrics;
+  return { cost: unitsOf(m.cost), terms: roundedTerms(m.cost_terms, m.cost) || COST_TERMS.map((t) => unitsOf(m.cost_terms[t.key] || 0)), metrics: m };
+}
+
+/** Why a plan found no path, in a few words. */
+function reasonWords(result) {
+  switch (result.reason) {
+    case 'start_in_collision': return 'the start pose collides with an obstacle';
+    case 'goal_in_collision': return 'the goal pose collides with an obstacle';
+    case 'out_of_map': return 'the footprint leaves the map at the start or the goal';
+    case 'no_path': return 'every pose it can reach was searched';
+    case 'budget_exhausted': return `its ${result.metrics && result.metrics.stopped_by === 'time' ? 'time limit' : 'expansion budget'} ran out first`;
+    case 'invalid_path': return 'the planner rejected the path it found';
+    default: return String(result.reason);
+  }
+}
+
+/** What a row that has no result says: cancelled, invalid, an error. */
+function brokenWords(r) {
+  if (r.state === 'cancelled') return 'was cancelled';
+  if (r.state === 'invalid') return 'was not run: the scenario is invalid';
+  return `failed: ${r.error || r.state}`;
+}
+
+const list = (items) => (items.length < 2 ? items.join('') : `${items.slice(0, -1).join(', ')} and ${items.at(-1)}`);
+
+/** "1.75 on 2 mode switches (C_switch = 1, 0.75 at the start)": what the extra switches cost. */
+function switchWords(units, M, B, q) {
+  const n = M.metrics.switches - B.metrics.switches;
+  const what = B.metrics.switches ? plural(n, 'more mode switch', 'more mode switches') : plural(n, 'mode switch');
+  // a switch before the robot has moved costs less: the path's switch term then is not a multiple of C_switch
+  const atStart = Math.abs(M.metrics.cost_terms.switch - M.metrics.switches * q.cSwitch) > 1e-6;
+  const price = atStart ? `C_switch = ${num(q.cSwitch)}, ${num(q.cSwitchStart)} at the start` : `C_switch = ${num(q.cSwitch)}${n > 1 ? ' each' : ''}`;
+  return `${shown(units)} on ${what} (${price})`;
+}
+
+/** "spends 1.00 on 1 mode switch (C_switch = 1) and 0.34 more on length, and saves 3.78 of steering (C_steer·|φ|), …" */
+function trade(diffs, M, B, doc) {
+  const q = robotSymbols(doc);
+  const saves = diffs.filter((d) => d.units > 0).sort((a, b) => b.units - a.units);
+  const pays = diffs.filter((d) => d.units < 0).sort((a, b) => a.units - b.units);
+  const paid = pays.map((d) => (d.term.key === 'switch' ? switchWords(-d.units, M, B, q) : `${shown(-d.units)} more on ${d.term.noun}`));
+  const saved = saves.map((d, i) => `${shown(d.units)} of ${d.term.noun}${i === 0 ? ` (${d.term.formula})` : ''}`);
+  if (paid.length && saved.length) return `it spends ${list(paid)}, and saves ${list(saved)}`;
+  if (saved.length) return `it saves ${list(saved)}`;
+  return paid.length ? `it spends ${list(paid)}` : 'term by term the same';
+}
+
+/** Why the multi-modal path costs more than the baseline's, when it does (the plan is built never to, unless…). */
+function costlierWhy(multi, doc) {
+  const m = multi.result.metrics, start = doc.start && doc.start.mode, goal = doc.goal && doc.goal.mode;
+  const held = [start && start !== 'ackermann' ? `start in ${start} (the start’s mode)` : '', goal && goal !== 'ackermann' ? `end in ${goal} (the goal’s mode)` : '']
+    .filter(Boolean);
+  if (held.length) return `it has to ${held.join(' and ')}, where the baseline uses ackermann throughout`;
+  if (m.stopped_by === 'time' || m.stopped_by === 'expansions')
+    return `its search was stopped by the ${stopWords(m.stopped_by)} before it found a path as cheap as Ackermann alone’s`;
+  if (doc.planner && doc.planner.single_mode_search === false)
+    return '“Single-mode search” is off (under Planner), so it does not keep the Ackermann-only path when that is cheaper';
+  return 'its search found no path as cheap as Ackermann alone’s';
+}
+
+/** Both solved: how much cheaper (or not) the multi-modal path is, and which terms make the difference. */
+function compare(base, multi, doc) {
+  const B = shownPath(base), M = shownPath(multi), q = robotSymbols(doc);
+  const diffs = COST_TERMS.map((term, i) => ({ term, units: B.terms[i] - M.terms[i] })); // > 0: multi-modal saves
+  const delta = B.cost - M.cost;
+  const costs = `(${shown(M.cost)} against ${shown(B.cost)} for Hybrid A*)`;
+  const largest = (sign) => diffs.filter((d) => sign * d.units > 0).sort((a, b) => sign * (b.units - a.units))[0];
+  if (delta > 0) {
+    return { kind: 'cheaper', delta, biggest: largest(1).term.key,
+      text: `Multi-modal is ${shown(delta)} cheaper ${costs}: ${trade(diffs, M, B, doc)}.` };
+  }
+  if (delta < 0) {
+    const biggest = largest(-1);
+    return { kind: 'costlier', delta, biggest: biggest ? biggest.term.key : null,
+      text: `Multi-modal is ${shown(-delta)} costlier ${costs}: ${costlierWhy(multi, doc)}; ${trade(diffs, M, B, doc)}.` };
+  }
+  const same = diffs.every((d) => d.units === 0);
+  const single = M.metrics.produced_by === 'single_mode' ? ' (its Ackermann-only search’s)' : '';
+  const why = same ? `the multi-modal planner found the same path${single}: no path with a mode switch it found was cheaper — a switch costs ` +
+    `C_switch = ${num(q.cSwitch)} (${num(q.cSwitchStart)} at the start) and must save more than that in steering, reversing or length`
+    : trade(diffs, M, B, doc);
+  return { kind: 'equal', delta: 0, biggest: null, text: `Both paths cost ${shown(M.cost)}: ${why}.` };
+}
+
+/** The modes a solved path is in, from the start's mode on, in order: "ackermann → parallel". */
+function modeSequence(result, doc) {
+  const start = (doc.start && doc.start.mode) || 'ackermann'; // the scenario format's default
+  return [start, ...(result.segments || []).map((s) => s.mode)].filter((m, i, all) => i === 0 || m !== all[i - 1]).join(' → ');
+}
+
+/** The largest term of a solved path. */
+function largestTerm(r) {
+  const P = shownPath(r);
+  const i = P.terms.indexOf(Math.max(...P.terms));
+  return { term: COST_TERMS[i], units: P.terms[i], cost: P.cost };
+}
+
+/**
+ * The sentence: {kind, text, biggest (the term key it names first, or null), delta (hundredths, baseline − multi)}.
+ * kind: pending, none (a plan cancelled, invalid or in error), cheaper, equal, costlier, only-multi, only-baseline,
+ * neither.
+ */
+export function explain(base, multi, doc) {
+  if (waiting(base) || waiting(multi)) return { kind: 'pending', biggest: null, delta: null, text: 'Planning… the comparison follows when both planners have answered.' };
+  const broken = [multi, base].find((r) => r.state !== 'done' || !r.result);
+  if (broken) return { kind: 'none', biggest: null, delta: null, text: `No comparison: ${who(broken)} ${brokenWords(broken)}.` };
+  if (solved(base) && solved(multi)) return compare(base, multi, doc);
+  if (solved(multi)) {
+    const big = largestTerm(multi);
+    return { kind: 'only-multi', biggest: big.term.key, delta: null,
+      text: `Only the multi-modal planner found a path (cost ${shown(big.cost)}): Hybrid A*, with Ackermann alone, found none — ${reasonWords(base.result)}. ` +
+        `The multi-modal path goes ${modeSequence(multi.result, doc)} (${plural(multi.result.metrics.switches, 'mode switch')}); its largest term is ${big.term.noun} (${shown(big.units)}).` };
+  }
+  if (solved(base)) {
+    return { kind: 'only-baseline', biggest: null, delta: null,
+      text: `Only Hybrid A* found a path (cost ${shown(unitsOf(base.result.metrics.cost))}); the multi-modal planner found none — ${reasonWords(multi.result)}.` };
+  }
+  const m = reasonWords(multi.result), b = reasonWords(base.result);
+  return { kind: 'neither', biggest: null, delta: null,
+    text: `Neither planner found a path: ${m === b ? m : `the multi-modal planner: ${m}; Hybrid A*: ${b}`}.` };
+}
+
+// ---- the tables ---------------------------------------------------------------------------------------------
+
+/** How a segment moves, in words. */
+function segmentWords(seg) {
+  if (seg.length === 0) return 'switch in place';
+  switch (seg.mode) {
+    case 'ackermann': return seg.direction < 0 ? 'reverse' : 'forward';
+    case 'lateral': return seg.direction < 0 ? 'sideways, left' : 'sideways, right';
+    case 'parallel': return 'translating';
+    case 'spin': return 'turning in place';
+    default: return '';
+  }
+}
+
+const pill = (mode) => `<span class="pill mode-${mode}">${mode}</span>`;
+
+/**
+ * A solved result's segments as shown: each segment's terms (hundredths) adding up to its shown cost, the
+ * segments' costs to the path's shown cost and, where rounding allows (`columns`), each term's column to the path's
+ * term as the cost split shows it.
+ */
+function shownSegments(result) {
+  const m = result.metrics, segs = result.segments || [];
+  const total = unitsOf(m.cost);
+  const cells = segs.map((s) => COST_TERMS.map((t) => Math.max(0, s.cost_terms[t.key] || 0) * Q));
+  const rowTargets = apportion(segs.map((s) => s.cost * Q), total) || segs.map((s) => unitsOf(s.cost));
+  const pathTerms = roundedTerms(m.cost_terms, m.cost) || COST_TERMS.map((t) => unitsOf(m.cost_terms[t.key] || 0));
+  const table = roundTable(cells, rowTargets, pathTerms);
+  const rows = table || apportionRows(cells, rowTargets) || cells.map((r) => r.map(Math.round));
+  return { rows, rowTargets, pathTerms, total, columns: !!table };
+}
+
+const cell = (attrs, html, cls = '') => `<td ${attrs}${cls ? ` class="${cls}"` : ''}>${html}</td>`;
+
+function segmentTable(r, doc) {
+  const title = `<h3><span class="row-swatch ${r.key}"></span>${r.label}</h3>`;
+  if (!solved(r)) {
+    const why = waiting(r) ? 'planning…' : r.state !== 'done' || !r.result ? brokenWords(r) : `no path: ${reasonWords(r.result)}`;
+    return `<section class="segments" data-planner="${r.key}" data-solved="false">${title}<p class="muted">${escapeHtml(why)}</p></section>`;
+  }
+  const S = shownSegments(r.result), weights = termWeights(doc);
+  const head = `<thead><tr><th>#</th><th class="left">Segment</th>${COST_TERMS.map((t) =>
+    `<th data-term="${t.key}" title="${escapeHtml(`${t.formula}: ${weights[t.key]}`)}" style="border-bottom-color:${t.color}">${t.head}</th>`).join('')}<th>= Cost</th></tr></thead>`;
+  const body = r.result.segments.map((seg, i) => {
+    const terms = COST_TERMS.map((t, j) => cell(`data-term="${t.key}" data-value="${seg.cost_terms[t.key] || 0}" title="${seg.cost_terms[t.key] || 0}"`,
+      shown(S.rows[i][j]), S.rows[i][j] === 0 ? 'zero' : '')).join('');
+    return `<tr data-segment="${i}" data-mode="${seg.mode}"><td>${i + 1}</td><td class="seg" title="${seg.length} m">${pill(seg.mode)} ${segmentWords(seg)}</td>` +
+      `${terms}${cell(`data-key="cost" data-value="${seg.cost}" title="${seg.cost}"`, shown(S.rowTargets[i]))}</tr>`;
+  }).join('');
+  const m = r.result.metrics;
+  const path = `<tr class="path-row"><td></td><th scope="row">Path</th>${COST_TERMS.map((t, j) =>
+    cell(`data-term="${t.key}" data-value="${m.cost_terms[t.key] || 0}" title="${m.cost_terms[t.key] || 0}"`, shown(S.pathTerms[j]))).join('')}${cell(`data-key="cost" data-value="${m.cost}" title="${m.cost}"`, shown(S.total))}</tr>`;
+  const note = S.columns ? '' : '<p class="hint">Rounded to hundredths, a column may differ from the path’s term by 0.01; each row adds up.</p>';
+  return `<section class="segments" data-planner="${r.key}" data-solved="true">${title}` +
+    `<table class="breakdown" data-columns-add-up="${S.columns}">${head}<tbody>${body}${path}</tbody></table>${note}</section>`;
+}
+
+/** The terms side by side: the paper's term and its weight, each planner's value, and the difference. */
+function termTable(base, multi, doc) {
+  const weights = termWeights(doc);
+  const P = { baseline: solved(base) && shownPath(base), multi: solved(multi) && shownPath(multi) };
+  const count = (key, m) => (key === 'switch' ? plural(m.switches, 'switch') : key === 'direction_change' ? plural(m.reversals, 'cusp', 'cusps') : '');
+  const value = (kind, i, key) => {
+    const p = P[kind];
+    if (!p) return cell(`data-planner="${kind}" data-term="${key}"`, '—', 'muted');
+    const extra = count(key, p.metrics);
+    const exact = p.metrics.cost_terms[key] || 0;
+    return cell(`data-planner="${kind}" data-term="${key}" data-value="${exact}" title="${exact}"`,
+      `${shown(p.terms[i])}${extra ? ` <span class="muted">(${extra})</span>` : ''}`);
+  };
+  const diff = (a, b, attrs) => {
+    if (!P.baseline || !P.multi) return cell(attrs, '—', 'muted');
+    const d = a - b;
+    return cell(`${attrs} data-units="${d}"`, d === 0 ? '0.00' : `${d > 0 ? '+' : '−'}${shown(Math.abs(d))}`, d < 0 ? 'saves' : d > 0 ? 'pays' : 'zero');
+  };
+  const rows = COST_TERMS.map((t, i) => `<tr data-term="${t.key}"><th scope="row"><span class="term-swatch" style="background:${t.color}"></span>${t.name}</th>` +
+    `<td class="formula"><span class="sym">${t.formula}</span><span class="weight">${escapeHtml(weights[t.key])}</span></td>` +
+    `${value('baseline', i, t.key)}${value('multi', i, t.key)}${diff(P.multi && P.multi.terms[i], P.baseline && P.baseline.terms[i], `data-term="${t.key}"`)}</tr>`).join('');
+  const total = (kind) => (P[kind] ? cell(`data-planner="${kind}" data-key="cost" data-value="${P[kind].metrics.cost}" title="${P[kind].metrics.cost}"`, shown(P[kind].cost)) : cell(`data-planner="${kind}" data-key="cost"`, '—', 'muted'));
+  return `<table class="breakdown terms-table"><thead><tr><th>Term</th><th class="left">In g(n), and its weight here</th>` +
+    '<th><span class="row-swatch baseline"></span>Hybrid A*</th><th><span class="row-swatch multi"></span>Multi-modal</th><th>Multi-modal − Hybrid A*</th></tr></thead>' +
+    `<tbody>${rows}<tr class="path-row"><th scope="row">= Cost g</th><td></td>${total('baseline')}${total('multi')}` +
+    `${diff(P.multi && P.multi.cost, P.baseline && P.baseline.cost, 'data-key="cost"')}</tr></tbody></table>`;
+}
+
+export class CostBreakdown {
+  /** summary: the sentence's element in the Comparison card; opener: its button; dialog: the breakdown's. */
+  constructor(summary, opener, dialog) {
+    this.summary = summary;
+    this.dialog = dialog;
+    this.rows = null;
+    this.doc = null;
+    this.modal = new Modal(dialog, opener, () => this.renderDialog());
+  }
+
+  /** rows: the two planners' rows of the world shown ({key, label, state, result, error}); doc: its scenario. */
+  update(rows, doc) {
+    this.rows = rows;
+    this.doc = doc;
+    const why = this.explanation();
+    this.summary.textContent = why.text;
+    Object.assign(this.summary.dataset, { kind: why.kind, biggest: why.biggest || '', delta: why.delta ?? '' });
+    if (this.modal.isOpen) this.renderDialog();
+  }
+
+  explanation() {
+    const [base, multi] = this.planners();
+    return explain(base, multi, this.doc);
+  }
+
+  planners() { return ['baseline', 'multi'].map((k) => this.rows.find((r) => r.key === k)); }
+
+  renderDialog() {
+    if (!this.rows) return;
+    const [base, multi] = this.planners(), why = this.explanation();
+    const body = this.dialog.querySelector('.dialog-body');
+    const scroll = body.scrollTop; // a new plan while it is open keeps the reader's place
+    body.innerHTML = `<p class="why-sentence" data-kind="${why.kind}" data-biggest="${why.biggest || ''}">${escapeHtml(why.text)}</p>` +
+      `<h3>Term by term</h3>${termTable(base, multi, this.doc)}` +
+      `<h3>Segment by segment <span class="muted">— a segment is one mode and one direction; a switch belongs to the segment it begins</span></h3>` +
+      `<div class="segment-tables">${segmentTable(base, this.doc)}${segmentTable(multi, this.doc)}</div>` +
+      '<p class="hint">g(n) = g_prev + Δs + C_reverse·𝟙[d = −1] + C_steer·|φ| + C_steer-change·|Δφ| + C_direction-change·𝟙[d ≠ d_prev] + ' +
+      'C_switch·𝟙[m ≠ m_prev], summed over the path (paper, “Cost and Heuristic Functions”). Hover a number for its exact value.</p>';
+    body.scrollTop = scroll;
+  }
+}

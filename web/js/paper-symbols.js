@@ -1,0 +1,35 @@
+// The paper's symbols with the values of the scenario shown, for everything the page teaches: the robot (Table I:
+// L, W, φmax, φ̇max, v_ref, Δt, t_switch, a_max), each mode's curvature bound ("Multi-Modal Reeds-Shepp Curves":
+// κ⁽¹⁾, κ⁽²⁾, κ⁽³⁾), the mode-switch cost C_switch and the cost weights (Table II, "Cost and Heuristic Functions").
+// A key the scenario leaves out has the default the page's forms show (config.js, the module's defaults).
+import { DEG, WEIGHT_FIELDS } from './config.js';
+import { robotOf } from './robot-draw.js';
+
+/** The robot's quantities in SI units (angles in radians), as the planner derives them (core/src/robot.cpp). */
+export function robotSymbols(doc) {
+  const r = robotOf(doc);
+  const L = r.wheelbase, W = r.track, phiMax = r.max_steer_deg * DEG, phiDotMax = r.max_steer_rate_deg * DEG;
+  const stopAndGo = (r.v_ref * r.v_ref) / r.a_max; // braking to rest and speeding up again
+  return {
+    L, W, phiMax, phiDotMax, vRef: r.v_ref, dt: r.dt, ds: r.v_ref * r.dt, tSwitch: r.t_switch, aMax: r.a_max,
+    kappa1: (2 * Math.tan(phiMax)) / L, // ackermann
+    kappa2: (2 * Math.tan(phiMax)) / W, // lateral: the track acts as wheelbase
+    kappa3: phiDotMax / r.v_ref, // parallel, rolling at v_ref: its course turns at most this fast
+    cSwitch: r.v_ref * r.t_switch + stopAndGo,
+    cSwitchStart: r.v_ref * r.t_switch + stopAndGo / 2, // at the start the robot only speeds up
+    spinArcPerRad: Math.hypot(L, W) / 2, // spin's length: the wheels' arc per radian turned
+  };
+}
+
+/** The cost weights of g(n) in force: {reverse, steer, steer_change, direction_change} (Table II). */
+export function costWeights(doc) {
+  const planner = (doc && doc.planner) || {};
+  const value = (key) => {
+    const v = planner[`${key}_penalty`];
+    return typeof v === 'number' ? v : WEIGHT_FIELDS.find((f) => f.key === `${key}_penalty`).def;
+  };
+  return { reverse: value('reverse'), steer: value('steer'), steer_change: value('steer_change'), direction_change: value('direction_change') };
+}
+
+/** A value for reading: at most `digits` decimals, trailing zeros dropped (2, 0.75, 1.698). */
+export function num(v, digits = 3) { return String(Number(v.toFixed(digits))); }
