@@ -10,7 +10,7 @@ port="${PORT:-8080}" host="${HOST:-127.0.0.1}"
 
 phase "port check"
 if ! node scripts/serve.mjs --check --port "$port" --host "$host"; then
-  echo "start: port $port on $host is in use (another server, or an earlier npm start?). Free it, or pick another: PORT=8081 npm start" >&2
+  echo "start: port $port on $host is in use (another server, or an earlier npm start?). Free it, or pick another: PORT=$((port + 1)) npm start" >&2
   exit 2
 fi
 

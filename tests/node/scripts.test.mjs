@@ -59,7 +59,7 @@ test('npm start with its port taken stops before building, and says PORT=… npm
     const code = await new Promise((resolve) => child.on('exit', resolve));
     assert.equal(code, 2, out);
     assert.match(out, new RegExp(`port ${busy.port} on 127\\.0\\.0\\.1 is in use`));
-    assert.match(out, /PORT=8081 npm start/);
+    assert.match(out, new RegExp(`PORT=${busy.port + 1} npm start`));
     assert.doesNotMatch(out, /== \[ [0-9:]+ \] setup ==/, 'it stopped before the set-up phase');
     assert.ok(Date.now() - started < 10000, 'at once');
   } finally {
