@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "quadsteer/errors.hpp"
+#include "quadsteer/version.hpp"
 
 using namespace quadsteer;
 using namespace quadsteer::cli;
@@ -19,7 +20,7 @@ std::string first_sentence(std::string text) {
 }
 
 void print_overview(std::ostream& out) {
-  out << "quadsteer " << QUADSTEER_VERSION
+  out << "quadsteer " << QUADSTEER_VERSION_STRING
       << " — multi-modal Hybrid A* for four-wheel independent steering robots\n\n"
          "usage: quadsteer SUBCOMMAND [options]\n\nsubcommands:\n";
   for (const Command& c : all_commands()) {
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
   if (sub == "--version") {
-    std::cout << "quadsteer " << QUADSTEER_VERSION << "\n";
+    std::cout << "quadsteer " << QUADSTEER_VERSION_STRING << "\n";
     return kExitOk;
   }
   for (const Command& c : all_commands()) {

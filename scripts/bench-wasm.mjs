@@ -9,10 +9,15 @@
 //   WASM plan()  performance.now() in Node around the whole JS plan() call: parsing the scenario, building the
 //                World (distance field, footprint tables), the search, writing the result JSON and JSON.parse.
 //                `quadsteer bench` does not time that work natively (a spawned CLI would add process start-up).
+//   Planner      performance.now() around the whole JS call planner.plan() of a createPlanner() Planner, made once
+//                per scenario: the default request (the scenario's start and goal, no trajectory), the search in
+//                the kept world and the result as JS values, each round after one untimed plan (as the search's
+//                loop). Its ratio to the search is the median of the rounds' ratios, as WASM/native; "with
+//                trajectory" is plan({trajectory: true}), the trajectory back-end too.
 //
 // Samples are taken in alternating rounds (native, WASM, native, …) so both see the same machine load; WASM is
 // warmed up first (V8 compiles WebAssembly in tiers). Needs `bash scripts/build.sh native` and `… wasm`.
-import { spawnSync } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
 import path from 'node:path';
@@ -24,6 +29,9 @@ const { loadQuadsteer } = require(path.join(root, 'wasm', 'node.js'));
 
 const ROUNDS = 10;
 const WARMUP = 5;
+// Planner plans are cheap, and the code only they run (the result's marshalling, the trajectory back-end) must be
+// as warm as the search's: V8 optimises a WebAssembly function only after it has run for a while.
+const PLANNER_WARMUP = 20;
 
 function fail(message) {
   console.error(`bench-wasm: ${message}`);
@@ -39,6 +47,10 @@ function parseArgs(argv) {
     } else if (argv[i] === '--help' || argv[i] === '-h') {
       console.log('usage: npm run bench:wasm [-- --repeat N] [SCENARIO.json …]  (default: scenarios/env*.json, 50)');
       process.exit(0);
+    } else if (argv[i] === '--') {
+      // `node scripts/bench-wasm.mjs -- --repeat 5`, as npm's form is typed by hand: the separator, not a file
+    } else if (argv[i].startsWith('-')) {
+      fail(`unknown option "${argv[i]}" (usage: npm run bench:wasm [-- --repeat N] [SCENARIO.json …])`);
     } else {
       out.files.push(argv[i]);
     }
@@ -61,26 +73,74 @@ const median = (v) => {
 };
 const ms = (v) => (v < 10 ? v.toFixed(2) : v.toFixed(1));
 
-function nativeRound(cli, file, repeat) {
-  const run = spawnSync(cli, ['bench', '--json', '--repeat', String(repeat), file], {
-    cwd: root,
-    encoding: 'utf8',
-    maxBuffer: 64 << 20,
+/**
+ * Runs the native CLI from a small helper process, started once. The measuring process itself never forks while
+ * it measures: after each fork its memory is copy-on-write until the child has exec'd, and the pages it writes next
+ * fault once each. Spawning even /bin/true from this process between rounds took a Planner result's marshalling on
+ * env2-s2 from 0.08 to 0.23 ms (fresh typed arrays and JS objects land on such pages); the C++ search loop, with its
+ * untimed first plan, did not notice.
+ */
+function startNativeRunner(cli) {
+  const helper = `
+    const { spawnSync } = require('node:child_process');
+    require('node:readline').createInterface({ input: process.stdin }).on('line', (line) => {
+      const { file, repeat } = JSON.parse(line);
+      const run = spawnSync(${JSON.stringify(cli)}, ['bench', '--json', '--repeat', String(repeat), file],
+        { cwd: ${JSON.stringify(root)}, encoding: 'utf8', maxBuffer: 64 << 20 });
+      process.stdout.write(JSON.stringify({ error: run.error && run.error.message, status: run.status,
+        signal: run.signal, stdout: run.stdout, stderr: run.stderr }) + '\\n');
+    });`;
+  const child = spawn(process.execPath, ['-e', helper], { stdio: ['pipe', 'pipe', 'inherit'] });
+  const waiting = [];
+  let buffered = '';
+  child.stdout.setEncoding('utf8');
+  child.stdout.on('data', (chunk) => {
+    buffered += chunk;
+    for (let nl; (nl = buffered.indexOf('\n')) >= 0; buffered = buffered.slice(nl + 1)) {
+      waiting.shift()(JSON.parse(buffered.slice(0, nl)));
+    }
   });
-  if (run.status !== 0) fail(`${cli} bench ${file} failed (${run.status}): ${run.stderr.trim()}`);
-  const mm = JSON.parse(run.stdout).scenarios[0].multimodal;
-  return { search: mm.times_ms, expansions: mm.expansions, success: mm.success };
+  child.on('exit', (code) => { if (waiting.length) fail(`the native runner exited (${code})`); });
+  child.stdin.on('error', (e) => fail(`the native runner: ${e.message}`));
+  return {
+    /** `quadsteer bench --json --repeat N FILE`'s multi-modal times, as a promise. */
+    async round(file, repeat) {
+      const run = await new Promise((resolve) => {
+        waiting.push(resolve);
+        child.stdin.write(JSON.stringify({ file, repeat }) + '\n');
+      });
+      if (run.error) fail(`${cli} bench ${file} did not run: ${run.error}`);
+      if (run.status !== 0) fail(`${cli} bench ${file} failed (${run.status ?? run.signal}): ${run.stderr.trim()}`);
+      const mm = JSON.parse(run.stdout).scenarios[0].multimodal;
+      return { search: mm.times_ms, expansions: mm.expansions, success: mm.success };
+    },
+    stop() { child.stdin.end(); },
+  };
 }
 
-function wasmRound(qs, text, file, repeat) {
+function wasmRound(qs, planner, text, file, repeat) {
   const timed = qs.benchmarkPlan(text, repeat, undefined, { file });
-  const wall = [];
+  const wall = [], reused = [], full = [];
   for (let i = 0; i < repeat; i++) {
     const t0 = performance.now();
     qs.plan(text, undefined, { file });
     wall.push(performance.now() - t0);
   }
-  return { wall, search: timed.times_ms, expansions: timed.expansions, success: timed.success };
+  // One untimed plan first, as time_plans() does for the search: plan() has just built worlds of its own, and the
+  // first plan after that runs on cold caches (while the user drags, each plan follows the last in the same world).
+  let result = planner.plan();
+  for (let i = 0; i < repeat; i++) {
+    const t0 = performance.now();
+    result = planner.plan();
+    reused.push(performance.now() - t0);
+  }
+  for (let i = 0; i < repeat; i++) {
+    const t0 = performance.now();
+    planner.plan({ trajectory: true });
+    full.push(performance.now() - t0);
+  }
+  const same = result.metrics.expansions === timed.expansions && result.success === timed.success;
+  return { wall, reused, full, same, search: timed.times_ms, expansions: timed.expansions, success: timed.success };
 }
 
 /**
@@ -114,6 +174,7 @@ async function main() {
   const wasmDir = process.env.QUADSTEER_WASM_DIR || path.join(root, 'web', 'wasm');
   if (!fs.existsSync(path.join(wasmDir, 'quadsteer.wasm')))
     fail(`${path.join(wasmDir, 'quadsteer.wasm')} not found: run \`bash scripts/build.sh wasm\``);
+  const native = startNativeRunner(cli);  // before the module: this is the process's last fork
   const qs = await loadQuadsteer({ root, dir: wasmDir });
   const { files, note } = scenarioFiles(args.files);
   const perRound = Math.max(1, Math.ceil(args.repeat / ROUNDS));
@@ -122,21 +183,34 @@ async function main() {
     file,
     name: path.basename(file, '.json'),
     text: fs.readFileSync(path.join(root, file), 'utf8'),
-    native: [], search: [], wall: [], ratios: [],
+    native: [], search: [], wall: [], reused: [], ratios: [], reusedRatios: [], fullRatios: [], same: true,
   }));
-  for (const c of cases) for (let i = 0; i < WARMUP; i++) qs.plan(c.text, undefined, { file: c.file });
+  for (const c of cases) {
+    c.planner = qs.createPlanner(c.text, undefined, { file: c.file });
+    for (let i = 0; i < WARMUP; i++) qs.plan(c.text, undefined, { file: c.file });
+    for (let i = 0; i < PLANNER_WARMUP; i++) {
+      c.planner.plan();
+      c.planner.plan({ trajectory: true });
+    }
+  }
   // Rounds outermost: every scenario is sampled natively and in WASM within seconds of each other, again and
   // again, so a change in the machine's load moves both sides of each round's ratio alike.
   for (let r = 0; r < ROUNDS; r++) {
     for (const c of cases) {
-      c.n = nativeRound(cli, c.file, perRound);
-      c.w = wasmRound(qs, c.text, c.file, perRound);
+      c.n = await native.round(c.file, perRound);
+      c.w = wasmRound(qs, c.planner, c.text, c.file, perRound);
       c.native.push(...c.n.search);
       c.search.push(...c.w.search);
       c.wall.push(...c.w.wall);
+      c.reused.push(...c.w.reused);
+      c.same = c.same && c.w.same;
       c.ratios.push(median(c.w.search) / median(c.n.search));
+      c.reusedRatios.push(median(c.w.reused) / median(c.w.search));
+      c.fullRatios.push(median(c.w.full) / median(c.w.search));
     }
   }
+  native.stop();
+  for (const c of cases) c.planner.dispose();
   const rows = cases.map((c) => ({
     name: c.name,
     expansions: c.n.expansions === c.w.expansions && c.n.success === c.w.success
@@ -145,23 +219,34 @@ async function main() {
     search: median(c.search),
     ratio: median(c.ratios),
     wall: median(c.wall),
+    reused: median(c.reused),
+    reusedRatio: median(c.reusedRatios),
+    fullRatio: median(c.fullRatios),
+    same: c.same,
   }));
 
   console.log(`${note}quadsteer ${qs.version()}, Node ${process.version}: ${perRound * ROUNDS} plans per scenario and ` +
               `side, in ${ROUNDS} alternating rounds of ${perRound}; times are medians of all plans, WASM/native the ` +
               `median of the rounds' ratios; ${cpu === null ? 'not pinned (no taskset)' : `both pinned to CPU ${cpu}`}\n`);
-  console.log('| scenario | expansions | native search [ms] | WASM search [ms] | WASM/native | WASM plan() [ms] |');
-  console.log('|:---|---:|---:|---:|---:|---:|');
+  console.log('| scenario | expansions | native search [ms] | WASM search [ms] | WASM/native | WASM plan() [ms] | ' +
+              'plan() ÷ search | Planner plan() [ms] | Planner ÷ search | with trajectory ÷ search |');
+  console.log('|:---|---:|---:|---:|---:|---:|---:|---:|---:|---:|');
   for (const r of rows) {
     console.log(`| ${r.name} | ${r.expansions} | ${ms(r.native)} | ${ms(r.search)} | ` +
-                `${r.ratio.toFixed(2)} | ${ms(r.wall)} |`);
+                `${r.ratio.toFixed(2)} | ${ms(r.wall)} | ${(r.wall / r.search).toFixed(1)} | ` +
+                `${ms(r.reused)}${r.same ? '' : ' (≠ search)'} | ${r.reusedRatio.toFixed(2)} | ${r.fullRatio.toFixed(2)} |`);
   }
   const geo = Math.exp(rows.reduce((s, r) => s + Math.log(r.ratio), 0) / rows.length);
   const worst = Math.max(...rows.map((r) => r.ratio));
+  const worstReused = Math.max(...rows.map((r) => r.reusedRatio));
   console.log('\nsearch: steady_clock around HybridAStar::plan(), one world, plans timed one by one by the same C++ loop ' +
               '(native: `quadsteer bench`; WASM: benchmarkPlan()); ' +
               `WASM/native geometric mean ${geo.toFixed(2)}, worst ${worst.toFixed(2)} (target ≤ 1.5 on every scenario).\n` +
-              'WASM plan(): performance.now() around the JS call — also parsing, the World, the result JSON and JSON.parse.');
+              'WASM plan(): performance.now() around the JS call — also parsing, the World, the result JSON and JSON.parse.\n' +
+              'Planner plan(): performance.now() around planner.plan() of one createPlanner() per scenario (the default ' +
+              `request: no trajectory): worst ${worstReused.toFixed(2)} × search (target ≤ 1.5 on every scenario); ` +
+              '"with trajectory": plan({trajectory: true}), as plan() computes it.' +
+              (rows.every((r) => r.same) ? '' : '\n(≠ search): the Planner\'s plan expanded another number of nodes than benchmarkPlan()\'s.'));
 }
 
 main().catch((e) => {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds quadsteer. Usage: scripts/build.sh native   (Release build in build/native)
 #                          scripts/build.sh cli      (the same tree, only the quadsteer CLI: what npm start needs)
-#                          scripts/build.sh wasm     (Release build in build/wasm → web/wasm/quadsteer.{js,wasm})
+#                          scripts/build.sh wasm     (Release build in build/wasm → web/wasm/quadsteer.{js,wasm},
+#                                                     then the npm package in packages/quadsteer/: build-package.mjs)
 #                          scripts/build.sh sanitize (clang with ASan + UBSan in build/sanitize: tests and CLI)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -20,6 +21,7 @@ case "${1:-native}" in
     export NODE_PATH="${NODE_PATH:+$NODE_PATH:}/usr/share/nodejs"
     emcmake cmake -S . -B build/wasm -DCMAKE_BUILD_TYPE=Release >/dev/null
     cmake --build build/wasm -j"$jobs"
+    node scripts/build-package.mjs
     ;;
   sanitize)
     # Debian's clang-14: address and undefined-behaviour sanitizers, the float checks GCC's UBSan lacks, and no

@@ -75,6 +75,25 @@ bash scripts/build.sh native
 phase "native tests (unit and CLI)"
 ctest_suite "native" build/native
 
+# quadsteer as a library another C++ project builds on (docs/packaging.md): installed and used through
+# find_package, pkg-config and add_subdirectory, each check one line in the log.
+phase "consumer tests (C++: find_package, pkg-config, add_subdirectory)"
+consumer_log="$logs/consumer-cpp.log"
+consumer_status=0
+bash scripts/test-consumer-cpp.sh build/native >"$consumer_log" 2>&1 || consumer_status=$?
+consumer_ok="$(grep -c '^consumer-cpp: ok ' "$consumer_log" || true)"
+if [ "$consumer_status" -eq 0 ]; then
+  echo "consumer-cpp: $consumer_ok checks passed (log: $consumer_log)"
+  summary+=("$(printf '%-22s %4d passed' "consumer-cpp" "$consumer_ok")")
+else
+  failed=1
+  echo "consumer-cpp: FAILED:"
+  cat "$consumer_log"
+  summary+=("$(printf '%-22s %4d passed, %3d failed: %s' "consumer-cpp" "$consumer_ok" \
+    "$(grep -c '^consumer-cpp: FAIL ' "$consumer_log" || true)" \
+    "$(sed -nE 's/^consumer-cpp: FAIL +//p' "$consumer_log" | cut -c1-60 | paste -sd, -)")")
+fi
+
 # The same unit and CLI tests built with clang's address and undefined-behaviour sanitizers; any report aborts
 # the test that triggered it. Then each fuzzer replays its kept inputs and runs for a short fixed time
 # (docs/hardening.md; `npm run fuzz -- SECONDS` runs them longer).

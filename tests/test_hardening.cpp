@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include "planner_checks.hpp"
 #include "quadsteer/io/input_file.hpp"
@@ -129,6 +130,65 @@ TEST(Hardening, TheAuditsFalseSuccessesAreRefusedBeforePlanning) {
   robot = {};
   robot.a_max = 1e-320;
   EXPECT_EQ(what_of([&] { World(empty_map(6, 4), robot); }).rfind("robot.a_max: must be from 0.01 to 50", 0), 0u);
+}
+
+TEST(Hardening, ALibraryCallerGetsTheReadersRefusalsForTheMapThePlannerAndTheTrajectory) {
+  // Found by the C++ guide (docs/cpp-api.md): these limits were only enforced by the scenario reader, so a program
+  // building the structs itself could make a 8192-cell-wide map or a trajectory that runs for minutes.
+  MapSpec map = empty_map(6, 4);
+  map.resolution = 1e-4;  // 60 000 cells along x
+  EXPECT_EQ(what_of([&] { World(map, RobotParams{}); }).rfind("map.resolution: must be from 0.001 to 100, got 0.0001", 0), 0u);
+  map.resolution = 0.001;  // in range, but 6000 cells along x
+  EXPECT_EQ(what_of([&] { World(map, RobotParams{}); }),
+            "map: 6000 x 4000 cells (width/resolution x height/resolution); at most 4000 along a side");
+  map = empty_map(6, 4);
+  map.origin = {2e9, 0.0};
+  EXPECT_EQ(what_of([&] { World(map, RobotParams{}); }).rfind("map.origin.x: must be from -1000000000 to 1000000000, got 2000000000", 0), 0u);
+  map = empty_map(4, 4);
+  map.resolution = 0.001;  // exactly 4000 cells a side: accepted, as by the reader
+  EXPECT_EQ(what_of([&] { World(map, RobotParams{}); }), "");
+
+  const World world(empty_map(6, 4), RobotParams{});
+  struct Case {
+    void (*set)(PlannerConfig&);
+    const char* message;
+  };
+  for (const Case& c : {Case{[](PlannerConfig& p) { p.theta_bins = 4; }, "planner.theta_bins: must be from 8 to 3600, got 4"},
+                        Case{[](PlannerConfig& p) { p.steer_samples = 1000; }, "planner.steer_samples: must be from 1 to 101, got 1000"},
+                        Case{[](PlannerConfig& p) { p.parallel_directions = 2; },
+                             "planner.parallel_directions: must be from 4 to 360, got 2"}}) {
+    PlannerConfig config;
+    c.set(config);
+    EXPECT_EQ(what_of([&] { HybridAStar(world, config); }), c.message);
+  }
+
+  // A planner keeps a reference to its world: one built over a temporary would dangle, so it does not compile.
+  static_assert(!std::is_constructible_v<HybridAStar, World&&, const PlannerConfig&>);
+  static_assert(std::is_constructible_v<HybridAStar, const World&, const PlannerConfig&>);
+
+  const HybridAStar planner(world, PlannerConfig{});
+  const PlanResult result = planner.plan({Pose{1, 2, 0}, Mode::ackermann, Goal{Pose{4, 2, 0}, {}, {}}});
+  ASSERT_TRUE(result.success);
+  const Goal goal{Pose{4, 2, 0}, {}, {}};
+  EXPECT_EQ(what_of([&] { planner.plan({Pose{std::nan(""), 2, 0}, Mode::ackermann, goal}); }),
+            "start.x: must be from -1000000000 to 1000000000, got nan");
+  EXPECT_EQ(what_of([&] { planner.plan({Pose{1, 2, 1e15}, Mode::ackermann, goal}); }),
+            "start.theta: must be from -1000000 to 1000000, got 1e+15");
+  Goal far = goal;
+  far.tolerance.xy = -1.0;
+  EXPECT_EQ(what_of([&] { planner.plan({Pose{1, 2, 0}, Mode::ackermann, far}); }),
+            "goal.tolerance.xy: must be from 0 to 1000000, got -1");
+  trajectory::TrajectoryOptions options;
+  options.smoothing.knot_spacing = 1e-6;
+  EXPECT_EQ(what_of([&] { trajectory::make_trajectory(result.path, world, options); })
+                .rfind("trajectory.knot_spacing: must be from 0.01 to 1, got 1e-06", 0),
+            0u);
+  options = {};
+  options.v_max = 0.0;
+  EXPECT_EQ(what_of([&] { trajectory::make_trajectory(result.path, world, options); })
+                .rfind("trajectory.v_max: must be from 0.01 to 30, got 0", 0),
+            0u);
+  EXPECT_NO_THROW(trajectory::make_trajectory(result.path, world, trajectory::TrajectoryOptions{}));
 }
 
 TEST(Hardening, EveryAcceptedRangeKeepsTheDerivedQuantitiesFiniteAndPositive) {

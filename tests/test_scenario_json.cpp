@@ -815,3 +815,49 @@ TEST(PlannerOverrides, CheckScenarioCatchesEndpointModesThatAreNoLongerEnabled) 
 
 }  // namespace
 }  // namespace quadsteer::io
+
+namespace quadsteer::io {
+namespace {
+
+// The JS API's Planner reads a request's start and goal with the scenario reader's own code (read_plan_request).
+TEST(PlanRequestSections, ReplaceTheScenariosStartAndGoalWholeWithTheReadersRulesAndMessages) {
+  const Scenario s = parse_scenario(R"({"map": {"width": 10, "height": 5},
+      "start": {"x": 1, "y": 1, "theta": 0, "mode": "lateral"},
+      "goal": {"x": 9, "y": 4, "theta": 3.14, "mode": "parallel", "tolerance": {"xy": 0.3}}})",
+                                    "s.json", "").scenario;
+  std::vector<InputIssue> warnings;
+  const PlanRequest same = read_plan_request(s, json::object(), "request", warnings);
+  EXPECT_EQ(same.start_mode, Mode::lateral);
+  EXPECT_DOUBLE_EQ(same.goal.pose.theta, 3.14);
+  EXPECT_DOUBLE_EQ(same.goal.tolerance.xy, 0.3);
+  EXPECT_TRUE(warnings.empty());
+
+  // A goal replaces the section whole: no mode and no tolerance unless it gives them; no theta: any heading. A
+  // position outside the map is the planner's out_of_map, not an error here; unknown keys warn as in a file.
+  const PlanRequest moved = read_plan_request(
+      s, json::parse(R"({"start": {"x": -3, "y": 2, "theta": 1}, "goal": {"x": 5, "y": 2, "colour": "red"}})"),
+      "request", warnings);
+  EXPECT_EQ(moved.start_mode, Mode::ackermann);
+  EXPECT_DOUBLE_EQ(moved.start.x, -3.0);
+  EXPECT_TRUE(moved.goal.tolerance.any_heading);
+  EXPECT_FALSE(moved.goal.mode.has_value());
+  EXPECT_EQ(moved.goal.tolerance.xy, 0.0);
+  ASSERT_EQ(warnings.size(), 1u) << all(warnings);
+  EXPECT_EQ(warnings[0].path, "goal.colour");
+  EXPECT_EQ(warnings[0].file, "request");
+
+  try {
+    read_plan_request(s, json::parse(R"({"start": {"x": "1", "y": 1, "theta": 0, "mode": "spin"}, "goal": 3})"),
+                      "request", warnings);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string text = all(e.issues());
+    EXPECT_TRUE(has_issue(e.issues(), "start.x", "must be a number, got the string \"1\"")) << text;
+    EXPECT_TRUE(has_issue(e.issues(), "start.mode", "spin")) << text;  // not among the enabled modes
+    EXPECT_TRUE(has_issue(e.issues(), "goal", "must be an object")) << text;
+    for (const InputIssue& issue : e.issues()) EXPECT_EQ(issue.file, "request") << text;
+  }
+}
+
+}  // namespace
+}  // namespace quadsteer::io

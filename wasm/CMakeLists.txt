@@ -41,6 +41,7 @@ target_link_options(quadsteer_wasm PRIVATE
   -sEXPORTED_RUNTIME_METHODS=FS
   -sNODEJS_CATCH_EXIT=0             # do not install process-wide handlers in the host's Node process
   -sNODEJS_CATCH_REJECTION=0
+  --post-js ${CMAKE_CURRENT_SOURCE_DIR}/planner.js   # createPlanner(): the Planner around PlannerHandle
   "$<$<CONFIG:Release>:-O3;-sASSERTIONS=0>"
   "$<$<CONFIG:Debug>:-O0;-g;-sASSERTIONS=2>")
 # Debian's emscripten runs its JS optimiser with Node and finds acorn only through NODE_PATH: set it for the
@@ -48,6 +49,7 @@ target_link_options(quadsteer_wasm PRIVATE
 set(QUADSTEER_EMSCRIPTEN_NODE_PATH /usr/share/nodejs CACHE PATH "NODE_PATH for emscripten's JS tools")
 set_target_properties(quadsteer_wasm PROPERTIES
   CXX_LINKER_LAUNCHER "${CMAKE_COMMAND};-E;env;NODE_PATH=${QUADSTEER_EMSCRIPTEN_NODE_PATH}"
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planner.js
   OUTPUT_NAME quadsteer
   SUFFIX ".js"
   RUNTIME_OUTPUT_DIRECTORY ${QUADSTEER_WASM_OUTPUT_DIR})

@@ -1,13 +1,17 @@
 // The JavaScript API of quadsteer (embind), documented in docs/js-api.md; build and flags in docs/wasm.md.
 // Marshalling only: JS values in, the io/ parsers and serialisers and the core planner, plain JS values out
 // (nothing that needs .delete()). Every C++ exception becomes a JS Error carrying the message the CLI prints
-// after "error: "; the module stays usable afterwards.
+// after "error: "; the module stays usable afterwards. The one class, PlannerHandle (a world kept between
+// plans), is wrapped by wasm/planner.js (--post-js) as createPlanner()'s Planner, whose dispose() deletes it.
 #include <emscripten/bind.h>
+#include <emscripten/em_js.h>
 #include <emscripten/heap.h>
 #include <emscripten/val.h>
 #include <malloc.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <filesystem>
 #include <optional>
@@ -25,7 +29,25 @@
 #include "quadsteer/io/scenario_json.hpp"
 #include "quadsteer/planner.hpp"
 #include "quadsteer/robot.hpp"
+#include "quadsteer/trajectory/trajectory.hpp"
 #include "quadsteer/world.hpp"
+
+// The object of `n` Columns (below), made in one call into JS: each typed array is one slice of the module's
+// memory (a copy). Through embind, each array took ~10 calls between WebAssembly and JS (the view, its slice, the
+// key, the set, releasing the handles).
+EM_JS(emscripten::EM_VAL, columns_to_js, (const void* columns, int n), {
+  var out = {};
+  for (var i = 0; i < n; i++) {
+    var c = (columns >> 2) + 4 * i;
+    var kind = HEAPU32[c + 1], at = HEAPU32[c + 2], length = HEAPU32[c + 3];
+    out[UTF8ToString(HEAPU32[c])] = kind === 0 ? length
+      : kind === 1 ? HEAPF64.slice(at >> 3, (at >> 3) + length)
+      : kind === 2 ? HEAPU8.slice(at, at + length)
+      : kind === 3 ? HEAP8.slice(at, at + length)
+      : HEAP32.slice(at >> 2, (at >> 2) + length);
+  }
+  return Emval.toHandle(out);
+});
 
 namespace {
 
@@ -37,8 +59,14 @@ using namespace quadsteer;
 const char* const kMemoryLabel = "scenario";
 /// The file label of problems in plan()'s overrides object: "overrides: modes[1]: …".
 const char* const kOverridesLabel = "overrides";
+/// The file label of problems in a Planner's plan() request: "request: goal.x: …".
+const char* const kRequestLabel = "request";
 /// plan() records the run as `quadsteer plan --out` does (without --baseline).
 const char* const kPlanLabel = "multi-modal";
+
+/// For memoryStats(): the worlds the module's calls have built, and the Planners alive (not yet disposed).
+double g_world_builds = 0;
+double g_live_planners = 0;
 
 [[noreturn]] void argument_error(const std::string& argument, const std::string& message) {
   throw InputError({{"", argument, message}});
@@ -108,9 +136,9 @@ std::vector<Mode> modes_argument(const val& v, bool allow_all) {
 
 /// A JS value as JSON data, as JSON.stringify would write it (undefined members left out), but keeping
 /// NaN and ±Infinity as numbers so the planner-key rules report them as "must be a finite number".
-json to_json(const val& v, const std::string& path, int depth = 0) {
+json to_json(const val& v, const std::string& path, const char* label = kOverridesLabel, int depth = 0) {
   constexpr int kMaxDepth = 32;  // also stops at cycles, which JSON cannot express
-  if (depth > kMaxDepth) throw InputError({{kOverridesLabel, path, "nested too deeply (a cycle?)"}});
+  if (depth > kMaxDepth) throw InputError({{label, path, "nested too deeply (a cycle?)"}});
   if (absent(v)) return nullptr;
   const std::string type = v.typeOf().as<std::string>();
   if (type == "boolean") return v.as<bool>();
@@ -123,18 +151,18 @@ json to_json(const val& v, const std::string& path, int depth = 0) {
   if (v.isArray()) {
     json out = json::array();
     const int n = v["length"].as<int>();
-    for (int i = 0; i < n; ++i) out.push_back(to_json(v[i], path + "[" + std::to_string(i) + "]", depth + 1));
+    for (int i = 0; i < n; ++i) out.push_back(to_json(v[i], path + "[" + std::to_string(i) + "]", label, depth + 1));
     return out;
   }
   if (type == "object") {
     json out = json::object();
     for (const std::string& key : emscripten::vecFromJSArray<std::string>(val::global("Object").call<val>("keys", v))) {
       const val member = v[key];
-      if (!member.isUndefined()) out[key] = to_json(member, path.empty() ? key : path + "." + key, depth + 1);
+      if (!member.isUndefined()) out[key] = to_json(member, path.empty() ? key : path + "." + key, label, depth + 1);
     }
     return out;
   }
-  throw InputError({{kOverridesLabel, path, "must be JSON data, got " + describe(v)}});
+  throw InputError({{label, path, "must be JSON data, got " + describe(v)}});
 }
 
 /// options.file: the name of the text in messages and the default scenario name, as the CLI's file argument;
@@ -187,7 +215,7 @@ Scenario scenario_or_defaults(const val& scenario_text) {
 /// Runs `body`; any C++ exception leaves as a JS Error with the CLI's message. The message is copied out of
 /// the handler first, so nothing of C++ is alive in this frame when the JS exception is thrown.
 template <class Body>
-val guarded(Body&& body) {
+auto guarded(Body&& body) -> decltype(body()) {
   std::string message;
   try {
     return body();
@@ -233,6 +261,7 @@ val plan_text(const val& text, const val& overrides, const val& options, bool tr
   return guarded([&] {
     io::ScenarioLoad load = scenario_argument(text, overrides, options);
     const Scenario& s = load.scenario;
+    ++g_world_builds;
     const PlanResult result = plan_scenario(s, trace);  // set-up within planner.time_limit_ms, as in the CLI
 
     val out = parse_json_text(io::plan_result_to_string(result, s, kPlanLabel, -1));
@@ -254,6 +283,7 @@ val benchmark_plan(const val& text, const val& repeat_arg, const val& overrides,
       argument_error("repeat", "must be a whole number from 1 to 100000, got " + describe(repeat_arg));
     const io::ScenarioLoad load = scenario_argument(text, overrides, options);
     const Scenario& s = load.scenario;
+    ++g_world_builds;
     const World world(s.map, s.robot);
     const HybridAStar planner(world, s.planner);
     const TimedPlans timed =
@@ -329,8 +359,401 @@ val memory_stats() {
   out.set("heapSize", static_cast<double>(emscripten_get_heap_size()));
   out.set("mallocArena", m.arena);
   out.set("mallocInUse", m.uordblks);
+  out.set("worldBuilds", g_world_builds);
+  out.set("livePlanners", g_live_planners);
   return out;
 }
+
+// ---- createPlanner(): a world kept between plans, results as JS values ---------------------------------
+// The result has plan()'s keys, in the order JSON.parse gives them (nlohmann writes object keys sorted), with the
+// same numbers: a double as the result JSON holds it (non-finite ones as null, as JSON has none), built straight
+// from the C++ structs. Waypoints, trajectory samples and the trace are structures of typed arrays, each a copy
+// made in one go from a C++ vector (docs/js-api.md#plannerplanrequest).
+
+/// A double as plan()'s result holds it: JSON has no NaN or infinity, so those are null there.
+val number(double d) { return std::isfinite(d) ? val(d) : val::null(); }
+
+val name_val(Mode m) { return val(std::string(mode_name(m))); }
+
+val modes_val(const std::vector<Mode>& modes) {
+  val out = val::array();
+  for (std::size_t i = 0; i < modes.size(); ++i) out.set(i, name_val(modes[i]));
+  return out;
+}
+
+/// One member of a structure of arrays: a number (kind count: `length` itself), or a fresh typed array holding a
+/// copy of `length` elements at `data` in the module's memory.
+struct Column {
+  enum Kind : std::uint32_t { count, f64, u8, i8, i32 };
+  const char* key;
+  Kind kind;
+  const void* data;
+  std::uint32_t length;
+};
+template <class T>
+Column column_of(const char* key, Column::Kind kind, const std::vector<T>& v) {
+  return {key, kind, v.data(), static_cast<std::uint32_t>(v.size())};
+}
+Column column(const char* key, const std::vector<double>& v) { return column_of(key, Column::f64, v); }
+Column column(const char* key, const std::vector<std::uint8_t>& v) { return column_of(key, Column::u8, v); }
+Column column(const char* key, const std::vector<std::int8_t>& v) { return column_of(key, Column::i8, v); }
+Column column(const char* key, const std::vector<std::int32_t>& v) { return column_of(key, Column::i32, v); }
+Column count_column(std::size_t n) { return {"count", Column::count, nullptr, std::uint32_t(n)}; }
+
+template <std::size_t N>
+val columns_val(const Column (&columns)[N]) {
+  static_assert(sizeof(Column) == 16, "columns_to_js reads four 32-bit words per column");
+  return val::take_ownership(columns_to_js(columns, static_cast<int>(N)));
+}
+
+val cost_terms_val(const CostTerms& t) {
+  val o = val::object();
+  o.set("direction_change", number(t.direction_change));
+  o.set("length", number(t.length));
+  o.set("reverse", number(t.reverse));
+  o.set("steer", number(t.steer));
+  o.set("steer_change", number(t.steer_change));
+  o.set("switch", number(t.mode_switch));
+  return o;
+}
+
+val first_solution_val(double cost, int expansions) {
+  val o = val::object();
+  o.set("cost", number(cost));
+  o.set("expansions", expansions);
+  return o;
+}
+
+val search_val(const SearchReport& s) {
+  val o = val::object();
+  if (s.found) o.set("best_cost", number(s.best_cost));
+  o.set("converged", s.converged);
+  o.set("expansions", s.expansions);
+  if (s.found) o.set("first_solution", first_solution_val(s.first_cost, s.first_expansions));
+  o.set("found", s.found);
+  o.set("lower_bound", number(s.lower_bound));
+  o.set("modes", modes_val(s.modes));
+  o.set("stopped_by", std::string(stop_name(s.stopped_by)));
+  return o;
+}
+
+val metrics_val(const PlanResult& r) {
+  const PathMetrics& m = r.path.metrics;
+  val o = val::object();
+  o.set("converged", r.converged());
+  o.set("cost", number(m.cost));
+  o.set("cost_terms", cost_terms_val(m.cost_terms));
+  o.set("expansions", r.expansions);
+  if (r.success) o.set("first_solution", first_solution_val(r.first_cost, r.first_expansions));
+  o.set("length", number(m.length));
+  if (r.success) o.set("produced_by", std::string(source_name(r.source)));
+  o.set("reversals", m.reversals);
+  o.set("stopped_by", std::string(stop_name(r.stopped_by())));
+  o.set("switches", m.switches);
+  o.set("time_ms", number(r.time_ms));
+  return o;
+}
+
+val segments_val(const Path& path) {
+  val out = val::array();
+  for (std::size_t i = 0; i < path.segments.size(); ++i) {
+    const PathSegment& s = path.segments[i];
+    val o = val::object();
+    o.set("cost", number(s.cost_terms.total()));
+    o.set("cost_terms", cost_terms_val(s.cost_terms));
+    o.set("direction", s.direction);
+    o.set("length", number(s.length));
+    o.set("mode", name_val(s.mode));
+    out.set(i, o);
+  }
+  return out;
+}
+
+std::uint8_t mode_index(Mode m) { return static_cast<std::uint8_t>(m); }  // kAllModes order: planner.js's modeNames
+
+val waypoints_val(const std::vector<Waypoint>& ws) {
+  const std::size_t n = ws.size();
+  std::vector<double> pose(3 * n), steer(n), s(n), angle(4 * n), speed(4 * n);
+  std::vector<std::uint8_t> mode(n);
+  std::vector<std::int8_t> direction(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Waypoint& w = ws[i];
+    pose[3 * i] = w.pose.x;
+    pose[3 * i + 1] = w.pose.y;
+    pose[3 * i + 2] = w.pose.theta;
+    mode[i] = mode_index(w.mode);
+    direction[i] = static_cast<std::int8_t>(w.direction);
+    steer[i] = w.steer;
+    s[i] = w.s;
+    for (std::size_t k = 0; k < 4; ++k) {
+      angle[4 * i + k] = w.wheels[k].angle;
+      speed[4 * i + k] = w.wheels[k].speed;
+    }
+  }
+  return columns_val({count_column(n), column("pose", pose), column("mode", mode), column("direction", direction),
+                      column("steer", steer), column("s", s), column("wheelAngle", angle),
+                      column("wheelSpeed", speed)});
+}
+
+val trace_val(const std::vector<TraceNode>& trace) {
+  const std::size_t n = trace.size();
+  std::vector<double> pose(3 * n);
+  std::vector<std::uint8_t> mode(n);
+  std::vector<std::int32_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    pose[3 * i] = trace[i].pose.x;
+    pose[3 * i + 1] = trace[i].pose.y;
+    pose[3 * i + 2] = trace[i].pose.theta;
+    mode[i] = mode_index(trace[i].mode);
+    parent[i] = trace[i].parent;
+  }
+  return columns_val({count_column(n), column("pose", pose), column("mode", mode), column("parent", parent)});
+}
+
+val pose_val(const Pose& p) {
+  val o = val::object();
+  o.set("theta", number(p.theta));
+  o.set("x", number(p.x));
+  o.set("y", number(p.y));
+  return o;
+}
+
+val trajectory_segment_val(const trajectory::TrajectorySegment& seg) {
+  const trajectory::DriveSegment& d = seg.drive;
+  val o = val::object();
+  o.set("curvature_limit", number(seg.curvature_limit));
+  o.set("depart_time", number(seg.depart_time()));
+  o.set("direction", d.direction);
+  o.set("dwell", number(seg.dwell));
+  o.set("end", pose_val(d.end_pose));
+  o.set("end_time", number(seg.end_time));
+  o.set("in_place", seg.in_place);
+  o.set("length", number(seg.length));
+  o.set("max_curvature", number(seg.max_curvature));
+  o.set("mode", name_val(d.mode));
+  o.set("mode_before", name_val(seg.mode_before));
+  o.set("raw_duration", number(seg.raw_duration));
+  o.set("smoothing", std::string(trajectory::smoothing_status_name(seg.smoothing)));
+  o.set("start", pose_val(d.start_pose));
+  o.set("start_time", number(seg.start_time));
+  o.set("switches", d.switches_before);
+  return o;
+}
+
+val samples_val(const std::vector<trajectory::TrajectorySample>& samples) {
+  const std::size_t n = samples.size();
+  std::vector<double> t(n), pose(3 * n), s(n), v(n), a(n), vx(n), vy(n), omega(n), angle(4 * n), rate(4 * n),
+      speed(4 * n);
+  std::vector<std::uint8_t> mode(n), phase(n);
+  std::vector<std::int8_t> direction(n);
+  std::vector<std::int32_t> segment(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const trajectory::TrajectorySample& x = samples[i];
+    t[i] = x.t;
+    pose[3 * i] = x.pose.x;
+    pose[3 * i + 1] = x.pose.y;
+    pose[3 * i + 2] = x.pose.theta;
+    mode[i] = mode_index(x.mode);
+    direction[i] = static_cast<std::int8_t>(x.direction);
+    phase[i] = static_cast<std::uint8_t>(x.phase);  // planner.js's phaseNames: drive, switch, steer
+    segment[i] = x.segment;
+    s[i] = x.s;
+    v[i] = x.speed;
+    a[i] = x.acceleration;
+    vx[i] = x.twist.vx;
+    vy[i] = x.twist.vy;
+    omega[i] = x.twist.omega;
+    for (std::size_t k = 0; k < 4; ++k) {
+      angle[4 * i + k] = x.wheels[k].angle;
+      rate[4 * i + k] = x.wheels[k].rate;
+      speed[4 * i + k] = x.wheels[k].speed;
+    }
+  }
+  return columns_val({count_column(n), column("t", t), column("pose", pose), column("mode", mode),
+                      column("direction", direction), column("phase", phase), column("segment", segment),
+                      column("s", s), column("v", v), column("a", a), column("vx", vx), column("vy", vy),
+                      column("omega", omega), column("wheelAngle", angle), column("wheelRate", rate),
+                      column("wheelSpeed", speed)});
+}
+
+val trajectory_val(const trajectory::Trajectory& t) {
+  const trajectory::TrajectoryMetrics& m = t.metrics;
+  val limits = val::object();
+  limits.set("a_max", number(t.limits.a_max));
+  limits.set("max_steer_rate", number(t.limits.steer_rate));
+  limits.set("v_max", number(t.limits.v_max));
+  val metrics = val::object();
+  metrics.set("execution_time", number(m.execution_time));
+  metrics.set("length", number(m.length));
+  metrics.set("max_acceleration", number(m.max_acceleration));
+  metrics.set("max_speed", number(m.max_speed));
+  metrics.set("max_wheel_steer_rate", number(m.max_wheel_steer_rate));
+  metrics.set("min_clearance", number(m.min_clearance));
+  metrics.set("min_clearance_time", number(m.min_clearance_time));
+  metrics.set("raw_execution_time", number(m.raw_execution_time));
+  metrics.set("smoothed_segments", m.smoothed_segments);
+  metrics.set("time_ms", number(m.time_ms));
+  val segments = val::array();
+  for (std::size_t i = 0; i < t.segments.size(); ++i) segments.set(i, trajectory_segment_val(t.segments[i]));
+  val o = val::object();
+  o.set("limits", limits);
+  o.set("metrics", metrics);
+  o.set("requested_sample_period", number(t.requested_sample_period));
+  o.set("sample_period", number(t.sample_period));
+  o.set("samples", samples_val(t.samples));
+  o.set("segments", segments);
+  return o;
+}
+
+/// Does a warning belong to a section the request replaced ("start", "start.x", "goal.tolerance.xy", …)?
+bool under_section(const std::string& path, const char* section) {
+  const std::size_t n = std::char_traits<char>::length(section);
+  return path.compare(0, n, section) == 0 && (path.size() == n || path[n] == '.' || path[n] == '[');
+}
+
+/// What createPlanner() keeps: the scenario with its overrides applied, its World and HybridAStar, built once.
+class PlannerHandle {
+ public:
+  explicit PlannerHandle(io::ScenarioLoad load)
+      : scenario_(std::move(load.scenario)),
+        warnings_(std::move(load.warnings)),
+        world_(scenario_.map, scenario_.robot),  // not under planner.time_limit_ms: that limits each plan
+        planner_(world_, scenario_.planner) {
+    ++g_world_builds;
+    ++g_live_planners;
+  }
+  ~PlannerHandle() { --g_live_planners; }
+  PlannerHandle(const PlannerHandle&) = delete;
+  PlannerHandle& operator=(const PlannerHandle&) = delete;
+
+  static PlannerHandle* create(const val& text, const val& overrides, const val& options) {
+    return guarded([&] { return new PlannerHandle(scenario_argument(text, overrides, options)); });
+  }
+
+  /// The read-only facts planner.js puts on the Planner: {scenario, modes, map, start, goal, warnings}.
+  val info() const {
+    return guarded([&] {
+      const json exported = io::scenario_to_json(scenario_);
+      const MapSpec& m = scenario_.map;
+      json facts = {{"scenario", scenario_.name},
+                    {"modes", exported["planner"]["modes"]},
+                    {"map", {{"origin", json::array({m.origin.x(), m.origin.y()})},
+                             {"width", m.width},
+                             {"height", m.height},
+                             {"resolution", m.resolution}}},
+                    {"start", exported["start"]},
+                    {"goal", exported["goal"]}};
+      val out = parse_json_text(facts.dump());
+      out.set("warnings", issues_val(warnings_));
+      return out;
+    });
+  }
+
+  val plan(const val& request) const {
+    return guarded([&] {
+      bool trace = false, with_trajectory = false;  // the trajectory only on request: docs/js-api.md says why
+      json sections = json::object();
+      std::vector<InputIssue> issues, request_warnings;
+      if (!absent(request)) {
+        if (request.typeOf().as<std::string>() != "object" || request.isArray())
+          throw InputError({{kRequestLabel, "", "must be an object such as {start, goal}, got " + describe(request)}});
+        for (const std::string& key :
+             emscripten::vecFromJSArray<std::string>(val::global("Object").call<val>("keys", request))) {
+          const val v = request[key];
+          if (key == "start" || key == "goal") {
+            if (absent(v)) continue;  // as left out: the scenario's own
+            try {
+              sections[key] = to_json(v, key, kRequestLabel);
+            } catch (const InputError& e) {
+              issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+            }
+          } else if (key == "trace" || key == "trajectory") {
+            if (absent(v)) continue;  // undefined or null: as left out, like start and goal
+            if (v.typeOf().as<std::string>() != "boolean") {
+              issues.push_back({kRequestLabel, key, "must be true or false, got " + describe(v)});
+            } else {
+              (key == "trace" ? trace : with_trajectory) = v.as<bool>();
+            }
+          } else {
+            issues.push_back({kRequestLabel, key, "unknown key (expected start, goal, trace or trajectory)"});
+          }
+        }
+      }
+      std::optional<PlanRequest> parsed;
+      try {
+        parsed = io::read_plan_request(scenario_, sections, kRequestLabel, request_warnings);
+      } catch (const InputError& e) {
+        issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+      }
+      if (!issues.empty()) throw InputError(std::move(issues));
+      PlanRequest& req = *parsed;
+      req.record_trace = trace;
+
+      PlanResult result;
+      if (outside_map(req.start.position()) || outside_map(req.goal.pose.position())) {
+        // What HybridAStar::plan answers for a start or an exact goal whose footprint leaves the map, also for a
+        // goal region centred outside it (which parse_scenario refuses and the planner is not built for).
+        const Clock::time_point started = Clock::now();
+        result.search.modes = planner_.config().modes;
+        result.reason = FailureReason::out_of_map;
+        result.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
+      } else {
+        result = planner_.plan(req);
+      }
+      if (result.success && with_trajectory)  // with the scenario's options, whatever its trajectory.enabled says
+        result.trajectory = trajectory::make_trajectory(result.path, world_, scenario_.trajectory);
+
+      // plan()'s warnings: the scenario's and the overrides', but those of a replaced section, then the request's.
+      std::vector<InputIssue> warnings;
+      for (const InputIssue& w : warnings_) {
+        if (!(sections.contains("start") && under_section(w.path, "start")) &&
+            !(sections.contains("goal") && under_section(w.path, "goal")))
+          warnings.push_back(w);
+      }
+      warnings.insert(warnings.end(), request_warnings.begin(), request_warnings.end());
+      return result_val(result, warnings);
+    });
+  }
+
+ private:
+  bool outside_map(const Vec2& p) const {
+    const MapSpec& m = scenario_.map;
+    const double x0 = m.origin.x(), y0 = m.origin.y();
+    return !(p.x() >= x0 && p.x() <= x0 + m.width) || !(p.y() >= y0 && p.y() <= y0 + m.height);
+  }
+
+  val result_val(const PlanResult& r, const std::vector<InputIssue>& warnings) const {
+    val o = val::object();
+    o.set("format_version", io::kResultFormatVersion);
+    o.set("label", std::string(kPlanLabel));
+    if (!r.message.empty()) o.set("message", r.message);
+    o.set("metrics", metrics_val(r));
+    o.set("modes", modes_val(scenario_.planner.modes));
+    o.set("reason", std::string(reason_name(r.reason)));
+    o.set("scenario", scenario_.name);
+    // No search runs when the start or goal already rules the request out (as plan_result_to_json).
+    const bool searched = r.reason != FailureReason::start_in_collision &&
+                          r.reason != FailureReason::goal_in_collision && r.reason != FailureReason::out_of_map;
+    if (searched) {
+      val searches = val::object();
+      searches.set("main", search_val(r.search));
+      if (r.single_mode) searches.set("single_mode", search_val(*r.single_mode));
+      o.set("searches", searches);
+    }
+    o.set("segments", segments_val(r.path));
+    o.set("success", r.success);
+    if (!r.trace.empty()) o.set("trace", trace_val(r.trace));
+    if (r.trajectory) o.set("trajectory", trajectory_val(*r.trajectory));
+    o.set("waypoints", waypoints_val(r.path.waypoints));
+    o.set("warnings", issues_val(warnings));
+    return o;
+  }
+
+  Scenario scenario_;
+  std::vector<InputIssue> warnings_;
+  World world_;
+  HybridAStar planner_;
+};
 
 // embind dispatches on the number of arguments, so each optional trailing argument is one more overload.
 val none() { return val::undefined(); }
@@ -373,4 +796,9 @@ EMSCRIPTEN_BINDINGS(quadsteer) {
   function("exportScenario", &export_1);
   function("exportScenario", &export_scenario);
   function("memoryStats", &memory_stats);
+  // Used through createPlanner() (wasm/planner.js), which wraps it in a Planner with dispose().
+  emscripten::class_<PlannerHandle>("PlannerHandle")
+      .class_function("create", &PlannerHandle::create, emscripten::allow_raw_pointers())
+      .function("info", &PlannerHandle::info)
+      .function("plan", &PlannerHandle::plan);
 }

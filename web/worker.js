@@ -2,26 +2,127 @@
 // (web/wasm/quadsteer.{js,wasm}, docs/js-api.md). Message protocol (docs/web.md#worker-protocol):
 //   worker → page, once: {type: 'ready', version} or {type: 'fatal', message}
 //   page → worker:       {id, op, args: [...]}
-//   worker → page:       {id, ok: true, result, ms} | {id, ok: false, error: {message}}
+//   worker → page:       {id, ok: true, result, ms, world?} | {id, ok: false, error: {message}}
 // ops: version · validate(text) · plan({text, overrides, trace}) · curve(mode, from, to, robotText)
 //      · wheelStates(mode, v, phi, robotText)
 // plan validates first and answers {invalid: true, errors, warnings} for a scenario with errors (no throw), so
-// the page can put each message next to its field. The worker answers one request at a time, in order; a long
-// plan is cancelled by terminating the worker (worker-client.js starts a fresh one).
+// the page can put each message next to its field. It keeps one Planner (createPlanner) per world — the scenario
+// without its start and goal, plus the overrides — and while only the start or the goal changes (dragging them)
+// plans in that world again (world: 'reused' in the answer; 'built' after a new world). Its result is given the
+// shape of plan()'s, which the page draws (waypoint objects, waypointArray). The worker answers one request at a
+// time, in order; a long plan is cancelled by terminating the worker (worker-client.js starts a fresh one).
 'use strict';
 importScripts('wasm/quadsteer.js');
 
 const modulePromise = createQuadsteer({ locateFile: (f) => 'wasm/' + f });
 
+// ---- plans in a kept world ----------------------------------------------------------------------------------
+
+/** The Planner of the last world planned in: {key, planner}. */
+let kept = null;
+
+/** An answer with more in the message than the result: {id, ok, result, ms, ...extra}. */
+class Answer {
+  constructor(result, extra) { this.result = result; this.extra = extra; }
+}
+
+/** What a Planner is built from: everything but the start and the goal, and the overrides. */
+function worldKey(doc, overrides) {
+  const { start, goal, ...world } = doc;
+  return JSON.stringify(world) + '\n' + JSON.stringify(overrides === undefined ? null : overrides);
+}
+
+/** A Planner result in the shape of plan()'s (docs/js-api.md): the page reads waypoint objects, samples, nodes. */
+function planShape(qs, r) {
+  const modes = qs.modeNames, phases = qs.phaseNames;
+  const out = {};
+  for (const key of Object.keys(r)) {
+    const value = r[key];
+    if (key === 'warnings') continue;
+    if (key === 'waypoints') {
+      const { count, pose, mode, direction, steer, s, wheelAngle, wheelSpeed } = value;
+      const waypoints = new Array(count);
+      for (let i = 0; i < count; i++) {
+        const wheels = new Array(4);
+        for (let k = 0; k < 4; k++) wheels[k] = { angle: wheelAngle[4 * i + k], speed: wheelSpeed[4 * i + k] };
+        waypoints[i] = { direction: direction[i], mode: modes[mode[i]], s: s[i], steer: steer[i], theta: pose[3 * i + 2],
+          wheels, x: pose[3 * i], y: pose[3 * i + 1] };
+      }
+      out.waypoints = waypoints;
+    } else if (key === 'trace') {
+      const { count, pose, mode, parent } = value;
+      const trace = new Array(count);
+      for (let i = 0; i < count; i++) {
+        trace[i] = { mode: modes[mode[i]], parent: parent[i], theta: pose[3 * i + 2], x: pose[3 * i], y: pose[3 * i + 1] };
+      }
+      out.trace = trace;
+    } else if (key === 'trajectory') {
+      const x = value.samples;
+      const samples = new Array(x.count);
+      for (let i = 0; i < x.count; i++) {
+        const wheels = new Array(4);
+        for (let k = 0; k < 4; k++) {
+          wheels[k] = { angle: x.wheelAngle[4 * i + k], rate: x.wheelRate[4 * i + k], speed: x.wheelSpeed[4 * i + k] };
+        }
+        samples[i] = { a: x.a[i], direction: x.direction[i], mode: modes[x.mode[i]], omega: x.omega[i],
+          phase: phases[x.phase[i]], s: x.s[i], segment: x.segment[i], t: x.t[i], theta: x.pose[3 * i + 2], v: x.v[i],
+          vx: x.vx[i], vy: x.vy[i], wheels, x: x.pose[3 * i], y: x.pose[3 * i + 1] };
+      }
+      out.trajectory = { ...value, samples };
+    } else {
+      out[key] = value;
+    }
+  }
+  out.waypointArray = r.waypoints.pose;  // plan()'s: the poses, stride 3 (a copy of its own: transferable)
+  out.warnings = r.warnings;
+  return out;
+}
+
+function plan(qs, { text, overrides, trace }) {
+  let doc = null;
+  try {
+    doc = JSON.parse(text);
+  } catch (e) {
+    // the module's validation says where
+  }
+  const key = doc !== null && typeof doc === 'object' && !Array.isArray(doc) ? worldKey(doc, overrides) : null;
+  const invalid = () => {
+    const report = qs.validateScenario(text);
+    return report.ok ? null : { invalid: true, errors: report.errors, warnings: report.warnings };
+  };
+  // as plan(): the trajectory unless the scenario turns it off
+  const request = { trace: !!trace, trajectory: !(doc && doc.trajectory && doc.trajectory.enabled === false) };
+  if (key !== null && kept && kept.key === key) {
+    // The same world: only the start or the goal can have changed, and the Planner reads them as the scenario
+    // reader does. A request it refuses, or one outside the map (an error in a scenario file, out_of_map for a
+    // Planner), is validated as a whole scenario, so that the page shows the field's message as before.
+    let result = null;
+    try {
+      result = kept.planner.plan({ ...request, start: doc.start, goal: doc.goal });
+    } catch (e) {
+      // reported below
+    }
+    if (result && result.reason !== 'out_of_map') return new Answer(planShape(qs, result), { world: 'reused' });
+    const refused = invalid();
+    if (refused) return refused;
+    if (result) return new Answer(planShape(qs, result), { world: 'reused' });
+  } else {
+    const refused = invalid();
+    if (refused) return refused;
+  }
+  if (kept) {
+    kept.planner.dispose();
+    kept = null;
+  }
+  const planner = qs.createPlanner(text, overrides);  // throws as plan() does
+  kept = { key, planner };
+  return new Answer(planShape(qs, planner.plan(request)), { world: 'built' });
+}
+
 const OPS = {
   version: (qs) => qs.version(),
   validate: (qs, text) => qs.validateScenario(text),
-  plan(qs, { text, overrides, trace }) {
-    const report = qs.validateScenario(text);
-    if (!report.ok) return { invalid: true, errors: report.errors, warnings: report.warnings };
-    const run = trace ? qs.planWithTrace : qs.plan;
-    return overrides ? run(text, overrides) : run(text);
-  },
+  plan,
   curve: (qs, mode, from, to, robotText) => (robotText ? qs.curve(mode, from, to, robotText) : qs.curve(mode, from, to)),
   wheelStates: (qs, mode, v, phi, robotText) =>
     robotText ? qs.wheelStates(mode, v, phi, robotText) : qs.wheelStates(mode, v, phi),
@@ -48,10 +149,11 @@ self.onmessage = async (event) => {
   }
   const t0 = performance.now();
   try {
-    const result = fn(qs, ...args);
+    const answer = fn(qs, ...args);
+    const { result, extra } = answer instanceof Answer ? answer : { result: answer, extra: {} };
     const ms = performance.now() - t0;
     const transfer = result && result.waypointArray ? [result.waypointArray.buffer] : [];
-    postMessage({ id, ok: true, result, ms }, transfer);
+    postMessage({ id, ok: true, result, ms, ...extra }, transfer);
   } catch (e) {
     postMessage({ id, ok: false, error: { message: String((e && e.message) || e) } });
   }

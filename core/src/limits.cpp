@@ -28,4 +28,10 @@ void require(const char* name, double value, const Range& range) {
     throw std::invalid_argument(std::string(name) + ": must be " + range_text(range) + ", got " + number(value));
 }
 
+void require(const char* name, long long value, const IntRange& range) {
+  if (!range.contains(value))
+    throw std::invalid_argument(std::string(name) + ": must be from " + std::to_string(range.lo) + " to " +
+                                std::to_string(range.hi) + ", got " + std::to_string(value));
+}
+
 }  // namespace quadsteer::limits

@@ -125,8 +125,9 @@ const PlannerConfig& HybridAStar::valid(const World& world, const PlannerConfig&
   if (cells_x > kMaxCellsPerSide || cells_y > kMaxCellsPerSide)
     throw std::invalid_argument("planner.xy_resolution: gives more than " + std::to_string(kMaxCellsPerSide) +
                                 " cells along a side of the map");
-  if (config.theta_bins < 1 || config.steer_samples < 1 || config.parallel_directions < 1)
-    throw std::invalid_argument("planner: discretization must be positive");
+  require("planner.theta_bins", config.theta_bins, kThetaBins);
+  require("planner.steer_samples", config.steer_samples, kSteerSamples);
+  require("planner.parallel_directions", config.parallel_directions, kParallelDirections);
   if (config.connection_curves < 1 || config.connection_curves > rs::kMaxCheapest)
     throw std::invalid_argument("planner.connection_curves: must be from 1 to " + std::to_string(rs::kMaxCheapest));
   if (config.improvement_min_expansions < 0)
@@ -136,7 +137,27 @@ const PlannerConfig& HybridAStar::valid(const World& world, const PlannerConfig&
 
 PlanResult HybridAStar::plan(const PlanRequest& request) const { return plan(request, Clock::now()); }
 
+namespace {
+
+/// The request's numbers as the scenario reader accepts them (limits.hpp): finite coordinates within
+/// kMaxCoordinate, headings within kMaxHeading, a tolerance within its range.
+void require_accepted(const PlanRequest& request) {
+  using namespace limits;
+  const Range coordinate{-kMaxCoordinate, kMaxCoordinate}, heading{-kMaxHeading, kMaxHeading};
+  require("start.x", request.start.x, coordinate);
+  require("start.y", request.start.y, coordinate);
+  require("start.theta", request.start.theta, heading);
+  require("goal.x", request.goal.pose.x, coordinate);
+  require("goal.y", request.goal.pose.y, coordinate);
+  if (!request.goal.tolerance.any_heading) require("goal.theta", request.goal.pose.theta, heading);
+  require("goal.tolerance.xy", request.goal.tolerance.xy, Range{0.0, kMaxGoalTolerance});
+  require("goal.tolerance.heading [rad]", request.goal.tolerance.heading, Range{0.0, kPi});
+}
+
+}  // namespace
+
 PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point started) const {
+  require_accepted(request);
   if (!contains(config_.modes, request.start_mode))
     throw std::invalid_argument("start.mode: '" + std::string(mode_name(request.start_mode)) + "' is not enabled");
   if (request.goal.mode && !contains(config_.modes, *request.goal.mode))

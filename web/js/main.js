@@ -33,7 +33,7 @@ const state = new ScenarioState();
 const workers = { multi: new PlannerWorker('multi'), baseline: new PlannerWorker('baseline'), tools: new PlannerWorker('tools', { lazy: true }) };
 const app = {
   state, workers,
-  plans: { multi: null, baseline: null }, // {result, job, ms, timeline}
+  plans: { multi: null, baseline: null }, // {result, job, ms, world, timeline}; world: the worker 'built' or 'reused' it
   rows: { multi: { state: 'idle' }, baseline: { state: 'idle' } },
   gen: 0,
   planCount: 0,
@@ -147,7 +147,7 @@ function replan() {
   updateMetrics();
 }
 
-function planDone(kind, job, { result, ms }, { stale } = {}) {
+function planDone(kind, job, { result, ms, world }, { stale } = {}) {
   if (!app.perf[`first-answer-${kind}`]) mark(`first-answer-${kind}`);
   if (kind === 'multi' && app.baselineJob && app.baselineJob.gen === job.gen) submitBaseline();
   // planned for a map, start or goal no longer shown (a preset left, an edit since): not this world's result —
@@ -159,7 +159,7 @@ function planDone(kind, job, { result, ms }, { stale } = {}) {
     if (kind === 'multi') showInvalid(result.errors);
   } else {
     const timeline = buildTimeline(result, state.doc);
-    app.plans[kind] = { result, job, ms, timeline };
+    app.plans[kind] = { result, job, ms, world, timeline };
     app.rows[kind] = { state: 'done', result };
     if (kind === 'multi') multiArrived(job, stale);
     else if (app.ui.animate === 'baseline' || app.ui.compare === 'side') resetAnimation();
@@ -184,7 +184,8 @@ function multiArrived(job, stale) {
       setTimeout(() => workers.tools.ensure(), 0); // the tools worker (forms, teaching tabs) loads after
     }
     app.perf.replans.push({ gen: job.gen, editToDrawMs: now - job.editAt, submitToDrawMs: now - job.submittedAt,
-      workerMs: app.plans.multi && app.plans.multi.ms, plannerMs: r.metrics.time_ms, stale: !!stale });
+      workerMs: app.plans.multi && app.plans.multi.ms, plannerMs: r.metrics.time_ms,
+      world: app.plans.multi && app.plans.multi.world, stale: !!stale });
     if (app.perf.replans.length > 50) app.perf.replans.shift();
   });
 }

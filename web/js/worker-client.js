@@ -44,7 +44,7 @@ export class PlannerWorker {
     const p = this.pending.get(msg.id);
     if (!p) return;
     this.pending.delete(msg.id);
-    if (msg.ok) p.resolve({ result: msg.result, ms: msg.ms });
+    if (msg.ok) p.resolve({ result: msg.result, ms: msg.ms, world: msg.world });
     else p.reject(new Error(msg.error.message));
   }
 
@@ -55,7 +55,8 @@ export class PlannerWorker {
 
   get busy() { return this.pending.size > 0; }
 
-  /** Sends one request; resolves with {result, ms} (ms: time spent in the worker). */
+  /** Sends one request; resolves with {result, ms, world} (ms: time spent in the worker; world: for plans, whether
+   *  the worker 'built' a world for it or 'reused' the one kept from the plan before). */
   request(op, ...args) {
     this.ensure();
     const id = this.nextId++;

@@ -1,3 +1,4 @@
+// Internal header: not installed, not part of the API (docs/packaging.md, "Public and internal headers").
 // Timing the planner: one loop shared by `quadsteer bench` and the WebAssembly module's benchmarkPlan(),
 // so native and WASM figures come from the same code doing the same work (docs/wasm.md, "Performance"); and the
 // same loop around the trajectory back-end, for the share of a plan's time it takes.

@@ -1,3 +1,4 @@
+// Internal header: not installed, not part of the API (docs/packaging.md, "Public and internal headers").
 // std::min and std::max of doubles that stay branch-free in WebAssembly.
 // V8 compiles a scalar f64 select, and f64.min / f64.max, to compare-and-jump on x64: where the outcome depends
 // on the data (the collision checker's clamps and chain extremes, the distance field's clearance) every

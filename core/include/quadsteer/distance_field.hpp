@@ -1,3 +1,4 @@
+// Internal header, installed because a public header includes it: not part of the stable API (docs/packaging.md).
 // Exact Euclidean distance transform of an occupancy grid: Felzenszwalb & Huttenlocher, "Distance
 // Transforms of Sampled Functions" (Theory of Computing 8, 2012), the 1-D lower envelope of parabolas
 // applied along rows, then along columns. Cells outside the grid count as occupied (the border is a wall).

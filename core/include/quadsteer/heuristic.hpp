@@ -1,3 +1,4 @@
+// Internal header, installed because a public header includes it: not part of the stable API (docs/packaging.md).
 // The search heuristics (paper, "Cost and Heuristic Functions"). Every node gets two values:
 //   order  what the search sorts by, one of
 //          paper       h = max(h_2D, min_m' [ℓ_curve(m') + C_switch·[m ≠ m']] + C_switch·[goal mode set, m' ≠ it])

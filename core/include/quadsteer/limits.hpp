@@ -44,6 +44,16 @@ inline constexpr Range kTimeLimitMs{1.0, 1.0e7};         ///< time_limit_ms (abo
 /// env1-s3), so the cap bounds a search's memory near 3 GB whatever the time limit.
 inline constexpr int kMaxExpansions = 10'000'000;
 
+/// A closed range of whole numbers [lo, hi].
+struct IntRange {
+  int lo;
+  int hi;
+  constexpr bool contains(long long v) const { return v >= lo && v <= hi; }
+};
+inline constexpr IntRange kThetaBins{8, 3600};          ///< theta_bins
+inline constexpr IntRange kSteerSamples{1, 101};        ///< steer_samples
+inline constexpr IntRange kParallelDirections{4, 360};  ///< parallel_directions
+
 // --- map, poses and goal ------------------------------------------------------------------------------
 inline constexpr Range kMapResolution{0.001, 100.0};  ///< map cell [m]
 inline constexpr int kMaxCellsPerSide = 4000;         ///< map and closed-set cells along either side
@@ -71,5 +81,7 @@ std::string range_text(const Range& range);
 
 /// Throws std::invalid_argument("<name>: must be from lo to hi, got v") unless `range` contains `value`.
 void require(const char* name, double value, const Range& range);
+/// The same for a whole number.
+void require(const char* name, long long value, const IntRange& range);
 
 }  // namespace quadsteer::limits

@@ -127,8 +127,11 @@ class HybridAStar {
   /// ranges (or one whose motion primitives would exceed limits::kMaxPrimitiveChecks), and TimeLimitReached once
   /// `deadline` has passed while it builds its tables.
   HybridAStar(const World& world, const PlannerConfig& config, const Deadline& deadline = {});
+  /// A temporary world would be destroyed before the planner that refers to it: build the World first.
+  HybridAStar(World&& world, const PlannerConfig& config, const Deadline& deadline = {}) = delete;
 
-  /// Plans within config().time_limit_ms from now.
+  /// Plans within config().time_limit_ms from now. Throws std::invalid_argument for a start or goal mode that is not
+  /// enabled, or a request outside limits.hpp's ranges (non-finite or beyond ±1e9 m, headings beyond ±1e6 rad).
   PlanResult plan(const PlanRequest& request) const;
   /// Plans within config().time_limit_ms from `started`: the time since then (set-up before the call) counts.
   PlanResult plan(const PlanRequest& request, Clock::time_point started) const;

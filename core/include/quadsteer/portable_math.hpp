@@ -1,3 +1,4 @@
+// Internal header, installed because a public header includes it: not part of the stable API (docs/packaging.md).
 // Trigonometry that gives the same bits in every build: native (glibc) and WebAssembly (Emscripten's musl) have
 // different libm implementations, and sin, cos, atan2 … differ in the last bit on a few inputs in a thousand. One
 // bit in a pose or a cost can reorder a search, so a plan would expand 7 340 nodes natively and 7 341 in the page.

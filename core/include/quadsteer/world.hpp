@@ -10,8 +10,9 @@ namespace quadsteer {
 
 class World {
  public:
-  /// Throws std::invalid_argument for robot parameters outside limits.hpp's ranges (require_accepted) or an
-  /// unusable map (GridMap::build), and TimeLimitReached once `deadline` has passed while it builds.
+  /// Throws std::invalid_argument for robot parameters outside limits.hpp's ranges (require_accepted), a map
+  /// outside them (its resolution, origin, size, and at most limits::kMaxCellsPerSide cells a side, as the scenario
+  /// reader) or an unusable one (GridMap::build), and TimeLimitReached once `deadline` has passed while it builds.
   World(const MapSpec& map, const RobotParams& robot, const Deadline& deadline = {});
 
   // The checker refers to the map inside this object, so a World stays where it was built.

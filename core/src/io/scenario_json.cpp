@@ -19,6 +19,7 @@
 #include "quadsteer/io/input_file.hpp"
 #include "quadsteer/io/ros_map.hpp"
 #include "quadsteer/limits.hpp"
+#include "quadsteer/planner.hpp"
 #include "quadsteer/search/primitives.hpp"
 
 namespace quadsteer::io {
@@ -307,8 +308,9 @@ class Reader {
       return std::nullopt;
     }
     const double d = v.get<double>();
-    if (!std::isfinite(d)) {
-      error(path, "must be a finite number");
+    if (!std::isfinite(d)) {  // only from JSON built in memory (overrides, requests): JSON text cannot hold one
+      const char* const what = std::isnan(d) ? "NaN" : d > 0 ? "Infinity" : "-Infinity";  // as JS writes them
+      error(path, std::string("must be a finite number, got ") + what);
       return std::nullopt;
     }
     if (!range.contains(d)) {
@@ -463,9 +465,11 @@ struct PlannerInt {
 };
 
 const PlannerInt kPlannerInts[] = {
-    {"theta_bins", [](PlannerConfig& c) -> int& { return c.theta_bins; }, 8, 3600},
-    {"steer_samples", [](PlannerConfig& c) -> int& { return c.steer_samples; }, 1, 101},
-    {"parallel_directions", [](PlannerConfig& c) -> int& { return c.parallel_directions; }, 4, 360},
+    {"theta_bins", [](PlannerConfig& c) -> int& { return c.theta_bins; }, limits::kThetaBins.lo, limits::kThetaBins.hi},
+    {"steer_samples", [](PlannerConfig& c) -> int& { return c.steer_samples; }, limits::kSteerSamples.lo,
+     limits::kSteerSamples.hi},
+    {"parallel_directions", [](PlannerConfig& c) -> int& { return c.parallel_directions; },
+     limits::kParallelDirections.lo, limits::kParallelDirections.hi},
     {"connection_curves", [](PlannerConfig& c) -> int& { return c.connection_curves; }, 1, 4},
     {"improvement_min_expansions", [](PlannerConfig& c) -> int& { return c.improvement_min_expansions; }, 0, INT_MAX},
     {"max_expansions", [](PlannerConfig& c) -> int& { return c.max_expansions; }, 1, limits::kMaxExpansions},
@@ -1239,6 +1243,37 @@ std::vector<InputIssue> scenario_consistency_issues(const Scenario& scenario, co
 void check_scenario(const Scenario& scenario, const std::string& label) {
   std::vector<InputIssue> issues = scenario_consistency_issues(scenario, label);
   if (!issues.empty()) throw InputError(std::move(issues));
+}
+
+PlanRequest read_plan_request(const Scenario& scenario, const nlohmann::json& sections, const std::string& label,
+                              std::vector<InputIssue>& warnings) {
+  Reader r(label);
+  if (!r.object(sections, "")) throw InputError(std::move(r.errors));
+  // Only what the sections and the checks below touch: the scenario's start and goal, and its enabled modes.
+  Scenario s;
+  s.start = scenario.start;
+  s.start_mode = scenario.start_mode;
+  s.goal = scenario.goal;
+  s.goal_mode = scenario.goal_mode;
+  s.goal_tolerance = scenario.goal_tolerance;
+  s.planner.modes = scenario.planner.modes;
+  PartsOk ok;
+  ok.map = false;            // a position outside the map is the caller's to report (the planner: out_of_map)
+  ok.xy_resolution = false;  // checked with the scenario; the sections do not change it
+  if (const json* v = r.member(sections, "", "start", false)) {
+    std::optional<Mode> start_mode;
+    ok.start = read_pose(r, *v, "start", s.start, start_mode, ok.start_mode);
+    s.start_mode = start_mode.value_or(Mode::ackermann);  // as in a scenario: ackermann when start.mode is not given
+    ok.start_mode_defaulted = ok.start_mode && !start_mode;
+  }
+  if (const json* v = r.member(sections, "", "goal", false)) {
+    s.goal_mode.reset();  // the section replaces the whole goal: no mode unless it gives one
+    ok.goal = read_goal(r, *v, s, ok.goal_mode);
+  }
+  consistency(r, s, ok);
+  if (!r.errors.empty()) throw InputError(std::move(r.errors));
+  for (InputIssue& w : r.warnings) warnings.push_back(std::move(w));
+  return plan_request(s);
 }
 
 // --- writing ----------------------------------------------------------------------------------------

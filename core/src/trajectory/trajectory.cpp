@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "quadsteer/deadline.hpp"
+#include "quadsteer/limits.hpp"
 #include "quadsteer/trajectory/clearance.hpp"
 
 namespace quadsteer::trajectory {
@@ -366,7 +367,22 @@ MotionLimits motion_limits(const Robot& robot, const TrajectoryOptions& options)
   return {options.v_max.value_or(robot.params().v_ref), robot.params().a_max, robot.params().max_steer_rate};
 }
 
+namespace {
+
+/// The options as the scenario reader accepts them (limits.hpp): a knot spacing of 1e-6 m would take minutes.
+void require_accepted(const TrajectoryOptions& options) {
+  using namespace limits;
+  if (options.v_max) require("trajectory.v_max", *options.v_max, kSpeed);
+  require("trajectory.sample_period", options.sample_period, kSamplePeriod);
+  require("trajectory.smoothing_length", options.smoothing.smoothing_length, kSmoothingLength);
+  require("trajectory.knot_spacing", options.smoothing.knot_spacing, kKnotSpacing);
+  require("trajectory.free_clearance", options.smoothing.free_clearance, kFreeClearance);
+}
+
+}  // namespace
+
 Trajectory make_trajectory(const Path& path, const World& world, const TrajectoryOptions& options) {
+  require_accepted(options);
   const Clock::time_point started = Clock::now();
   const Robot& robot = world.robot();
   Trajectory tr;

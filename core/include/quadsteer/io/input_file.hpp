@@ -1,3 +1,4 @@
+// Internal header: not installed, not part of the API (docs/packaging.md, "Public and internal headers").
 // Reading an input file (scenario, map_server YAML, PGM image) with limits: only regular files, and only up to
 // a size that the largest accepted map could need, checked before reading. /dev/zero, a FIFO or a 10 GB file
 // named as a map image would otherwise be read until memory runs out.

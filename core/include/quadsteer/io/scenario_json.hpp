@@ -9,6 +9,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "quadsteer/errors.hpp"
+#include "quadsteer/planner.hpp"  // PlanRequest, which read_plan_request returns
 #include "quadsteer/scenario.hpp"
 
 namespace quadsteer::io {
@@ -50,6 +51,18 @@ void apply_planner_overrides(PlannerConfig& cfg, const nlohmann::json& overrides
 std::vector<InputIssue> scenario_consistency_issues(const Scenario& scenario, const std::string& label);
 /// Throws InputError with scenario_consistency_issues, if there are any.
 void check_scenario(const Scenario& scenario, const std::string& label);
+
+/// The request `scenario` describes (plan_request), with its start and/or goal replaced by the "start" and "goal"
+/// members of the JSON object `sections`, where it has them (other members are not read). Each has the shape and
+/// rules of a scenario's section and replaces that section whole: read by the same code, with the same messages,
+/// the file `label` and the section's path ("goal.x"); a start without "mode" starts in ackermann, a goal without
+/// "theta" (or with null) accepts any heading, and one without "mode" or "tolerance" has none. start.mode and
+/// goal.mode must be enabled in scenario.planner.modes. Unlike parse_scenario, it does not check that the
+/// positions lie inside the map, which HybridAStar::plan expects (the JS API's Planner answers out_of_map).
+/// Warnings (unknown keys, a theta beyond 2π) are appended to `warnings`. Throws InputError carrying every error
+/// found. record_trace is false.
+PlanRequest read_plan_request(const Scenario& scenario, const nlohmann::json& sections, const std::string& label,
+                              std::vector<InputIssue>& warnings);
 
 /// Scenario → JSON that parse_scenario reads back to an equal Scenario. Every robot and planner field is
 /// written (angles in degrees, as in the files). A raster map (e.g. from a ROS image) is embedded inline as

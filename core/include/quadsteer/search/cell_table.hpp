@@ -1,3 +1,4 @@
+// Internal header: not installed, not part of the API (docs/packaging.md, "Public and internal headers").
 // The closed set and best-cost table of the search, keyed on the discretized state (ix, iy, iθ, m):
 // an open-addressing hash table, so memory follows the cells the search touches, not the map size.
 #pragma once

@@ -1,3 +1,4 @@
+// Internal header, installed because a public header includes it: not part of the stable API (docs/packaging.md).
 // Intra-modal motion primitives (paper, "Multi-Modal State Representation", Fig. 2): the Δs = v_ref·Δt
 // steps each mode can take from a node, and the footprint check along a step.
 // A step does not depend on where its node is, only on the mode (and, for parallel, on the direction the

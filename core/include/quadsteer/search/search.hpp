@@ -1,3 +1,4 @@
+// Internal header: not installed, not part of the API (docs/packaging.md, "Public and internal headers").
 // The Hybrid A* search loop over a set of modes (internal to the planner: planner.hpp is the API), returning
 // the cheapest path found, not the first (the paper's Algorithm 1 with an incumbent):
 //

@@ -1,3 +1,4 @@
+// Internal header: not installed, not part of the API (docs/packaging.md, "Public and internal headers").
 // How far the robot's footprint stays from the obstacles: the smoother's obstacle term and the trajectory's
 // minimum-clearance metric. Obstacles are the map's occupied cells (closed squares) and the map border, as for
 // FootprintChecker.

@@ -1,3 +1,4 @@
+// Internal header, installed because a public header includes it: not part of the stable API (docs/packaging.md).
 // The geometry of one drive segment of the trajectory back-end: the path of the robot's centre as a chain of
 // intervals whose curvature changes linearly with arc length (clothoid pieces; constant curvature gives the
 // front-end's arcs and lines exactly). A raw segment may jump in curvature, or in course (parallel steps in

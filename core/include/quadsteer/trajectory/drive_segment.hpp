@@ -1,3 +1,4 @@
+// Internal header, installed because a public header includes it: not part of the stable API (docs/packaging.md).
 // Segmentation for the trajectory back-end: a planned Path cut at every mode switch and every cusp into drive
 // segments, each one mode and one direction of travel, whose end poses never move. A cusp is a reversal of the
 // direction (ackermann, lateral), of the turning sense (spin), or a turn of the travel direction by more than 90°

@@ -1,3 +1,4 @@
+// Internal header, installed because a public header includes it: not part of the stable API (docs/packaging.md).
 // Smoothing of one drive segment in its own mode, with its end poses fixed: the front-end's piecewise-constant
 // steer sequence becomes a continuous curvature profile. Two stages:
 //  1. The centre's points, every knot_spacing metres, minimise a smoothness term (squared second differences,

@@ -1,3 +1,4 @@
+// Internal header, installed because a public header includes it: not part of the stable API (docs/packaging.md).
 // Time parameterization of one drive segment: the fastest speed profile along it with |v| ≤ v_max, |a| ≤ a_max,
 // every wheel's steering rate ≤ φ̇max (Robot::inverse_kinematics' wheel angles, not the virtual steer), at rest
 // at both ends. Where a wheel angle jumps (the raw form's steer steps) the robot stops and turns its wheels at

@@ -113,7 +113,7 @@ struct Trajectory {
 MotionLimits motion_limits(const Robot& robot, const TrajectoryOptions& options);
 
 /// The trajectory of `path` (a path the planner returned for `world`). Deterministic: the same path and options give
-/// the same trajectory.
+/// the same trajectory. Throws std::invalid_argument for options outside limits.hpp's ranges (the scenario reader's).
 Trajectory make_trajectory(const Path& path, const World& world, const TrajectoryOptions& options);
 
 /// The state at time t of a trajectory's timeline (t clamped to [0, execution_time]).
