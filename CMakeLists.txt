@@ -55,9 +55,6 @@ target_include_directories(quadsteer_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(quadsteer_core PUBLIC cxx_std_17)
 target_link_libraries(quadsteer_core PUBLIC Eigen3::Eigen)
-# QUADSTEER_VERSION: in this tree only (wasm/bindings.cpp uses it); installed code includes quadsteer/version.hpp,
-# which does not define this name, so the two never clash.
-target_compile_definitions(quadsteer_core PUBLIC $<BUILD_INTERFACE:QUADSTEER_VERSION="${PROJECT_VERSION}">)
 
 # --- io: scenario JSON, result JSON, CSV, SVG, ROS maps (the edge) -----------------------------------
 file(GLOB QUADSTEER_IO_SOURCES CONFIGURE_DEPENDS core/src/io/*.cpp)

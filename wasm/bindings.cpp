@@ -30,6 +30,7 @@
 #include "quadsteer/planner.hpp"
 #include "quadsteer/robot.hpp"
 #include "quadsteer/trajectory/trajectory.hpp"
+#include "quadsteer/version.hpp"
 #include "quadsteer/world.hpp"
 
 // The object of `n` Columns (below), made in one call into JS: each typed array is one slice of the module's
@@ -231,7 +232,7 @@ auto guarded(Body&& body) -> decltype(body()) {
 
 // ---- the API -------------------------------------------------------------------------------------------
 
-std::string version() { return QUADSTEER_VERSION; }
+std::string version() { return QUADSTEER_VERSION_STRING; }
 
 val validate_scenario(const val& text, const val& options) {
   return guarded([&] {
