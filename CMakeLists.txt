@@ -44,13 +44,21 @@ if(NOT EMSCRIPTEN)
 endif()
 
 # --- core: the planner library, free of I/O -------------------------------------------------------
-file(GLOB QUADSTEER_CORE_SOURCES CONFIGURE_DEPENDS core/src/*.cpp core/src/curves/*.cpp core/src/search/*.cpp core/src/trajectory/*.cpp)
+# One folder per part, from the bottom up (docs/architecture.md, "Rooms"; scripts/check-layers.mjs checks the rule).
+set(QUADSTEER_CORE_PARTS common kinematics world curves path search trajectory plan)
+set(QUADSTEER_CORE_SOURCES "")
+foreach(part ${QUADSTEER_CORE_PARTS})
+  file(GLOB part_sources CONFIGURE_DEPENDS core/src/${part}/*.cpp)
+  list(APPEND QUADSTEER_CORE_SOURCES ${part_sources})
+endforeach()
 add_library(quadsteer_core STATIC ${QUADSTEER_CORE_SOURCES})
 # quadsteer/version.hpp (QUADSTEER_VERSION_MAJOR … _STRING), generated into the build tree and installed.
 set(QUADSTEER_GENERATED_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${QUADSTEER_GENERATED_INCLUDE_DIR}/quadsteer/version.hpp @ONLY)
+# core/deprecated/ holds the 0.3 header paths, forwarding to the folders (kept for one minor version: CHANGELOG.md).
 target_include_directories(quadsteer_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/core/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/core/deprecated>
   $<BUILD_INTERFACE:${QUADSTEER_GENERATED_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(quadsteer_core PUBLIC cxx_std_17)
@@ -67,6 +75,17 @@ add_library(quadsteer::io ALIAS quadsteer_io)
 set_target_properties(quadsteer_core PROPERTIES EXPORT_NAME core)
 set_target_properties(quadsteer_io PROPERTIES EXPORT_NAME io)
 
+# --- tools: the random-problem generator of `quadsteer sweep`, the timing loop of `quadsteer bench` and the
+# module's benchmarkPlan, the independent path check; linked by the CLI, the tests, the benches, the fuzzers and
+# the module, never installed (docs/architecture.md) ----------------------------------------------------------
+option(QUADSTEER_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang and -fsanitize=fuzzer-no-link)" OFF)
+if(QUADSTEER_BUILD_CLI OR QUADSTEER_BUILD_TESTS OR QUADSTEER_BUILD_BENCH OR QUADSTEER_BUILD_FUZZERS OR EMSCRIPTEN)
+  file(GLOB QUADSTEER_TOOLS_SOURCES CONFIGURE_DEPENDS tools/src/*.cpp)
+  add_library(quadsteer_tools STATIC ${QUADSTEER_TOOLS_SOURCES})
+  target_include_directories(quadsteer_tools PUBLIC ${PROJECT_SOURCE_DIR}/tools/include)
+  target_link_libraries(quadsteer_tools PUBLIC quadsteer_io)
+endif()
+
 # --- the public headers and what is installed (cmake/QuadsteerHeaders.cmake, cmake/QuadsteerInstall.cmake) ---------
 # The header check runs in every build; the install rules are left out of the WebAssembly build, which installs
 # nothing (its artifact goes to web/wasm/).
@@ -80,25 +99,24 @@ if(EMSCRIPTEN)
   return()
 endif()
 
-# --- fuzzers (libFuzzer, clang only): one executable per fuzz/fuzz_*.cpp; scripts/fuzz.sh builds them with
-# the sanitizers in build/fuzz and runs them (docs/hardening.md) -------------------------------------------
-option(QUADSTEER_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (needs clang and -fsanitize=fuzzer-no-link)" OFF)
+# --- fuzzers (libFuzzer, clang only, every source built with -fsanitize=fuzzer-no-link): one executable per
+# fuzz/fuzz_*.cpp; the sanitize build of scripts/build.sh has them beside the tests, scripts/fuzz.sh runs them
+# (docs/hardening.md) ------------------------------------------------------------------------------------------
 if(QUADSTEER_BUILD_FUZZERS)
   file(GLOB QUADSTEER_FUZZ_SOURCES CONFIGURE_DEPENDS fuzz/fuzz_*.cpp)
   foreach(src ${QUADSTEER_FUZZ_SOURCES})
     get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} ${src} cli/independent_check.cpp)
-    target_link_libraries(${name} PRIVATE quadsteer_io)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE quadsteer_tools)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
-  return()
 endif()
 
 # --- CLI --------------------------------------------------------------------------------------------
 if(QUADSTEER_BUILD_CLI)
   file(GLOB QUADSTEER_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
   add_executable(quadsteer ${QUADSTEER_CLI_SOURCES})
-  target_link_libraries(quadsteer PRIVATE quadsteer_io)
+  target_link_libraries(quadsteer PRIVATE quadsteer_tools)
   set_target_properties(quadsteer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   if(QUADSTEER_INSTALL)
     install(TARGETS quadsteer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -121,10 +139,15 @@ if(QUADSTEER_BUILD_TESTS)
   foreach(src ${QUADSTEER_TEST_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE quadsteer_io GTest::gtest GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE quadsteer_tools GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE
       QUADSTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" QUADSTEER_CLI="$<TARGET_FILE:quadsteer>")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+    # The suites holding the longest tests start first (COST, as for the CLI tests below).
+    set(cost 0)
+    if(name MATCHES "^test_(search_quality|random_problems|time_limit)$")
+      set(cost 20)
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit COST ${cost})
   endforeach()
 
   # CLI tests: shell scripts under tests/cli/, run against the built binary.
@@ -133,6 +156,11 @@ if(QUADSTEER_BUILD_TESTS)
     get_filename_component(name ${script} NAME_WE)
     add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:quadsteer> ${PROJECT_SOURCE_DIR})
   endforeach()
+  # The longest tests start first (ctest -j runs by decreasing COST; a fresh build tree has no timings of its own
+  # yet), so none of them is left running alone at the end: seconds measured natively, about 2× under the sanitizers.
+  set_tests_properties(cli_bad_input PROPERTIES COST 50)
+  set_tests_properties(cli_sweep PROPERTIES COST 25)
+  set_tests_properties(cli_range_corners cli_import PROPERTIES COST 12)
 endif()
 
 # --- examples: the programs docs/cpp-api.md quotes, each built and run as a test ------------------------------
@@ -150,6 +178,6 @@ file(GLOB QUADSTEER_BENCH_SOURCES CONFIGURE_DEPENDS bench/bench_*.cpp)
 foreach(src ${QUADSTEER_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE quadsteer_io benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(${name} PRIVATE quadsteer_tools benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(${name} PRIVATE QUADSTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

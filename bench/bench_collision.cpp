@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "quadsteer/collision.hpp"
-#include "quadsteer/distance_field.hpp"
-#include "quadsteer/grid_map.hpp"
+#include "quadsteer/world/collision.hpp"
+#include "quadsteer/world/distance_field.hpp"
+#include "quadsteer/world/grid_map.hpp"
 
 namespace quadsteer {
 namespace {

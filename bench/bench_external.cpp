@@ -9,7 +9,7 @@
 #include <string>
 
 #include "quadsteer/io/benchmark_import.hpp"
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
 
 namespace quadsteer {
 namespace {

@@ -1,4 +1,4 @@
-// What runs after the search, next to the plan itself: the planner's own check of its path (path_check.hpp, on by
+// What runs after the search, next to the plan itself: the planner's own check of its path (plan/path_check.hpp, on by
 // default) and the trajectory back-end (trajectory/trajectory.hpp: segmentation, smoothing, time profile, samples
 // and metrics; budget: within 20 % of the planning time). Each of the paper's six scenarios is planned once, then
 // check_path, make_trajectory and plan are timed on the same path.
@@ -10,8 +10,8 @@
 #include <string>
 
 #include "quadsteer/io/scenario_json.hpp"
-#include "quadsteer/path_check.hpp"
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/path_check.hpp"
+#include "quadsteer/plan/planner.hpp"
 
 namespace quadsteer {
 namespace {

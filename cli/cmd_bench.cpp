@@ -12,9 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "quadsteer/benchmark.hpp"
-#include "quadsteer/planner.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/tools/benchmark.hpp"
+#include "quadsteer/world/world.hpp"
+#include "table.hpp"
 
 namespace quadsteer::cli {
 
@@ -84,16 +85,10 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& args) {
 
 // ---- Markdown --------------------------------------------------------------------------------------
 
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-std::string ms_text(double ms) { return fmt(ms < 10 ? "%.2f" : "%.1f", ms); }
+std::string ms_text(double ms) { return formatted(ms < 10 ? "%.2f" : "%.1f", ms); }
 
 /// "–" without a trajectory (failed plan, or the scenario turns the back-end off).
-std::string seconds_text(const Run& r, double seconds) { return r.trajectory ? fmt("%.2f", seconds) : "–"; }
+std::string seconds_text(const Run& r, double seconds) { return r.trajectory ? formatted("%.2f", seconds) : "–"; }
 
 /// The trajectory's cells: execution time [s], and with `details` the raw path's and the back-end's time and share.
 std::vector<std::string> trajectory_cells(const Run& r, bool details) {
@@ -101,7 +96,8 @@ std::vector<std::string> trajectory_cells(const Run& r, bool details) {
   std::vector<std::string> c{seconds_text(r, m ? m->execution_time : 0.0)};
   if (!details) return c;
   c.push_back(seconds_text(r, m ? m->raw_execution_time : 0.0));
-  c.push_back(m ? ms_text(r.backend_median_ms) + " ms = " + fmt("%.1f", 100.0 * r.backend_share()) + " %" : "–");
+  c.push_back(m ? ms_text(r.backend_median_ms) + " ms = " + formatted("%.1f", 100.0 * r.backend_share()) + " %"
+                : "–");
   return c;
 }
 
@@ -112,8 +108,8 @@ std::vector<std::string> cells(const Run& r, bool switches, bool reversals, bool
   const PlanResult& p = r.result;
   const PathMetrics& m = p.path.metrics;
   if (p.success) {
-    c.push_back(fmt("%.2f", m.length));
-    c.push_back(fmt("%.2f", m.cost));
+    c.push_back(formatted("%.2f", m.length));
+    c.push_back(formatted("%.2f", m.cost));
     if (switches) c.push_back(std::to_string(m.switches));
     if (reversals) c.push_back(std::to_string(m.reversals));
   } else {
@@ -129,12 +125,6 @@ std::vector<std::string> cells(const Run& r, bool switches, bool reversals, bool
   return c;
 }
 
-void print_row(const std::vector<std::string>& cells) {
-  std::string line = "|";
-  for (const std::string& c : cells) line += " " + c + " |";
-  std::cout << line << "\n";
-}
-
 void print_markdown(const std::vector<ScenarioBench>& benches, int repeat) {
   const std::vector<std::string> header{
       "Scenario", "Hybrid A* length [m]", "cost", "reversals", "expansions", "median ms",
@@ -144,10 +134,7 @@ void print_markdown(const std::vector<ScenarioBench>& benches, int repeat) {
       "all: length", "all: cost", "all: switches", "all: expansions", "all: median ms", "all: exec [s]",
       "heuristic: length", "heuristic: cost", "heuristic: switches", "heuristic: expansions", "heuristic: median ms",
       "heuristic: exec [s]"};
-  print_row(header);
-  std::vector<std::string> rule{":---"};
-  for (std::size_t i = 1; i < header.size(); ++i) rule.push_back("---:");
-  print_row(rule);
+  print_header(header);
   for (const ScenarioBench& b : benches) {
     std::vector<std::string> row{b.scenario.name};
     for (const auto& part : {cells(b.baseline, false, true, true), cells(b.multimodal, true, true, true),

@@ -15,11 +15,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "independent_check.hpp"
-#include "quadsteer/benchmark.hpp"
 #include "quadsteer/io/svg.hpp"
-#include "quadsteer/planner.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/tools/benchmark.hpp"
+#include "quadsteer/tools/independent_check.hpp"
+#include "quadsteer/world/world.hpp"
+#include "table.hpp"
 
 namespace quadsteer::cli {
 
@@ -71,7 +72,7 @@ Attempt attempt(const Scenario& s, const World& world) {
   a.reason = std::string(reason_name(r.reason));
   a.stopped_by = std::string(stop_name(r.stopped_by()));
   if (!r.success) return a;
-  a.check = independent_check(s, r.path);
+  a.check = tools::independent_check(s, r.path);
   if (!a.check.empty()) {
     a.reason = "check failed";
     return a;
@@ -124,12 +125,6 @@ CaseRun run_case(io::BenchmarkSet set, const io::BenchmarkCase& c, const io::Imp
 }
 
 // ---- Summary ---------------------------------------------------------------------------------------------------
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 std::vector<double> values(const std::vector<CaseRun>& cases, Attempt CaseRun::*which, double Attempt::*field) {
   std::vector<double> out;
@@ -188,20 +183,8 @@ std::string robot_and_scale(const SetRun& set) {
   if (set.cases.empty()) return "–";
   double lo = set.cases[0].scale, hi = lo;
   for (const CaseRun& c : set.cases) lo = std::min(lo, c.scale), hi = std::max(hi, c.scale);
-  const std::string scale = lo == hi ? fmt("%.4g", lo) : fmt("%.4g", lo) + "–" + fmt("%.4g", hi);
+  const std::string scale = lo == hi ? formatted("%.4g", lo) : formatted("%.4g", lo) + "–" + formatted("%.4g", hi);
   return set.cases[0].robot + ", " + (set.set == io::BenchmarkSet::movingai ? "cell " + scale + " m" : "scale " + scale);
-}
-
-void print_row(const std::vector<std::string>& cells) {
-  std::string line = "|";
-  for (const std::string& c : cells) line += " " + c + " |";
-  std::cout << line << "\n";
-}
-
-void print_rule(std::size_t columns) {
-  std::vector<std::string> rule{":---"};
-  for (std::size_t i = 1; i < columns; ++i) rule.push_back("---:");
-  print_row(rule);
 }
 
 std::string failures_text(const std::vector<CaseRun>& cases, Attempt CaseRun::*which) {
@@ -216,23 +199,24 @@ void print_markdown(const std::vector<SetRun>& sets, bool per_case, const BenchS
       "Set", "robot", "cases", "feasible", "Hybrid A* solved", "median ms", "max ms", "median length [m]", "Multi-modal solved",
       "median ms", "max ms", "median length [m]", "median cost ratio MM/HA*", "max cost ratio", "median switches",
       "MM fails where HA* succeeds"};
-  print_row(header);
-  print_rule(header.size());
+  print_header(header);
   for (const SetRun& set : sets) {
     const SetSummary s = summarise(set);
     const int n = s.feasible;
     print_row({std::string(io::benchmark_set_name(set.set)), robot_and_scale(set), std::to_string(set.cases.size()),
                std::to_string(n),
-               std::to_string(s.baseline.successes) + "/" + std::to_string(n), fmt("%.1f", s.baseline.median_ms),
-               fmt("%.1f", s.baseline.max_ms), fmt("%.2f", s.baseline.median_length),
-               std::to_string(s.multimodal.successes) + "/" + std::to_string(n), fmt("%.1f", s.multimodal.median_ms),
-               fmt("%.1f", s.multimodal.max_ms), fmt("%.2f", s.multimodal.median_length),
-               s.both ? fmt("%.3f", s.median_cost_ratio) : "–", s.both ? fmt("%.3f", s.max_cost_ratio) : "–",
-               fmt("%.1f", s.multimodal.median_switches),
+               std::to_string(s.baseline.successes) + "/" + std::to_string(n),
+               formatted("%.1f", s.baseline.median_ms), formatted("%.1f", s.baseline.max_ms),
+               formatted("%.2f", s.baseline.median_length),
+               std::to_string(s.multimodal.successes) + "/" + std::to_string(n),
+               formatted("%.1f", s.multimodal.median_ms), formatted("%.1f", s.multimodal.max_ms),
+               formatted("%.2f", s.multimodal.median_length),
+               s.both ? formatted("%.3f", s.median_cost_ratio) : "–",
+               s.both ? formatted("%.3f", s.max_cost_ratio) : "–", formatted("%.1f", s.multimodal.median_switches),
                std::to_string(s.regressions.size())});
   }
   std::cout << "\nTimes: plan() wall time per case (one run, world built beforehand), within a budget of "
-            << (settings.time_limit_ms ? fmt("%.0f", *settings.time_limit_ms) + " ms" : std::string("the scenarios' time limit"))
+            << (settings.time_limit_ms ? formatted("%.0f", *settings.time_limit_ms) + " ms" : std::string("the scenarios' time limit"))
             << " per plan; a plan stopped by that budget depends on this machine's speed (\"time\" in the case table). "
                "Solved: of the feasible cases, those whose start and goal footprints are free where the importer puts them "
                "(times over those too). Cost ratio and switches over the cases both planners solved. Every path passed the independent check "
@@ -249,15 +233,14 @@ void print_markdown(const std::vector<SetRun>& sets, bool per_case, const BenchS
     std::cout << "\n";
     const std::vector<std::string> h{"case", "HA* result", "ms", "length", "cost", "expansions", "stopped by",
                                      "MM result", "ms", "length", "cost", "switches", "expansions", "stopped by"};
-    print_row(h);
-    print_rule(h.size());
+    print_header(h);
     for (const CaseRun& c : set.cases) {
       std::vector<std::string> row{c.label};
       for (const Attempt* a : {&c.baseline, &c.multimodal}) {
         row.push_back(a->success ? "ok" : a->reason);
-        row.push_back(fmt("%.1f", a->time_ms));
-        row.push_back(a->success ? fmt("%.2f", a->length) : "–");
-        row.push_back(a->success ? fmt("%.2f", a->cost) : "–");
+        row.push_back(formatted("%.1f", a->time_ms));
+        row.push_back(a->success ? formatted("%.2f", a->length) : "–");
+        row.push_back(a->success ? formatted("%.2f", a->cost) : "–");
         if (a == &c.multimodal) row.push_back(a->success ? std::to_string(a->switches) : "–");
         row.push_back(std::to_string(a->expansions));
         row.push_back(a->stopped_by);
@@ -354,12 +337,12 @@ SweepRow sweep_world(const io::BenchmarkCase& c, const BenchSettings& settings, 
     if (baseline_alive) {
       const Attempt a = attempt(baseline_scenario(s), world);
       if (a.success) row.baseline = scale;
-      else baseline_alive = false, row.baseline_failure = fmt("%.2f", scale) + ": " + a.reason;
+      else baseline_alive = false, row.baseline_failure = formatted("%.2f", scale) + ": " + a.reason;
     }
     if (multimodal_alive) {
       const Attempt a = attempt(s, world);
       if (a.success) row.multimodal = scale;
-      else multimodal_alive = false, row.multimodal_failure = fmt("%.2f", scale) + ": " + a.reason;
+      else multimodal_alive = false, row.multimodal_failure = formatted("%.2f", scale) + ": " + a.reason;
     }
     std::fprintf(stderr, "%s scale %.2f: baseline %s, multi-modal %s\n", c.label.c_str(), scale,
                  baseline_alive ? "ok" : "stopped", multimodal_alive ? "ok" : "stopped");
@@ -367,9 +350,9 @@ SweepRow sweep_world(const io::BenchmarkCase& c, const BenchSettings& settings, 
   return row;
 }
 
-std::string scale_text(const std::optional<double>& s) { return s ? fmt("%.2f", *s) : "none"; }
+std::string scale_text(const std::optional<double>& s) { return s ? formatted("%.2f", *s) : "none"; }
 /// A median of scales can fall between two steps (0.725): three decimals.
-std::string median_text(double s) { return std::isfinite(s) ? fmt("%.3f", s) : "none"; }
+std::string median_text(double s) { return std::isfinite(s) ? formatted("%.3f", s) : "none"; }
 
 /// Medians over the worlds, a world no scale solved counting as above every scale (as +inf).
 double median_scale(const std::vector<SweepRow>& rows, std::optional<double> SweepRow::*which) {
@@ -384,43 +367,44 @@ std::string sweep_svg(const std::vector<SweepRow>& rows, double from, double ste
   const double lo = std::floor(to * 10) / 10, hi = std::ceil(from * 10) / 10;
   auto x = [&](std::size_t i) { return left + plot_w * (i + 0.5) / rows.size(); };
   auto y = [&](double s) { return top + plot_h * (hi - s) / (hi - lo); };
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt("%.0f", w) + "\" height=\"" +
-                    fmt("%.0f", h) + "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg += "<text x=\"" + fmt("%.0f", w / 2) + "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">BARN: the smallest scene "
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + formatted("%.0f", w) + "\" height=\"" +
+                    formatted("%.0f", h) + "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  svg += "<text x=\"" + formatted("%.0f", w / 2) +
+         "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">BARN: the smallest scene "
          "scale each planner still solves (lower is better)</text>\n";
   for (double s = lo; s <= hi + 1e-9; s += 0.1) {
-    svg += "<line x1=\"" + fmt("%.1f", left) + "\" x2=\"" + fmt("%.1f", left + plot_w) + "\" y1=\"" + fmt("%.1f", y(s)) +
-           "\" y2=\"" + fmt("%.1f", y(s)) + "\" stroke=\"#ddd\"/>\n";
-    svg += "<text x=\"" + fmt("%.1f", left - 6) + "\" y=\"" + fmt("%.1f", y(s) + 4) + "\" text-anchor=\"end\">" +
-           fmt("%.1f", s) + "</text>\n";
+    svg += "<line x1=\"" + formatted("%.1f", left) + "\" x2=\"" + formatted("%.1f", left + plot_w) + "\" y1=\"" + formatted("%.1f", y(s)) +
+           "\" y2=\"" + formatted("%.1f", y(s)) + "\" stroke=\"#ddd\"/>\n";
+    svg += "<text x=\"" + formatted("%.1f", left - 6) + "\" y=\"" + formatted("%.1f", y(s) + 4) +
+           "\" text-anchor=\"end\">" + formatted("%.1f", s) + "</text>\n";
   }
-  svg += "<text transform=\"translate(16," + fmt("%.0f", top + plot_h / 2) +
+  svg += "<text transform=\"translate(16," + formatted("%.0f", top + plot_h / 2) +
          ") rotate(-90)\" text-anchor=\"middle\">scale (1 = BARN as published)</text>\n";
   const double unsolved_y = top - 8;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    svg += "<text transform=\"translate(" + fmt("%.1f", x(i) + 4) + "," + fmt("%.1f", top + plot_h + 14) +
+    svg += "<text transform=\"translate(" + formatted("%.1f", x(i) + 4) + "," + formatted("%.1f", top + plot_h + 14) +
            ") rotate(-50)\" text-anchor=\"end\">" + rows[i].label + "</text>\n";
     const auto mark = [&](const std::optional<double>& s, double dx, const char* colour, bool circle) {
       const double cy = s ? y(*s) : unsolved_y;
-      const std::string cx = fmt("%.1f", x(i) + dx);
+      const std::string cx = formatted("%.1f", x(i) + dx);
       if (circle)
-        svg += "<circle cx=\"" + cx + "\" cy=\"" + fmt("%.1f", cy) + "\" r=\"5\" fill=\"" + colour + "\"/>\n";
+        svg += "<circle cx=\"" + cx + "\" cy=\"" + formatted("%.1f", cy) + "\" r=\"5\" fill=\"" + colour + "\"/>\n";
       else
-        svg += "<rect x=\"" + fmt("%.1f", x(i) + dx - 4.5) + "\" y=\"" + fmt("%.1f", cy - 4.5) +
+        svg += "<rect x=\"" + formatted("%.1f", x(i) + dx - 4.5) + "\" y=\"" + formatted("%.1f", cy - 4.5) +
                "\" width=\"9\" height=\"9\" fill=\"" + colour + "\"/>\n";
     };
     mark(rows[i].baseline, -5, "#7f7f7f", false);
     mark(rows[i].multimodal, 5, "#d62728", true);
   }
   const double ly = h - 30;
-  svg += "<rect x=\"" + fmt("%.0f", left) + "\" y=\"" + fmt("%.0f", ly - 9) + "\" width=\"9\" height=\"9\" fill=\"#7f7f7f\"/>"
-         "<text x=\"" + fmt("%.0f", left + 14) + "\" y=\"" + fmt("%.0f", ly) + "\">Hybrid A* (ackermann), median " +
-         median_text(median_scale(rows, &SweepRow::baseline)) + "</text>\n";
-  svg += "<circle cx=\"" + fmt("%.0f", left + 304) + "\" cy=\"" + fmt("%.0f", ly - 4.5) + "\" r=\"5\" fill=\"#d62728\"/>"
-         "<text x=\"" + fmt("%.0f", left + 314) + "\" y=\"" + fmt("%.0f", ly) + "\">multi-modal, median " +
+  svg += "<rect x=\"" + formatted("%.0f", left) + "\" y=\"" + formatted("%.0f", ly - 9) + "\" width=\"9\" height=\"9\" fill=\"#7f7f7f\"/>"
+         "<text x=\"" + formatted("%.0f", left + 14) + "\" y=\"" + formatted("%.0f", ly) +
+         "\">Hybrid A* (ackermann), median " + median_text(median_scale(rows, &SweepRow::baseline)) + "</text>\n";
+  svg += "<circle cx=\"" + formatted("%.0f", left + 304) + "\" cy=\"" + formatted("%.0f", ly - 4.5) + "\" r=\"5\" fill=\"#d62728\"/>"
+         "<text x=\"" + formatted("%.0f", left + 314) + "\" y=\"" + formatted("%.0f", ly) + "\">multi-modal, median " +
          median_text(median_scale(rows, &SweepRow::multimodal)) + "</text>\n";
-  svg += "<text x=\"" + fmt("%.0f", left) + "\" y=\"" + fmt("%.0f", ly + 20) + "\" fill=\"#555\">From " + fmt("%.2f", from) + " down by " + fmt("%.2f", step) +
-         ", each planner until its first failure; on the " + fmt("%.2f", to) + " line: solved at every scale tried." + "</text>\n</svg>\n";
+  svg += "<text x=\"" + formatted("%.0f", left) + "\" y=\"" + formatted("%.0f", ly + 20) + "\" fill=\"#555\">From " + formatted("%.2f", from) + " down by " + formatted("%.2f", step) +
+         ", each planner until its first failure; on the " + formatted("%.2f", to) + " line: solved at every scale tried." + "</text>\n</svg>\n";
   return svg;
 }
 
@@ -443,17 +427,16 @@ int run_scale_sweep(const Args& args, const BenchSettings& settings) {
                      {"multimodal_failure", r.multimodal_failure}});
     std::cout << json{{"from", from}, {"step", step}, {"to", to}, {"worlds", out}}.dump(2) << "\n";
   } else {
-    print_row({"world", "Hybrid A* smallest scale", "its first failure", "multi-modal smallest scale",
-               "its first failure"});
-    print_rule(5);
+    print_header({"world", "Hybrid A* smallest scale", "its first failure", "multi-modal smallest scale",
+                  "its first failure"});
     for (const SweepRow& r : rows)
       print_row({r.label, scale_text(r.baseline), r.baseline_failure.empty() ? "–" : r.baseline_failure,
                  scale_text(r.multimodal), r.multimodal_failure.empty() ? "–" : r.multimodal_failure});
     print_row({"**median**", median_text(median_scale(rows, &SweepRow::baseline)), "",
                median_text(median_scale(rows, &SweepRow::multimodal)), ""});
-    std::cout << "\nScales from " << fmt("%.2f", from) << " down in steps of " << fmt("%.2f", step) << " (not below "
-              << fmt("%.2f", to) << "); each planner stops at its first failure. \"none\": not solved at "
-              << fmt("%.2f", from) << " (counted as above every scale in the median).\n";
+    std::cout << "\nScales from " << formatted("%.2f", from) << " down in steps of " << formatted("%.2f", step)
+              << " (not below " << formatted("%.2f", to) << "); each planner stops at its first failure. \"none\": not solved at "
+              << formatted("%.2f", from) << " (counted as above every scale in the median).\n";
   }
   if (const auto svg = args.value("svg")) {
     std::ofstream f(*svg, std::ios::binary);

@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "quadsteer/planner.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/world/world.hpp"
 
 namespace quadsteer::cli {
 

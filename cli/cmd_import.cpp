@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "quadsteer/planner.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/world/world.hpp"
 
 namespace quadsteer::cli {
 

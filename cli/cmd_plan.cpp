@@ -14,8 +14,8 @@
 #include "quadsteer/io/result_json.hpp"
 #include "quadsteer/io/svg.hpp"
 #include "quadsteer/io/trajectory_csv.hpp"
-#include "quadsteer/planner.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/world/world.hpp"
 
 namespace quadsteer::cli {
 

@@ -14,12 +14,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "independent_check.hpp"
 #include "quadsteer/io/scenario_json.hpp"
-#include "quadsteer/obstacle.hpp"
-#include "quadsteer/planner.hpp"
-#include "quadsteer/random_problems.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/tools/independent_check.hpp"
+#include "quadsteer/tools/random_problems.hpp"
+#include "quadsteer/world/obstacle.hpp"
+#include "quadsteer/world/world.hpp"
 
 namespace quadsteer::cli {
 
@@ -69,9 +69,9 @@ Outcome run(const Scenario& s) {
   o.first_cost = r.first_cost;
   o.first_expansions = r.first_expansions;
   o.source = r.source;
-  o.check = independent_check(s, r.path);
+  o.check = tools::independent_check(s, r.path);
   if (o.check.empty() && s.trajectory.enabled)
-    o.check = independent_trajectory_check(s, r.path, trajectory::make_trajectory(r.path, world, s.trajectory));
+    o.check = tools::independent_trajectory_check(s, r.path, trajectory::make_trajectory(r.path, world, s.trajectory));
   return o;
 }
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "quadsteer/errors.hpp"
+#include "quadsteer/io/errors.hpp"
 #include "quadsteer/version.hpp"
 
 using namespace quadsteer;

@@ -11,14 +11,23 @@
 #   internal, not installed     // Internal header: not installed, …
 
 set(QUADSTEER_PUBLIC_HEADERS
-  quadsteer/geometry.hpp quadsteer/robot.hpp quadsteer/obstacle.hpp quadsteer/grid_map.hpp quadsteer/goal.hpp
-  quadsteer/planner_config.hpp quadsteer/world.hpp quadsteer/planner.hpp quadsteer/path.hpp quadsteer/scenario.hpp
-  quadsteer/errors.hpp quadsteer/limits.hpp quadsteer/deadline.hpp quadsteer/collision.hpp quadsteer/motion.hpp
-  quadsteer/cost.hpp quadsteer/path_check.hpp quadsteer/random_problems.hpp quadsteer/trajectory/trajectory.hpp
+  quadsteer/common/limits.hpp quadsteer/common/deadline.hpp
+  quadsteer/kinematics/geometry.hpp quadsteer/kinematics/robot.hpp quadsteer/kinematics/motion.hpp
+  quadsteer/kinematics/cost.hpp
+  quadsteer/world/obstacle.hpp quadsteer/world/grid_map.hpp quadsteer/world/collision.hpp quadsteer/world/world.hpp
   quadsteer/curves/modal_curve.hpp quadsteer/curves/reeds_shepp.hpp
-  quadsteer/io/scenario_json.hpp quadsteer/io/result_json.hpp quadsteer/io/path_csv.hpp
+  quadsteer/path/path.hpp quadsteer/path/goal.hpp
+  quadsteer/search/planner_config.hpp quadsteer/search/plan_request.hpp quadsteer/search/search_report.hpp
+  quadsteer/trajectory/trajectory.hpp
+  quadsteer/plan/planner.hpp quadsteer/plan/scenario.hpp quadsteer/plan/path_check.hpp
+  quadsteer/io/errors.hpp quadsteer/io/scenario_json.hpp quadsteer/io/result_json.hpp quadsteer/io/path_csv.hpp
   quadsteer/io/trajectory_csv.hpp quadsteer/io/svg.hpp quadsteer/io/curve_json.hpp quadsteer/io/ros_map.hpp
   quadsteer/io/benchmark_import.hpp)
+# The 0.3 paths of the public headers that moved into the part folders in 0.4: one-line forwarding headers in
+# core/deprecated/, installed beside the others until 0.5 removes them (CHANGELOG.md). Every one of them, and
+# nothing else, is there.
+file(GLOB QUADSTEER_DEPRECATED_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/core/deprecated CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/core/deprecated/quadsteer/*.hpp)
 # Generated into the build tree (cmake/version.hpp.in), public too.
 set(QUADSTEER_GENERATED_HEADERS quadsteer/version.hpp)
 

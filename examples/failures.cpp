@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
 
 #include "check.hpp"
 

@@ -4,7 +4,7 @@
 // [snippet:includes]
 #include <iostream>
 
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
 
 using namespace quadsteer;
 // [end-snippet]

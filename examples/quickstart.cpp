@@ -1,6 +1,6 @@
 // [snippet:quickstart]
 #include <cstdio>
-#include <quadsteer/planner.hpp>
+#include <quadsteer/plan/planner.hpp>
 
 int main() {
   using namespace quadsteer;

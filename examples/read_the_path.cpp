@@ -8,7 +8,7 @@
 #include <iostream>
 #include <string>
 
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
 #include "quadsteer/trajectory/trajectory.hpp"
 
 #include "check.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
 
 #include "check.hpp"
 

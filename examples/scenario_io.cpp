@@ -15,7 +15,7 @@
 // [snippet:io-includes]
 #include "quadsteer/io/result_json.hpp"    // io::plan_result_to_json, io::plan_result_to_string
 #include "quadsteer/io/scenario_json.hpp"  // io::load_scenario_file, io::parse_scenario, io::scenario_to_json
-#include "quadsteer/planner.hpp"           // plan_scenario, plan_request
+#include "quadsteer/plan/planner.hpp"           // plan_scenario, plan_request
 // [end-snippet]
 
 #include "check.hpp"

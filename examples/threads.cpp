@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
 #include "quadsteer/trajectory/trajectory.hpp"
 
 #include "check.hpp"

@@ -1,5 +1,5 @@
 // libFuzzer target 3: the analytic curves on arbitrary doubles. Poses may be anything (NaN, ±inf, 1e300); the
-// robot is any within the accepted ranges (limits.hpp). Nothing may crash or trip a sanitizer, and for finite
+// robot is any within the accepted ranges (common/limits.hpp). Nothing may crash or trip a sanitizer, and for finite
 // poses within 1e6 m every curve that exists must end where it was asked to, with a finite, non-negative length
 // and cost; the Reeds–Shepp distance must equal the shortest path's length bit for bit (reeds_shepp.hpp).
 #include <cmath>
@@ -10,9 +10,9 @@
 #include <cstring>
 #include <vector>
 
+#include "quadsteer/common/limits.hpp"
 #include "quadsteer/curves/modal_curve.hpp"
 #include "quadsteer/curves/reeds_shepp.hpp"
-#include "quadsteer/limits.hpp"
 
 namespace {
 

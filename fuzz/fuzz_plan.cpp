@@ -1,5 +1,5 @@
 // libFuzzer target 2: parse, then plan whatever the reader accepts, on a small budget, and check every success
-// without trusting the planner's own check, with the check `quadsteer sweep` runs (cli/independent_check.hpp):
+// without trusting the planner's own check, with the check `quadsteer sweep` runs (tools/independent_check.hpp):
 // start, goal region and mode, every waypoint inside the map and off every obstacle's exact shape, spacing, cost.
 #include <algorithm>
 #include <cmath>
@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "../cli/independent_check.hpp"
 #include "quadsteer/io/scenario_json.hpp"
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/tools/independent_check.hpp"
 
 using namespace quadsteer;
 
@@ -30,8 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   s.planner.trace_limit = std::min(s.planner.trace_limit, 100);
   const PlanResult r = plan_scenario(s);
   if (r.success) {
-    std::string wrong = cli::independent_check(s, r.path);
-    if (wrong.empty() && r.trajectory) wrong = cli::independent_trajectory_check(s, r.path, *r.trajectory);
+    std::string wrong = tools::independent_check(s, r.path);
+    if (wrong.empty() && r.trajectory) wrong = tools::independent_trajectory_check(s, r.path, *r.trajectory);
     if (!wrong.empty()) {
       std::fprintf(stderr, "a successful plan of '%s' fails the independent check: %s\n", s.name.c_str(), wrong.c_str());
       std::abort();

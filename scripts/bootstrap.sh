@@ -8,6 +8,8 @@ packages=(cmake g++ make libeigen3-dev nlohmann-json3-dev libgtest-dev libgmock-
           librsvg2-bin)
 # pkg-config (Debian's pkgconf): the consumer tests build a program through quadsteer.pc (docs/packaging.md).
 packages+=(pkgconf)
+# ccache: every build goes through it (scripts/build.sh), so a rebuild or a second clone compiles only what changed.
+packages+=(ccache)
 # clang-14 and its runtime libraries: the sanitizer build and the libFuzzer targets (scripts/test.sh).
 [ "${QUADSTEER_SKIP_SANITIZE:-0}" = 1 ] || packages+=(clang-14 libclang-rt-14-dev)
 [ "${QUADSTEER_SKIP_WASM:-0}" = 1 ] || packages+=(emscripten)

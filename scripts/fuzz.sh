@@ -4,6 +4,8 @@
 # report or broken invariant fails the run and leaves the input in fuzz/regressions/TARGET/ (commit it: it is
 # replayed from then on, by `npm test` too). docs/hardening.md.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET ...]      e.g. npm run fuzz -- 600
+# QUADSTEER_FUZZ_BUILT=DIR runs the targets already built in DIR (npm test: build/sanitize, whose objects carry the
+# fuzzer instrumentation too) instead of building them in the working folder.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 seconds="${1:-60}"
@@ -13,10 +15,19 @@ targets=("$@")
 out="${QUADSTEER_FUZZ_DIR:-build/fuzz}"  # build and working folder (a second one lets two runs go side by side)
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario_reader fuzz_plan fuzz_curves)
 
-sanitizers="address,undefined,float-cast-overflow,float-divide-by-zero"
-CC=clang-14 CXX=clang++-14 cmake -S . -B "$out" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQUADSTEER_BUILD_FUZZERS=ON \
-  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,$sanitizers -fno-sanitize-recover=all -fno-omit-frame-pointer" >/dev/null
-cmake --build "$out" -j"$(nproc 2>/dev/null || echo 2)" -- --no-print-directory >/dev/null
+bin_dir="${QUADSTEER_FUZZ_BUILT:-}"
+if [ -z "$bin_dir" ]; then
+  # Only the fuzz targets and the libraries they link, optimised for executions per second.
+  bin_dir="$out"
+  sanitizers="address,undefined,float-cast-overflow,float-divide-by-zero"
+  launcher=()
+  command -v ccache >/dev/null && [ "${QUADSTEER_NO_CCACHE:-0}" != 1 ] && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  CC=clang-14 CXX=clang++-14 cmake -S . -B "$out" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQUADSTEER_BUILD_FUZZERS=ON \
+    -DQUADSTEER_BUILD_CLI=OFF -DQUADSTEER_BUILD_TESTS=OFF -DQUADSTEER_BUILD_BENCH=OFF -DQUADSTEER_BUILD_EXAMPLES=OFF \
+    -DQUADSTEER_INSTALL=OFF "${launcher[@]}" \
+    -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,$sanitizers -fno-sanitize-recover=all -fno-omit-frame-pointer" >/dev/null
+  cmake --build "$out" -j"$(nproc 2>/dev/null || echo 2)" -- --no-print-directory >/dev/null
+fi
 
 # Seed corpora from the repository's own inputs (the reader's first byte picks JSON, YAML or PGM).
 seeds="$out/seeds"
@@ -50,7 +61,7 @@ node -e '
 
 status=0
 for t in "${targets[@]}"; do
-  bin="$out/$t"
+  bin="$bin_dir/$t"
   [ -x "$bin" ] || { echo "fuzz: no target $t" >&2; exit 2; }
   kept="fuzz/regressions/$t"
   corpus="$out/corpus/$t"

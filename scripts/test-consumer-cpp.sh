@@ -17,10 +17,24 @@ out=build/consumer
 mkdir -p "$out"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-prefix="$work/prefix"
+# The prefix is made anew at each run, in a fixed place below the checkout, so the consumers' compiler calls are the
+# same from run to run (and from clone to clone, for ccache).
+prefix="$root/$out/prefix"
+rm -rf "$prefix"
 consumer=tests/consumer/cpp
 failed=0
 started=$SECONDS
+
+# Compiler calls go through ccache when it is there, as in scripts/build.sh: the add_subdirectory() build compiles
+# quadsteer's sources with the flags of build/native, so its objects come from the cache.
+launcher=()
+if [ "${QUADSTEER_NO_CCACHE:-0}" != 1 ] && command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
+fi
+# The header check's verdicts, by the digest of everything it depends on: kept beside the build and in the user's
+# cache, so a fresh clone of unchanged headers on the same machine does not compile them again.
+verdicts="${XDG_CACHE_HOME:-$HOME/.cache}/quadsteer/header-checks"
 
 ok() { printf 'consumer-cpp: ok    %s\n' "$*"; }
 bad() { printf 'consumer-cpp: FAIL  %s\n' "$*"; failed=1; }
@@ -58,12 +72,30 @@ export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
 # Each compiles on its own, as the first include of a file, with warnings as errors. The result is kept with a
 # digest of everything it depends on (the headers, the compiler, Eigen's and nlohmann_json's versions, this
 # script), so an unchanged set is not compiled again: about 40 compiler runs, the slowest part of a warm run.
+# A deprecated 0.3 path (core/deprecated/) is one #include of a header of a part folder and nothing else
+# (scripts/check-layers.mjs): it compiles when that header does, so it is checked for being exactly that instead.
 t=$SECONDS
 cflags="$(pkg-config --cflags quadsteer)"
 headers=$(cd "$prefix/include" && find quadsteer -name '*.hpp' | sort)
+forwarding=() compiled=()
+for h in $headers; do
+  if head -1 "$prefix/include/$h" | grep -q '^// Deprecated header'; then forwarding+=("$h"); else compiled+=("$h"); fi
+done
+bad_forward=()
+for h in "${forwarding[@]}"; do
+  target="$(sed -nE 's/^#include "(quadsteer\/[a-z_]+\/[a-z_]+\.hpp)"$/\1/p' "$prefix/include/$h")"
+  { [ -n "$target" ] && [[ " ${compiled[*]} " == *" $target "* ]] &&
+    [ "$(grep -cvE '^(//.*|#pragma once|#include .*|)$' "$prefix/include/$h")" = 0 ]; } || bad_forward+=("$h")
+done
+if [ ${#bad_forward[@]} -eq 0 ]; then
+  ok "the ${#forwarding[@]} deprecated 0.3 paths each forward to one installed header"
+else
+  bad "deprecated headers that do not just forward to an installed header: ${bad_forward[*]}"
+fi
+headers="${compiled[*]}"
 digest="$( (cd "$prefix/include" && cat $headers; g++ --version; pkg-config --modversion eigen3 nlohmann_json;
             cat "$root/scripts/test-consumer-cpp.sh") | sha256sum | cut -c1-64)"
-if [ "$(cat "$out/headers.ok" 2>/dev/null)" = "$digest" ]; then
+if [ "$(cat "$out/headers.ok" 2>/dev/null)" = "$digest" ] || [ -f "$verdicts/$digest" ]; then
   ok "every installed header compiles on its own ($(wc -w <<<"$headers") headers, unchanged since the last check)"
 elif printf '%s\n' $headers | CFLAGS_Q="$cflags" xargs -P"$jobs" -I{} sh -c \
      'printf "#include <%s>\n" "$1" | g++ -std=c++17 -Wall -Wextra -Werror -fsyntax-only $CFLAGS_Q -x c++ - \
@@ -71,6 +103,7 @@ elif printf '%s\n' $headers | CFLAGS_Q="$cflags" xargs -P"$jobs" -I{} sh -c \
         g++ -std=c++17 -Wall -Wextra -Werror -fsyntax-only $CFLAGS_Q -x c++ - 2>&1 | head -20; exit 1; }' _ {} \
      >"$out/headers.log" 2>&1; then
   echo "$digest" >"$out/headers.ok"
+  mkdir -p "$verdicts" 2>/dev/null && touch "$verdicts/$digest" 2>/dev/null || true
   ok "every installed header compiles on its own ($(wc -w <<<"$headers") headers, $((SECONDS - t)) s)"
 else
   rm -f "$out/headers.ok"
@@ -147,7 +180,7 @@ run_consumer() {
 }
 
 t=$SECONDS
-if step "$out/find-package.log" cmake -S "$consumer" -B "$work/find-package" -DCMAKE_BUILD_TYPE=Release \
+if step "$out/find-package.log" cmake -S "$consumer" -B "$work/find-package" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
        -DCMAKE_PREFIX_PATH="$prefix" &&
    step "$out/find-package-build.log" cmake --build "$work/find-package"; then
   run_consumer "find_package(quadsteer) ($((SECONDS - t)) s)" "$work/find-package/consumer"
@@ -156,8 +189,14 @@ else
 fi
 
 t=$SECONDS
+cxx=(g++)
+[ ${#launcher[@]} -eq 0 ] || cxx=(ccache g++)
 # shellcheck disable=SC2046  # pkg-config's output is a list of flags
-if step "$out/pkg-config.log" g++ -std=c++17 -O2 "$consumer/main.cpp" $(pkg-config --cflags --libs quadsteer) \
+if step "$out/pkg-config.log" "${cxx[@]}" -std=c++17 -O2 -c "$consumer/main.cpp" $(pkg-config --cflags quadsteer) \
+       -o "$work/main.o" &&
+   step "$out/pkg-config.log" "${cxx[@]}" -std=c++17 -O2 -c "$consumer/old_paths.cpp" $(pkg-config --cflags quadsteer) \
+       -o "$work/old_paths.o" &&
+   step "$out/pkg-config.log" g++ "$work/main.o" "$work/old_paths.o" $(pkg-config --libs quadsteer) \
        -o "$work/consumer-pkg-config"; then
   run_consumer "pkg-config quadsteer $(pkg-config --modversion quadsteer) ($((SECONDS - t)) s)" "$work/consumer-pkg-config"
 else
@@ -165,7 +204,8 @@ else
 fi
 
 t=$SECONDS
-if step "$out/subdirectory.log" cmake -S "$consumer/add_subdirectory" -B "$out/subdirectory" -DCMAKE_BUILD_TYPE=Release &&
+if step "$out/subdirectory.log" cmake -S "$consumer/add_subdirectory" -B "$out/subdirectory" -DCMAKE_BUILD_TYPE=Release \
+       -DQUADSTEER_WARNINGS_AS_ERRORS=ON "${launcher[@]}" &&
    step "$out/subdirectory-build.log" cmake --build "$out/subdirectory" -j"$jobs" &&
    step "$out/subdirectory-install.log" cmake --install "$out/subdirectory" --prefix "$work/subdirectory-prefix"; then
   if [ -n "$(find "$work/subdirectory-prefix" -type f 2>/dev/null)" ]; then

@@ -3,13 +3,19 @@
 # time; a suite's per-test lines are kept in build/test-logs/ and shown only for what failed; one summary at the
 # end with each suite's pass/fail counts and the names of what failed. Exit 0 only when every suite passed.
 # QUADSTEER_SKIP_SANITIZE=1, QUADSTEER_SKIP_WASM=1, QUADSTEER_SKIP_BROWSER=1 skip those stages (docs/hardening.md,
-# docs/wasm.md, docs/web.md).
+# docs/wasm.md, docs/web.md). `scripts/test.sh quick` (`npm run test:quick`, the edit-test loop) runs the native
+# and the Node suites only: no consumer projects, sanitizers, fuzzers or browser (docs/testing.md).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 source scripts/phases.bash
 jobs="$(nproc 2>/dev/null || echo 2)"
 logs=build/test-logs
 mkdir -p "$logs"
+case "${1:-all}" in
+  all) quick=0 ;;
+  quick) quick=1 ;;
+  *) echo "usage: scripts/test.sh [quick]" >&2; exit 2 ;;
+esac
 
 summary=()   # one line per suite
 failed=0
@@ -44,11 +50,13 @@ ctest_suite() {
   fi
 }
 
-# node_suite NAME DIR: node --test with its TAP output kept; on failure shows the failing tests.
+# node_suite NAME DIR [CONCURRENCY]: node --test with its TAP output kept; on failure shows the failing tests. The
+# test files run CONCURRENCY at a time (default: node's own, one fewer than the cores).
 node_suite() {
-  local name="$1" dir="$2" log="$logs/$1.log"
+  local name="$1" dir="$2" log="$logs/$1.log" concurrency=()
+  [ -z "${3:-}" ] || concurrency=(--test-concurrency="$3")
   local status=0
-  node --test --test-reporter=tap "$dir" >"$log" 2>&1 || status=$?
+  node --test "${concurrency[@]}" --test-reporter=tap "$dir" >"$log" 2>&1 || status=$?
   local pass fail
   pass="$(sed -nE 's/^# pass ([0-9]+)/\1/p' "$log" | tail -1)"
   fail="$(sed -nE 's/^# fail ([0-9]+)/\1/p' "$log" | tail -1)"
@@ -74,6 +82,21 @@ bash scripts/build.sh native
 
 phase "native tests (unit and CLI)"
 ctest_suite "native" build/native
+
+if [ "$quick" = 1 ]; then
+  phase "module build (WebAssembly)"
+  bash scripts/build.sh wasm
+  phase "module tests (Node)"
+  node_suite "node" tests/node/ "$jobs"
+  phase "summary"
+  printf '%s\n' "${summary[@]}"
+  if [ "$failed" -ne 0 ]; then
+    echo "npm run test:quick: FAILED (logs in $logs/)"
+    exit 1
+  fi
+  echo "npm run test:quick: the native and Node suites passed in $(elapsed_total) (npm test runs every suite)"
+  exit 0
+fi
 
 # quadsteer as a library another C++ project builds on (docs/packaging.md): installed and used through
 # find_package, pkg-config and add_subdirectory, each check one line in the log.
@@ -101,12 +124,12 @@ if [ "${QUADSTEER_SKIP_SANITIZE:-0}" = 1 ]; then
   echo "test: QUADSTEER_SKIP_SANITIZE=1, skipping the sanitizer and fuzzer stages"
   summary+=("$(printf '%-22s skipped (QUADSTEER_SKIP_SANITIZE=1)' "sanitizers, fuzzers")")
 else
-  phase "sanitizer build (ASan + UBSan)"
+  phase "sanitizer build (ASan + UBSan: tests, CLI, examples and fuzz targets)"
   bash scripts/build.sh sanitize
   phase "sanitizer tests"
   ctest_suite "sanitizers" build/sanitize ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
   phase "fuzzers (${QUADSTEER_FUZZ_SECONDS:-15} s each)"
-  if bash scripts/fuzz.sh "${QUADSTEER_FUZZ_SECONDS:-15}" >"$logs/fuzz.log" 2>&1; then
+  if QUADSTEER_FUZZ_BUILT=build/sanitize bash scripts/fuzz.sh "${QUADSTEER_FUZZ_SECONDS:-15}" >"$logs/fuzz.log" 2>&1; then
     echo "fuzzers: no finding (log: $logs/fuzz.log)"
     summary+=("$(printf '%-22s %4d targets without a finding' "fuzzers" "$(grep -c '^fuzz: .* for ' "$logs/fuzz.log")")")
   else
@@ -125,7 +148,7 @@ else
   phase "module build (WebAssembly)"
   bash scripts/build.sh wasm
   phase "module tests (Node)"
-  node_suite "node" tests/node/
+  node_suite "node" tests/node/ "$jobs"
 
   # The browser demo end to end (tests/e2e/, docs/web.md): the presets generated into web/scenarios/, then
   # Debian's Chromium driven by playwright-core against scripts/serve.mjs.

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "quadsteer/planner.hpp"
-#include "quadsteer/scenario.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/plan/scenario.hpp"
 
 namespace quadsteer::testing {
 

@@ -16,8 +16,8 @@
 
 #include "quadsteer/io/benchmark_import.hpp"
 #include "quadsteer/io/scenario_json.hpp"
-#include "quadsteer/planner.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/world/world.hpp"
 
 namespace quadsteer::io {
 namespace {

@@ -9,9 +9,9 @@
 #include <random>
 #include <vector>
 
-#include "quadsteer/collision.hpp"
-#include "quadsteer/grid_map.hpp"
-#include "quadsteer/obstacle.hpp"
+#include "quadsteer/world/collision.hpp"
+#include "quadsteer/world/grid_map.hpp"
+#include "quadsteer/world/obstacle.hpp"
 
 namespace quadsteer {
 namespace {

@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "quadsteer/distance_field.hpp"
-#include "quadsteer/grid_map.hpp"
-#include "quadsteer/obstacle.hpp"
+#include "quadsteer/world/distance_field.hpp"
+#include "quadsteer/world/grid_map.hpp"
+#include "quadsteer/world/obstacle.hpp"
 
 namespace quadsteer {
 namespace {

@@ -13,12 +13,12 @@
 #include <type_traits>
 
 #include "planner_checks.hpp"
+#include "quadsteer/common/limits.hpp"
 #include "quadsteer/io/input_file.hpp"
 #include "quadsteer/io/ros_map.hpp"
 #include "quadsteer/io/scenario_json.hpp"
-#include "quadsteer/limits.hpp"
-#include "quadsteer/path_check.hpp"
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/path_check.hpp"
+#include "quadsteer/plan/planner.hpp"
 #include "quadsteer/search/primitives.hpp"
 
 namespace quadsteer {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <random>
 
-#include "quadsteer/cost.hpp"
 #include "quadsteer/curves/modal_curve.hpp"
-#include "quadsteer/path.hpp"
+#include "quadsteer/kinematics/cost.hpp"
+#include "quadsteer/path/path.hpp"
 
 using namespace quadsteer;
 

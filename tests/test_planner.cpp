@@ -8,9 +8,9 @@
 #include <string>
 
 #include "planner_checks.hpp"
-#include "quadsteer/heuristic.hpp"
 #include "quadsteer/io/scenario_json.hpp"
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/search/heuristic.hpp"
 
 using namespace quadsteer;
 using namespace quadsteer::testing;

@@ -1,4 +1,4 @@
-// The portable trigonometry (core/include/quadsteer/portable_math.hpp) against long-double references computed by
+// The portable trigonometry (core/include/quadsteer/common/portable_math.hpp) against long-double references computed by
 // the C library, and the C library's conventions at the edges (signed zeros, infinities, NaN, |x| > 1). That the
 // bits are the same natively and in WebAssembly is checked where both run: tests/node/parity.test.mjs.
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <limits>
 #include <random>
 
-#include "quadsteer/portable_math.hpp"
+#include "quadsteer/common/portable_math.hpp"
 
 namespace quadsteer {
 namespace {

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "planner_checks.hpp"
-#include "quadsteer/random_problems.hpp"
+#include "quadsteer/tools/random_problems.hpp"
 
 using namespace quadsteer;
 using quadsteer::testing::expect_footprint_free;

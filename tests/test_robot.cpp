@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "quadsteer/robot.hpp"
+#include "quadsteer/kinematics/robot.hpp"
 
 using namespace quadsteer;
 

@@ -39,7 +39,7 @@ std::string all(const std::vector<InputIssue>& issues) {
   return out;
 }
 
-// --- errors.hpp -------------------------------------------------------------------------------------
+// --- io/errors.hpp ----------------------------------------------------------------------------------
 
 TEST(InputIssue, ToStringLeavesOutEmptyParts) {
   EXPECT_EQ((InputIssue{"a.json", "map.resolution", "must be > 0"}).to_string(), "a.json: map.resolution: must be > 0");

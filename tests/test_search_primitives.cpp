@@ -8,9 +8,9 @@
 #include <limits>
 #include <random>
 
-#include "quadsteer/benchmark.hpp"
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
 #include "quadsteer/search/primitives.hpp"
+#include "quadsteer/tools/benchmark.hpp"
 
 using namespace quadsteer;
 

@@ -10,8 +10,8 @@
 
 #include "planner_checks.hpp"
 #include "quadsteer/io/scenario_json.hpp"
-#include "quadsteer/planner.hpp"
-#include "quadsteer/random_problems.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/tools/random_problems.hpp"
 
 using namespace quadsteer;
 using namespace quadsteer::testing;

@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
 
 namespace quadsteer {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "planner_checks.hpp"
 #include "quadsteer/io/scenario_json.hpp"
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
 #include "quadsteer/trajectory/clearance.hpp"
 #include "quadsteer/trajectory/trajectory.hpp"
 

@@ -30,7 +30,7 @@ target_link_options(quadsteer_core INTERFACE -fwasm-exceptions)
 # --- the module -----------------------------------------------------------------------------------------
 set(QUADSTEER_WASM_OUTPUT_DIR ${CMAKE_SOURCE_DIR}/web/wasm CACHE PATH "where quadsteer.js and quadsteer.wasm go")
 add_executable(quadsteer_wasm bindings.cpp)
-target_link_libraries(quadsteer_wasm PRIVATE quadsteer_io)
+target_link_libraries(quadsteer_wasm PRIVATE quadsteer_tools)
 target_link_options(quadsteer_wasm PRIVATE
   -lembind
   -lnodefs.js                       # Node users may mount a host folder (wasm/node.js) for map.image files

@@ -9,11 +9,13 @@
 #include <emscripten/val.h>
 #include <malloc.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <exception>
 #include <filesystem>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <utility>
@@ -21,17 +23,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "quadsteer/benchmark.hpp"
 #include "quadsteer/curves/modal_curve.hpp"
-#include "quadsteer/errors.hpp"
 #include "quadsteer/io/curve_json.hpp"
+#include "quadsteer/io/errors.hpp"
 #include "quadsteer/io/result_json.hpp"
 #include "quadsteer/io/scenario_json.hpp"
-#include "quadsteer/planner.hpp"
-#include "quadsteer/robot.hpp"
+#include "quadsteer/kinematics/robot.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/tools/benchmark.hpp"
 #include "quadsteer/trajectory/trajectory.hpp"
 #include "quadsteer/version.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/world/world.hpp"
 
 // The object of `n` Columns (below), made in one call into JS: each typed array is one slice of the module's
 // memory (a copy). Through embind, each array took ~10 calls between WebAssembly and JS (the view, its slice, the
@@ -374,6 +376,18 @@ val memory_stats() {
 /// A double as plan()'s result holds it: JSON has no NaN or infinity, so those are null there.
 val number(double d) { return std::isfinite(d) ? val(d) : val::null(); }
 
+struct NamedNumber {
+  const char* key;
+  double value;
+};
+
+/// An object of numbers, each as number() writes it, its keys in the order given (plan()'s: sorted).
+val numbers_val(std::initializer_list<NamedNumber> members) {
+  val o = val::object();
+  for (const NamedNumber& m : members) o.set(m.key, number(m.value));
+  return o;
+}
+
 val name_val(Mode m) { return val(std::string(mode_name(m))); }
 
 val modes_val(const std::vector<Mode>& modes) {
@@ -408,14 +422,8 @@ val columns_val(const Column (&columns)[N]) {
 }
 
 val cost_terms_val(const CostTerms& t) {
-  val o = val::object();
-  o.set("direction_change", number(t.direction_change));
-  o.set("length", number(t.length));
-  o.set("reverse", number(t.reverse));
-  o.set("steer", number(t.steer));
-  o.set("steer_change", number(t.steer_change));
-  o.set("switch", number(t.mode_switch));
-  return o;
+  return numbers_val({{"direction_change", t.direction_change}, {"length", t.length}, {"reverse", t.reverse},
+                      {"steer", t.steer}, {"steer_change", t.steer_change}, {"switch", t.mode_switch}});
 }
 
 val first_solution_val(double cost, int expansions) {
@@ -472,6 +480,19 @@ val segments_val(const Path& path) {
 
 std::uint8_t mode_index(Mode m) { return static_cast<std::uint8_t>(m); }  // kAllModes order: planner.js's modeNames
 
+/// Element i of a pose column (x, y, theta an element).
+void put_pose(std::vector<double>& column, std::size_t i, const Pose& p) {
+  column[3 * i] = p.x;
+  column[3 * i + 1] = p.y;
+  column[3 * i + 2] = p.theta;
+}
+
+/// Element i of a wheel column: one field of the four wheels (FL, FR, RL, RR) an element.
+template <class Wheel>
+void put_wheels(std::vector<double>& column, std::size_t i, const std::array<Wheel, 4>& wheels, double Wheel::*field) {
+  for (std::size_t k = 0; k < 4; ++k) column[4 * i + k] = wheels[k].*field;
+}
+
 val waypoints_val(const std::vector<Waypoint>& ws) {
   const std::size_t n = ws.size();
   std::vector<double> pose(3 * n), steer(n), s(n), angle(4 * n), speed(4 * n);
@@ -479,17 +500,13 @@ val waypoints_val(const std::vector<Waypoint>& ws) {
   std::vector<std::int8_t> direction(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Waypoint& w = ws[i];
-    pose[3 * i] = w.pose.x;
-    pose[3 * i + 1] = w.pose.y;
-    pose[3 * i + 2] = w.pose.theta;
+    put_pose(pose, i, w.pose);
     mode[i] = mode_index(w.mode);
     direction[i] = static_cast<std::int8_t>(w.direction);
     steer[i] = w.steer;
     s[i] = w.s;
-    for (std::size_t k = 0; k < 4; ++k) {
-      angle[4 * i + k] = w.wheels[k].angle;
-      speed[4 * i + k] = w.wheels[k].speed;
-    }
+    put_wheels(angle, i, w.wheels, &WheelState::angle);
+    put_wheels(speed, i, w.wheels, &WheelState::speed);
   }
   return columns_val({count_column(n), column("pose", pose), column("mode", mode), column("direction", direction),
                       column("steer", steer), column("s", s), column("wheelAngle", angle),
@@ -502,22 +519,14 @@ val trace_val(const std::vector<TraceNode>& trace) {
   std::vector<std::uint8_t> mode(n);
   std::vector<std::int32_t> parent(n);
   for (std::size_t i = 0; i < n; ++i) {
-    pose[3 * i] = trace[i].pose.x;
-    pose[3 * i + 1] = trace[i].pose.y;
-    pose[3 * i + 2] = trace[i].pose.theta;
+    put_pose(pose, i, trace[i].pose);
     mode[i] = mode_index(trace[i].mode);
     parent[i] = trace[i].parent;
   }
   return columns_val({count_column(n), column("pose", pose), column("mode", mode), column("parent", parent)});
 }
 
-val pose_val(const Pose& p) {
-  val o = val::object();
-  o.set("theta", number(p.theta));
-  o.set("x", number(p.x));
-  o.set("y", number(p.y));
-  return o;
-}
+val pose_val(const Pose& p) { return numbers_val({{"theta", p.theta}, {"x", p.x}, {"y", p.y}}); }
 
 val trajectory_segment_val(const trajectory::TrajectorySegment& seg) {
   const trajectory::DriveSegment& d = seg.drive;
@@ -551,9 +560,7 @@ val samples_val(const std::vector<trajectory::TrajectorySample>& samples) {
   for (std::size_t i = 0; i < n; ++i) {
     const trajectory::TrajectorySample& x = samples[i];
     t[i] = x.t;
-    pose[3 * i] = x.pose.x;
-    pose[3 * i + 1] = x.pose.y;
-    pose[3 * i + 2] = x.pose.theta;
+    put_pose(pose, i, x.pose);
     mode[i] = mode_index(x.mode);
     direction[i] = static_cast<std::int8_t>(x.direction);
     phase[i] = static_cast<std::uint8_t>(x.phase);  // planner.js's phaseNames: drive, switch, steer
@@ -564,11 +571,9 @@ val samples_val(const std::vector<trajectory::TrajectorySample>& samples) {
     vx[i] = x.twist.vx;
     vy[i] = x.twist.vy;
     omega[i] = x.twist.omega;
-    for (std::size_t k = 0; k < 4; ++k) {
-      angle[4 * i + k] = x.wheels[k].angle;
-      rate[4 * i + k] = x.wheels[k].rate;
-      speed[4 * i + k] = x.wheels[k].speed;
-    }
+    put_wheels(angle, i, x.wheels, &trajectory::WheelSample::angle);
+    put_wheels(rate, i, x.wheels, &trajectory::WheelSample::rate);
+    put_wheels(speed, i, x.wheels, &trajectory::WheelSample::speed);
   }
   return columns_val({count_column(n), column("t", t), column("pose", pose), column("mode", mode),
                       column("direction", direction), column("phase", phase), column("segment", segment),
@@ -579,20 +584,14 @@ val samples_val(const std::vector<trajectory::TrajectorySample>& samples) {
 
 val trajectory_val(const trajectory::Trajectory& t) {
   const trajectory::TrajectoryMetrics& m = t.metrics;
-  val limits = val::object();
-  limits.set("a_max", number(t.limits.a_max));
-  limits.set("max_steer_rate", number(t.limits.steer_rate));
-  limits.set("v_max", number(t.limits.v_max));
-  val metrics = val::object();
-  metrics.set("execution_time", number(m.execution_time));
-  metrics.set("length", number(m.length));
-  metrics.set("max_acceleration", number(m.max_acceleration));
-  metrics.set("max_speed", number(m.max_speed));
-  metrics.set("max_wheel_steer_rate", number(m.max_wheel_steer_rate));
-  metrics.set("min_clearance", number(m.min_clearance));
-  metrics.set("min_clearance_time", number(m.min_clearance_time));
-  metrics.set("raw_execution_time", number(m.raw_execution_time));
-  metrics.set("smoothed_segments", m.smoothed_segments);
+  const val limits = numbers_val(
+      {{"a_max", t.limits.a_max}, {"max_steer_rate", t.limits.steer_rate}, {"v_max", t.limits.v_max}});
+  val metrics = numbers_val({{"execution_time", m.execution_time}, {"length", m.length},
+                             {"max_acceleration", m.max_acceleration}, {"max_speed", m.max_speed},
+                             {"max_wheel_steer_rate", m.max_wheel_steer_rate}, {"min_clearance", m.min_clearance},
+                             {"min_clearance_time", m.min_clearance_time},
+                             {"raw_execution_time", m.raw_execution_time}});
+  metrics.set("smoothed_segments", m.smoothed_segments);  // an integer: not through number()
   metrics.set("time_ms", number(m.time_ms));
   val segments = val::array();
   for (std::size_t i = 0; i < t.segments.size(); ++i) segments.set(i, trajectory_segment_val(t.segments[i]));

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every corner of the accepted ranges (core/include/quadsteer/limits.hpp, docs/scenario-format.md) plans: each
+# Every corner of the accepted ranges (core/include/quadsteer/common/limits.hpp, docs/scenario-format.md) plans: each
 # robot and planner value at its lowest and its highest accepted setting, one at a time, on env2-s2, and a few
 # mode sets. Each plan must end in a path (exit 0) or none (exit 3): never bad input (the value is accepted),
 # never an internal error, and — run under the sanitizers too — never a report.

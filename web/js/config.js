@@ -39,7 +39,7 @@ export const WEIGHT_FIELDS = [
 
 const INT_MAX = 2147483647;
 
-/** The planner's settings (docs/scenario-format.md#planner, core/include/quadsteer/planner_config.hpp). */
+/** The planner's settings (docs/scenario-format.md#planner, core/include/quadsteer/search/planner_config.hpp). */
 export const PLANNER_FIELDS = [
   { key: 'heuristic', label: 'Heuristic', kind: 'select', options: ['paper', 'cost', 'admissible'], def: 'paper',
     tip: 'paper: each mode’s shortest curve length (the paper’s h) · cost: the same curves priced by the cost model · admissible: a lower bound, searched with w = 1 (plain A*: a reference optimum)' },

@@ -5,7 +5,7 @@
 import { DEG, WEIGHT_FIELDS } from './config.js';
 import { robotOf } from './robot-draw.js';
 
-/** The robot's quantities in SI units (angles in radians), as the planner derives them (core/src/robot.cpp). */
+/** The robot's quantities in SI units (angles in radians), as the planner derives them (core/src/kinematics/robot.cpp). */
 export function robotSymbols(doc) {
   const r = robotOf(doc);
   const L = r.wheelbase, W = r.track, phiMax = r.max_steer_deg * DEG, phiDotMax = r.max_steer_rate_deg * DEG;

@@ -53,7 +53,7 @@ Pose ModalCurve::end() const { return pieces.empty() ? start : pieces.back().end
 
 namespace {
 
-/// The cost model (cost.hpp) on a mode's minimum-radius arcs and straight lines, from rest.
+/// The cost model (kinematics/cost.hpp) on a mode's minimum-radius arcs and straight lines, from rest.
 rs::Pricing pricing_of(Mode mode, const Robot& robot, const CostWeights& w) {
   const double steps_per_metre = 1.0 / robot.step_length();
   const double phi = robot.params().max_steer;

@@ -9,8 +9,8 @@
 #include <queue>
 #include <string>
 
+#include "quadsteer/common/limits.hpp"
 #include "quadsteer/io/benchmark_import.hpp"
-#include "quadsteer/limits.hpp"
 
 namespace quadsteer::io {
 namespace {

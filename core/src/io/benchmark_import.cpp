@@ -8,9 +8,9 @@
 #include <map>
 #include <regex>
 
+#include "quadsteer/common/limits.hpp"
 #include "quadsteer/io/input_file.hpp"
-#include "quadsteer/limits.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/world/world.hpp"
 
 namespace quadsteer::io {
 namespace {

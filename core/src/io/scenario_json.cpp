@@ -16,10 +16,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "quadsteer/common/limits.hpp"
 #include "quadsteer/io/input_file.hpp"
 #include "quadsteer/io/ros_map.hpp"
-#include "quadsteer/limits.hpp"
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
 #include "quadsteer/search/primitives.hpp"
 
 namespace quadsteer::io {
@@ -243,7 +243,7 @@ struct Range {
 
 constexpr Range kAny{};
 
-/// One of the core's accepted ranges (limits.hpp).
+/// One of the core's accepted ranges (common/limits.hpp).
 constexpr Range accepted(const limits::Range& r) { return Range{r.lo, false, r.hi, false}; }
 /// |v| ≤ bound.
 constexpr Range within(double bound) { return Range{-bound, false, bound, false}; }
@@ -950,29 +950,69 @@ MapRead read_map(Reader& r, const json& m, const std::string& path, const std::s
 
 // --- start, goal ------------------------------------------------------------------------------------
 
+/// Whether a pose must give its heading: the start must; the goal may leave theta out, or null, for any heading.
+enum class Heading { required, optional };
+
+/// The x, y and theta of the pose object `j` at `path`. Returns false when an optional theta is absent or null
+/// (pose.theta is then 0). A theta beyond 2π was likely meant in degrees, which gets a warning.
+bool read_pose_fields(Reader& r, const json& j, const std::string& path, Heading heading, Pose& pose) {
+  auto read = [&](const char* key, const json* v, Range range, double& out) {
+    const std::optional<double> d = v ? r.number(*v, child(path, key), range) : std::nullopt;
+    if (d) out = *d;
+    return d.has_value();
+  };
+  const std::size_t errors_before = r.errors.size();
+  read("x", r.member(j, path, "x", true), kCoordinate, pose.x);
+  read("y", r.member(j, path, "y", true), kCoordinate, pose.y);
+  const json* theta = r.member(j, path, "theta", heading == Heading::required);
+  if (heading == Heading::optional && (!theta || theta->is_null())) {
+    pose.theta = 0.0;
+    return false;
+  }
+  const bool theta_read = read("theta", theta, kHeading, pose.theta);
+  // The start's warning has always waited for the whole pose to read cleanly, the goal's only for its theta.
+  const bool theta_checked = heading == Heading::required ? r.errors.size() == errors_before : theta_read;
+  if (theta_checked && std::abs(pose.theta) > kTwoPi + 1e-9) {
+    r.warn(child(path, "theta"), num(pose.theta) + " is more than 2π: theta is in radians (" + num(pose.theta) +
+                                     "° would be " + num(deg_to_rad(pose.theta)) + ")");
+  }
+  return true;
+}
+
+/// The pose object's optional "mode" into `mode` (left as it is when absent); false when it names no mode.
+bool read_pose_mode(Reader& r, const json& j, const std::string& path, std::optional<Mode>& mode) {
+  const json* v = r.member(j, path, "mode", false);
+  if (!v) return true;
+  mode = r.mode(*v, child(path, "mode"));
+  return mode.has_value();
+}
+
+/// The goal's tolerance object; its theta_deg means nothing for a goal without theta (`tolerance.any_heading`).
+void read_goal_tolerance(Reader& r, const json& t, GoalTolerance& tolerance) {
+  if (!r.object(t, "goal.tolerance")) return;
+  r.unknown_keys(t, "goal.tolerance", {"xy", "theta_deg"});
+  if (const json* v = r.member(t, "goal.tolerance", "xy", false)) {
+    const Range range{0.0, false, limits::kMaxGoalTolerance, false};
+    if (const auto d = r.number(*v, "goal.tolerance.xy", range)) tolerance.xy = *d;
+  }
+  if (const json* v = r.member(t, "goal.tolerance", "theta_deg", false)) {
+    if (const auto d = r.number(*v, "goal.tolerance.theta_deg", {0.0, false, 180.0, false})) {
+      tolerance.heading = deg_to_rad(*d);
+      if (tolerance.any_heading)
+        r.warn("goal.tolerance.theta_deg", "ignored: the goal has no theta, so any heading is accepted");
+    }
+  }
+}
+
+/// The start: a pose with theta, and a mode.
 bool read_pose(Reader& r, const json& j, const std::string& path, Pose& pose, std::optional<Mode>& mode,
                bool& mode_ok) {
   mode_ok = false;
   if (!r.object(j, path)) return false;
   r.unknown_keys(j, path, {"x", "y", "theta", "mode"});
   const std::size_t errors_before = r.errors.size();
-  auto field = [&](const char* key, double& out, Range range) {
-    if (const json* v = r.member(j, path, key, true)) {
-      if (const auto d = r.number(*v, child(path, key), range)) out = *d;
-    }
-  };
-  field("x", pose.x, kCoordinate);
-  field("y", pose.y, kCoordinate);
-  field("theta", pose.theta, kHeading);
-  if (r.errors.size() == errors_before && std::abs(pose.theta) > kTwoPi + 1e-9) {
-    r.warn(child(path, "theta"), num(pose.theta) + " is more than 2π: theta is in radians (" + num(pose.theta) +
-                                     "° would be " + num(deg_to_rad(pose.theta)) + ")");
-  }
-  mode_ok = true;
-  if (const json* v = r.member(j, path, "mode", false)) {
-    mode = r.mode(*v, child(path, "mode"));
-    mode_ok = mode.has_value();
-  }
+  read_pose_fields(r, j, path, Heading::required, pose);
+  mode_ok = read_pose_mode(r, j, path, mode);
   return r.errors.size() == errors_before;
 }
 
@@ -982,45 +1022,10 @@ bool read_goal(Reader& r, const json& j, Scenario& s, bool& mode_ok) {
   if (!r.object(j, "goal")) return false;
   r.unknown_keys(j, "goal", {"x", "y", "theta", "mode", "tolerance"});
   const std::size_t errors_before = r.errors.size();
-  auto field = [&](const char* key, double& out) {
-    if (const json* v = r.member(j, "goal", key, true)) {
-      if (const auto d = r.number(*v, child("goal", key), kCoordinate)) out = *d;
-    }
-  };
-  field("x", s.goal.x);
-  field("y", s.goal.y);
   s.goal_tolerance = GoalTolerance{};
-  const json* theta = r.member(j, "goal", "theta", false);
-  if (!theta || theta->is_null()) {
-    s.goal.theta = 0.0;
-    s.goal_tolerance.any_heading = true;
-  } else if (const auto d = r.number(*theta, "goal.theta", kHeading)) {
-    s.goal.theta = *d;
-    if (std::abs(*d) > kTwoPi + 1e-9) {
-      r.warn("goal.theta", num(*d) + " is more than 2π: theta is in radians (" + num(*d) + "° would be " +
-                               num(deg_to_rad(*d)) + ")");
-    }
-  }
-  if (const json* t = r.member(j, "goal", "tolerance", false)) {
-    if (r.object(*t, "goal.tolerance")) {
-      r.unknown_keys(*t, "goal.tolerance", {"xy", "theta_deg"});
-      if (const json* v = r.member(*t, "goal.tolerance", "xy", false)) {
-        if (const auto d = r.number(*v, "goal.tolerance.xy", Range{0.0, false, limits::kMaxGoalTolerance, false})) s.goal_tolerance.xy = *d;
-      }
-      if (const json* v = r.member(*t, "goal.tolerance", "theta_deg", false)) {
-        if (const auto d = r.number(*v, "goal.tolerance.theta_deg", {0.0, false, 180.0, false})) {
-          s.goal_tolerance.heading = deg_to_rad(*d);
-          if (s.goal_tolerance.any_heading)
-            r.warn("goal.tolerance.theta_deg", "ignored: the goal has no theta, so any heading is accepted");
-        }
-      }
-    }
-  }
-  mode_ok = true;
-  if (const json* v = r.member(j, "goal", "mode", false)) {
-    s.goal_mode = r.mode(*v, "goal.mode");
-    mode_ok = s.goal_mode.has_value();
-  }
+  s.goal_tolerance.any_heading = !read_pose_fields(r, j, "goal", Heading::optional, s.goal);
+  if (const json* t = r.member(j, "goal", "tolerance", false)) read_goal_tolerance(r, *t, s.goal_tolerance);
+  mode_ok = read_pose_mode(r, j, "goal", s.goal_mode);
   return r.errors.size() == errors_before;
 }
 

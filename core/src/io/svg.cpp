@@ -440,7 +440,7 @@ bool is_switch(const std::vector<Waypoint>& w, std::size_t i) {
 }
 
 /// Cusps: waypoints where the direction flips within one mode (spin excluded). The waypoint at a cusp already
-/// carries the new direction (path.hpp), so it is the first one that differs from its predecessor.
+/// carries the new direction (path/path.hpp), so it is the first one that differs from its predecessor.
 std::vector<Vec2> cusps_of(const std::vector<Waypoint>& w) {
   std::vector<Vec2> out;
   for (std::size_t i = 1; i < w.size(); ++i) {

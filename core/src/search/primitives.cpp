@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "quadsteer/limits.hpp"
-#include "quadsteer/path.hpp"
+#include "quadsteer/common/limits.hpp"
+#include "quadsteer/path/path.hpp"
 
 namespace quadsteer {
 

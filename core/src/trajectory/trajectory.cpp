@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "quadsteer/deadline.hpp"
-#include "quadsteer/limits.hpp"
+#include "quadsteer/common/deadline.hpp"
+#include "quadsteer/common/limits.hpp"
 #include "quadsteer/trajectory/clearance.hpp"
 
 namespace quadsteer::trajectory {
@@ -369,7 +369,7 @@ MotionLimits motion_limits(const Robot& robot, const TrajectoryOptions& options)
 
 namespace {
 
-/// The options as the scenario reader accepts them (limits.hpp): a knot spacing of 1e-6 m would take minutes.
+/// The options as the scenario reader accepts them (common/limits.hpp): a knot spacing of 1e-6 m would take minutes.
 void require_accepted(const TrajectoryOptions& options) {
   using namespace limits;
   if (options.v_max) require("trajectory.v_max", *options.v_max, kSpeed);

@@ -9,11 +9,15 @@
 
 #include "quadsteer/io/result_json.hpp"
 #include "quadsteer/io/scenario_json.hpp"
-#include "quadsteer/planner.hpp"
+#include "quadsteer/plan/planner.hpp"
 #include "quadsteer/version.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/world/world.hpp"
 
 using namespace quadsteer;
+
+namespace consumer {
+PlanResult plan_through_0_3_headers();  // old_paths.cpp
+}
 
 static void check(bool ok, const std::string& what) {
   if (ok) return;
@@ -45,6 +49,11 @@ int main() {
   for (const Waypoint& w : result.path.waypoints) straight = straight && std::fabs(w.pose.x - 3.0) < 1e-9;
   check(straight, "the path is the straight 4 m run along the corridor");
 
+  const PlanResult old_paths = consumer::plan_through_0_3_headers();
+  check(old_paths.success && old_paths.path.metrics.cost == result.path.metrics.cost &&
+            old_paths.path.waypoints.size() == result.path.waypoints.size(),
+        "the 0.3 header paths still compile and plan the same path");
+
   config.modes = {Mode::ackermann};
   const PlanResult baseline = HybridAStar(world, config).plan(request);
   check(!baseline.success && baseline.reason == FailureReason::no_path, "Ackermann steering alone finds no path");
@@ -63,5 +72,5 @@ int main() {
 
   std::cout << "consumer: quadsteer " << QUADSTEER_VERSION_STRING << ": corridor path " << result.path.metrics.length
             << " m with " << result.path.metrics.switches << " switch, region path " << region.path.metrics.length
-            << " m: every check passed\n";
+            << " m, the same through the 0.3 header paths: every check passed\n";
 }

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "quadsteer/cost.hpp"
 #include "quadsteer/curves/reeds_shepp.hpp"
-#include "quadsteer/motion.hpp"
+#include "quadsteer/kinematics/cost.hpp"
+#include "quadsteer/kinematics/motion.hpp"
 
 namespace quadsteer {
 
@@ -25,7 +25,7 @@ struct ModalCurve {
   Mode mode = Mode::ackermann;
   bool exists = false;
   double length = 0.0;  ///< Σ piece lengths [m]
-  double cost = 0.0;    ///< the planner's g(n) increment over the curve (cost.hpp), without any switch
+  double cost = 0.0;    ///< the planner's g(n) increment over the curve (kinematics/cost.hpp), without any switch
   std::string word;     ///< "L+S+R-" for the Reeds–Shepp modes, "S"/"CS" for parallel, "spin"
   std::vector<MotionPiece> pieces;
   Pose start;  ///< where the curve begins (a curve of no pieces ends there too)

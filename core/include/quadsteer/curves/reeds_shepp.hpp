@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "quadsteer/geometry.hpp"
+#include "quadsteer/kinematics/geometry.hpp"
 
 namespace quadsteer::rs {
 
@@ -41,7 +41,7 @@ inline constexpr int kWordCount = 48;
 
 /// A price for paths: a rate per metre by segment kind and direction, plus a price per junction for the change
 /// of steer (in units where left is +1, straight 0, right −1) and of direction. The planner's cost model
-/// (cost.hpp) is of this form for arcs of the minimum radius and straight lines, so the cheapest word under it
+/// (kinematics/cost.hpp) is of this form for arcs of the minimum radius and straight lines, so the cheapest word under it
 /// is the cheapest Reeds–Shepp curve the planner can connect with — often not the shortest one.
 struct Pricing {
   double straight_forward = 1.0, straight_reverse = 1.0;  ///< per metre

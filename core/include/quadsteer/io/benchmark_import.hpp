@@ -11,10 +11,10 @@
 #include <string_view>
 #include <vector>
 
-#include "quadsteer/errors.hpp"
-#include "quadsteer/geometry.hpp"
-#include "quadsteer/obstacle.hpp"
-#include "quadsteer/scenario.hpp"
+#include "quadsteer/io/errors.hpp"
+#include "quadsteer/kinematics/geometry.hpp"
+#include "quadsteer/plan/scenario.hpp"
+#include "quadsteer/world/obstacle.hpp"
 
 namespace quadsteer::io {
 

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "quadsteer/curves/modal_curve.hpp"
-#include "quadsteer/path.hpp"
+#include "quadsteer/path/path.hpp"
 
 namespace quadsteer::io {
 

@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "quadsteer/path.hpp"
+#include "quadsteer/path/path.hpp"
 
 namespace quadsteer::io {
 

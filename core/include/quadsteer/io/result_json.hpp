@@ -8,8 +8,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "quadsteer/planner.hpp"
-#include "quadsteer/scenario.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/plan/scenario.hpp"
 
 namespace quadsteer::io {
 

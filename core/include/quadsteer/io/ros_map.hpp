@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "quadsteer/errors.hpp"
-#include "quadsteer/grid_map.hpp"
-#include "quadsteer/limits.hpp"
+#include "quadsteer/common/limits.hpp"
+#include "quadsteer/io/errors.hpp"
+#include "quadsteer/world/grid_map.hpp"
 
 namespace quadsteer::io {
 

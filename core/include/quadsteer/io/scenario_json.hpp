@@ -8,9 +8,9 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "quadsteer/errors.hpp"
-#include "quadsteer/planner.hpp"  // PlanRequest, which read_plan_request returns
-#include "quadsteer/scenario.hpp"
+#include "quadsteer/io/errors.hpp"
+#include "quadsteer/plan/planner.hpp"  // PlanRequest, which read_plan_request returns
+#include "quadsteer/plan/scenario.hpp"
 
 namespace quadsteer::io {
 

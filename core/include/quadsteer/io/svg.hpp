@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "quadsteer/curves/modal_curve.hpp"
-#include "quadsteer/planner.hpp"
-#include "quadsteer/scenario.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/plan/scenario.hpp"
 
 namespace quadsteer::io {
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "quadsteer/motion.hpp"
-#include "quadsteer/planner_config.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/kinematics/motion.hpp"
+#include "quadsteer/search/planner_config.hpp"
+#include "quadsteer/world/world.hpp"
 
 namespace quadsteer {
 

@@ -1,5 +1,5 @@
 // Internal header: not installed, not part of the API (docs/packaging.md, "Public and internal headers").
-// The Hybrid A* search loop over a set of modes (internal to the planner: planner.hpp is the API), returning
+// The Hybrid A* search loop over a set of modes (internal to the planner: plan/planner.hpp is the API), returning
 // the cheapest path found, not the first (the paper's Algorithm 1 with an incumbent):
 //
 //   open ← {start};  best ← +∞
@@ -21,10 +21,11 @@
 #include <optional>
 #include <vector>
 
-#include "quadsteer/heuristic.hpp"
-#include "quadsteer/path.hpp"
-#include "quadsteer/planner.hpp"
+#include "quadsteer/path/path.hpp"
+#include "quadsteer/search/heuristic.hpp"
+#include "quadsteer/search/plan_request.hpp"
 #include "quadsteer/search/primitives.hpp"
+#include "quadsteer/search/search_report.hpp"
 
 namespace quadsteer::search {
 

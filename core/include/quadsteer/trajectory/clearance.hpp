@@ -6,7 +6,7 @@
 
 #include <limits>
 
-#include "quadsteer/collision.hpp"
+#include "quadsteer/world/collision.hpp"
 
 namespace quadsteer::trajectory {
 

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "quadsteer/geometry.hpp"
+#include "quadsteer/kinematics/geometry.hpp"
 
 namespace quadsteer::trajectory {
 

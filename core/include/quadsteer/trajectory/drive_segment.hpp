@@ -8,8 +8,8 @@
 #include <array>
 #include <vector>
 
-#include "quadsteer/path.hpp"
-#include "quadsteer/robot.hpp"
+#include "quadsteer/kinematics/robot.hpp"
+#include "quadsteer/path/path.hpp"
 #include "quadsteer/trajectory/curvature_curve.hpp"
 
 namespace quadsteer::trajectory {

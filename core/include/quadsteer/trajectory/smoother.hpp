@@ -19,7 +19,7 @@
 #include <string_view>
 
 #include "quadsteer/trajectory/drive_segment.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/world/world.hpp"
 
 namespace quadsteer::trajectory {
 

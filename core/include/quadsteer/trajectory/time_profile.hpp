@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "quadsteer/robot.hpp"
+#include "quadsteer/kinematics/robot.hpp"
 #include "quadsteer/trajectory/drive_segment.hpp"
 
 namespace quadsteer::trajectory {

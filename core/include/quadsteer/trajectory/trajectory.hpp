@@ -12,11 +12,11 @@
 #include <string_view>
 #include <vector>
 
-#include "quadsteer/path.hpp"
+#include "quadsteer/path/path.hpp"
 #include "quadsteer/trajectory/drive_segment.hpp"
 #include "quadsteer/trajectory/smoother.hpp"
 #include "quadsteer/trajectory/time_profile.hpp"
-#include "quadsteer/world.hpp"
+#include "quadsteer/world/world.hpp"
 
 namespace quadsteer::trajectory {
 
@@ -113,7 +113,7 @@ struct Trajectory {
 MotionLimits motion_limits(const Robot& robot, const TrajectoryOptions& options);
 
 /// The trajectory of `path` (a path the planner returned for `world`). Deterministic: the same path and options give
-/// the same trajectory. Throws std::invalid_argument for options outside limits.hpp's ranges (the scenario reader's).
+/// the same trajectory. Throws std::invalid_argument for options outside common/limits.hpp's ranges (the scenario reader's).
 Trajectory make_trajectory(const Path& path, const World& world, const TrajectoryOptions& options);
 
 /// The state at time t of a trajectory's timeline (t clamped to [0, execution_time]).

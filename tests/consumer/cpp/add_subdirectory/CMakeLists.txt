@@ -18,5 +18,5 @@ if(imported)
 endif()
 message(STATUS "quadsteer as a subdirectory: targets ${targets}")
 
-add_executable(consumer ../main.cpp)
+add_executable(consumer ../main.cpp ../old_paths.cpp)
 target_link_libraries(consumer PRIVATE quadsteer::io)

@@ -1,0 +1,120 @@
+// The multi-modal Hybrid A* planner (paper, "Methodology", Algorithm 1) over the 4-D state (x, y, θ, m),
+// returning the cheapest path it can find rather than the first: every terminal connection is a candidate,
+// the cheapest is kept (the incumbent), and the search goes on until no open node can lead to a cheaper one
+// or an improvement budget is spent (docs/planner.md, "When the search stops"). With several modes the start
+// mode alone is searched too, exactly as on its own, and the cheaper path is returned: enabling modes never
+// returns a costlier path than that single-mode search. The single-mode baseline is the same search with one mode.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "quadsteer/path/goal.hpp"
+#include "quadsteer/path/path.hpp"
+#include "quadsteer/plan/scenario.hpp"
+#include "quadsteer/search/heuristic.hpp"
+#include "quadsteer/search/plan_request.hpp"
+#include "quadsteer/search/planner_config.hpp"
+#include "quadsteer/search/primitives.hpp"
+#include "quadsteer/search/search_report.hpp"
+#include "quadsteer/world/world.hpp"
+
+namespace quadsteer {
+
+enum class FailureReason {
+  none,
+  start_in_collision,
+  goal_in_collision,
+  out_of_map,
+  no_path,           ///< every reachable node was searched (below the incumbent bound, if any)
+  budget_exhausted,  ///< max_expansions or time_limit_ms ran out before any path was found
+  invalid_path,      ///< the path found failed the planner's own check (a defect: see PlanResult::message)
+};
+
+std::string_view reason_name(FailureReason reason);
+
+/// Which search produced the returned path.
+enum class PathSource {
+  search,       ///< the search over every enabled mode
+  single_mode,  ///< the start mode's single-mode search, whose path was cheaper
+};
+
+/// "search" or "single_mode", as in metrics.produced_by.
+std::string_view source_name(PathSource source);
+
+struct PlanResult {
+  bool success = false;
+  FailureReason reason = FailureReason::none;
+  std::string message;  ///< for invalid_path: what the check found
+  Path path;            ///< the path when successful
+  PathSource source = PathSource::search;
+  SearchReport search;                      ///< the search over every enabled mode
+  std::optional<SearchReport> single_mode;  ///< the start mode's search alone, when one ran
+  int expansions = 0;                ///< nodes expanded by all of the plan's searches
+  int first_expansions = 0;  ///< the expansions the multi-modal search took to its first path (the single-mode
+                             ///< search's, when only that one found a path)
+  double first_cost = 0.0;   ///< that first path's cost
+  double time_ms = 0.0;              ///< wall time of the whole plan() call: set-up, searches and the path [ms]
+  std::vector<TraceNode> trace;      ///< the main search's expanded nodes in order (only when requested)
+  /// The path as a drivable trajectory: plan_scenario computes it for a successful plan unless the scenario's
+  /// trajectory.enabled is false; HybridAStar::plan leaves it empty (call trajectory::make_trajectory).
+  std::optional<trajectory::Trajectory> trajectory;
+
+  /// The budget that stopped the main search, or the single-mode search's when the main one ended by itself.
+  StopCause stopped_by() const;
+  /// Every search of the plan converged: within the discretization, no cheaper path was left to find.
+  bool converged() const { return search.converged && (!single_mode || single_mode->converged); }
+};
+
+/// The request a scenario describes.
+PlanRequest plan_request(const Scenario& scenario, bool record_trace = false);
+
+/// Where a footprint at the goal position stands, over the headings the goal accepts (any heading: every 5°):
+/// free at one of them at least, colliding at all of them, or outside the map at all of them.
+enum class GoalFootprint { free, collides, outside };
+GoalFootprint goal_footprint(const FootprintChecker& footprint, const Goal& goal);
+
+/// Why a request cannot be planned at all, before any search: start or goal outside the map or colliding. A
+/// goal region whose centre collides may still be reached by a path ending elsewhere in it, so only a goal
+/// without a position tolerance fails here.
+std::optional<FailureReason> endpoint_failure(const FootprintChecker& footprint, const PlanRequest& request);
+
+class HybridAStar {
+ public:
+  /// `world` must outlive the planner. Throws std::invalid_argument for a configuration outside common/limits.hpp's
+  /// ranges (or one whose motion primitives would exceed limits::kMaxPrimitiveChecks), and TimeLimitReached once
+  /// `deadline` has passed while it builds its tables.
+  HybridAStar(const World& world, const PlannerConfig& config, const Deadline& deadline = {});
+  /// A temporary world would be destroyed before the planner that refers to it: build the World first.
+  HybridAStar(World&& world, const PlannerConfig& config, const Deadline& deadline = {}) = delete;
+
+  /// Plans within config().time_limit_ms from now. Throws std::invalid_argument for a start or goal mode that is not
+  /// enabled, or a request outside common/limits.hpp's ranges (non-finite or beyond ±1e9 m, headings beyond ±1e6 rad).
+  PlanResult plan(const PlanRequest& request) const;
+  /// Plans within config().time_limit_ms from `started`: the time since then (set-up before the call) counts.
+  PlanResult plan(const PlanRequest& request, Clock::time_point started) const;
+
+  const PlannerConfig& config() const { return config_; }
+  const World& world() const { return world_; }
+
+ private:
+  /// `config`, or std::invalid_argument when it is unusable (checked before the members below are built).
+  static const PlannerConfig& valid(const World& world, const PlannerConfig& config);
+
+  const World& world_;
+  PlannerConfig config_;
+  MotionPrimitives primitives_;  ///< the steps of every mode with their collision samples, shared by every plan
+  CentreGrid centres_;           ///< the 2-D heuristic's grid, shared likewise (built after the cheap checks)
+};
+
+/// The one-shot plan of the CLI and the module: builds the world and the planner for `scenario` and plans its
+/// request, with planner.time_limit_ms counting from the call, set-up included (the trajectory back-end, which runs
+/// after a successful plan, is not under the limit: its work is linear in the path's length) (on a 4000 × 4000 map the
+/// distance field alone takes a few hundred milliseconds). A set-up cut short by the limit returns a failed
+/// result (budget_exhausted, stopped by time, the phase in `message`). Throws std::invalid_argument as World and
+/// HybridAStar do.
+PlanResult plan_scenario(const Scenario& scenario, bool record_trace = false);
+
+}  // namespace quadsteer

@@ -1,0 +1,65 @@
+// Every tunable of the planner, with its default next to it (paper Table II for the cost weights).
+// Documented field by field in docs/planner.md; scenario files set them under "planner".
+#pragma once
+
+#include <vector>
+
+#include "quadsteer/kinematics/cost.hpp"
+#include "quadsteer/kinematics/robot.hpp"
+
+namespace quadsteer {
+
+/// How inter-modal (mode-switch) successors are generated.
+enum class ModeSelection {
+  all,        ///< switch to every other enabled mode at every node
+  heuristic,  ///< only toward modes the goal's relative pose and the local free space make useful
+};
+
+/// Which heuristic orders the search. Either way every node also gets the admissible bound, which prunes it
+/// against the incumbent (search/heuristic.hpp).
+enum class HeuristicKind {
+  paper,       ///< the paper's h = max(h_2D, min_m' [ℓ_curve(m') + C_switch·[m≠m']]), ℓ the curve's length
+  cost,        ///< the same formula with each curve priced by the cost model (its cheapest word) instead of its length
+  admissible,  ///< the admissible bound itself, with weight 1: plain A*, whose converged result is a reference optimum
+};
+
+struct PlannerConfig {
+  std::vector<Mode> modes{Mode::ackermann, Mode::lateral, Mode::parallel};
+  /// "all" by default: with the incumbent and its bound pruning the search, offering every switch finds cheaper
+  /// paths than the paper's selective rule at about the same cost (docs/planner.md, "Mode selection").
+  ModeSelection mode_selection = ModeSelection::all;
+  HeuristicKind heuristic = HeuristicKind::paper;
+  CostWeights weights;
+  /// Weighted A*: f = g + w·h (as PythonRobotics' H_COST). The paper's h counts length while the cost charges
+  /// steering and reversing too, so w > 1 keeps the search from flooding; the incumbent and the admissible bound
+  /// decide how much cheaper a path can still be. The "admissible" heuristic always uses w = 1.
+  double heuristic_weight = 1.5;
+  /// While a search has found no path, its weight rises: to the mean of heuristic_weight and this at 10 % of
+  /// max_expansions, to this at 25 % (a search that needs that long is in a maze, where h underestimates most).
+  double heuristic_weight_max = 3.0;
+  /// With several modes, also search the start mode alone — exactly as that search runs on its own, but ending
+  /// once it cannot beat the multi-modal path — and return its path when it is cheaper: the result is then never
+  /// costlier than the single-mode search's (docs/planner.md, "Never costlier than one mode").
+  bool single_mode_search = true;
+
+  double xy_resolution = 0.1;           ///< closed-set cell size [m]
+  int theta_bins = 72;                  ///< closed-set heading bins over 2π
+  int steer_samples = 5;                ///< steer angles from −φmax to φmax (ackermann, lateral)
+  int parallel_directions = 16;         ///< travel directions over the full circle (parallel)
+  double spin_step = deg_to_rad(5.0);   ///< heading change of one spin step [rad]
+
+  double analytic_expansion_distance = 5.0;  ///< try terminal connections within this of the goal [m]
+  double analytic_expansion_ratio = 3.5;     ///< and every ⌊h/ratio⌋ expansions farther out (as Nav2)
+  int connection_curves = 1;                 ///< cheapest Reeds–Shepp words tried per mode in a connection (1–4)
+
+  /// After a search finds its first path E expansions after its weight last rose (or after its start), it expands
+  /// at most max(improvement_ratio·E, improvement_min_expansions) more nodes. 0 and 0: stop at the first path.
+  double improvement_ratio = 2.0;
+  int improvement_min_expansions = 0;
+
+  int max_expansions = 200000;    ///< budget per search: expanded nodes
+  double time_limit_ms = 5000.0;  ///< budget of the whole plan() call: wall-clock time
+  int trace_limit = 20000;        ///< most expanded nodes recorded by a traced plan
+};
+
+}  // namespace quadsteer

@@ -1,0 +1,48 @@
+// What one run of the search reports: how many nodes it expanded, what it found and what stopped it; the plan
+// facade (plan/planner.hpp) returns one for each of its searches.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "quadsteer/kinematics/geometry.hpp"
+#include "quadsteer/kinematics/robot.hpp"
+
+namespace quadsteer {
+
+/// What ended a search that had not run out of nodes to expand.
+enum class StopCause {
+  none,         ///< nothing: the open list ran empty (every node that could lead to a cheaper path was expanded)
+  improvement,  ///< the improvement budget after the first path (planner.improvement_*)
+  expansions,   ///< planner.max_expansions
+  time,         ///< planner.time_limit_ms (the only cause that depends on the machine's speed)
+};
+
+std::string_view stop_name(StopCause cause);
+
+/// An expanded search node, for teaching views; `parent` indexes the same trace (−1 for the root).
+struct TraceNode {
+  Pose pose;
+  Mode mode = Mode::ackermann;
+  int parent = -1;
+};
+
+/// What one search did. A plan runs one search, or two with the single-mode search (PlanResult::single_mode).
+struct SearchReport {
+  std::vector<Mode> modes;  ///< the modes this search used
+  int expansions = 0;
+  bool found = false;         ///< it found a path
+  int first_expansions = 0;   ///< expansions when it found its first path
+  double first_cost = 0.0;    ///< that path's cost (search cost, as g + connection)
+  double best_cost = 0.0;     ///< its cheapest path's cost
+  StopCause stopped_by = StopCause::none;
+  /// The search ended because no open node could lead to a path cheaper than the incumbent (for the
+  /// single-mode search: than the multi-modal path, if that is cheaper): within the search's discretization
+  /// (closed cells are final, as in every Hybrid A*) nothing cheaper was left to find.
+  bool converged = false;
+  /// No path this search could still have found costs less (the least g + bound over the open nodes at the
+  /// end, or the incumbent's cost when that is less). +inf when nothing was found and nothing is left.
+  double lower_bound = 0.0;
+};
+
+}  // namespace quadsteer

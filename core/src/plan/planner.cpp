@@ -1,0 +1,263 @@
+#include "quadsteer/plan/planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "quadsteer/common/limits.hpp"
+#include "quadsteer/plan/path_check.hpp"
+#include "quadsteer/search/search.hpp"
+
+namespace quadsteer {
+
+std::string_view reason_name(FailureReason reason) {
+  switch (reason) {
+    case FailureReason::none: return "none";
+    case FailureReason::start_in_collision: return "start_in_collision";
+    case FailureReason::goal_in_collision: return "goal_in_collision";
+    case FailureReason::out_of_map: return "out_of_map";
+    case FailureReason::no_path: return "no_path";
+    case FailureReason::budget_exhausted: return "budget_exhausted";
+    case FailureReason::invalid_path: return "invalid_path";
+  }
+  return "unknown";
+}
+
+std::string_view source_name(PathSource source) {
+  return source == PathSource::single_mode ? "single_mode" : "search";
+}
+
+StopCause PlanResult::stopped_by() const {
+  if (search.stopped_by != StopCause::none || !single_mode) return search.stopped_by;
+  return single_mode->stopped_by;
+}
+
+PlanRequest plan_request(const Scenario& s, bool record_trace) {
+  return {s.start, s.start_mode, Goal{s.goal, s.goal_mode, s.goal_tolerance}, record_trace};
+}
+
+namespace {
+
+bool contains(const std::vector<Mode>& modes, Mode m) { return std::find(modes.begin(), modes.end(), m) != modes.end(); }
+
+double milliseconds_since(Clock::time_point started) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - started).count();
+}
+
+/// The result of a plan whose time ran out in `phase`, before any search could report.
+PlanResult out_of_time(const PlannerConfig& config, const TimeLimitReached& phase, Clock::time_point started) {
+  PlanResult result;
+  result.search.modes = config.modes;
+  result.search.stopped_by = StopCause::time;
+  result.reason = FailureReason::budget_exhausted;
+  result.message = "time_limit_ms (" + std::to_string(static_cast<long long>(config.time_limit_ms)) +
+                   " ms) reached while " + phase.what();
+  result.time_ms = milliseconds_since(started);
+  return result;
+}
+
+}  // namespace
+
+GoalFootprint goal_footprint(const FootprintChecker& footprint, const Goal& goal) {
+  std::vector<double> headings{goal.pose.theta};
+  if (goal.tolerance.any_heading) {
+    for (int k = 1; k < 72; ++k) headings.push_back(normalize_angle(goal.pose.theta + kTwoPi * k / 72));
+  } else if (goal.tolerance.heading > 0) {
+    headings.push_back(goal.pose.theta - goal.tolerance.heading);
+    headings.push_back(goal.pose.theta + goal.tolerance.heading);
+  }
+  bool inside = false;
+  for (double theta : headings) {
+    const Pose p{goal.pose.x, goal.pose.y, theta};
+    if (!footprint.inside_map(p)) continue;
+    inside = true;
+    if (footprint.is_free(p)) return GoalFootprint::free;
+  }
+  return inside ? GoalFootprint::collides : GoalFootprint::outside;
+}
+
+std::optional<FailureReason> endpoint_failure(const FootprintChecker& footprint, const PlanRequest& request) {
+  if (!footprint.inside_map(request.start)) return FailureReason::out_of_map;
+  const GoalFootprint goal = goal_footprint(footprint, request.goal);
+  if (goal == GoalFootprint::outside && request.goal.tolerance.xy == 0.0) return FailureReason::out_of_map;
+  if (!footprint.is_free(request.start)) return FailureReason::start_in_collision;
+  if (goal == GoalFootprint::collides && request.goal.tolerance.xy == 0.0) return FailureReason::goal_in_collision;
+  return std::nullopt;
+}
+
+HybridAStar::HybridAStar(const World& world, const PlannerConfig& config, const Deadline& deadline)
+    : world_(world),
+      config_(valid(world, config)),
+      primitives_(world, config),
+      centres_(world, config.xy_resolution, deadline) {}
+
+const PlannerConfig& HybridAStar::valid(const World& world, const PlannerConfig& config) {
+  if (config.modes.empty()) throw std::invalid_argument("planner.modes: must enable at least one mode");
+  using namespace limits;
+  require("planner.xy_resolution", config.xy_resolution, kXyResolution);
+  require("planner.spin_step [rad]", config.spin_step, Range{deg_to_rad(kSpinStepDeg.lo), deg_to_rad(kSpinStepDeg.hi)});
+  require("planner.heuristic_weight", config.heuristic_weight, kHeuristicWeight);
+  require("planner.heuristic_weight_max", config.heuristic_weight_max, kHeuristicWeight);
+  require("planner.reverse_penalty", config.weights.reverse, kPenalty);
+  require("planner.steer_penalty", config.weights.steer, kPenalty);
+  require("planner.steer_change_penalty", config.weights.steer_change, kPenalty);
+  require("planner.direction_change_penalty", config.weights.direction_change, kPenalty);
+  require("planner.analytic_expansion_distance", config.analytic_expansion_distance, kAnalyticDistance);
+  require("planner.analytic_expansion_ratio", config.analytic_expansion_ratio, kAnalyticRatio);
+  require("planner.improvement_ratio", config.improvement_ratio, kImprovementRatio);
+  require("planner.time_limit_ms", config.time_limit_ms, kTimeLimitMs);
+  require("planner.max_expansions", config.max_expansions, Range{1.0, static_cast<double>(kMaxExpansions)});
+  if (const std::string step = step_problem(world.robot().step_length(), config.xy_resolution); !step.empty())
+    throw std::invalid_argument("planner.xy_resolution: " + step);
+  const double cells_x = std::ceil(world.map().width() / config.xy_resolution - 1e-9);
+  const double cells_y = std::ceil(world.map().height() / config.xy_resolution - 1e-9);
+  if (cells_x > kMaxCellsPerSide || cells_y > kMaxCellsPerSide)
+    throw std::invalid_argument("planner.xy_resolution: gives more than " + std::to_string(kMaxCellsPerSide) +
+                                " cells along a side of the map");
+  require("planner.theta_bins", config.theta_bins, kThetaBins);
+  require("planner.steer_samples", config.steer_samples, kSteerSamples);
+  require("planner.parallel_directions", config.parallel_directions, kParallelDirections);
+  if (config.connection_curves < 1 || config.connection_curves > rs::kMaxCheapest)
+    throw std::invalid_argument("planner.connection_curves: must be from 1 to " + std::to_string(rs::kMaxCheapest));
+  if (config.improvement_min_expansions < 0)
+    throw std::invalid_argument("planner: the improvement budget must not be negative");
+  return config;
+}
+
+PlanResult HybridAStar::plan(const PlanRequest& request) const { return plan(request, Clock::now()); }
+
+namespace {
+
+/// The request's numbers as the scenario reader accepts them (common/limits.hpp): finite coordinates within
+/// kMaxCoordinate, headings within kMaxHeading, a tolerance within its range.
+void require_accepted(const PlanRequest& request) {
+  using namespace limits;
+  const Range coordinate{-kMaxCoordinate, kMaxCoordinate}, heading{-kMaxHeading, kMaxHeading};
+  require("start.x", request.start.x, coordinate);
+  require("start.y", request.start.y, coordinate);
+  require("start.theta", request.start.theta, heading);
+  require("goal.x", request.goal.pose.x, coordinate);
+  require("goal.y", request.goal.pose.y, coordinate);
+  if (!request.goal.tolerance.any_heading) require("goal.theta", request.goal.pose.theta, heading);
+  require("goal.tolerance.xy", request.goal.tolerance.xy, Range{0.0, kMaxGoalTolerance});
+  require("goal.tolerance.heading [rad]", request.goal.tolerance.heading, Range{0.0, kPi});
+}
+
+}  // namespace
+
+PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point started) const {
+  require_accepted(request);
+  if (!contains(config_.modes, request.start_mode))
+    throw std::invalid_argument("start.mode: '" + std::string(mode_name(request.start_mode)) + "' is not enabled");
+  if (request.goal.mode && !contains(config_.modes, *request.goal.mode))
+    throw std::invalid_argument("goal.mode: '" + std::string(mode_name(*request.goal.mode)) + "' is not enabled");
+  PlanResult result;
+  result.search.modes = config_.modes;
+  auto finish = [&]() {
+    result.time_ms = milliseconds_since(started);
+    return result;
+  };
+  const Deadline deadline = Deadline::after(started, config_.time_limit_ms);
+  if (deadline.passed()) return out_of_time(config_, TimeLimitReached("setting up the plan"), started);
+  if (const auto failure = endpoint_failure(world_.footprint(), request)) {
+    result.reason = *failure;
+    return finish();
+  }
+
+  // Their tables are filled under the deadline too (16 M cells on the largest closed set).
+  std::optional<ObstacleDistance> octile, chebyshev;
+  try {
+    const Vec2 goal = request.goal.pose.position();
+    octile.emplace(centres_, goal, request.goal.tolerance.xy, GridMetric::octile, deadline);
+    chebyshev.emplace(centres_, goal, request.goal.tolerance.xy, GridMetric::chebyshev, deadline);
+  } catch (const TimeLimitReached& phase) {
+    return out_of_time(config_, phase, started);
+  }
+  const Heuristic::Distances distances{*octile, *chebyshev};
+  // The search over every enabled mode and, with single_mode_search, the start mode alone, side by side (one
+  // expansion each in turn): the second runs exactly as it would on its own, but ends as soon as it cannot beat
+  // the first's path any more. Side by side, the main search stops at half of the time limit, so that the
+  // single-mode search has the rest to itself when time runs short.
+  // (Half of what is left when the searches start: set-up before the call may have used some of the limit.)
+  const bool paired = config_.modes.size() > 1 && config_.single_mode_search;
+  const Clock::time_point searches_start = Clock::now();
+  const Clock::time_point main_deadline =
+      paired ? searches_start + (deadline.at() - std::min(searches_start, deadline.at())) / 2 : deadline.at();
+  const search::SearchSetup main_setup{world_,        config_, config_.modes,       distances,
+                                       primitives_,   request, main_deadline,       request.record_trace,
+                                       paired ? search::Role::main : search::Role::alone};
+  search::SearchOutcome main;
+  std::optional<search::SearchOutcome> single;
+  if (paired) {
+    const search::SearchSetup single_setup{world_,   config_, {request.start_mode}, distances, primitives_,
+                                           request, deadline.at(), false,
+                                           search::Role::single_mode};
+    search::SearchPair pair = search::run_searches(main_setup, single_setup);
+    main = std::move(pair.main);
+    single = std::move(pair.single_mode);
+    result.single_mode = single->report;
+  } else {
+    main = search::run_search(main_setup);
+  }
+  result.search = main.report;
+  result.trace = std::move(main.trace);
+  result.expansions = main.report.expansions + (single ? single->report.expansions : 0);
+
+  // The cheaper of the two paths, compared as the result reports them (the cost evaluated on the path).
+  const CostModel cost(config_.weights, world_.robot());
+  auto path_of = [&](std::vector<PathElement> elements) {
+    return make_path(request.start, request.start_mode, std::move(elements), world_.robot(), cost);
+  };
+  double main_path_cost = 0.0, single_path_cost = 0.0;
+  if (main.report.found) {
+    result.path = path_of(std::move(main.elements));
+    main_path_cost = result.path.metrics.cost;
+  }
+  if (single && single->report.found) {
+    Path alone = path_of(std::move(single->elements));
+    single_path_cost = alone.metrics.cost;
+    if (!main.report.found || alone.metrics.cost < result.path.metrics.cost) {
+      result.path = std::move(alone);
+      result.source = PathSource::single_mode;
+    }
+  }
+  // The first path: the multi-modal search's, or the single-mode search's when only that one found a path.
+  const bool first_from_main = main.report.found || !single;
+  const SearchReport& first = first_from_main ? main.report : single->report;
+  result.first_expansions = first.first_expansions;
+  // When the first path is also that search's last, its cost is reported as every cost is, evaluated on the
+  // path: the search's sum g + connection can differ from that in the last bit, and the first path would then
+  // look cheaper than itself as the final one.
+  const bool first_is_final = first.found && first.first_cost == first.best_cost;
+  result.first_cost = first_is_final ? (first_from_main ? main_path_cost : single_path_cost) : first.first_cost;
+  if (!main.report.found && !(single && single->report.found)) {
+    const bool budget = main.report.stopped_by != StopCause::none || (single && single->report.stopped_by != StopCause::none);
+    result.reason = budget ? FailureReason::budget_exhausted : FailureReason::no_path;
+    return finish();
+  }
+  if (auto wrong = check_path(result.path, request.start, request.start_mode, request.goal, world_)) {
+    result.reason = FailureReason::invalid_path;
+    result.message = *wrong;
+    return finish();
+  }
+  result.success = true;
+  return finish();
+}
+
+PlanResult plan_scenario(const Scenario& scenario, bool record_trace) {
+  const Clock::time_point started = Clock::now();
+  const Deadline deadline = Deadline::after(started, scenario.planner.time_limit_ms);
+  try {
+    const World world(scenario.map, scenario.robot, deadline);
+    const HybridAStar planner(world, scenario.planner, deadline);
+    PlanResult result = planner.plan(plan_request(scenario, record_trace), started);
+    if (result.success && scenario.trajectory.enabled)
+      result.trajectory = trajectory::make_trajectory(result.path, world, scenario.trajectory);
+    return result;
+  } catch (const TimeLimitReached& phase) {
+    return out_of_time(scenario.planner, phase, started);
+  }
+}
+
+}  // namespace quadsteer
