@@ -44,7 +44,7 @@ case "${1:-native}" in
   sanitize)
     CC=clang-14 CXX=clang++-14 cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Sanitize -DQUADSTEER_BUILD_BENCH=OFF \
       -DQUADSTEER_WARNINGS_AS_ERRORS=ON -DQUADSTEER_BUILD_FUZZERS=ON "${launcher[@]}" \
-      -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -fsanitize=fuzzer-no-link,$sanitizers -fno-sanitize-recover=all -fno-omit-frame-pointer" \
+      -DCMAKE_CXX_FLAGS_SANITIZE="-O2 -fsanitize=fuzzer-no-link,$sanitizers -fno-sanitize-recover=all -fno-omit-frame-pointer" \
       -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" >/dev/null
     cmake --build build/sanitize -j"$jobs"
     ;;

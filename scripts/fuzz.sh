@@ -59,16 +59,13 @@ node -e '
                  [50, 0.02, 1, 3600, 30, 0, 0, 0, 0, 0, 1e-9, 0], [1, 1, 45, 90, 1, 1e6, -1e6, 7, -1e6, 1e6, -7, 0]];
   poses.forEach((p, i) => fs.writeFileSync(`'"$seeds"'/fuzz_curves/seed-${i}`, Buffer.from(new Float64Array(p).buffer)));'
 
-status=0
-for t in "${targets[@]}"; do
-  bin="$bin_dir/$t"
-  [ -x "$bin" ] || { echo "fuzz: no target $t" >&2; exit 2; }
-  kept="fuzz/regressions/$t"
-  corpus="$out/corpus/$t"
+# fuzz_target T: replays T's kept inputs, then fuzzes it for SECONDS; its report on stdout, its failure on stderr.
+fuzz_target() {
+  local t="$1" bin="$bin_dir/$1" kept="fuzz/regressions/$1" corpus="$out/corpus/$1" started status=0
   mkdir -p "$kept" "$corpus"
   if compgen -G "$kept/*" >/dev/null; then
     echo "fuzz: $t: replaying $(ls "$kept" | wc -l) kept inputs"
-    "$bin" -runs=1 "$kept"/* >"$out/$t.replay.log" 2>&1 || { tail -40 "$out/$t.replay.log" >&2; status=1; continue; }
+    "$bin" -runs=1 "$kept"/* >"$out/$t.replay.log" 2>&1 || { tail -40 "$out/$t.replay.log" >&2; return 1; }
   fi
   echo "fuzz: $t for ${seconds} s"
   started=$(date +%s)
@@ -83,5 +80,22 @@ for t in "${targets[@]}"; do
   # What ran, not what was asked: a run that finds a problem stops early.
   printf '%s %s %s s %s executions\n' "$(date -u +%FT%TZ)" "$t" "$(( $(date +%s) - started ))" \
     "$(grep -E '^stat::number_of_executed_units' "$out/$t.log" | awk '{print $2}')" >> "$out/history.log"
+  return $status
+}
+
+# The targets fuzz side by side (they are independent; on 2 cores three runs of 15 s take 15 s, not 45), and their
+# reports are printed in order once all have ended.
+for t in "${targets[@]}"; do
+  [ -x "$bin_dir/$t" ] || { echo "fuzz: no target $t" >&2; exit 2; }
+done
+pids=()
+for t in "${targets[@]}"; do
+  fuzz_target "$t" >"$out/$t.report" 2>&1 &
+  pids+=($!)
+done
+status=0
+for i in "${!targets[@]}"; do
+  wait "${pids[$i]}" || status=1
+  cat "$out/${targets[$i]}.report"
 done
 exit $status
