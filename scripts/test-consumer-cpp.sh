@@ -26,7 +26,8 @@ failed=0
 started=$SECONDS
 
 # Compiler calls go through ccache when it is there, as in scripts/build.sh: the add_subdirectory() build compiles
-# quadsteer's sources with the flags of build/native, so its objects come from the cache.
+# quadsteer's sources with the flags of build/native, in a folder as deep (build/consumer-quadsteer), so its objects
+# come from the cache that build/native filled.
 launcher=()
 if [ "${QUADSTEER_NO_CCACHE:-0}" != 1 ] && command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
@@ -205,7 +206,7 @@ fi
 
 t=$SECONDS
 if step "$out/subdirectory.log" cmake -S "$consumer/add_subdirectory" -B "$out/subdirectory" -DCMAKE_BUILD_TYPE=Release \
-       -DQUADSTEER_WARNINGS_AS_ERRORS=ON "${launcher[@]}" &&
+       -DQUADSTEER_WARNINGS_AS_ERRORS=ON "${launcher[@]}" -DQUADSTEER_SUBPROJECT_BINARY_DIR="$root/build/consumer-quadsteer" &&
    step "$out/subdirectory-build.log" cmake --build "$out/subdirectory" -j"$jobs" &&
    step "$out/subdirectory-install.log" cmake --install "$out/subdirectory" --prefix "$work/subdirectory-prefix"; then
   if [ -n "$(find "$work/subdirectory-prefix" -type f 2>/dev/null)" ]; then

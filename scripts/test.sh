@@ -158,7 +158,7 @@ else
   else
     phase "page build and browser tests (Chromium)"
     node scripts/build-web.mjs
-    node_suite "browser" tests/e2e/
+    node_suite "browser" tests/e2e/ "$jobs"
   fi
 fi
 

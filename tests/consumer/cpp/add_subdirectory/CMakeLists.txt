@@ -5,7 +5,11 @@ cmake_minimum_required(VERSION 3.21)
 project(quadsteer_subdirectory_consumer LANGUAGES CXX)
 
 set(quadsteer_dir ${CMAKE_CURRENT_LIST_DIR}/../../../..)
-add_subdirectory(${quadsteer_dir} quadsteer)
+# Where quadsteer's own build goes: by default `quadsteer/` in this build folder, as a project would have it.
+# scripts/test-consumer-cpp.sh puts it at build/consumer-quadsteer, as deep below the checkout as build/native, so
+# that ccache (whose paths are relative to the build folder) serves the objects build/native compiled.
+set(QUADSTEER_SUBPROJECT_BINARY_DIR quadsteer CACHE PATH "binary folder of the quadsteer subproject")
+add_subdirectory(${quadsteer_dir} ${QUADSTEER_SUBPROJECT_BINARY_DIR})
 
 get_property(targets DIRECTORY ${quadsteer_dir} PROPERTY BUILDSYSTEM_TARGETS)
 if(NOT targets STREQUAL "quadsteer_core;quadsteer_io")
