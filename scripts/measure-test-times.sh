@@ -25,7 +25,8 @@ rows=()
 # 1-minute load average before and after, and the last line of the output.
 timed() {
   local label="$1" dir="$2"; shift 2
-  local log="$work/${label// /-}.log" load_before started status=0
+  local log load_before started status=0
+  log="$work/$(tr -c 'A-Za-z0-9\n' '-' <<<"$label").log"
   load_before="$(cut -d' ' -f1 /proc/loadavg)"
   started=$SECONDS
   (cd "$dir" && "$@") >"$log" 2>&1 || status=$?
