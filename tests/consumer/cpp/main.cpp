@@ -16,7 +16,8 @@
 using namespace quadsteer;
 
 namespace consumer {
-PlanResult plan_through_0_3_headers();  // old_paths.cpp
+// old_paths.cpp: the same plan, compiled against the 0.3 header paths only.
+PlanResult plan_through_0_3_headers(const World& world, const PlannerConfig& config, const PlanRequest& request);
 }
 
 static void check(bool ok, const std::string& what) {
@@ -49,7 +50,7 @@ int main() {
   for (const Waypoint& w : result.path.waypoints) straight = straight && std::fabs(w.pose.x - 3.0) < 1e-9;
   check(straight, "the path is the straight 4 m run along the corridor");
 
-  const PlanResult old_paths = consumer::plan_through_0_3_headers();
+  const PlanResult old_paths = consumer::plan_through_0_3_headers(world, config, request);
   check(old_paths.success && old_paths.path.metrics.cost == result.path.metrics.cost &&
             old_paths.path.waypoints.size() == result.path.waypoints.size(),
         "the 0.3 header paths still compile and plan the same path");

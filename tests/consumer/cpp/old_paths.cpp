@@ -20,19 +20,10 @@
 
 namespace consumer {
 
-// The corridor of main.cpp, built and planned with nothing but what the 0.3 paths declare.
-quadsteer::PlanResult plan_through_0_3_headers() {
-  using namespace quadsteer;
-  MapSpec map;
-  map.width = 6.0;
-  map.height = 6.0;
-  map.obstacles = {RectObstacle{0.0, 0.0, 2.4, 6.0}, RectObstacle{3.6, 0.0, 2.4, 6.0}, CircleObstacle{3.0, 0.1, 0.05}};
-  const World world(map, RobotParams{});
-  PlannerConfig config;
-  config.modes = {Mode::ackermann, Mode::lateral};
-  config.weights = CostWeights{};
-  const PlanRequest request{Pose{3.0, 5.0, 0.0}, Mode::ackermann, Goal{Pose{3.0, 1.0, 0.0}, {}, {}}};
-  return HybridAStar(world, config).plan(request);
+// main.cpp's corridor planned again with nothing but what the 0.3 paths declare: the same types, the same planner.
+quadsteer::PlanResult plan_through_0_3_headers(const quadsteer::World& world, const quadsteer::PlannerConfig& config,
+                                               const quadsteer::PlanRequest& request) {
+  return quadsteer::HybridAStar(world, config).plan(request);
 }
 
 }  // namespace consumer
