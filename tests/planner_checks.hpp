@@ -9,6 +9,7 @@
 
 #include "quadsteer/plan/planner.hpp"
 #include "quadsteer/plan/scenario.hpp"
+#include "quadsteer/tools/independent_check.hpp"
 
 namespace quadsteer::testing {
 
@@ -120,6 +121,8 @@ inline void expect_valid_path(const Scenario& s, const PlanResult& r, const Plan
     EXPECT_LE(travelled, 0.05 + 1e-9);
     EXPECT_GE(travelled, 0.0);
   }
+  // Between the waypoints too: every millimetre of travel, against the exact shapes (tools/independent_check.hpp).
+  EXPECT_EQ(tools::independent_check(s, path), "") << s.name;
   const Robot robot(s.robot);
   expect_kinematically_feasible(path, robot);
   // The cost from the waypoints alone, and the reported terms: each segment's sum to its part, all to the total.

@@ -3,7 +3,9 @@
 // library-call-free angle helpers must give the library's values bit for bit; the shared timing loop.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -157,49 +159,153 @@ TEST(MotionPrimitives, StepIsFreeAgreesWithPieceIsFreeOnRandomNodes) {
   EXPECT_GT(blocked_steps, 1000);
 }
 
-/// piece_is_free's documented sampling, done the slow way: the end, then k·L/n for k = 1 … n−1, each pose from
-/// MotionPiece::pose_at, with n the count that keeps every footprint point within one map cell between checks.
-bool all_samples_free(const World& world, const MotionPiece& piece) {
+namespace {
+
+/// The piece's poses every `travel` metres of the farthest-moving footprint point (the centre's travel plus the
+/// rotation at the circumscribed radius), the start and the end included, from MotionPiece::pose_at.
+std::vector<Pose> poses_every(const World& world, const MotionPiece& piece, double travel) {
+  const double sweep = (piece.translates ? piece.length() : 0.0) +
+                       std::abs(piece.yaw_rate * piece.length()) * world.robot().circumscribed_radius();
+  const int n = std::max(1, static_cast<int>(std::ceil(sweep / travel)));
+  std::vector<Pose> poses;
+  for (int k = 0; k <= n; ++k) poses.push_back(piece.pose_at(piece.length() * k / n));
+  return poses;
+}
+
+/// The old contract, sampled: the end and the poses between spaced so that no footprint point moves more than a
+/// map cell between two of them (and at a multiple of make_path's waypoint intervals). Pieces it accepts may
+/// still clip a wall between two of its samples.
+bool cell_spaced_samples_free(const World& world, const MotionPiece& piece) {
   const double sweep = (piece.translates ? piece.length() : 0.0) +
                        std::abs(piece.yaw_rate * piece.length()) * world.robot().circumscribed_radius();
   const int by_sweep = std::max(1, static_cast<int>(std::ceil(sweep / world.map().resolution() - 1e-9)));
-  // and a multiple of make_path's waypoint intervals (every 5 cm and 0.05 rad, docs/result-format.md), so that
-  // each waypoint is a pose the search checked.
   const double rate = std::max(std::abs(piece.yaw_rate), std::abs(piece.course_rate));
   const int waypoints =
       std::max(1, static_cast<int>(std::ceil(std::max(piece.length() / 0.05, piece.length() * rate / 0.05) - 1e-9)));
   const int n = waypoints * ((by_sweep + waypoints - 1) / waypoints);
-  if (!world.footprint().is_free(piece.end())) return false;
-  for (int k = 1; k < n; ++k)
+  for (int k = 1; k <= n; ++k)
     if (!world.footprint().is_free(piece.pose_at(piece.length() * k / n))) return false;
   return true;
 }
 
-TEST(PieceIsFree, LongCurvePiecesAgreeWithSamplingEveryPoseInClosedForm) {
-  // The terminal connection's pieces: Reeds–Shepp arcs and lines of both steered modes, parallel lines and arcs,
-  // spins, metres long, from free poses in a cluttered map.
-  const World world(cluttered_map(4), RobotParams{});
+/// 12 m × 12 m at 0.1 m with 40 walls one cell thick, half of them along x: corners to clip everywhere.
+MapSpec thin_walls_map(unsigned seed) {
+  MapSpec spec;
+  spec.width = spec.height = 12.0;
+  spec.resolution = 0.1;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> where(0.5, 11.0), size(0.3, 2.0);
+  for (int i = 0; i < 40; ++i) {
+    const bool across = i % 2 == 0;
+    spec.obstacles.push_back(RectObstacle{where(rng), where(rng), across ? size(rng) : 0.1, across ? 0.1 : size(rng)});
+  }
+  return spec;
+}
+
+/// Pieces of every kind the terminal connection builds (Reeds–Shepp arcs and lines of both steered modes,
+/// parallel lines and arcs, spins), up to 4 m long, from `count` free random poses of `world`.
+std::vector<MotionPiece> random_pieces(const World& world, int count, unsigned seed) {
   const Robot& robot = world.robot();
-  std::mt19937 rng(9);
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> length(0.05, 4.0), kappa(-1.7, 1.7), unit(0.0, 1.0);
-  int free_pieces = 0, blocked_pieces = 0;
-  for (const OrientedPose& node : random_nodes(3000, 11, 0.5, 11.5)) {
+  std::vector<MotionPiece> pieces;
+  for (const OrientedPose& node : random_nodes(count, seed + 2, 0.5, 11.5)) {
     if (!world.footprint().is_free(node.pose)) continue;
     const double l = length(rng);
-    const MotionPiece pieces[] = {
-        MotionPiece::with_curvature(robot, Mode::ackermann, node.pose, unit(rng) < 0.5 ? 1 : -1, kappa(rng), l),
-        MotionPiece::with_curvature(robot, Mode::lateral, node.pose, unit(rng) < 0.5 ? 1 : -1, 1.3 * kappa(rng), l),
-        MotionPiece::parallel(node.pose, kTwoPi * unit(rng), unit(rng) < 0.5 ? 0.0 : 6.0 * (unit(rng) - 0.5), l),
-        MotionPiece::spin(robot, node.pose, kTwoPi * (unit(rng) - 0.5))};
-    for (const MotionPiece& piece : pieces) {
-      const bool fast = piece_is_free(world, piece);
-      ASSERT_EQ(fast, all_samples_free(world, piece)) << node.pose.x << " " << node.pose.y << " mode "
-                                                      << static_cast<int>(piece.motion.mode);
-      (fast ? free_pieces : blocked_pieces)++;
+    pieces.push_back(MotionPiece::with_curvature(robot, Mode::ackermann, node.pose, unit(rng) < 0.5 ? 1 : -1, kappa(rng), l));
+    pieces.push_back(MotionPiece::with_curvature(robot, Mode::lateral, node.pose, unit(rng) < 0.5 ? 1 : -1, 1.3 * kappa(rng), l));
+    pieces.push_back(MotionPiece::parallel(node.pose, kTwoPi * unit(rng), unit(rng) < 0.5 ? 0.0 : 6.0 * (unit(rng) - 0.5), l));
+    pieces.push_back(MotionPiece::spin(robot, node.pose, kTwoPi * (unit(rng) - 0.5)));
+  }
+  return pieces;
+}
+
+}  // namespace
+
+TEST(PieceIsFree, AcceptsOnlyPiecesFreeAtEveryMillimetreAndRefusesOnlyPiecesThatComeWithinMillimetresOfAWall) {
+  // Checked by brute force: every pose 1 mm of travel apart. An accepted piece is free at each of them; a refused
+  // one collides at one of them, or passes within 3 mm of a wall (the certificate gives up on intervals below
+  // 1 mm of travel, docs/collision.md).
+  const World world(cluttered_map(4), RobotParams{});
+  int free_pieces = 0, colliding = 0, grazing = 0;
+  for (const MotionPiece& piece : random_pieces(world, 700, 9)) {
+    const std::vector<Pose> fine = poses_every(world, piece, 1e-3);
+    const bool accepted = piece_is_free(world, piece);
+    const bool collides = std::any_of(fine.begin(), fine.end(), [&](const Pose& p) { return !world.footprint().is_free(p); });
+    if (accepted) {
+      ASSERT_FALSE(collides) << piece.start.x << " " << piece.start.y << " mode " << static_cast<int>(piece.motion.mode);
+      ++free_pieces;
+    } else if (collides) {
+      ++colliding;
+    } else {
+      const bool near_wall = std::any_of(fine.begin(), fine.end(), [&](const Pose& p) {
+        return !world.footprint().is_clear_by(OrientedPose::of(p), 3e-3);
+      });
+      ASSERT_TRUE(near_wall) << piece.start.x << " " << piece.start.y << " mode " << static_cast<int>(piece.motion.mode);
+      ++grazing;
     }
   }
-  EXPECT_GT(free_pieces, 500);
-  EXPECT_GT(blocked_pieces, 500);
+  EXPECT_GT(free_pieces, 200);
+  EXPECT_GT(colliding, 200);
+  EXPECT_LE(grazing, free_pieces / 100);  // refusals without contact are rare
+}
+
+TEST(PieceIsFree, RefusesPiecesThatClipAWallBetweenTwoOfTheirSamples) {
+  // Regression (issue 25): with samples a cell of travel apart, a corner could sweep across a cell between two of
+  // them, and a thin wall could pass between two samples of a curve. Such pieces exist among random ones, and
+  // each is refused now.
+  const World world(thin_walls_map(5), RobotParams{});
+  int clipping = 0;
+  for (const MotionPiece& piece : random_pieces(world, 3000, 21)) {
+    if (!cell_spaced_samples_free(world, piece)) continue;
+    const std::vector<Pose> fine = poses_every(world, piece, 1e-3);
+    if (std::all_of(fine.begin(), fine.end(), [&](const Pose& p) { return world.footprint().is_free(p); })) continue;
+    ++clipping;
+    ASSERT_FALSE(piece_is_free(world, piece)) << piece.start.x << " " << piece.start.y;
+  }
+  std::printf("pieces clipping a wall between samples: %d\n", clipping);
+  EXPECT_GE(clipping, 5);
+}
+
+TEST(StepIsFree, RefusesStepsThatClipAWallBetweenTwoOfTheirSamples) {
+  // The search's own steps, on a map of thin walls one cell thick: a step whose checked poses are all free may
+  // pass through such a wall's corner between two of them; every one found is refused, and a step refused without
+  // touching comes within 3 mm of a wall.
+  const World world(thin_walls_map(31), RobotParams{});
+  PlannerConfig config;
+  const MotionPrimitives primitives(world, config);
+  std::vector<const Primitive*> steps;
+  int clipping = 0, refused_only_near_walls = 0, accepted_steps = 0;
+  for (const OrientedPose& node : random_nodes(6000, 33, 0.5, 11.5)) {
+    if (!world.footprint().is_free(node.pose)) continue;
+    for (Mode mode : kAllModes) {
+      primitives.expand(mode, std::nullopt, steps);
+      for (const Primitive* step : steps) {
+        const MotionPiece piece = step->placed_at(node);
+        const bool sampled = std::all_of(step->checks.begin(), step->checks.end(),
+                                         [&](const OrientedPose& c) { return world.footprint().is_free(node.place(c)); });
+        if (!sampled) continue;
+        const std::vector<Pose> fine = poses_every(world, piece, 1e-3);
+        const bool collides = std::any_of(fine.begin(), fine.end(), [&](const Pose& p) { return !world.footprint().is_free(p); });
+        const bool accepted = step_is_free(world.footprint(), *step, node);
+        if (collides) {
+          ++clipping;
+          ASSERT_FALSE(accepted) << node.pose.x << " " << node.pose.y << " " << node.pose.theta;
+        } else if (!accepted) {
+          const bool near_wall = std::any_of(fine.begin(), fine.end(), [&](const Pose& p) {
+            return !world.footprint().is_clear_by(OrientedPose::of(p), 3e-3);
+          });
+          ASSERT_TRUE(near_wall) << node.pose.x << " " << node.pose.y << " " << node.pose.theta;
+          ++refused_only_near_walls;
+        } else {
+          ++accepted_steps;
+        }
+      }
+    }
+  }
+  std::printf("steps clipping a wall between samples: %d, refused without contact: %d\n", clipping, refused_only_near_walls);
+  EXPECT_GE(clipping, 5);
+  EXPECT_LE(refused_only_near_walls, accepted_steps / 100);  // refusals without contact are rare
 }
 
 TEST(MotionPrimitives, ParallelKeepsOnlyDirectionsWithinTheSteerRateOfThePreviousOne) {

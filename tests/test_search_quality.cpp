@@ -68,6 +68,52 @@ INSTANTIATE_TEST_SUITE_P(Seed1, SweepRegression,
                                            "sweep-1-147-maze", "sweep-1-200-parking", "sweep-1-220-parking",
                                            "sweep-1-22-corridor"));
 
+// Where 0.3.0's path passed 3.1 mm into a wall between two waypoints 5 cm apart (issue 25): the independent check
+// in expect_valid_path tests every millimetre between them.
+INSTANTIATE_TEST_SUITE_P(BetweenSamples, SweepRegression, ::testing::Values("sweep-1-123-maze"));
+
+// ---- the independent check looks between waypoints ----------------------------------------------------------
+
+TEST(IndependentCheck, FindsAWallBetweenTwoWaypointsThatBothClearIt) {
+  // A spin of 0.05 rad is one waypoint interval. A corner's arc bulges R·(1 − cos 0.025) ≈ 0.4 mm beyond the chord
+  // between its two ends; a 0.1 mm post 0.25 mm inside the arc at its middle is clear of both waypoints' rectangles
+  // and hit by the pose halfway.
+  Scenario s;
+  s.map = empty_map(10, 10);
+  s.start = {5, 5, 0};
+  const Robot robot(s.robot);
+  const MotionPiece spin = MotionPiece::spin(robot, s.start, 0.05);
+  const Path path = make_path(s.start, Mode::spin, {spin}, robot, CostModel(CostWeights{}, robot));
+  ASSERT_EQ(path.waypoints.size(), 2u);
+  s.goal = path.waypoints.back().pose;
+  s.start_mode = Mode::spin;
+  EXPECT_EQ(tools::independent_check(s, path), "");  // nothing in the way yet
+  const double r = 0.5 * std::hypot(s.robot.length, s.robot.width), corner = std::atan2(s.robot.width, s.robot.length);
+  const double at = 0.025 + corner, inside = r - 0.25e-3 - 0.1e-3;
+  s.map.obstacles.push_back(CircleObstacle{5 + inside * std::cos(at), 5 + inside * std::sin(at), 0.1e-3});
+  expect_footprint_free(s, path.waypoints.front().pose, "the spin's start");
+  expect_footprint_free(s, path.waypoints.back().pose, "the spin's end");
+  const std::string wrong = tools::independent_check(s, path);
+  EXPECT_NE(wrong.find("between waypoints 0 and 1: collides"), std::string::npos) << wrong;
+}
+
+TEST(IndependentCheck, RefusesASteeredRobotThatSlidesSideways) {
+  // Two waypoints in ackermann mode 5 cm apart across the heading: no steer angle drives that.
+  Scenario s;
+  s.map = empty_map(10, 10);
+  s.start = {5, 5, 0};
+  const Robot robot(s.robot);
+  Path path = make_path(s.start, Mode::lateral, {MotionPiece::steered(robot, Mode::lateral, s.start, 1, 0.0, 0.05)}, robot,
+                        CostModel(CostWeights{}, robot));
+  s.goal = path.waypoints.back().pose;
+  s.start_mode = Mode::lateral;
+  EXPECT_EQ(tools::independent_check(s, path), "");
+  for (Waypoint& w : path.waypoints) w.mode = Mode::ackermann;
+  s.start_mode = Mode::ackermann;
+  const std::string wrong = tools::independent_check(s, path);
+  EXPECT_NE(wrong.find("slides sideways"), std::string::npos) << wrong;
+}
+
 // ---- every scenario in the repository ends exactly at its goal ------------------------------------------------
 
 TEST(ScenarioFiles, EveryPathEndsExactlyAtItsGoalAndPassesTheIndependentChecks) {

@@ -5,6 +5,8 @@
 #include <limits>
 #include <variant>
 
+#include "quadsteer/search/primitives.hpp"
+
 namespace quadsteer {
 
 namespace {
@@ -60,6 +62,19 @@ bool exactly_free(const World& world, const Pose& p) {
   return true;
 }
 
+/// Whether the footprint stays free all along a piece, not only at its waypoints: certified on the occupancy grid
+/// (piece_is_free, docs/collision.md "Between samples"), or — where the grid's conservative raster refuses it — every
+/// pose 1 mm of footprint travel apart exactly free.
+bool piece_exactly_free(const World& world, const MotionPiece& piece) {
+  if (piece_is_free(world, piece)) return true;
+  const double travel = (piece.translates ? piece.length() : 0.0) +
+                        std::abs(piece.yaw_rate * piece.length()) * world.robot().circumscribed_radius();
+  const int n = saturating_int(std::ceil(travel / 1e-3), 1, 100'000'000);
+  for (int k = 1; k <= n; ++k)
+    if (!exactly_free(world, piece.pose_at(piece.length() * k / n))) return false;
+  return true;
+}
+
 /// Whether a piece keeps its mode's kinematic limits.
 std::optional<std::string> piece_limits(const MotionPiece& piece, const Robot& robot) {
   const Motion& m = piece.motion;
@@ -101,6 +116,7 @@ std::optional<std::string> check_path(const Path& path, const Pose& start, Mode 
     if (piece.motion.mode != mode) return "a piece is driven in a mode the robot is not in";
     if (!same_pose(piece.start, at)) return "a piece starts at " + pose_text(piece.start) + ", away from " + pose_text(at);
     if (auto wrong = piece_limits(piece, world.robot())) return *wrong;
+    if (!piece_exactly_free(world, piece)) return "the piece from " + pose_text(piece.start) + " collides";
     at = piece.end();
   }
 

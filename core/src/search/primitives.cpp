@@ -120,11 +120,79 @@ void MotionPrimitives::expand(Mode mode, const std::optional<Motion>& previous,
   }
 }
 
+namespace {
+
+/// Below this much travel between two poses, an interval the clearance tests cannot certify is refused: the
+/// footprint passes within half of it of a wall, and halving further would cost more than it could save.
+constexpr double kFinestTravel = 1e-3;  // [m]
+
+/// The free space between two free poses of one motion, certified rather than sampled (docs/collision.md,
+/// "Between samples"). `pose_at(s)` gives the motion's pose at arc length s.
+template <class PoseAt>
+class IntervalCertifier {
+ public:
+  IntervalCertifier(const FootprintChecker& footprint, const MotionPiece& piece, PoseAt pose_at)
+      : footprint_(footprint),
+        pose_at_(pose_at),
+        straight_(piece.translates && piece.yaw_rate == 0.0 && piece.course_rate == 0.0) {}
+
+  /// Whether the footprint stays free from a (at arc length s_a) to b (at s_b), both free, no footprint point
+  /// travelling farther than `travel` in between.
+  bool is_free(double s_a, const OrientedPose& a, double s_b, const OrientedPose& b, double travel) const {
+    if (straight_) {
+      // A straight translation sweeps the convex hull of its two footprints, which lies inside the footprint
+      // stretched by the displacement's components along and across the heading — and is that rectangle when
+      // the robot moves along one of its axes, so there a refusal is exact.
+      const double dx = b.pose.x - a.pose.x, dy = b.pose.y - a.pose.y;
+      const double along = std::abs(dx * a.cos_theta + dy * a.sin_theta);
+      const double across = std::abs(-dx * a.sin_theta + dy * a.cos_theta);
+      const OrientedPose middle{{0.5 * (a.pose.x + b.pose.x), 0.5 * (a.pose.y + b.pose.y), a.pose.theta},
+                                a.cos_theta, a.sin_theta};
+      if (footprint_.rectangle_is_free(middle, 0.5 * (footprint_.length() + along),
+                                       0.5 * (footprint_.width() + across)))
+        return true;
+      if (along <= 1e-12 * travel || across <= 1e-12 * travel) return false;
+    } else if (footprint_.is_clear_by(a, 0.5 * travel) && footprint_.is_clear_by(b, 0.5 * travel)) {
+      // Every point in between is within travel/2 of where it is at a or at b.
+      return true;
+    }
+    if (travel <= kFinestTravel) return false;
+    const double s_m = 0.5 * (s_a + s_b);
+    const OrientedPose m = pose_at_(s_m);
+    if (!footprint_.is_free(m)) return false;
+    return is_free(s_a, a, s_m, m, 0.5 * travel) && is_free(s_m, m, s_b, b, 0.5 * travel);
+  }
+
+ private:
+  const FootprintChecker& footprint_;
+  PoseAt pose_at_;
+  bool straight_;
+};
+
+template <class PoseAt>
+IntervalCertifier<PoseAt> certifier(const FootprintChecker& footprint, const MotionPiece& piece, PoseAt pose_at) {
+  return IntervalCertifier<PoseAt>(footprint, piece, pose_at);
+}
+
+}  // namespace
+
 bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node) {
   // No point of the footprint moves farther than `sweep` during the step.
   if (footprint.certainly_free_within(node, step.sweep)) return true;
-  for (const OrientedPose& check : step.checks)
-    if (!footprint.is_free(node.place(check))) return false;
+  const OrientedPose end = node.place(step.checks.front());
+  if (!footprint.is_free(end)) return false;  // a step into an obstacle usually collides at its end
+  const int n = static_cast<int>(step.checks.size());
+  const double length = step.local.length(), travel = step.sweep / n;
+  const auto between = certifier(footprint, step.local, [&](double s) {
+    return node.place(OrientedPose::of(step.local.pose_at(s)));
+  });
+  OrientedPose previous = node;
+  for (int k = 1; k <= n; ++k) {
+    const OrientedPose pose = k < n ? node.place(step.checks[static_cast<std::size_t>(k)]) : end;
+    if (k < n && !footprint.is_free(pose)) return false;
+    if (!between.is_free(length * (k - 1) / n, previous, length * k / n, pose, travel)) return false;
+    previous = pose;
+  }
   return true;
 }
 
@@ -182,10 +250,18 @@ bool piece_is_free(const World& world, const MotionPiece& piece) {
   if (footprint.certainly_free_within(OrientedPose::of(piece.start), sweep)) return true;
   const int checks = checks_for(piece, sweep, world.map().resolution());
   // The end first: a step into an obstacle usually collides there, and is then rejected in one check.
-  if (!footprint.is_free(piece.end())) return false;
-  PieceSampler samples(piece, piece.length() / checks);
-  for (int k = 1; k < checks; ++k)
-    if (!footprint.is_free(samples.next())) return false;
+  const OrientedPose end = OrientedPose::of(piece.end());
+  if (!footprint.is_free(end)) return false;
+  const double length = piece.length(), travel = sweep / checks;
+  const auto between = certifier(footprint, piece, [&](double s) { return OrientedPose::of(piece.pose_at(s)); });
+  PieceSampler samples(piece, length / checks);
+  OrientedPose previous = OrientedPose::of(piece.start);
+  for (int k = 1; k <= checks; ++k) {
+    const OrientedPose pose = k < checks ? samples.next() : end;
+    if (k < checks && !footprint.is_free(pose)) return false;
+    if (!between.is_free(length * (k - 1) / checks, previous, length * k / checks, pose, travel)) return false;
+    previous = pose;
+  }
   return true;
 }
 

@@ -203,8 +203,24 @@ bool FootprintChecker::inside_map(const Pose& pose) const {
   return shape.left.x() > x0_ && shape.right.x() < x1_ && shape.bottom.y() > y0_ && shape.top.y() < y1_;
 }
 
-bool FootprintChecker::exact_is_free(const OrientedPose& pose) const {
-  const SweepShape shape(pose, half_length_ + margin_, half_width_ + margin_);
+bool FootprintChecker::is_clear_by(const OrientedPose& pose, double clearance) const {
+  if (!(clearance > 0.0)) return is_free(pose);
+  if (!std::isfinite(pose.pose.theta)) return false;
+  return disc_cover_free(pose, clearance) ||
+         exact_rectangle_is_free(pose, half_length_ + clearance, half_width_ + clearance);
+}
+
+bool FootprintChecker::rectangle_is_free(const OrientedPose& centre, double half_length, double half_width) const {
+  const Pose& p = centre.pose;
+  if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta))) return false;
+  // The distance field settles rectangles in open space with one lookup (clearance() also counts the border).
+  const double radius = portable::hypot(half_length + margin_, half_width + margin_);
+  if (field_.clearance(p.x, p.y) > radius) return true;
+  return exact_rectangle_is_free(centre, half_length, half_width);
+}
+
+bool FootprintChecker::exact_rectangle_is_free(const OrientedPose& pose, double half_length, double half_width) const {
+  const SweepShape shape(pose, half_length + margin_, half_width + margin_);
   const double x_min = shape.left.x(), x_max = shape.right.x();
   if (!(x_min > x0_ && x_max < x1_ && shape.bottom.y() > y0_ && shape.top.y() < y1_)) return false;
   const int col_lo = static_cast<int>((x_min - x0_) * inverse_resolution_);

@@ -47,6 +47,17 @@ class FootprintChecker {
     return std::isfinite(pose.pose.theta) && disc_cover_free(pose, sweep);
   }
 
+  /// Whether every point within `clearance` of the footprint at `pose` is free: the footprint grown by
+  /// `clearance` on every side (a rectangle containing that set) is clear of every occupied cell and inside the
+  /// map. A motion between two such poses along which no footprint point travels farther than 2·clearance
+  /// never touches an obstacle (docs/collision.md, "Between samples").
+  bool is_clear_by(const OrientedPose& pose, double clearance) const;
+
+  /// Whether a rectangle of half extents `half_length` (along the heading) and `half_width`, centred on
+  /// `centre` and grown by the contact margin, is clear of every occupied cell and inside the map: for
+  /// example the region a straight translation of the footprint sweeps.
+  bool rectangle_is_free(const OrientedPose& centre, double half_length, double half_width) const;
+
   /// The footprint at a pose, and its corners (counter-clockwise from front-right, OrientedRect order).
   OrientedRect footprint(const Pose& pose) const;
   std::array<Vec2, 4> footprint_corners(const Pose& pose) const { return footprint(pose).corners(); }
@@ -70,7 +81,9 @@ class FootprintChecker {
   /// Free or not from the map bounds and the quick table alone; nullopt when the pose is near walls.
   std::optional<bool> quick_verdict(const Pose& pose) const;
   bool is_free_near_walls(const OrientedPose& pose) const;
-  bool exact_is_free(const OrientedPose& pose) const;
+  bool exact_is_free(const OrientedPose& pose) const { return exact_rectangle_is_free(pose, half_length_, half_width_); }
+  /// The column sweep of a rectangle centred on the pose, its half extents grown by the contact margin.
+  bool exact_rectangle_is_free(const OrientedPose& centre, double half_length, double half_width) const;
   bool column_blocked(int col, double y_lo, double y_hi) const;
   bool any_occupied_in_column(int col, int row_lo, int row_hi) const;
   void build_quick_answers(const Deadline& deadline);
