@@ -227,6 +227,8 @@ int run_sweep(const Args& args) {
   if (reference_expansions < 1 || !(reference_time_ms > 0))
     throw UsageError("--reference-expansions and --reference-time-limit-ms must be positive");
   const auto write_dir = args.value("write");
+  const bool plan = !args.flag("no-plan");
+  if (!plan && !write_dir) throw UsageError("--no-plan: only with --write DIR (there is nothing else to do)");
   if (write_dir) {
     std::error_code ec;
     fs::create_directories(*write_dir, ec);
@@ -245,6 +247,7 @@ int run_sweep(const Args& args) {
       file << io::scenario_to_json(multimodal).dump(2) << "\n";
       if (!file) throw UsageError("--write: cannot write into '" + *write_dir + "'");
     }
+    if (!plan) continue;
     p.baseline = run(baseline_scenario(multimodal));
     p.multimodal = run(multimodal);
     if (with_reference) {
@@ -262,6 +265,10 @@ int run_sweep(const Args& args) {
     progress(p, i - first + 1, count);
     problems.push_back(std::move(p));
   }
+  if (!plan) {
+    std::cerr << "wrote " << count << " problems into " << *write_dir << "\n";
+    return kExitOk;
+  }
   if (args.flag("json")) print_json(problems, seed);
   else print_markdown(problems, with_reference, seed);
   const Summary s = summarise(problems, "");
@@ -273,7 +280,7 @@ int run_sweep(const Args& args) {
 Command sweep_command() {
   return {{"sweep",
            "quadsteer sweep [--seed S] [--count N] [--first K] [--reference [--reference-expansions N] "
-           "[--reference-time-limit-ms T]] [--json] [--write DIR]",
+           "[--reference-time-limit-ms T]] [--json] [--write DIR [--no-plan]]",
            "Plan random problems with the baseline and the multi-modal planner and compare them.\n"
            "Problems come from the built-in generator (parking lots, obstacle fields, corridors, mazes; 10–40 m;\n"
            "default robot and settings): problem K of seed S is the same on every machine. Each path is checked\n"
@@ -288,7 +295,8 @@ Command sweep_command() {
             {"reference-expansions", "N", "the reference's max_expansions (default 4000000)"},
             {"reference-time-limit-ms", "T", "the reference's time_limit_ms (default 300000)"},
             {"json", "", "print every problem's results and the summary as JSON"},
-            {"write", "DIR", "also write each problem as a scenario file into DIR"}},
+            {"write", "DIR", "also write each problem as a scenario file into DIR"},
+            {"no-plan", "", "with --write: only write the problems, plan nothing (for scripts/bench-vs-release.sh)"}},
            0,
            0},
           run_sweep};

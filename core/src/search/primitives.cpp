@@ -126,6 +126,14 @@ namespace {
 /// footprint passes within half of it of a wall, and halving further would cost more than it could save.
 constexpr double kFinestTravel = 1e-3;  // [m]
 
+/// A pose along a motion, with what is known of its clearance so far.
+struct Sample {
+  double s = 0.0;           ///< arc length along the motion
+  OrientedPose pose;
+  double clearance = 0.0;   ///< a lower bound on the footprint's distance to every obstacle (0: none known)
+  double clear_by = 0.0;    ///< the footprint grown by this much is known to be free (0: not tested)
+};
+
 /// The free space between two free poses of one motion, certified rather than sampled (docs/collision.md,
 /// "Between samples"). `pose_at(s)` gives the motion's pose at arc length s.
 template <class PoseAt>
@@ -136,34 +144,49 @@ class IntervalCertifier {
         pose_at_(pose_at),
         straight_(piece.translates && piece.yaw_rate == 0.0 && piece.course_rate == 0.0) {}
 
-  /// Whether the footprint stays free from a (at arc length s_a) to b (at s_b), both free, no footprint point
-  /// travelling farther than `travel` in between.
-  bool is_free(double s_a, const OrientedPose& a, double s_b, const OrientedPose& b, double travel) const {
+  /// A sample at arc length s: whether its footprint is free, with its clearance bound filled in.
+  bool sample(double s, const OrientedPose& pose, Sample& out) const {
+    out = {s, pose, footprint_.clearance_lower_bound(pose), 0.0};
+    return out.clearance > 0.0 || footprint_.is_free(pose);
+  }
+
+  /// Whether the footprint stays free from a to b, both free, no footprint point travelling farther than `travel`
+  /// in between. Every point in between is within δ₁ of where it is at a and δ₂ of where it is at b, δ₁ + δ₂ ≤
+  /// travel: clearances at a and b that add up to more than the travel certify the interval.
+  bool is_free(Sample& a, Sample& b, double travel) const {
+    if (a.clearance + b.clearance > travel) return true;
     if (straight_) {
       // A straight translation sweeps the convex hull of its two footprints, which lies inside the footprint
       // stretched by the displacement's components along and across the heading — and is that rectangle when
       // the robot moves along one of its axes, so there a refusal is exact.
-      const double dx = b.pose.x - a.pose.x, dy = b.pose.y - a.pose.y;
-      const double along = std::abs(dx * a.cos_theta + dy * a.sin_theta);
-      const double across = std::abs(-dx * a.sin_theta + dy * a.cos_theta);
-      const OrientedPose middle{{0.5 * (a.pose.x + b.pose.x), 0.5 * (a.pose.y + b.pose.y), a.pose.theta},
-                                a.cos_theta, a.sin_theta};
-      if (footprint_.rectangle_is_free(middle, 0.5 * (footprint_.length() + along),
-                                       0.5 * (footprint_.width() + across)))
+      const double dx = b.pose.pose.x - a.pose.pose.x, dy = b.pose.pose.y - a.pose.pose.y;
+      const double along = std::abs(dx * a.pose.cos_theta + dy * a.pose.sin_theta);
+      const double across = std::abs(-dx * a.pose.sin_theta + dy * a.pose.cos_theta);
+      const OrientedPose middle{{0.5 * (a.pose.pose.x + b.pose.pose.x), 0.5 * (a.pose.pose.y + b.pose.pose.y), a.pose.pose.theta},
+                                a.pose.cos_theta, a.pose.sin_theta};
+      if (footprint_.rectangle_is_free(middle, 0.5 * (footprint_.length() + along), 0.5 * (footprint_.width() + across)))
         return true;
       if (along <= 1e-12 * travel || across <= 1e-12 * travel) return false;
-    } else if (footprint_.is_clear_by(a, 0.5 * travel) && footprint_.is_clear_by(b, 0.5 * travel)) {
-      // Every point in between is within travel/2 of where it is at a or at b.
+    } else if (clear_by(a, 0.5 * travel) && clear_by(b, 0.5 * travel)) {
       return true;
     }
     if (travel <= kFinestTravel) return false;
-    const double s_m = 0.5 * (s_a + s_b);
-    const OrientedPose m = pose_at_(s_m);
-    if (!footprint_.is_free(m)) return false;
-    return is_free(s_a, a, s_m, m, 0.5 * travel) && is_free(s_m, m, s_b, b, 0.5 * travel);
+    Sample m;
+    const double s_m = 0.5 * (a.s + b.s);
+    if (!sample(s_m, pose_at_(s_m), m)) return false;
+    return is_free(a, m, 0.5 * travel) && is_free(m, b, 0.5 * travel);
   }
 
  private:
+  /// Whether the footprint grown by r is free, remembered per sample (a sample is the end of one interval and
+  /// the start of the next).
+  bool clear_by(Sample& x, double r) const {
+    if (x.clear_by >= r) return true;
+    if (!footprint_.is_clear_by(x.pose, r)) return false;
+    x.clear_by = r;
+    return true;
+  }
+
   const FootprintChecker& footprint_;
   PoseAt pose_at_;
   bool straight_;
@@ -174,26 +197,34 @@ IntervalCertifier<PoseAt> certifier(const FootprintChecker& footprint, const Mot
   return IntervalCertifier<PoseAt>(footprint, piece, pose_at);
 }
 
+/// Whether a motion of `n` equal intervals stays free: `sample_pose(k)` is its pose after k of them (k = 1 … n),
+/// `start` its first pose, assumed free. The end is tested first: a motion into an obstacle usually collides there.
+template <class PoseAt, class SamplePose>
+bool motion_is_free(const IntervalCertifier<PoseAt>& between, const OrientedPose& start, const OrientedPose& end,
+                    double length, int n, double travel, SamplePose sample_pose) {
+  Sample last, previous, next;
+  if (!between.sample(length, end, last)) return false;
+  between.sample(0.0, start, previous);
+  for (int k = 1; k <= n; ++k) {
+    Sample& here = k < n ? next : last;
+    if (k < n && !between.sample(length * k / n, sample_pose(k), next)) return false;
+    if (!between.is_free(previous, here, travel)) return false;
+    previous = here;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node) {
   // No point of the footprint moves farther than `sweep` during the step.
   if (footprint.certainly_free_within(node, step.sweep)) return true;
-  const OrientedPose end = node.place(step.checks.front());
-  if (!footprint.is_free(end)) return false;  // a step into an obstacle usually collides at its end
   const int n = static_cast<int>(step.checks.size());
-  const double length = step.local.length(), travel = step.sweep / n;
   const auto between = certifier(footprint, step.local, [&](double s) {
     return node.place(OrientedPose::of(step.local.pose_at(s)));
   });
-  OrientedPose previous = node;
-  for (int k = 1; k <= n; ++k) {
-    const OrientedPose pose = k < n ? node.place(step.checks[static_cast<std::size_t>(k)]) : end;
-    if (k < n && !footprint.is_free(pose)) return false;
-    if (!between.is_free(length * (k - 1) / n, previous, length * k / n, pose, travel)) return false;
-    previous = pose;
-  }
-  return true;
+  return motion_is_free(between, node, node.place(step.checks.front()), step.local.length(), n, step.sweep / n,
+                        [&](int k) { return node.place(step.checks[static_cast<std::size_t>(k)]); });
 }
 
 namespace {
@@ -249,20 +280,10 @@ bool piece_is_free(const World& world, const MotionPiece& piece) {
   const FootprintChecker& footprint = world.footprint();
   if (footprint.certainly_free_within(OrientedPose::of(piece.start), sweep)) return true;
   const int checks = checks_for(piece, sweep, world.map().resolution());
-  // The end first: a step into an obstacle usually collides there, and is then rejected in one check.
-  const OrientedPose end = OrientedPose::of(piece.end());
-  if (!footprint.is_free(end)) return false;
-  const double length = piece.length(), travel = sweep / checks;
   const auto between = certifier(footprint, piece, [&](double s) { return OrientedPose::of(piece.pose_at(s)); });
-  PieceSampler samples(piece, length / checks);
-  OrientedPose previous = OrientedPose::of(piece.start);
-  for (int k = 1; k <= checks; ++k) {
-    const OrientedPose pose = k < checks ? samples.next() : end;
-    if (k < checks && !footprint.is_free(pose)) return false;
-    if (!between.is_free(length * (k - 1) / checks, previous, length * k / checks, pose, travel)) return false;
-    previous = pose;
-  }
-  return true;
+  PieceSampler samples(piece, piece.length() / checks);
+  return motion_is_free(between, OrientedPose::of(piece.start), OrientedPose::of(piece.end()), piece.length(), checks,
+                        sweep / checks, [&](int) { return samples.next(); });
 }
 
 }  // namespace quadsteer

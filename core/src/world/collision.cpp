@@ -210,6 +210,19 @@ bool FootprintChecker::is_clear_by(const OrientedPose& pose, double clearance) c
          exact_rectangle_is_free(pose, half_length_ + clearance, half_width_ + clearance);
 }
 
+double FootprintChecker::clearance_lower_bound(const OrientedPose& oriented) const {
+  const Pose& pose = oriented.pose;
+  if (!std::isfinite(pose.theta)) return 0.0;
+  const double c = oriented.cos_theta, s = oriented.sin_theta;
+  const double piece = 2.0 * (half_length_ + margin_) / disc_count_;
+  double least = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < disc_count_; ++k) {
+    const double along = -(half_length_ + margin_) + piece * (k + 0.5);
+    least = min_of(least, field_.clearance(pose.x + along * c, pose.y + along * s) - disc_radius_);
+  }
+  return max_of(0.0, least);
+}
+
 bool FootprintChecker::rectangle_is_free(const OrientedPose& centre, double half_length, double half_width) const {
   const Pose& p = centre.pose;
   if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta))) return false;

@@ -53,6 +53,10 @@ class FootprintChecker {
   /// never touches an obstacle (docs/collision.md, "Between samples").
   bool is_clear_by(const OrientedPose& pose, double clearance) const;
 
+  /// A lower bound [m] on the distance from the footprint at `pose` to every occupied cell and the map border
+  /// (0 when none is known): three distance-field lookups, from the disc cover.
+  double clearance_lower_bound(const OrientedPose& pose) const;
+
   /// Whether a rectangle of half extents `half_length` (along the heading) and `half_width`, centred on
   /// `centre` and grown by the contact margin, is clear of every occupied cell and inside the map: for
   /// example the region a straight translation of the footprint sweeps.
