@@ -171,6 +171,7 @@ Heuristic::Heuristic(const World& world, const PlannerConfig& config, const std:
                             ? config.weights.steer * robot.params().max_steer * steered_radius_ / robot.step_length()
                             : kInf;
   spin_cost_per_rad_ = enabled(Mode::spin) ? robot.wheel_circle_radius() : kInf;
+  exact_goal_ = goal.tolerance.xy == 0.0 && goal.tolerance.heading == 0.0 && !goal.tolerance.any_heading;
 }
 
 double Heuristic::bound(const Pose& pose, Mode mode, bool at_start) {
@@ -188,8 +189,17 @@ double Heuristic::curve_estimate(Mode mode, const Pose& pose, const std::array<P
   double best = kInf;
   for (int i = 0; i < target_count; ++i)
     best = std::min(best, kind_ == HeuristicKind::cost ? curves_.cheapest_cost(mode, pose, targets[i], tolerance)
-                                                                    : curves_.length(mode, pose, targets[i], tolerance));
+                          : exact_goal_                 ? length_to_goal(mode, pose)
+                                                        : curves_.length(mode, pose, targets[i], tolerance));
   return std::max(0.0, best - goal_.tolerance.xy);  // the curves aim at the centre of a goal region
+}
+
+double Heuristic::length_to_goal(Mode mode, const Pose& pose) const {
+  // The bound and the order of a node both ask for its mode's curve: the second time is a lookup.
+  if (!(last_curve_.mode == mode && last_curve_.pose.x == pose.x && last_curve_.pose.y == pose.y &&
+        last_curve_.pose.theta == pose.theta))
+    last_curve_ = {pose, mode, curves_.length(mode, pose, goal_.pose)};
+  return last_curve_.length;
 }
 
 double Heuristic::paper(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const {
@@ -247,7 +257,16 @@ double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double
   // A switch that must still happen: parallel cannot turn, spin cannot move, the goal may ask for another mode.
   const bool must_switch = (goal_.mode && mode != *goal_.mode) || (mode == Mode::parallel && must_turn) ||
                            (mode == Mode::spin && must_move);
-  return motion + (must_switch ? curves_.cost_model().switch_cost(at_start) : 0.0);
+  const double switch_here = curves_.cost_model().switch_cost(at_start);
+  const double any_path = motion + (must_switch ? switch_here : 0.0);
+  if (!exact_goal_ || !(mode == Mode::ackermann || mode == Mode::lateral) || (goal_.mode && mode != *goal_.mode))
+    return any_path;
+  // A path that stays in a steered mode is no shorter than the mode's Reeds–Shepp curve (the shortest path of
+  // bounded curvature, forwards and backwards); one that leaves it pays a switch on top of the bound above.
+  const double curve = length_to_goal(mode, pose) - kReedsSheppSlack;
+  const double staying = std::max(distance, curve) + (must_turn ? steer_cost_per_rad_ * turn : 0.0);
+  const double leaving = modes_.size() > 1 ? motion + switch_here : kInf;
+  return std::max(any_path, std::min(staying, leaving));
 }
 
 }  // namespace quadsteer

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -126,164 +127,106 @@ namespace {
 /// footprint passes within half of it of a wall, and halving further would cost more than it could save.
 constexpr double kFinestTravel = 1e-3;  // [m]
 
-/// A pose along a motion, with what is known of its clearance so far.
+/// A pose along a motion, with what is known of its clearance.
 struct Sample {
-  double s = 0.0;           ///< arc length along the motion
+  double at = 0.0;         ///< where along the motion, in sample intervals (0 … n)
   OrientedPose pose;
-  double clearance = 0.0;   ///< a lower bound on the footprint's distance to every obstacle (0: none known)
-  double clear_by = 0.0;    ///< the footprint grown by this much is known to be free (0: not tested)
+  double clearance = 0.0;  ///< a lower bound on the footprint's distance to every obstacle (0: none known)
 };
 
-/// The free space between two free poses of one motion, certified rather than sampled (docs/collision.md,
-/// "Between samples"). `pose_at(s)` gives the motion's pose at arc length s.
+/// The free space along one motion, certified rather than sampled (docs/collision.md, "Between samples"): an
+/// interval is certified by its two ends' clearances or by the hull of their footprints, or else halved at its
+/// middle pose, from the whole motion down. The motion is divided into n sample intervals (the table of poses a
+/// search step carries); `pose_at(u)` gives its pose u intervals from the start, u ∈ [0, n], from the table where
+/// u is whole.
 template <class PoseAt>
-class IntervalCertifier {
+class MotionCertifier {
  public:
-  IntervalCertifier(const FootprintChecker& footprint, const MotionPiece& piece, PoseAt pose_at)
+  MotionCertifier(const FootprintChecker& footprint, const MotionPiece& piece, int n, double sweep, PoseAt pose_at)
       : footprint_(footprint),
         pose_at_(pose_at),
-        straight_(piece.translates && piece.yaw_rate == 0.0 && piece.course_rate == 0.0) {}
+        travel_per_interval_(sweep / n),
+        turn_per_interval_(std::max(std::abs(piece.yaw_rate), piece.translates ? std::abs(piece.course_rate) : 0.0) *
+                           piece.length() / n) {}
 
-  /// A sample at arc length s: whether its footprint is free, with its clearance bound filled in.
-  bool sample(double s, const OrientedPose& pose, Sample& out) const {
-    out = {s, pose, footprint_.clearance_lower_bound(pose), 0.0};
+  /// A sample u intervals along: whether its footprint is free, with its clearance bound filled in.
+  bool sample(double u, const OrientedPose& pose, Sample& out) const {
+    out = {u, pose, footprint_.clearance_lower_bound(pose)};
     return out.clearance > 0.0 || footprint_.is_free(pose);
   }
 
-  /// Whether the footprint stays free from a to b, both free, no footprint point travelling farther than `travel`
-  /// in between. Every point in between is within δ₁ of where it is at a and δ₂ of where it is at b, δ₁ + δ₂ ≤
-  /// travel: clearances at a and b that add up to more than the travel certify the interval.
-  bool is_free(Sample& a, Sample& b, double travel) const {
+  /// Whether the footprint stays free from a to b, both free.
+  bool is_free(const Sample& a, const Sample& b) const {
+    // No footprint point travels farther than δ in between; each is within δ₁ of where it is at a and δ₂ of where
+    // it is at b, δ₁ + δ₂ ≤ δ: clearances at a and b that add up to more than δ certify the interval.
+    const double travel = travel_per_interval_ * (b.at - a.at);
     if (a.clearance + b.clearance > travel) return true;
-    if (straight_) {
-      // A straight translation sweeps the convex hull of its two footprints, which lies inside the footprint
-      // stretched by the displacement's components along and across the heading — and is that rectangle when
-      // the robot moves along one of its axes, so there a refusal is exact.
-      const double dx = b.pose.pose.x - a.pose.pose.x, dy = b.pose.pose.y - a.pose.pose.y;
-      const double along = std::abs(dx * a.pose.cos_theta + dy * a.pose.sin_theta);
-      const double across = std::abs(-dx * a.pose.sin_theta + dy * a.pose.cos_theta);
-      const OrientedPose middle{{0.5 * (a.pose.pose.x + b.pose.pose.x), 0.5 * (a.pose.pose.y + b.pose.pose.y), a.pose.pose.theta},
-                                a.pose.cos_theta, a.pose.sin_theta};
-      if (footprint_.rectangle_is_free(middle, 0.5 * (footprint_.length() + along), 0.5 * (footprint_.width() + across)))
-        return true;
-      if (along <= 1e-12 * travel || across <= 1e-12 * travel) return false;
-    } else if (clear_by(a, 0.5 * travel) && clear_by(b, 0.5 * travel)) {
-      return true;
-    }
-    if (travel <= kFinestTravel) return false;
+    // Each point moves along a circular arc (about the motion's instantaneous centre, or a translated one in
+    // parallel) turning by Δ, at most δ long, so it stays within δ·Δ/8 (the arc's sagitta) of the chord between its
+    // two ends, and the chord lies in the hull of the two footprints. A straight move sweeps exactly that hull.
+    const double turn = turn_per_interval_ * (b.at - a.at);
+    if (footprint_.hull_is_free(a.pose, b.pose, travel * turn / 8.0)) return true;
+    if (turn == 0.0 || travel <= kFinestTravel) return false;
+    // Halve at a table pose while the interval spans two or more, in between below that.
+    const double u = b.at - a.at >= 2.0 ? std::floor(0.5 * (a.at + b.at)) : 0.5 * (a.at + b.at);
     Sample m;
-    const double s_m = 0.5 * (a.s + b.s);
-    if (!sample(s_m, pose_at_(s_m), m)) return false;
-    return is_free(a, m, 0.5 * travel) && is_free(m, b, 0.5 * travel);
+    if (!sample(u, pose_at_(u), m)) return false;
+    return is_free(a, m) && is_free(m, b);
   }
 
  private:
-  /// Whether the footprint grown by r is free, remembered per sample (a sample is the end of one interval and
-  /// the start of the next).
-  bool clear_by(Sample& x, double r) const {
-    if (x.clear_by >= r) return true;
-    if (!footprint_.is_clear_by(x.pose, r)) return false;
-    x.clear_by = r;
-    return true;
-  }
-
   const FootprintChecker& footprint_;
   PoseAt pose_at_;
-  bool straight_;
+  double travel_per_interval_;
+  double turn_per_interval_;
 };
 
+/// Whether a motion of n sample intervals from `start` (free, with clearance bound `start_clearance`) to `end` stays
+/// free. The end is tested first: a motion into an obstacle usually collides there.
 template <class PoseAt>
-IntervalCertifier<PoseAt> certifier(const FootprintChecker& footprint, const MotionPiece& piece, PoseAt pose_at) {
-  return IntervalCertifier<PoseAt>(footprint, piece, pose_at);
-}
-
-/// Whether a motion of `n` equal intervals stays free: `sample_pose(k)` is its pose after k of them (k = 1 … n),
-/// `start` its first pose, assumed free. The end is tested first: a motion into an obstacle usually collides there.
-template <class PoseAt, class SamplePose>
-bool motion_is_free(const IntervalCertifier<PoseAt>& between, const OrientedPose& start, const OrientedPose& end,
-                    double length, int n, double travel, SamplePose sample_pose) {
-  Sample last, previous, next;
-  if (!between.sample(length, end, last)) return false;
-  between.sample(0.0, start, previous);
-  for (int k = 1; k <= n; ++k) {
-    Sample& here = k < n ? next : last;
-    if (k < n && !between.sample(length * k / n, sample_pose(k), next)) return false;
-    if (!between.is_free(previous, here, travel)) return false;
-    previous = here;
-  }
-  return true;
+bool motion_is_free(const FootprintChecker& footprint, const MotionPiece& piece, int n, double sweep,
+                    const OrientedPose& start, double start_clearance, const OrientedPose& end, PoseAt pose_at) {
+  const MotionCertifier<PoseAt> certifier(footprint, piece, n, sweep, pose_at);
+  const Sample first{0.0, start, start_clearance};
+  Sample last;
+  if (!certifier.sample(n, end, last)) return false;
+  return certifier.is_free(first, last);
 }
 
 }  // namespace
+
+double step_clearance(const FootprintChecker& footprint, const OrientedPose& node) {
+  return footprint.clearance_lower_bound(node);
+}
+
+bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node,
+                  double node_clearance) {
+  // No point of the footprint moves farther than `sweep` during the step.
+  if (node_clearance > step.sweep) return true;
+  const int n = static_cast<int>(step.checks.size());
+  const double length = step.local.length();
+  return motion_is_free(footprint, step.local, n, step.sweep, node, node_clearance, node.place(step.checks.front()),
+                        [&](double u) {
+                          const double k = std::floor(u);
+                          if (k == u && k >= 1.0 && k < n) return node.place(step.checks[static_cast<std::size_t>(k)]);
+                          return node.place(OrientedPose::of(step.local.pose_at(length * u / n)));
+                        });
+}
 
 bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node) {
-  // No point of the footprint moves farther than `sweep` during the step.
-  if (footprint.certainly_free_within(node, step.sweep)) return true;
-  const int n = static_cast<int>(step.checks.size());
-  const auto between = certifier(footprint, step.local, [&](double s) {
-    return node.place(OrientedPose::of(step.local.pose_at(s)));
-  });
-  return motion_is_free(between, node, node.place(step.checks.front()), step.local.length(), n, step.sweep / n,
-                        [&](int k) { return node.place(step.checks[static_cast<std::size_t>(k)]); });
+  return step_is_free(footprint, step, node, step_clearance(footprint, node));
 }
-
-namespace {
-
-/// The poses of a piece at s = k·step, k = 1, 2, …, with their headings' cosines and sines, by rotation: one
-/// sincos per piece instead of two per pose. The centre advances along the chord of each step,
-/// 2·sin(δ/2)/κ long (the step itself on a straight line) at the course's mean direction over the step.
-class PieceSampler {
- public:
-  PieceSampler(const MotionPiece& piece, double step)
-      : position_(piece.start.x, piece.start.y), theta0_(piece.start.theta), yaw_step_(piece.yaw_rate * step),
-        translates_(piece.translates) {
-    const double turn = piece.course_rate * step;
-    chord_ = std::abs(turn) < 1e-9 ? step : 2.0 * portable::sin(0.5 * turn) / piece.course_rate;
-    double s, c;
-    sin_cos(piece.course + 0.5 * turn, s, c);
-    chord_direction_ = {c, s};
-    sin_cos(turn, s, c);
-    course_rotation_ = {c, s};
-    sin_cos(piece.start.theta, s, c);
-    heading_ = {c, s};
-    sin_cos(yaw_step_, s, c);
-    heading_rotation_ = {c, s};
-  }
-
-  OrientedPose next() {
-    ++k_;
-    if (translates_) {
-      position_ += chord_ * chord_direction_;
-      chord_direction_ = rotated(chord_direction_, course_rotation_);
-    }
-    heading_ = rotated(heading_, heading_rotation_);
-    return {{position_.x(), position_.y(), normalize_angle(theta0_ + k_ * yaw_step_)}, heading_.x(), heading_.y()};
-  }
-
- private:
-  static Vec2 rotated(const Vec2& v, const Vec2& by) {
-    return {v.x() * by.x() - v.y() * by.y(), v.x() * by.y() + v.y() * by.x()};
-  }
-
-  Vec2 position_;
-  double theta0_, yaw_step_;
-  bool translates_;
-  double chord_ = 0.0;
-  Vec2 chord_direction_, course_rotation_, heading_, heading_rotation_;
-  int k_ = 0;
-};
-
-}  // namespace
 
 bool piece_is_free(const World& world, const MotionPiece& piece) {
   const double sweep = sweep_of(piece, world.robot().circumscribed_radius());
   const FootprintChecker& footprint = world.footprint();
-  if (footprint.certainly_free_within(OrientedPose::of(piece.start), sweep)) return true;
-  const int checks = checks_for(piece, sweep, world.map().resolution());
-  const auto between = certifier(footprint, piece, [&](double s) { return OrientedPose::of(piece.pose_at(s)); });
-  PieceSampler samples(piece, piece.length() / checks);
-  return motion_is_free(between, OrientedPose::of(piece.start), OrientedPose::of(piece.end()), piece.length(), checks,
-                        sweep / checks, [&](int) { return samples.next(); });
+  const OrientedPose start = OrientedPose::of(piece.start);
+  const double clearance = footprint.clearance_lower_bound(start);
+  if (clearance > sweep) return true;
+  const int n = checks_for(piece, sweep, world.map().resolution());
+  const double length = piece.length();
+  return motion_is_free(footprint, piece, n, sweep, start, clearance, OrientedPose::of(piece.end()),
+                        [&](double u) { return OrientedPose::of(piece.pose_at(length * u / n)); });
 }
 
 }  // namespace quadsteer

@@ -298,6 +298,7 @@ class Search {
   // --- expansion --------------------------------------------------------------------------------
   void expand_intra_modal(int n) {
     const OrientedPose from = OrientedPose::of(nodes_[n].pose);
+    const double clearance = step_clearance(world_.footprint(), from);
     setup_.primitives.expand(nodes_[n].mode, nodes_[n].last_motion, steps_);
     for (const Primitive* step : steps_) {
       const Node& parent = nodes_[n];
@@ -310,7 +311,7 @@ class Search {
       child.last_motion = step->local.motion;
       child.key = key_of(child.pose, child.mode);
       if (!worth_pushing(child)) continue;
-      if (!step_is_free(world_.footprint(), *step, from)) continue;
+      if (!step_is_free(world_.footprint(), *step, from, clearance)) continue;
       push(std::move(child));
     }
   }

@@ -4,6 +4,7 @@
 // occupancy bits. Bounds and proofs: docs/collision.md.
 #include "quadsteer/world/collision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -223,15 +224,6 @@ double FootprintChecker::clearance_lower_bound(const OrientedPose& oriented) con
   return max_of(0.0, least);
 }
 
-bool FootprintChecker::rectangle_is_free(const OrientedPose& centre, double half_length, double half_width) const {
-  const Pose& p = centre.pose;
-  if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta))) return false;
-  // The distance field settles rectangles in open space with one lookup (clearance() also counts the border).
-  const double radius = portable::hypot(half_length + margin_, half_width + margin_);
-  if (field_.clearance(p.x, p.y) > radius) return true;
-  return exact_rectangle_is_free(centre, half_length, half_width);
-}
-
 bool FootprintChecker::exact_rectangle_is_free(const OrientedPose& pose, double half_length, double half_width) const {
   const SweepShape shape(pose, half_length + margin_, half_width + margin_);
   const double x_min = shape.left.x(), x_max = shape.right.x();
@@ -251,6 +243,103 @@ bool FootprintChecker::exact_rectangle_is_free(const OrientedPose& pose, double 
     const bool has_top = shape.top.x() >= xa && shape.top.x() <= xb;
     const double y_lo = has_bottom ? shape.bottom.y() : min_of(lower_a, lower_b);
     const double y_hi = has_top ? shape.top.y() : max_of(upper_a, upper_b);
+    if (column_blocked(col, y_lo, y_hi)) return false;
+    xa = xb;
+    lower_a = lower_b;
+    upper_a = upper_b;
+  }
+  return true;
+}
+
+namespace {
+
+/// The corners of the footprint at `pose` with half extents hl, hw, counter-clockwise.
+void grown_corners(const OrientedPose& pose, double hl, double hw, Vec2* out) {
+  const double c = pose.cos_theta, s = pose.sin_theta;
+  const Vec2 centre{pose.pose.x, pose.pose.y}, along{c * hl, s * hl}, across{-s * hw, c * hw};
+  out[0] = centre + along - across;
+  out[1] = centre + along + across;
+  out[2] = centre - along + across;
+  out[3] = centre - along - across;
+}
+
+double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+/// Andrew's monotone chain on n ≤ 8 points: the hull counter-clockwise from the leftmost (lowest) point into
+/// `hull`; returns its vertex count.
+int convex_hull(Vec2* points, int n, Vec2* hull) {
+  std::sort(points, points + n, [](const Vec2& a, const Vec2& b) {
+    return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
+  });
+  int k = 0;
+  for (int i = 0; i < n; ++i) {  // lower chain
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  for (int i = n - 2, lower = k + 1; i >= 0; --i) {  // upper chain
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  return k - 1;  // the first point is repeated at the end
+}
+
+}  // namespace
+
+bool FootprintChecker::hull_is_free(const OrientedPose& a, const OrientedPose& b, double grow) const {
+  const double hl = half_length_ + margin_ + grow, hw = half_width_ + margin_ + grow;
+  Vec2 points[8], hull[9];
+  grown_corners(a, hl, hw, points);
+  grown_corners(b, hl, hw, points + 4);
+  for (const Vec2& p : points)
+    if (!(std::isfinite(p.x()) && std::isfinite(p.y()))) return false;
+  const int count = convex_hull(points, 8, hull);
+  return convex_polygon_is_free(hull, count);
+}
+
+bool FootprintChecker::convex_polygon_is_free(const Vec2* v, int count) const {
+  // v[0] is the leftmost vertex; the lower chain runs counter-clockwise from it to the rightmost vertex, the upper
+  // chain clockwise. In each column strip the polygon's cross-section is one y-interval (it is convex), whose ends
+  // are vertices inside the strip or the chains at the strip's sides.
+  int right = 0;
+  double y_min = v[0].y(), y_max = v[0].y();
+  for (int i = 1; i < count; ++i) {
+    if (v[i].x() > v[right].x()) right = i;
+    y_min = min_of(y_min, v[i].y());
+    y_max = max_of(y_max, v[i].y());
+  }
+  const double x_min = v[0].x(), x_max = v[right].x();
+  if (!(x_min > x0_ && x_max < x1_ && y_min > y0_ && y_max < y1_)) return false;
+  const int col_lo = static_cast<int>((x_min - x0_) * inverse_resolution_);
+  const int col_hi = static_cast<int>((x_max - x0_) * inverse_resolution_);
+  if (col_hi >= cols_) return false;
+  // Chain cursors: lower walks 0 → right, upper walks 0 → count … → right (backwards).
+  auto at = [&](int i) -> const Vec2& { return v[(i % count + count) % count]; };
+  auto interpolate = [](const Vec2& p, const Vec2& q, double x) {
+    return q.x() > p.x() ? p.y() + (x - p.x()) * (q.y() - p.y()) / (q.x() - p.x()) : min_of(p.y(), q.y());
+  };
+  auto interpolate_up = [](const Vec2& p, const Vec2& q, double x) {
+    return q.x() > p.x() ? p.y() + (x - p.x()) * (q.y() - p.y()) / (q.x() - p.x()) : max_of(p.y(), q.y());
+  };
+  int lo = 0, up = 0;  // edges (lo, lo + 1) of the lower chain and (up, up − 1) of the upper one contain x
+  auto lower_at = [&](double x) {
+    while (lo < right && at(lo + 1).x() < x) ++lo;
+    return lo < right ? interpolate(at(lo), at(lo + 1), x) : at(right).y();
+  };
+  auto upper_at = [&](double x) {
+    while (up > right - count && at(up - 1).x() < x) --up;
+    return up > right - count ? interpolate_up(at(up), at(up - 1), x) : at(right).y();
+  };
+  int lower_vertex = 1, upper_vertex = count - 1;  // the next chain vertices not yet passed
+  double xa = x_min, lower_a = lower_at(xa), upper_a = upper_at(xa);
+  for (int col = col_lo; col <= col_hi; ++col) {
+    const double xb = col == col_hi ? x_max : min_of(max_of(x0_ + (col + 1) * resolution_, x_min), x_max);
+    const double lower_b = lower_at(xb), upper_b = upper_at(xb);
+    double y_lo = min_of(lower_a, lower_b), y_hi = max_of(upper_a, upper_b);
+    for (; lower_vertex <= right && v[lower_vertex].x() <= xb; ++lower_vertex) y_lo = min_of(y_lo, v[lower_vertex].y());
+    for (; upper_vertex >= right && upper_vertex > 0 && v[upper_vertex].x() <= xb; --upper_vertex)
+      y_hi = max_of(y_hi, v[upper_vertex].y());
     if (column_blocked(col, y_lo, y_hi)) return false;
     xa = xb;
     lower_a = lower_b;

@@ -16,6 +16,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -147,6 +148,15 @@ class Heuristic {
   /// The curve term of mode `mode` to the goal: its shortest curve's length (paper) or cheapest curve's cost.
   double curve_estimate(Mode mode, const Pose& pose, const std::array<Pose, 3>& targets, int target_count) const;
   bool enabled(Mode m) const { return enabled_[static_cast<int>(m)]; }
+  /// The mode's shortest curve to an exact goal pose (ModalConnector::length), remembered for the last pose.
+  double length_to_goal(Mode mode, const Pose& pose) const;
+
+  struct CurveLength {
+    Pose pose{std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};  ///< NaN: nothing remembered yet
+    Mode mode = Mode::ackermann;
+    double length = 0.0;
+  };
+  mutable CurveLength last_curve_;
 
   HeuristicKind kind_;
   const std::vector<Mode>& modes_;
@@ -157,6 +167,14 @@ class Heuristic {
   double steered_radius_;       ///< the smallest turning radius of the enabled steered modes [m] (+inf: none)
   double steer_cost_per_rad_;   ///< the least C_steer cost per radian of heading change in a steered mode
   double spin_cost_per_rad_;    ///< the cost per radian of spinning (+inf when spin is not enabled)
+  /// The goal is a pose, not a region: the Reeds–Shepp length to it bounds a path that stays in a steered mode.
+  /// (To a region it would not: a path may end beside the goal's centre, where Reeds–Shepp needs a manoeuvre.)
+  bool exact_goal_ = false;
+  /// How much less than the Reeds–Shepp length to the goal a path may be that ends within kGoalPositionSlack
+  /// and kGoalHeadingSlack of it: the Reeds–Shepp distance between two poses 1e-6 m and 1e-6 rad apart is at
+  /// most 4·√(R·1e-6) + R·1e-6 (a sideways shift by a parallel-parking manoeuvre), under 1 cm for R ≤ 6 m; the
+  /// triangle inequality of the Reeds–Shepp metric does the rest.
+  static constexpr double kReedsSheppSlack = 0.01;
   Distances distances_;
 };
 

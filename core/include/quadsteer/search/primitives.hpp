@@ -20,8 +20,8 @@ namespace quadsteer {
 /// One step in the frame of the node it leaves.
 struct Primitive {
   MotionPiece local;  ///< the step from the origin pose (0, 0, 0)
-  /// The poses to check, relative to the node: the end first (a step into an obstacle usually collides
-  /// there), then the samples between, spaced as piece_is_free spaces them.
+  /// Poses along the step relative to the node: the end first, then the k-th of n equally spaced ones
+  /// (k = 1 … n−1), spaced as piece_is_free spaces them: the halving points of the step's collision certificate.
   std::vector<OrientedPose> checks;
   double sweep = 0.0;  ///< no point of the footprint moves farther than this during the step [m]
 
@@ -52,14 +52,21 @@ class MotionPrimitives {
   std::array<std::vector<Primitive>, kModeCount> by_mode_;
 };
 
-/// Whether the footprint stays free along `step` placed at `node`: the samples of piece_is_free on
-/// step.placed_at(node) (equal to rounding: these come from the closed form, piece_is_free's from a rotation
-/// recurrence), placed without trigonometry. The node's own pose is assumed checked already.
+/// A lower bound on the footprint's clearance at a node (FootprintChecker::clearance_lower_bound): computed once
+/// per node for all its steps.
+double step_clearance(const FootprintChecker& footprint, const OrientedPose& node);
+
+/// Whether the footprint stays free all along `step` placed at `node` — at every pose, not only at samples: each
+/// interval between two poses is certified by their clearances, a grown footprint or the exact swept rectangle of a
+/// straight move, else halved, the step's table of poses serving as the halving points (docs/collision.md, "Between
+/// samples"). The node's own pose is assumed free; `node_clearance` is step_clearance(footprint, node).
+bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node,
+                  double node_clearance);
 bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node);
 
-/// Whether the footprint stays free along a piece, sampled so that no point of the footprint moves
-/// more than the map resolution between two checks, at a multiple of the piece's waypoint intervals (so every
-/// waypoint make_path puts on it is checked). The piece's start is assumed checked already.
+/// Whether the footprint stays free all along a piece, certified as step_is_free certifies a step, halving at
+/// the poses k/n of the way, n the count that keeps every footprint point within a map cell between two of them.
+/// The piece's start is assumed free.
 bool piece_is_free(const World& world, const MotionPiece& piece);
 
 }  // namespace quadsteer

@@ -57,10 +57,11 @@ class FootprintChecker {
   /// (0 when none is known): three distance-field lookups, from the disc cover.
   double clearance_lower_bound(const OrientedPose& pose) const;
 
-  /// Whether a rectangle of half extents `half_length` (along the heading) and `half_width`, centred on
-  /// `centre` and grown by the contact margin, is clear of every occupied cell and inside the map: for
-  /// example the region a straight translation of the footprint sweeps.
-  bool rectangle_is_free(const OrientedPose& centre, double half_length, double half_width) const;
+  /// Whether the convex hull of the footprints at `a` and `b`, each grown by `grow` on every side (and by the
+  /// contact margin), is clear of every occupied cell and inside the map. A motion from a to b along which every
+  /// footprint point stays within `grow` of the segment between where it is at a and where it is at b sweeps
+  /// nothing outside it (docs/collision.md, "Between samples").
+  bool hull_is_free(const OrientedPose& a, const OrientedPose& b, double grow) const;
 
   /// The footprint at a pose, and its corners (counter-clockwise from front-right, OrientedRect order).
   OrientedRect footprint(const Pose& pose) const;
@@ -89,6 +90,8 @@ class FootprintChecker {
   /// The column sweep of a rectangle centred on the pose, its half extents grown by the contact margin.
   bool exact_rectangle_is_free(const OrientedPose& centre, double half_length, double half_width) const;
   bool column_blocked(int col, double y_lo, double y_hi) const;
+  /// The column sweep of a convex polygon, `count` (≤ 8) vertices counter-clockwise.
+  bool convex_polygon_is_free(const Vec2* vertices, int count) const;
   bool any_occupied_in_column(int col, int row_lo, int row_hi) const;
   void build_quick_answers(const Deadline& deadline);
   void build_column_bits(const Deadline& deadline);
