@@ -95,6 +95,7 @@ std::string stop_text(const PlanResult& r) {
   switch (r.stopped_by()) {
     case StopCause::none: return r.search.converged ? "no cheaper path left" : "search complete";
     case StopCause::improvement: return "improvement budget spent";
+    case StopCause::gap: return "proved within max_gap";
     case StopCause::expansions: return "expansion budget spent";
     case StopCause::time: return "time limit reached";
   }
@@ -106,9 +107,9 @@ std::string plan_summary(const Scenario& s, const PlanResult& r) {
   if (r.success) {
     const PathMetrics& m = r.path.metrics;
     std::snprintf(buf, sizeof buf,
-                  "success, length %.2f m, cost %.2f, %d %s, %d %s, %d expansions, %.1f ms (first path %.2f at %d "
-                  "%s; %s%s)",
-                  m.length, m.cost, m.switches, m.switches == 1 ? "switch" : "switches", m.reversals,
+                  "success, length %.2f m, cost %.2f (within %.1f %% of the best possible, proved), %d %s, %d %s, "
+                  "%d expansions, %.1f ms (first path %.2f at %d %s; %s%s)",
+                  m.length, m.cost, 100.0 * r.gap, m.switches, m.switches == 1 ? "switch" : "switches", m.reversals,
                   m.reversals == 1 ? "reversal" : "reversals", r.expansions, r.time_ms, r.first_cost, r.first_expansions,
                   r.first_expansions == 1 ? "expansion" : "expansions", stop_text(r).c_str(),
                   r.source == PathSource::single_mode ? "; the single-mode search's path was cheaper" : "");

@@ -266,7 +266,7 @@ int run_sweep(const Args& args) {
     problems.push_back(std::move(p));
   }
   if (!plan) {
-    std::cerr << "wrote " << count << " problems into " << *write_dir << "\n";
+    std::cerr << "wrote " << count << (count == 1 ? " problem" : " problems") << " into " << *write_dir << "\n";
     return kExitOk;
   }
   if (args.flag("json")) print_json(problems, seed);

@@ -329,6 +329,25 @@ TEST(Heuristic, BoundCountsTheSteeringAHeadingChangeCosts) {
   EXPECT_NEAR(s.h({15, 15, 0.0}, Mode::parallel, true).bound, 1.0 * std::hypot(0.68, 0.52) / 2 + 0.75, 1e-9);
 }
 
+TEST(Heuristic, BoundCountsTheReedsSheppManoeuvreOfAModeThatCannotLeave) {
+  // A goal 1 m to the left at the same heading: Ackermann alone needs a parallel-parking manoeuvre, about twice as
+  // long, which the bound now sees (less 1 cm of slack); with lateral enabled a switch and 1 m may do instead.
+  PlannerConfig alone;
+  alone.modes = {Mode::ackermann};
+  HeuristicOnEmptyMap a(alone, Goal{{15, 16, 0.0}, std::nullopt, {}});
+  const double manoeuvre = a.curves.length(Mode::ackermann, {15, 15, 0.0}, {15, 16, 0.0});
+  ASSERT_GT(manoeuvre, 1.9);
+  EXPECT_NEAR(a.h({15, 15, 0.0}, Mode::ackermann, false).bound, manoeuvre - 0.01, 1e-9);
+  PlannerConfig several;
+  HeuristicOnEmptyMap m(several, Goal{{15, 16, 0.0}, std::nullopt, {}});
+  const double leave = 1.0 + m.world.robot().switch_cost(false);
+  EXPECT_NEAR(m.h({15, 15, 0.0}, Mode::ackermann, false).bound, std::min(manoeuvre - 0.01, leave), 1e-9);
+  EXPECT_GT(m.h({15, 15, 0.0}, Mode::ackermann, false).bound, 1.9);  // well above the 1 m distance
+  // To a goal region the manoeuvre is not needed (the path may end beside the goal): the distance only.
+  HeuristicOnEmptyMap r(alone, Goal{{15, 16, 0.0}, std::nullopt, {0.2, 0.0, false}});
+  EXPECT_NEAR(r.h({15, 15, 0.0}, Mode::ackermann, false).bound, 0.8, 1e-9);
+}
+
 TEST(Heuristic, BoundRespectsGoalRegions) {
   HeuristicOnEmptyMap any(every_mode(), Goal{{15, 15, 0.0}, std::nullopt, {0.0, 0.0, true}});
   EXPECT_NEAR(any.h({12, 15, 2.0}, Mode::ackermann, false).bound, 3.0, 1e-9);  // no heading to reach

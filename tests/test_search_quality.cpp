@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -231,6 +232,90 @@ TEST(SearchQuality, ConvergesWhenTheBoundMeetsTheIncumbent) {
   EXPECT_TRUE(r.search.converged);
   EXPECT_EQ(r.stopped_by(), StopCause::none);
   EXPECT_NEAR(r.search.lower_bound, r.path.metrics.cost, 1e-9);
+}
+
+// ---- the proven gap ------------------------------------------------------------------------------------------
+
+/// The converged reference of `s`: plain A* on the admissible bound, run to the end (docs/planner.md) or to
+/// `budget` expansions (then it has not converged).
+PlanResult converged_reference(Scenario s, int budget) {
+  s.planner.heuristic = HeuristicKind::admissible;
+  s.planner.max_expansions = budget;
+  s.planner.improvement_ratio = 1e9;
+  s.planner.improvement_min_expansions = budget;
+  s.planner.single_mode_search = false;
+  s.planner.time_limit_ms = kNoTimeLimit;
+  const World world(s.map, s.robot);
+  return HybridAStar(world, s.planner).plan(plan_request(s));
+}
+
+TEST(ProvenGap, TheLowerBoundNeverExceedsTheConvergedReferenceOnRandomProblems) {
+  // Problems nobody tuned for (seed 3, every kind): the plan's lower bound, the bound at the start alone (a
+  // search of one expansion) and the bound with a tenth of the budget are all at most the reference optimum,
+  // and the reported gap is what its definition says.
+  int compared = 0;
+  for (int i : {1, 5, 9, 13, 17, 21, 0, 4}) {  // fields and parking lots: their references converge in seconds
+    Scenario s = random_problem(3, i);
+    SCOPED_TRACE(s.name);
+    s.planner.time_limit_ms = kNoTimeLimit;
+    const PlanResult reference = converged_reference(s, 150000);
+    if (!reference.success || !reference.search.converged) continue;
+    const PlanResult r = plan_with_modes(s, s.planner.modes);
+    ASSERT_TRUE(r.success);
+    EXPECT_LE(r.lower_bound, reference.path.metrics.cost + 1e-9);
+    EXPECT_LE(r.lower_bound, r.path.metrics.cost);
+    EXPECT_GE(r.lower_bound, 0.0);
+    EXPECT_NEAR(r.gap, (r.path.metrics.cost - r.lower_bound) / r.path.metrics.cost, 1e-12);
+    for (int budget : {1, 100}) {
+      Scenario cut = s;
+      cut.planner.max_expansions = budget;
+      const World world(cut.map, cut.robot);
+      const PlanResult early = HybridAStar(world, cut.planner).plan(plan_request(cut));
+      EXPECT_LE(early.search.lower_bound, reference.path.metrics.cost + 1e-9) << budget;
+    }
+    ++compared;
+  }
+  std::printf("problems with a converged reference: %d\n", compared);
+  EXPECT_GE(compared, 4);  // budgets in expansions: the same four every run
+}
+
+TEST(ProvenGap, MaxGapStopsOnceTheGapIsProvedAndTheProofHolds) {
+  // An open field with a goal beside the start: the bound is tight there, so a proof of 10 % comes early.
+  Scenario s;
+  s.map = empty_map(20, 14);
+  s.start = {5, 7, 0};
+  s.goal = {9, 9, 0.5};
+  s.planner.time_limit_ms = kNoTimeLimit;
+  const PlanResult plain = plan_with_modes(s, kDefault);
+  ASSERT_TRUE(plain.success);
+  s.planner.max_gap = 0.10;
+  const PlanResult proved = plan_with_modes(s, kDefault);
+  expect_valid_path(s, proved, s.planner);
+  if (proved.stopped_by() == StopCause::gap) {
+    EXPECT_LE(proved.gap, 0.10 + 1e-12);
+    EXPECT_LE(proved.search.expansions, plain.search.expansions);
+  } else {
+    EXPECT_EQ(proved.search.expansions, plain.search.expansions);  // never proved: the same search as without
+  }
+  // max_gap 1 accepts the first path: the search stops right after it.
+  s.planner.max_gap = 1.0;
+  const PlanResult first = plan_with_modes(s, kDefault);
+  expect_valid_path(s, first, s.planner);
+  EXPECT_EQ(first.search.stopped_by, StopCause::gap);
+  EXPECT_EQ(first.search.expansions, first.search.first_expansions);
+  // Deterministic: the same budgets give the same plan.
+  const PlanResult again = plan_with_modes(s, kDefault);
+  EXPECT_EQ(again.path.metrics.cost, first.path.metrics.cost);
+  EXPECT_EQ(again.expansions, first.expansions);
+  EXPECT_EQ(again.lower_bound, first.lower_bound);
+}
+
+TEST(ProvenGap, AConvergedPlanIsProvedTheBestPossible) {
+  const Scenario s = straight_ahead(7.0);
+  const PlanResult r = plan_with_modes(s, kAckermann);
+  ASSERT_TRUE(r.search.converged);
+  EXPECT_EQ(r.gap, 0.0);
+  EXPECT_EQ(r.lower_bound, r.path.metrics.cost);
 }
 
 TEST(SearchQuality, TheImprovementBudgetStopsTheSearchAndIsNamed) {

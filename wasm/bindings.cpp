@@ -454,7 +454,9 @@ val metrics_val(const PlanResult& r) {
   o.set("cost_terms", cost_terms_val(m.cost_terms));
   o.set("expansions", r.expansions);
   if (r.success) o.set("first_solution", first_solution_val(r.first_cost, r.first_expansions));
+  if (r.success) o.set("gap", number(r.gap));
   o.set("length", number(m.length));
+  if (r.success) o.set("lower_bound", number(r.lower_bound));
   if (r.success) o.set("produced_by", std::string(source_name(r.source)));
   o.set("reversals", m.reversals);
   o.set("stopped_by", std::string(stop_name(r.stopped_by())));

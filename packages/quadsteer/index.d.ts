@@ -113,6 +113,8 @@ export interface PlannerOverrides {
   improvement_ratio?: number;
   /** … or at least this many expansions, an integer ≥ 0 (default 0). */
   improvement_min_expansions?: number;
+  /** Stop once the path is proved within this fraction of the best possible (0 … 1; 0: never). */
+  max_gap?: number;
   /** Expansions per search, an integer 1 … 10⁷ (default 200000). */
   max_expansions?: number;
   /** Time limit of the whole plan, set-up included [ms], 1 … 10⁷ (default 5000). */
@@ -197,6 +199,8 @@ export type StopCause =
   | 'none'
   /** The improvement budget after its first path. */
   | 'improvement'
+  /** Its path was proved within `max_gap` of the best possible. */
+  | 'gap'
   /** `max_expansions`. */
   | 'expansions'
   /** `time_limit_ms`. */
@@ -261,6 +265,10 @@ export interface PlanMetricsSuccess extends PlanMetricsBase {
   first_solution: FirstSolution;
   /** Which search's path was returned. */
   produced_by: PathSource;
+  /** No path costs less than this, within the search's discretization (at most `cost`) [cost units]. */
+  lower_bound: number;
+  /** (cost − lower_bound) / cost: the path is proved within this fraction of the best possible; 0 once converged. */
+  gap: number;
 }
 
 /** `metrics` of a failed plan: no `first_solution`, no `produced_by`. */

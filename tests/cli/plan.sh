@@ -10,7 +10,7 @@ sed 's/"theta": 0}, "goal"/"theta": 0, "mode": "lateral"}, "goal"/' open.json > 
 # --- success: exit 0, one summary line, JSON/CSV/SVG written --------------------------------------
 expect_exit 0 "$Q" plan open.json --out result.json --csv path.csv --svg fig.svg
 [[ $(wc -l < out.txt) == 1 ]] || fail "summary is not one line: $(cat out.txt)"
-grep -q '^tiny-open: success, length [0-9.]* m, cost [0-9.]*, [0-9]* switch\(es\)\?, [0-9]* reversals\?, [0-9]* expansions, [0-9.]* ms (first path [0-9.]* at [0-9]* expansions\?; [a-z ]*); drives in [0-9.]* s (raw path [0-9.]* s), [0-9]* of [0-9]* segments smoothed$' out.txt \
+grep -q '^tiny-open: success, length [0-9.]* m, cost [0-9.]* (within [0-9.]* % of the best possible, proved), [0-9]* switch\(es\)\?, [0-9]* reversals\?, [0-9]* expansions, [0-9.]* ms (first path [0-9.]* at [0-9]* expansions\?; [a-z ]*); drives in [0-9.]* s (raw path [0-9.]* s), [0-9]* of [0-9]* segments smoothed$' out.txt \
   || fail "summary format: $(cat out.txt)"
 js "['format_version', 'success', 'reason', 'scenario', 'label', 'modes', 'metrics', 'segments', 'waypoints'].every(k => k in j)" \
    "j.success === true && j.reason === 'none' && j.scenario === 'tiny-open' && j.label === 'multi-modal'" \

@@ -59,6 +59,7 @@ export const PLANNER_FIELDS = [
   { key: 'connection_curves', label: 'Connection curves', unit: '', def: 1, kind: 'integer', ge: 1, le: 4, tip: 'cheapest Reeds–Shepp words tried per mode in a connection (1–4)' },
   { key: 'improvement_ratio', label: 'Improvement ratio', unit: '', def: 2.0, ge: 0, tip: 'after its first path at E expansions a search expands at most max(ratio·E, min) more nodes looking for a cheaper one; 0 and 0: stop at the first path' },
   { key: 'improvement_min_expansions', label: 'Improvement min.', unit: 'nodes', def: 0, kind: 'integer', ge: 0, le: INT_MAX, tip: 'the improvement budget is at least this many expansions' },
+  { key: 'max_gap', label: 'Max. proven gap', unit: '', def: 0, ge: 0, le: 1, tip: 'stop as soon as the path is proved within this fraction of the best possible ((cost − lower bound) / cost); 0: never stop for it' },
   { key: 'max_expansions', label: 'Max expansions', unit: '', def: 200000, kind: 'integer', ge: 1, le: INT_MAX, tip: 'budget of each search: expanded nodes' },
   { key: 'time_limit_ms', label: 'Time limit', unit: 'ms', def: 5000, gt: 0, tip: 'budget of the whole plan (all its searches): wall-clock time' },
   { key: 'trace_limit', label: 'Trace limit', unit: 'nodes', def: 20000, kind: 'integer', ge: 0, le: INT_MAX, tip: 'most expanded nodes recorded for the search tree view' },
@@ -105,6 +106,7 @@ export const FAILURE_MESSAGES = {
 export function stopWords(stoppedBy, converged) {
   switch (stoppedBy) {
     case 'improvement': return 'improvement budget';
+    case 'gap': return 'proof of the gap';
     case 'expansions': return 'expansion budget';
     case 'time': return 'time limit';
     case 'none': return converged ? 'no cheaper path left' : 'search complete';

@@ -123,6 +123,13 @@ export function renderCostSplit(table, rows, weights = {}) {
   table.innerHTML = '<caption>Cost split <span class="muted">— the terms add up to the cost</span></caption>' + head + `<tbody>${body}</tbody>`;
 }
 
+/** The proven gap in words: how close to the best possible path this one is known to be. */
+export function provedWords(gap) {
+  if (!(gap > 0)) return 'the best possible';
+  const percent = 100 * gap;
+  return `within ${percent < 10 ? percent.toFixed(1) : percent.toFixed(0)} % of the best possible`;
+}
+
 /** A search's own line, for the tooltip: what it did. */
 function searchLine(name, s) {
   const who = name === 'single_mode' || (s.modes && s.modes.length === 1) ? `${(s.modes || ['?'])[0]}-only search` : 'multi-modal search';
@@ -154,6 +161,13 @@ export function renderSearch(table, rows, note) {
     return (r.result.success ? cell(r, 'cost', m.cost, `<span class="muted">→</span> ${m.cost.toFixed(2)}`) : `<td data-planner="${r.key}" class="muted">—</td>`) +
       cell(r, 'expansions', m.expansions, `<span class="muted">after</span> ${thousands(m.expansions)}`);
   }).join('');
+  const proved = rows.map((r) => {
+    if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
+    if (!r.result.success) return `<td colspan="2" data-planner="${r.key}" class="muted">—</td>`;
+    const m = r.result.metrics;
+    return `<td colspan="2" class="words" data-planner="${r.key}" data-key="gap" data-value="${m.gap}" ` +
+      `title="no path can cost less than ${m.lower_bound.toFixed(2)}, within the search’s grid of cells and headings">${provedWords(m.gap)}</td>`;
+  }).join('');
   const ended = rows.map((r) => {
     if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
     const m = r.result.metrics;
@@ -162,6 +176,7 @@ export function renderSearch(table, rows, note) {
   const cols = `<colgroup><col style="width:20%">${rows.map(() => '<col style="width:16%"><col style="width:24%">').join('')}</colgroup>`;
   table.innerHTML = cols + head + `<tbody><tr><th scope="row" title="the plan’s first path: its cost, and the expansions (all searches) when it was found">First path</th>${first}</tr>` +
     `<tr><th scope="row" title="the path returned, after looking for cheaper ones: its cost, and the expansions in all">Final</th>${final}</tr>` +
+    `<tr><th scope="row" title="how far from the best possible path the search has proved this one to be: (cost − lower bound) / cost">Proved</th>${proved}</tr>` +
     `<tr><th scope="row" title="what ended the search">Ended by</th>${ended}</tr></tbody>`;
   // which search produced the multi-modal plan's path, when it was not the multi-modal search
   const multi = rows.find((r) => r.key === 'multi' && done(r) && r.result.success);

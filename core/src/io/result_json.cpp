@@ -59,6 +59,8 @@ json metrics_json(const PlanResult& r) {
   if (r.success) {
     j["first_solution"] = {{"cost", r.first_cost}, {"expansions", r.first_expansions}};
     j["produced_by"] = source_name(r.source);
+    j["lower_bound"] = r.lower_bound;
+    j["gap"] = r.gap;
   }
   return j;
 }

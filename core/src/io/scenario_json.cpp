@@ -456,6 +456,7 @@ const PlannerReal kPlannerReals[] = {
      false},
     {"time_limit_ms", [](PlannerConfig& c) -> double& { return c.time_limit_ms; }, accepted(limits::kTimeLimitMs), false},
     {"improvement_ratio", [](PlannerConfig& c) -> double& { return c.improvement_ratio; }, accepted(limits::kImprovementRatio), false},
+    {"max_gap", [](PlannerConfig& c) -> double& { return c.max_gap; }, accepted(limits::kMaxGap), false},
 };
 
 struct PlannerInt {

@@ -242,6 +242,11 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
     return finish();
   }
   result.success = true;
+  // The multi-modal search bounds every path of every mode (it pruned against the single-mode path, so that one
+  // enters its bound too); rounding of g against the cost evaluated on the path is absorbed by the clamp.
+  const double cost_of_path = result.path.metrics.cost;
+  result.lower_bound = std::max(0.0, std::min(main.report.lower_bound, cost_of_path));
+  result.gap = cost_of_path > 0.0 ? (cost_of_path - result.lower_bound) / cost_of_path : 0.0;
   return finish();
 }
 

@@ -111,6 +111,10 @@ class Search {
       peer_won_ = true;
       return end();
     }
+    if (gap_proved()) {
+      report_.stopped_by = StopCause::gap;
+      return end();
+    }
     const int n = pop_best();
     if (n < 0) return true;
     try {
@@ -120,12 +124,14 @@ class Search {
     } catch (const TimeLimitReached&) {  // from the heuristic's distances, settling a large region
       return stop_for_time();
     }
+    popped_ = -1;  // expanded in full
     return true;
   }
 
   /// Ends the search as the time limit does: the incumbent stands, the node being expanded is dropped.
   bool stop_for_time() {
     report_.stopped_by = StopCause::time;
+    if (popped_ >= 0) dropped_bound_ = std::min(dropped_bound_, popped_bound_);  // its subtree is unexplored
     return end();
   }
 
@@ -136,10 +142,12 @@ class Search {
     report_.expansions = expansions_;
     report_.converged = report_.stopped_by == StopCause::none && (std::isfinite(best_.cost) || peer_won_);
     report_.best_cost = report_.found ? best_.cost : 0.0;
-    report_.lower_bound = peer_won_ ? std::min(best_.cost, peer_.cost) : best_.cost;
-    if (report_.stopped_by != StopCause::none)
+    report_.lower_bound = open_bound_floor();
+    if (report_.stopped_by != StopCause::none) {
       for (const OpenEntry& e : open_)
         if (!is_stale(nodes_[e.node])) report_.lower_bound = std::min(report_.lower_bound, e.bound);
+      if (nodes_.empty()) report_.lower_bound = 0.0;  // stopped before the start was even pushed: nothing known
+    }
     out.report = report_;
     if (report_.found) out.elements = path_elements();
     out.trace = std::move(trace_);
@@ -189,7 +197,7 @@ class Search {
     nodes_.push_back(std::move(node));
     open_.push_back({nodes_.back().g + h, h, bound, static_cast<int>(nodes_.size()) - 1});
     std::push_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
-    if (setup_.role == Role::single_mode) {
+    if (setup_.role == Role::single_mode || config_.max_gap > 0.0) {
       bounds_.push_back({bound, static_cast<int>(nodes_.size()) - 1});
       std::push_heap(bounds_.begin(), bounds_.end(), std::greater<BoundEntry>());
     }
@@ -213,7 +221,36 @@ class Search {
       trace_.push_back({n.pose, n.mode, n.parent >= 0 ? nodes_[n.parent].trace_index : -1});
     }
     last_h_ = top.h;
+    popped_ = top.node;
+    popped_bound_ = top.bound;
     return top.node;
+  }
+
+  /// What bounds every path besides the open nodes: this search's incumbent, the other search's path for a
+  /// search that pruned against it, and the bound of a node dropped unexpanded at the time limit.
+  double open_bound_floor() const {
+    double floor = std::min(best_.cost, dropped_bound_);
+    if (setup_.role == Role::main || peer_won_) floor = std::min(floor, peer_.cost);
+    return floor;
+  }
+
+  /// Whether the cheapest path known (this search's, or the other's for the main search, which returns the
+  /// cheaper) is proved within max_gap of every path the search could still find: the least g + bound over
+  /// the open nodes, from the heap of their bounds with stale entries dropped lazily.
+  bool gap_proved() {
+    if (!(config_.max_gap > 0.0)) return false;
+    const double known = setup_.role == Role::main ? std::min(best_.cost, peer_.cost) : best_.cost;
+    if (!std::isfinite(known)) return false;
+    double least = open_bound_floor();
+    while (!bounds_.empty()) {
+      if (!is_stale(nodes_[bounds_.front().node])) {
+        least = std::min(least, bounds_.front().bound);
+        break;
+      }
+      std::pop_heap(bounds_.begin(), bounds_.end(), std::greater<BoundEntry>());
+      bounds_.pop_back();
+    }
+    return known - least <= config_.max_gap * known;
   }
 
   /// The cost a path must beat to matter: this search's incumbent, and for the main search the other's path too
@@ -478,7 +515,11 @@ class Search {
 
   std::vector<Node> nodes_;
   std::vector<OpenEntry> open_;  ///< a binary heap (std::push_heap / pop_heap), scanned for the final bound
-  std::vector<BoundEntry> bounds_;  ///< a min-heap of the open nodes' bounds (single-mode search only)
+  /// A min-heap of the open nodes' bounds (the single-mode search, and any search with max_gap).
+  std::vector<BoundEntry> bounds_;
+  int popped_ = -1;              ///< the node being expanded
+  double popped_bound_ = kInf;   ///< its g + bound
+  double dropped_bound_ = kInf;  ///< g + bound of a node the time limit left half expanded
   Peer peer_;                        ///< the other search, as of this turn
   bool peer_won_ = false;            ///< ended because no open node could beat the other search's path
   bool ended_ = false;

@@ -6,6 +6,7 @@ std::string_view stop_name(StopCause cause) {
   switch (cause) {
     case StopCause::none: return "none";
     case StopCause::improvement: return "improvement";
+    case StopCause::gap: return "gap";
     case StopCause::expansions: return "expansions";
     case StopCause::time: return "time";
   }

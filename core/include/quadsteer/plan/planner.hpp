@@ -56,6 +56,11 @@ struct PlanResult {
   int first_expansions = 0;  ///< the expansions the multi-modal search took to its first path (the single-mode
                              ///< search's, when only that one found a path)
   double first_cost = 0.0;   ///< that first path's cost
+  /// No path costs less than this (within the search's discretization: docs/planner.md, "The proven gap"): the
+  /// multi-modal search's bound over everything it left unexpanded, at most the path's cost. Set on success.
+  double lower_bound = 0.0;
+  /// (cost − lower_bound) / cost: the path is proved within this fraction of the best possible. 0: converged.
+  double gap = 0.0;
   double time_ms = 0.0;              ///< wall time of the whole plan() call: set-up, searches and the path [ms]
   std::vector<TraceNode> trace;      ///< the main search's expanded nodes in order (only when requested)
   /// The path as a drivable trajectory: plan_scenario computes it for a successful plan unless the scenario's

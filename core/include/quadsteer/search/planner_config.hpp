@@ -56,6 +56,10 @@ struct PlannerConfig {
   /// at most max(improvement_ratio·E, improvement_min_expansions) more nodes. 0 and 0: stop at the first path.
   double improvement_ratio = 2.0;
   int improvement_min_expansions = 0;
+  /// Stop as soon as the path is proved within this fraction of the best possible: (cost − lower bound) / cost
+  /// ≤ max_gap, the lower bound being the least g + admissible bound over the open nodes (docs/planner.md,
+  /// "The proven gap"). 0: never stop for it. The improvement budget still applies.
+  double max_gap = 0.0;
 
   int max_expansions = 200000;    ///< budget per search: expanded nodes
   double time_limit_ms = 5000.0;  ///< budget of the whole plan() call: wall-clock time

@@ -14,6 +14,7 @@ namespace quadsteer {
 enum class StopCause {
   none,         ///< nothing: the open list ran empty (every node that could lead to a cheaper path was expanded)
   improvement,  ///< the improvement budget after the first path (planner.improvement_*)
+  gap,          ///< the path was proved within planner.max_gap of the best possible
   expansions,   ///< planner.max_expansions
   time,         ///< planner.time_limit_ms (the only cause that depends on the machine's speed)
 };
@@ -41,7 +42,8 @@ struct SearchReport {
   /// (closed cells are final, as in every Hybrid A*) nothing cheaper was left to find.
   bool converged = false;
   /// No path this search could still have found costs less (the least g + bound over the open nodes at the
-  /// end, or the incumbent's cost when that is less). +inf when nothing was found and nothing is left.
+  /// end, or the incumbent's cost when that is less; for the main search also the single-mode search's path,
+  /// which it pruned against). +inf when nothing was found and nothing is left; 0 when nothing was searched.
   double lower_bound = 0.0;
 };
 

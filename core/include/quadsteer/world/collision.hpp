@@ -40,13 +40,6 @@ class FootprintChecker {
   /// Whether the footprint (grown by the contact margin) lies strictly inside the map rectangle.
   bool inside_map(const Pose& pose) const;
 
-  /// A conservative shortcut for checking a motion: true only if every pose whose footprint lies within
-  /// `sweep` metres of the footprint at `pose` (every point moved at most that far) is free. False means
-  /// "not known": check the poses one by one.
-  bool certainly_free_within(const OrientedPose& pose, double sweep) const {
-    return std::isfinite(pose.pose.theta) && disc_cover_free(pose, sweep);
-  }
-
   /// Whether every point within `clearance` of the footprint at `pose` is free: the footprint grown by
   /// `clearance` on every side (a rectangle containing that set) is clear of every occupied cell and inside the
   /// map. A motion between two such poses along which no footprint point travels farther than 2·clearance
