@@ -31,6 +31,14 @@ expect_exit 0 "$Q" sweep --seed 6 --count 1 --first 2 --json
 again=$(node -e 'const j = JSON.parse(require("fs").readFileSync("out.txt", "utf8")); console.log(j.problems[0].index + ":" + j.problems[0].multimodal.cost)')
 [[ "$again" == "2:$(echo "$first" | cut -d, -f3)" ]] || fail "problem 2 differs when planned alone: $again vs $first"
 
+# --no-plan writes the same files and plans nothing: byte for byte what a planning sweep wrote, no table.
+expect_exit 0 "$Q" sweep --seed 6 --count 4 --write unplanned --no-plan
+[[ ! -s out.txt ]] || fail "--no-plan printed a table: $(cat out.txt)"
+grep -q 'wrote 4 problems into unplanned' err.txt || fail "--no-plan message: $(cat err.txt)"
+for f in problems/*.json; do cmp -s "$f" "unplanned/$(basename "$f")" || fail "--no-plan wrote $f differently"; done
+expect_exit 2 "$Q" sweep --count 2 --no-plan
+grep -q -- '--no-plan' err.txt || fail "--no-plan without --write: $(cat err.txt)"
+
 # Bad usage: exit 2 with the option named.
 expect_exit 2 "$Q" sweep --count 0
 grep -q -- '--count' err.txt || fail "bad --count message: $(cat err.txt)"
