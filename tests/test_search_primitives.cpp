@@ -254,14 +254,16 @@ TEST(PieceIsFree, RefusesPiecesThatClipAWallBetweenTwoOfTheirSamples) {
   // Regression (issue 25): with samples a cell of travel apart, a corner could sweep across a cell between two of
   // them, and a thin wall could pass between two samples of a curve. Such pieces exist among random ones, and
   // each is refused now.
-  const World world(thin_walls_map(5), RobotParams{});
   int clipping = 0;
-  for (const MotionPiece& piece : random_pieces(world, 3000, 21)) {
-    if (!cell_spaced_samples_free(world, piece)) continue;
-    const std::vector<Pose> fine = poses_every(world, piece, 1e-3);
-    if (std::all_of(fine.begin(), fine.end(), [&](const Pose& p) { return world.footprint().is_free(p); })) continue;
-    ++clipping;
-    ASSERT_FALSE(piece_is_free(world, piece)) << piece.start.x << " " << piece.start.y;
+  for (unsigned seed : {5u, 6u, 7u}) {
+    const World world(thin_walls_map(seed), RobotParams{});
+    for (const MotionPiece& piece : random_pieces(world, 3000, 21 + seed)) {
+      if (!cell_spaced_samples_free(world, piece)) continue;
+      const std::vector<Pose> fine = poses_every(world, piece, 1e-3);
+      if (std::all_of(fine.begin(), fine.end(), [&](const Pose& p) { return world.footprint().is_free(p); })) continue;
+      ++clipping;
+      ASSERT_FALSE(piece_is_free(world, piece)) << piece.start.x << " " << piece.start.y;
+    }
   }
   std::printf("pieces clipping a wall between samples: %d\n", clipping);
   EXPECT_GE(clipping, 5);
