@@ -214,6 +214,37 @@ void progress(const Problem& p, int done, int count) {
   std::cerr << "\n";
 }
 
+/// The planner settings of every problem: the defaults, with --planner's JSON object of scenario "planner" keys
+/// applied by the scenario reader's rules (a bad key or value is a usage error naming it).
+PlannerConfig planner_from_option(const Args& args) {
+  PlannerConfig planner;
+  const auto text = args.value("planner");
+  if (!text) return planner;
+  nlohmann::json overrides;
+  try {
+    overrides = nlohmann::json::parse(*text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw UsageError(std::string("--planner: not JSON: ") + e.what());
+  }
+  if (!overrides.is_object()) throw UsageError("--planner: a JSON object of planner keys, e.g. '{\"improvement_ratio\": 1}'");
+  // Unknown keys, which a scenario file only warns about, are refused here: a misspelt setting would leave the
+  // sweep planning with the default unnoticed.
+  std::vector<InputIssue> issues;
+  try {
+    io::apply_planner_overrides(planner, overrides, "", issues, "planner");
+  } catch (const InputError& e) {
+    issues = e.issues();
+  }
+  if (issues.empty()) return planner;
+  std::string text_of_issues;
+  for (InputIssue issue : issues) {
+    const std::string ignored = " (ignored)";  // the reader's wording for a file, where it only warns
+    if (const auto at = issue.message.find(ignored); at != std::string::npos) issue.message.erase(at, ignored.size());
+    text_of_issues += (text_of_issues.empty() ? "" : "; ") + issue.to_string();
+  }
+  throw UsageError("--planner: " + text_of_issues);
+}
+
 int run_sweep(const Args& args) {
   const auto seed_value = args.integer("seed").value_or(1);
   if (seed_value < 0) throw UsageError("--seed: must be ≥ 0");
@@ -235,9 +266,10 @@ int run_sweep(const Args& args) {
     if (ec) throw UsageError("--write: cannot create '" + *write_dir + "': " + ec.message());
   }
 
+  const PlannerConfig planner = planner_from_option(args);
   std::vector<Problem> problems;
   for (int i = first; i < first + count; ++i) {
-    const Scenario multimodal = random_problem(seed, i);
+    const Scenario multimodal = random_problem(seed, i, RobotParams{}, planner);
     Problem p;
     p.index = i;
     p.kind = std::string(kind_name(problem_kind(i)));
@@ -280,7 +312,7 @@ int run_sweep(const Args& args) {
 Command sweep_command() {
   return {{"sweep",
            "quadsteer sweep [--seed S] [--count N] [--first K] [--reference [--reference-expansions N] "
-           "[--reference-time-limit-ms T]] [--json] [--write DIR [--no-plan]]",
+           "[--reference-time-limit-ms T]] [--planner JSON] [--json] [--write DIR [--no-plan]]",
            "Plan random problems with the baseline and the multi-modal planner and compare them.\n"
            "Problems come from the built-in generator (parking lots, obstacle fields, corridors, mazes; 10–40 m;\n"
            "default robot and settings): problem K of seed S is the same on every machine. Each path is checked\n"
@@ -294,6 +326,7 @@ Command sweep_command() {
             {"reference", "", "also plan with heuristic \"admissible\" and a large budget (slow)"},
             {"reference-expansions", "N", "the reference's max_expansions (default 4000000)"},
             {"reference-time-limit-ms", "T", "the reference's time_limit_ms (default 300000)"},
+            {"planner", "JSON", "planner settings for every problem (both planners), as a scenario's \"planner\" object, e.g. '{\"improvement_ratio\": 1}'"},
             {"json", "", "print every problem's results and the summary as JSON"},
             {"write", "DIR", "also write each problem as a scenario file into DIR"},
             {"no-plan", "", "with --write: only write the problems, plan nothing (for scripts/bench-vs-release.sh)"}},

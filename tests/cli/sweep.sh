@@ -39,6 +39,21 @@ for f in problems/*.json; do cmp -s "$f" "unplanned/$(basename "$f")" || fail "-
 expect_exit 2 "$Q" sweep --count 2 --no-plan
 grep -q -- '--no-plan' err.txt || fail "--no-plan without --write: $(cat err.txt)"
 
+# --planner sets every problem's planner: stopping at the first path changes the expansions, not the problems.
+expansions() { node -e 'const j = JSON.parse(require("fs").readFileSync("out.txt", "utf8")); const m = j.problems[0].multimodal; console.log(m.success ? m.expansions : -1)'; }
+expect_exit 0 "$Q" sweep --seed 6 --count 1 --json
+default_expansions=$(expansions)
+expect_exit 0 "$Q" sweep --seed 6 --count 1 --json --planner '{"improvement_ratio": 0, "improvement_min_expansions": 0}'
+first_path_expansions=$(expansions)
+(( first_path_expansions > 0 && first_path_expansions < default_expansions )) ||
+  fail "--planner improvement_ratio 0: $first_path_expansions expansions against $default_expansions by default"
+expect_exit 2 "$Q" sweep --count 1 --planner '{"improvment_ratio": 1}'
+grep -q 'planner.improvment_ratio: unknown key; did you mean "improvement_ratio"' err.txt || fail "--planner typo: $(cat err.txt)"
+expect_exit 2 "$Q" sweep --count 1 --planner '{"max_gap": 2}'
+grep -q 'planner.max_gap' err.txt || fail "--planner range: $(cat err.txt)"
+expect_exit 2 "$Q" sweep --count 1 --planner '[1]'
+expect_exit 2 "$Q" sweep --count 1 --planner '{'
+
 # Bad usage: exit 2 with the option named.
 expect_exit 2 "$Q" sweep --count 0
 grep -q -- '--count' err.txt || fail "bad --count message: $(cat err.txt)"
