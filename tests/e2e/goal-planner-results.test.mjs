@@ -271,7 +271,7 @@ test('the comparison shows each plan\'s cost split (adding up to its cost), firs
     const { plans } = window.quadsteerDemo;
     return { multi: plans.multi.result.metrics, baseline: plans.baseline.result.metrics };
   });
-  const words = { improvement: 'improvement budget', expansions: 'expansion budget', time: 'time limit' };
+  const words = { improvement: 'improvement budget', gap: 'proof of the gap', expansions: 'expansion budget', time: 'time limit' };
   for (const key of ['baseline', 'multi']) {
     const m = results[key];
     const shown = await page.$$eval(`#cost-split tr.terms[data-planner="${key}"] td`, (tds) =>
@@ -294,6 +294,11 @@ test('the comparison shows each plan\'s cost split (adding up to its cost), firs
     assert.equal(await cell('expansions'), `after ${m.expansions.toLocaleString('en-US')}`);
     const expected = m.stopped_by === 'none' ? (m.converged ? 'no cheaper path left' : 'search complete') : words[m.stopped_by];
     assert.equal(await cell('stopped_by'), expected);
+    // the proven gap: the module's lower bound and gap, consistent with the cost, in words under "Proved"
+    assert.ok(m.lower_bound >= 0 && m.lower_bound <= m.cost, `${key}: lower bound ${m.lower_bound} against cost ${m.cost}`);
+    assert.ok(Math.abs(m.gap - (m.cost - m.lower_bound) / m.cost) < 1e-12, `${key}: gap ${m.gap}`);
+    const percent = 100 * m.gap;
+    assert.equal(await cell('gap'), m.gap > 0 ? `within ${percent < 10 ? percent.toFixed(1) : percent.toFixed(0)} % of the best possible` : 'the best possible');
   }
   // adjacent numbers in the Table III rows keep apart (no "127,7745009.4")
   const gaps = await page.$$eval('#metrics tbody tr', (trs) => trs.flatMap((tr) => {
