@@ -280,7 +280,8 @@ TEST(ProvenGap, TheLowerBoundNeverExceedsTheConvergedReferenceOnRandomProblems) 
 }
 
 TEST(ProvenGap, MaxGapStopsOnceTheGapIsProvedAndTheProofHolds) {
-  // An open field with a goal beside the start: the bound is tight there, so a proof of 10 % comes early.
+  // An open field with a goal beside the start: without max_gap the search ends by its improvement budget with
+  // the path proved within about 18 %; a proof of 25 % comes before that, and ends the search there.
   Scenario s;
   s.map = empty_map(20, 14);
   s.start = {5, 7, 0};
@@ -288,15 +289,14 @@ TEST(ProvenGap, MaxGapStopsOnceTheGapIsProvedAndTheProofHolds) {
   s.planner.time_limit_ms = kNoTimeLimit;
   const PlanResult plain = plan_with_modes(s, kDefault);
   ASSERT_TRUE(plain.success);
-  s.planner.max_gap = 0.10;
+  ASSERT_EQ(plain.stopped_by(), StopCause::improvement);
+  ASSERT_LT(plain.gap, 0.25);
+  s.planner.max_gap = 0.25;
   const PlanResult proved = plan_with_modes(s, kDefault);
   expect_valid_path(s, proved, s.planner);
-  if (proved.stopped_by() == StopCause::gap) {
-    EXPECT_LE(proved.gap, 0.10 + 1e-12);
-    EXPECT_LE(proved.search.expansions, plain.search.expansions);
-  } else {
-    EXPECT_EQ(proved.search.expansions, plain.search.expansions);  // never proved: the same search as without
-  }
+  EXPECT_EQ(proved.search.stopped_by, StopCause::gap);
+  EXPECT_LE(proved.gap, 0.25 + 1e-12);
+  EXPECT_LT(proved.search.expansions, plain.search.expansions);
   // max_gap 1 accepts the first path: the search stops right after it.
   s.planner.max_gap = 1.0;
   const PlanResult first = plan_with_modes(s, kDefault);
