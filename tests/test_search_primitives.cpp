@@ -188,6 +188,12 @@ bool cell_spaced_samples_free(const World& world, const MotionPiece& piece) {
   return true;
 }
 
+/// Whether the footprint at `p` grown by `r` on every side is free: the hull of the footprint with itself.
+bool grown_footprint_free(const World& world, const Pose& p, double r) {
+  const OrientedPose o = OrientedPose::of(p);
+  return world.footprint().hull_is_free(o, o, r);
+}
+
 /// 12 m × 12 m at 0.1 m with 40 walls one cell thick, half of them along x: corners to clip everywhere.
 MapSpec thin_walls_map(unsigned seed) {
   MapSpec spec;
@@ -239,7 +245,7 @@ TEST(PieceIsFree, AcceptsOnlyPiecesFreeAtEveryMillimetreAndRefusesOnlyPiecesThat
       ++colliding;
     } else {
       const bool near_wall = std::any_of(fine.begin(), fine.end(), [&](const Pose& p) {
-        return !world.footprint().is_clear_by(OrientedPose::of(p), 3e-3);
+        return !grown_footprint_free(world, p, 3e-3);
       });
       ASSERT_TRUE(near_wall) << piece.start.x << " " << piece.start.y << " mode " << static_cast<int>(piece.motion.mode);
       ++grazing;
@@ -295,7 +301,7 @@ TEST(StepIsFree, RefusesStepsThatClipAWallBetweenTwoOfTheirSamples) {
           ASSERT_FALSE(accepted) << node.pose.x << " " << node.pose.y << " " << node.pose.theta;
         } else if (!accepted) {
           const bool near_wall = std::any_of(fine.begin(), fine.end(), [&](const Pose& p) {
-            return !world.footprint().is_clear_by(OrientedPose::of(p), 3e-3);
+            return !grown_footprint_free(world, p, 3e-3);
           });
           ASSERT_TRUE(near_wall) << node.pose.x << " " << node.pose.y << " " << node.pose.theta;
           ++refused_only_near_walls;

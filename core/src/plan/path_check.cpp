@@ -67,8 +67,7 @@ bool exactly_free(const World& world, const Pose& p) {
 /// pose 1 mm of footprint travel apart exactly free.
 bool piece_exactly_free(const World& world, const MotionPiece& piece) {
   if (piece_is_free(world, piece)) return true;
-  const double travel = (piece.translates ? piece.length() : 0.0) +
-                        std::abs(piece.yaw_rate * piece.length()) * world.robot().circumscribed_radius();
+  const double travel = footprint_travel(piece, world.robot().circumscribed_radius());
   const int n = saturating_int(std::ceil(travel / 1e-3), 1, 100'000'000);
   for (int k = 1; k <= n; ++k)
     if (!exactly_free(world, piece.pose_at(piece.length() * k / n))) return false;

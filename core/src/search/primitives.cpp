@@ -12,11 +12,6 @@ namespace quadsteer {
 
 namespace {
 
-/// How far any point of the footprint can move during a piece: the centre's travel plus the rotation
-/// swept at the circumscribed radius.
-double sweep_of(const MotionPiece& piece, double circumscribed_radius) {
-  return (piece.translates ? piece.length() : 0.0) + std::abs(piece.yaw_rate * piece.length()) * circumscribed_radius;
-}
 
 /// The number of poses checked along a piece (the start excluded, the end included): enough that no footprint
 /// point moves more than `resolution` between two of them, and a multiple of the piece's waypoint intervals, so
@@ -40,6 +35,10 @@ Primitive make_primitive(const MotionPiece& local, double sweep, double resoluti
 }
 
 }  // namespace
+
+double footprint_travel(const MotionPiece& piece, double circumscribed_radius) {
+  return (piece.translates ? piece.length() : 0.0) + std::abs(piece.yaw_rate * piece.length()) * circumscribed_radius;
+}
 
 MotionPiece Primitive::placed_at(const OrientedPose& node) const {
   MotionPiece piece = local;
@@ -76,7 +75,7 @@ long long total_checks(const std::array<std::vector<MotionPiece>, kModeCount>& p
                        double resolution) {
   long long total = 0;
   for (const auto& mode_pieces : pieces)
-    for (const MotionPiece& piece : mode_pieces) total += checks_for(piece, sweep_of(piece, robot.circumscribed_radius()), resolution);
+    for (const MotionPiece& piece : mode_pieces) total += checks_for(piece, footprint_travel(piece, robot.circumscribed_radius()), resolution);
   return total;
 }
 
@@ -106,7 +105,7 @@ MotionPrimitives::MotionPrimitives(const World& world, const PlannerConfig& conf
   if (!problem.empty()) throw std::invalid_argument(problem);
   for (int m = 0; m < kModeCount; ++m)
     for (const MotionPiece& piece : pieces[m])
-      by_mode_[m].push_back(make_primitive(piece, sweep_of(piece, robot.circumscribed_radius()), resolution));
+      by_mode_[m].push_back(make_primitive(piece, footprint_travel(piece, robot.circumscribed_radius()), resolution));
 }
 
 void MotionPrimitives::expand(Mode mode, const std::optional<Motion>& previous,
@@ -194,10 +193,6 @@ bool motion_is_free(const FootprintChecker& footprint, const MotionPiece& piece,
 
 }  // namespace
 
-double step_clearance(const FootprintChecker& footprint, const OrientedPose& node) {
-  return footprint.clearance_lower_bound(node);
-}
-
 bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node,
                   double node_clearance) {
   // No point of the footprint moves farther than `sweep` during the step.
@@ -213,11 +208,11 @@ bool step_is_free(const FootprintChecker& footprint, const Primitive& step, cons
 }
 
 bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node) {
-  return step_is_free(footprint, step, node, step_clearance(footprint, node));
+  return step_is_free(footprint, step, node, footprint.clearance_lower_bound(node));
 }
 
 bool piece_is_free(const World& world, const MotionPiece& piece) {
-  const double sweep = sweep_of(piece, world.robot().circumscribed_radius());
+  const double sweep = footprint_travel(piece, world.robot().circumscribed_radius());
   const FootprintChecker& footprint = world.footprint();
   const OrientedPose start = OrientedPose::of(piece.start);
   const double clearance = footprint.clearance_lower_bound(start);

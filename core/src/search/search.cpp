@@ -335,7 +335,7 @@ class Search {
   // --- expansion --------------------------------------------------------------------------------
   void expand_intra_modal(int n) {
     const OrientedPose from = OrientedPose::of(nodes_[n].pose);
-    const double clearance = step_clearance(world_.footprint(), from);
+    const double clearance = world_.footprint().clearance_lower_bound(from);
     setup_.primitives.expand(nodes_[n].mode, nodes_[n].last_motion, steps_);
     for (const Primitive* step : steps_) {
       const Node& parent = nodes_[n];

@@ -204,13 +204,6 @@ bool FootprintChecker::inside_map(const Pose& pose) const {
   return shape.left.x() > x0_ && shape.right.x() < x1_ && shape.bottom.y() > y0_ && shape.top.y() < y1_;
 }
 
-bool FootprintChecker::is_clear_by(const OrientedPose& pose, double clearance) const {
-  if (!(clearance > 0.0)) return is_free(pose);
-  if (!std::isfinite(pose.pose.theta)) return false;
-  return disc_cover_free(pose, clearance) ||
-         exact_rectangle_is_free(pose, half_length_ + clearance, half_width_ + clearance);
-}
-
 double FootprintChecker::clearance_lower_bound(const OrientedPose& oriented) const {
   const Pose& pose = oriented.pose;
   if (!std::isfinite(pose.theta)) return 0.0;
@@ -224,8 +217,8 @@ double FootprintChecker::clearance_lower_bound(const OrientedPose& oriented) con
   return max_of(0.0, least);
 }
 
-bool FootprintChecker::exact_rectangle_is_free(const OrientedPose& pose, double half_length, double half_width) const {
-  const SweepShape shape(pose, half_length + margin_, half_width + margin_);
+bool FootprintChecker::exact_is_free(const OrientedPose& pose) const {
+  const SweepShape shape(pose, half_length_ + margin_, half_width_ + margin_);
   const double x_min = shape.left.x(), x_max = shape.right.x();
   if (!(x_min > x0_ && x_max < x1_ && shape.bottom.y() > y0_ && shape.top.y() < y1_)) return false;
   const int col_lo = static_cast<int>((x_min - x0_) * inverse_resolution_);

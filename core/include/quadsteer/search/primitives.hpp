@@ -52,14 +52,15 @@ class MotionPrimitives {
   std::array<std::vector<Primitive>, kModeCount> by_mode_;
 };
 
-/// A lower bound on the footprint's clearance at a node (FootprintChecker::clearance_lower_bound): computed once
-/// per node for all its steps.
-double step_clearance(const FootprintChecker& footprint, const OrientedPose& node);
+/// How far any point of the footprint can travel during a piece [m]: the centre's path plus the rotation swept at
+/// the circumscribed radius.
+double footprint_travel(const MotionPiece& piece, double circumscribed_radius);
 
 /// Whether the footprint stays free all along `step` placed at `node` — at every pose, not only at samples: each
-/// interval between two poses is certified by their clearances, a grown footprint or the exact swept rectangle of a
-/// straight move, else halved, the step's table of poses serving as the halving points (docs/collision.md, "Between
-/// samples"). The node's own pose is assumed free; `node_clearance` is step_clearance(footprint, node).
+/// interval between two poses is certified by their clearances or by the hull of their footprints (exact for a
+/// straight move), else halved, the step's table of poses serving as the halving points (docs/collision.md,
+/// "Between samples"). The node's own pose is assumed free; `node_clearance` is
+/// footprint.clearance_lower_bound(node), computed once per node for all its steps.
 bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node,
                   double node_clearance);
 bool step_is_free(const FootprintChecker& footprint, const Primitive& step, const OrientedPose& node);

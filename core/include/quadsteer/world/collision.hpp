@@ -40,12 +40,6 @@ class FootprintChecker {
   /// Whether the footprint (grown by the contact margin) lies strictly inside the map rectangle.
   bool inside_map(const Pose& pose) const;
 
-  /// Whether every point within `clearance` of the footprint at `pose` is free: the footprint grown by
-  /// `clearance` on every side (a rectangle containing that set) is clear of every occupied cell and inside the
-  /// map. A motion between two such poses along which no footprint point travels farther than 2·clearance
-  /// never touches an obstacle (docs/collision.md, "Between samples").
-  bool is_clear_by(const OrientedPose& pose, double clearance) const;
-
   /// A lower bound [m] on the distance from the footprint at `pose` to every occupied cell and the map border
   /// (0 when none is known): three distance-field lookups, from the disc cover.
   double clearance_lower_bound(const OrientedPose& pose) const;
@@ -79,9 +73,7 @@ class FootprintChecker {
   /// Free or not from the map bounds and the quick table alone; nullopt when the pose is near walls.
   std::optional<bool> quick_verdict(const Pose& pose) const;
   bool is_free_near_walls(const OrientedPose& pose) const;
-  bool exact_is_free(const OrientedPose& pose) const { return exact_rectangle_is_free(pose, half_length_, half_width_); }
-  /// The column sweep of a rectangle centred on the pose, its half extents grown by the contact margin.
-  bool exact_rectangle_is_free(const OrientedPose& centre, double half_length, double half_width) const;
+  bool exact_is_free(const OrientedPose& pose) const;
   bool column_blocked(int col, double y_lo, double y_hi) const;
   /// The column sweep of a convex polygon, `count` (≤ 8) vertices counter-clockwise.
   bool convex_polygon_is_free(const Vec2* vertices, int count) const;
