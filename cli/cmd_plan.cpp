@@ -113,6 +113,11 @@ std::string plan_summary(const Scenario& s, const PlanResult& r) {
                   m.reversals == 1 ? "reversal" : "reversals", r.expansions, r.time_ms, r.first_cost, r.first_expansions,
                   r.first_expansions == 1 ? "expansion" : "expansions", stop_text(r).c_str(),
                   r.source == PathSource::single_mode ? "; the single-mode search's path was cheaper" : "");
+    if (r.refinement.replaced > 0) {
+      const std::size_t used = std::strlen(buf);
+      std::snprintf(buf + used, sizeof buf - used, "; refined from %.2f (%d %s re-connected)", r.refinement.cost_before,
+                    r.refinement.replaced, r.refinement.replaced == 1 ? "stretch" : "stretches");
+    }
     if (r.trajectory) {
       const trajectory::TrajectoryMetrics& t = r.trajectory->metrics;
       const std::size_t used = std::strlen(buf);

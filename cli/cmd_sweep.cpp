@@ -39,6 +39,7 @@ struct Outcome {
   bool converged = false;
   PathSource source = PathSource::search;
   std::string stopped_by;
+  std::optional<double> refined_from;  ///< the searched path's cost, when refinement lowered it
   std::string check;  ///< what the independent check found wrong; empty when the path passed
 };
 
@@ -69,6 +70,7 @@ Outcome run(const Scenario& s) {
   o.first_cost = r.first_cost;
   o.first_expansions = r.first_expansions;
   o.source = r.source;
+  if (r.refinement.cost_after < r.refinement.cost_before) o.refined_from = r.refinement.cost_before;
   o.check = tools::independent_check(s, r.path);
   if (o.check.empty() && s.trajectory.enabled)
     o.check = tools::independent_trajectory_check(s, r.path, trajectory::make_trajectory(r.path, world, s.trajectory));
@@ -88,8 +90,8 @@ double quantile(std::vector<double> v, double q) {
 
 struct Summary {
   int problems = 0, baseline_ok = 0, multimodal_ok = 0, both = 0, costlier = 0, check_failures = 0;
-  int from_single_mode = 0, reference_ok = 0, reference_converged = 0;
-  std::vector<double> reduction, time_ratio, reference_excess, first_excess;
+  int from_single_mode = 0, reference_ok = 0, reference_converged = 0, refined = 0;
+  std::vector<double> reduction, time_ratio, reference_excess, first_excess, refinement_gain;
 };
 
 Summary summarise(const std::vector<Problem>& problems, const std::string& kind) {
@@ -110,6 +112,8 @@ Summary summarise(const std::vector<Problem>& problems, const std::string& kind)
     }
     if (p.multimodal.success) {
       s.from_single_mode += p.multimodal.source == PathSource::single_mode;
+      s.refined += p.multimodal.refined_from.has_value();
+      s.refinement_gain.push_back(p.multimodal.refined_from ? 1.0 - p.multimodal.cost / *p.multimodal.refined_from : 0.0);
       s.first_excess.push_back(p.multimodal.first_cost / p.multimodal.cost - 1.0);
     }
     if (p.reference) {
@@ -137,9 +141,9 @@ std::string ratio(double v) {
 
 void print_markdown(const std::vector<Problem>& problems, bool with_reference, std::uint64_t seed) {
   std::cout << "| problems | kind | baseline ok | multi-modal ok | multi-modal costlier | median cost change | p10 / p90 "
-               "| median time ratio | p90 time ratio | Ackermann path kept | failed checks |";
+               "| median time ratio | p90 time ratio | Ackermann path kept | refined (median / p90 change) | failed checks |";
   if (with_reference) std::cout << " reference converged | multi-modal vs reference (median / p90) |";
-  std::cout << "\n|---:|:---|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
+  std::cout << "\n|---:|:---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
   if (with_reference) std::cout << "---:|---:|";
   std::cout << "\n";
   for (const std::string& kind : {std::string(), std::string("parking"), std::string("field"),
@@ -150,7 +154,8 @@ void print_markdown(const std::vector<Problem>& problems, bool with_reference, s
               << s.multimodal_ok << " | " << s.costlier << " of " << s.both << " | " << percent(-quantile(s.reduction, 0.5))
               << " | " << percent(-quantile(s.reduction, 0.9)) << " / " << percent(-quantile(s.reduction, 0.1)) << " | "
               << ratio(quantile(s.time_ratio, 0.5)) << " | " << ratio(quantile(s.time_ratio, 0.9)) << " | "
-              << s.from_single_mode << " | " << s.check_failures << " |";
+              << s.from_single_mode << " | " << s.refined << " (" << percent(-quantile(s.refinement_gain, 0.5)) << " / "
+              << percent(-quantile(s.refinement_gain, 0.9)) << ") | " << s.check_failures << " |";
     if (with_reference)
       std::cout << " " << s.reference_converged << " of " << s.problems << " | "
                 << percent(quantile(s.reference_excess, 0.5)) << " / " << percent(quantile(s.reference_excess, 0.9))
@@ -160,7 +165,8 @@ void print_markdown(const std::vector<Problem>& problems, bool with_reference, s
   std::cout << "\nSeed " << seed
             << ". Cost change: multi-modal cost / baseline cost − 1 over the problems both solve (negative: cheaper). "
                "Time ratio: multi-modal plan() time / baseline plan() time, planned one after the other. Ackermann path kept: "
-               "multi-modal plans whose single-mode search found the cheaper path. Failed checks: paths that a check "
+               "multi-modal plans whose single-mode search found the cheaper path. Refined: multi-modal plans whose "
+               "refinement lowered the cost, and the cost change it made over all of them. Failed checks: paths that a check "
                "independent of the planner rejects (start, exact goal, exact obstacle geometry, spacing, cost terms; and the "
                "trajectory's limits, rest at cusps and switches, and exact geometry).\n";
 }
@@ -172,6 +178,7 @@ json outcome_json(const Outcome& o) {
     j.update({{"cost", o.cost}, {"length", o.length}, {"switches", o.switches}, {"first_cost", o.first_cost},
               {"first_expansions", o.first_expansions}, {"produced_by", source_name(o.source)},
               {"check", o.check.empty() ? "passed" : o.check}});
+    if (o.refined_from) j["refined_from"] = *o.refined_from;
   }
   return j;
 }
@@ -193,6 +200,8 @@ void print_json(const std::vector<Problem>& problems, std::uint64_t seed) {
                     {"median_cost_change", -quantile(s.reduction, 0.5)},
                     {"median_time_ratio", quantile(s.time_ratio, 0.5)},
                     {"p90_time_ratio", quantile(s.time_ratio, 0.9)},
+                    {"refined", s.refined},
+                    {"median_refinement_change", -quantile(s.refinement_gain, 0.5)},
                     {"failed_checks", s.check_failures},
                     {"reference_converged", s.reference_converged},
                     {"median_reference_excess", quantile(s.reference_excess, 0.5)}};

@@ -18,6 +18,7 @@ set(QUADSTEER_PUBLIC_HEADERS
   quadsteer/curves/modal_curve.hpp quadsteer/curves/reeds_shepp.hpp
   quadsteer/path/path.hpp quadsteer/path/goal.hpp
   quadsteer/search/planner_config.hpp quadsteer/search/plan_request.hpp quadsteer/search/search_report.hpp
+  quadsteer/refine/refinement.hpp
   quadsteer/trajectory/trajectory.hpp
   quadsteer/plan/planner.hpp quadsteer/plan/scenario.hpp quadsteer/plan/path_check.hpp
   quadsteer/io/errors.hpp quadsteer/io/scenario_json.hpp quadsteer/io/result_json.hpp quadsteer/io/path_csv.hpp

@@ -18,9 +18,10 @@ const CORE_BELOW = {
   curves: ['common', 'kinematics'],
   path: ['common', 'kinematics', 'curves'],
   search: ['common', 'kinematics', 'world', 'curves', 'path'],
+  refine: ['common', 'kinematics', 'world', 'curves', 'path', 'search'],
   trajectory: ['common', 'kinematics', 'world', 'curves', 'path'],
   tracking: ['common', 'kinematics', 'world', 'curves', 'path', 'trajectory'],
-  plan: ['common', 'kinematics', 'world', 'curves', 'path', 'search', 'trajectory', 'tracking'],
+  plan: ['common', 'kinematics', 'world', 'curves', 'path', 'search', 'refine', 'trajectory', 'tracking'],
 };
 const CORE_PARTS = Object.keys(CORE_BELOW);
 const MAY_INCLUDE = {

@@ -308,6 +308,9 @@ Scenario everything_set() {
   p.connection_curves = 2;
   p.improvement_ratio = 0.25;
   p.improvement_min_expansions = 77;
+  p.max_gap = 0.125;
+  p.refine = false;
+  p.refine_reach = 3.5;
   p.spin_step = deg_to_rad(7.5);
   p.analytic_expansion_distance = 4.0;
   p.analytic_expansion_ratio = 2.5;
@@ -373,6 +376,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(std::tie(p.single_mode_search, p.connection_curves, p.improvement_min_expansions),
             std::tie(o.single_mode_search, o.connection_curves, o.improvement_min_expansions));
   EXPECT_EQ(p.improvement_ratio, o.improvement_ratio);
+  EXPECT_EQ(std::tie(p.max_gap, p.refine, p.refine_reach), std::tie(o.max_gap, o.refine, o.refine_reach));
   EXPECT_EQ(p.spin_step, o.spin_step);
   EXPECT_EQ(p.analytic_expansion_distance, o.analytic_expansion_distance);
   EXPECT_EQ(p.analytic_expansion_ratio, o.analytic_expansion_ratio);

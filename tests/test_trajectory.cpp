@@ -7,8 +7,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planner_checks.hpp"
@@ -275,12 +278,14 @@ struct Planned {
   PlanResult result;
 };
 
-const Planned& planned(const std::string& name) {
-  static std::map<std::string, std::unique_ptr<Planned>> cache;
-  auto& p = cache[name];
+/// The scenario's plan, refined as by default or (`refine` false) the searched path as it is.
+const Planned& planned(const std::string& name, bool refine = true) {
+  static std::map<std::pair<std::string, bool>, std::unique_ptr<Planned>> cache;
+  auto& p = cache[{name, refine}];
   if (!p) {
     p = std::make_unique<Planned>();
     p->scenario = io::load_scenario_file(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios/" + name + ".json").scenario;
+    p->scenario.planner.refine = refine;
     p->world = std::make_unique<World>(p->scenario.map, p->scenario.robot);
     p->result = plan_scenario(p->scenario);
   }
@@ -458,9 +463,10 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioTrajectory, ::testing::ValuesIn(scen
                          });
 
 TEST(Smoothing, WhereEverySmoothedFormCollidesTheRawPieceStaysAndTheRestIsSmoothed) {
-  // demo-rosmap's parallel segment passes within a millimetre of a wall: no smoothed form of the whole segment is
-  // free, so the raw pieces there are kept (the robot stops at their ends) and the stretches around them smoothed.
-  const Planned& p = planned("demo-rosmap");
+  // demo-rosmap's searched parallel segment passes within a millimetre of a wall: no smoothed form of the whole
+  // segment is free, so the raw pieces there are kept (the robot stops at their ends) and the stretches around them
+  // smoothed. (Refined, the segment keeps farther from the wall and is smoothed whole.)
+  const Planned& p = planned("demo-rosmap", false);
   const Trajectory& t = *p.result.trajectory;
   ASSERT_EQ(t.segments.size(), 1u);
   const TrajectorySegment& seg = t.segments[0];

@@ -446,6 +446,22 @@ val search_val(const SearchReport& s) {
   return o;
 }
 
+val refinement_val(const RefinementReport& r) {
+  val o = val::object();
+  o.set("cost_after", number(r.cost_after));
+  o.set("cost_before", number(r.cost_before));
+  o.set("curves_checked", r.curves_checked);
+  o.set("passes", r.passes);
+  o.set("replaced", r.replaced);
+  o.set("reversals_after", r.reversals_after);
+  o.set("reversals_before", r.reversals_before);
+  o.set("stopped_by", std::string(r.stopped_by_time ? "time" : "none"));
+  o.set("switches_after", r.switches_after);
+  o.set("switches_before", r.switches_before);
+  o.set("time_ms", number(r.time_ms));
+  return o;
+}
+
 val metrics_val(const PlanResult& r) {
   const PathMetrics& m = r.path.metrics;
   val o = val::object();
@@ -732,6 +748,7 @@ class PlannerHandle {
     o.set("metrics", metrics_val(r));
     o.set("modes", modes_val(scenario_.planner.modes));
     o.set("reason", std::string(reason_name(r.reason)));
+    if (r.refinement.ran) o.set("refinement", refinement_val(r.refinement));
     o.set("scenario", scenario_.name);
     // No search runs when the start or goal already rules the request out (as plan_result_to_json).
     const bool searched = r.reason != FailureReason::start_in_collision &&

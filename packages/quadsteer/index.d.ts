@@ -115,6 +115,10 @@ export interface PlannerOverrides {
   improvement_min_expansions?: number;
   /** Stop once the path is proved within this fraction of the best possible (0 … 1; 0: never). */
   max_gap?: number;
+  /** Refine a multi-modal plan's path with the modes' cheapest curves after the search (default true). */
+  refine?: boolean;
+  /** The most path travel one refining curve replaces [m], 0 … 100 (default 6). */
+  refine_reach?: number;
   /** Expansions per search, an integer 1 … 10⁷ (default 200000). */
   max_expansions?: number;
   /** Time limit of the whole plan, set-up included [ms], 1 … 10⁷ (default 5000). */
@@ -316,6 +320,32 @@ export interface Searches {
   main: SearchReport;
   /** The start mode alone; absent when that search did not run (one mode, or `single_mode_search` false). */
   single_mode?: SearchReport;
+}
+
+/**
+ * What refinement did to the searched path (docs/planner.md, "Refinement"): stretches re-connected by a mode's
+ * cheapest curve where that was cheaper and collision-free. Present on a successful multi-modal plan with
+ * `planner.refine` (the default); a single-mode plan is never refined.
+ */
+export interface Refinement {
+  /** Rounds over the path (the last found nothing more, unless the limit of 3 ended them). */
+  passes: number;
+  /** Stretches of the path replaced by one curve; 0: the searched path is returned as it is. */
+  replaced: number;
+  /** Candidate curves collision-checked. */
+  curves_checked: number;
+  /** The searched path's cost [cost units]. */
+  cost_before: number;
+  /** The returned path's cost, never above `cost_before` [cost units]. */
+  cost_after: number;
+  switches_before: number;
+  switches_after: number;
+  reversals_before: number;
+  reversals_after: number;
+  /** `'time'`: the plan's time limit ended it, and the searched path is returned. */
+  stopped_by: 'none' | 'time';
+  /** Its wall time [ms]. */
+  time_ms: number;
 }
 
 /** A maximal stretch of the path in one mode and one direction. */
@@ -534,6 +564,8 @@ export interface PlanSuccess extends PlanResultBase {
   metrics: PlanMetricsSuccess;
   /** What each search did. */
   searches: Searches;
+  /** What refinement did; absent for a single-mode plan or with `planner.refine` false. */
+  refinement?: Refinement;
   /** The drivable trajectory; absent when the scenario's `trajectory.enabled` is false. */
   trajectory?: Trajectory;
 }

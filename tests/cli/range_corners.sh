@@ -19,7 +19,8 @@ const planner = {
   reverse_penalty: [0, 1e4], steer_penalty: [0, 1e4], steer_change_penalty: [0, 1e4], direction_change_penalty: [0, 1e4],
   analytic_expansion_distance: [0, 1e6], analytic_expansion_ratio: [0.1, 1e6], improvement_ratio: [0, 1e9],
   time_limit_ms: [1], theta_bins: [8, 3600], steer_samples: [1, 101], parallel_directions: [4, 360],
-  connection_curves: [1, 4], max_expansions: [1], improvement_min_expansions: [0, 2147483647],
+  connection_curves: [1, 4], max_expansions: [1], improvement_min_expansions: [0, 2147483647], max_gap: [0, 1],
+  refine_reach: [0, 100],
 };
 const write = (name, s) => fs.writeFileSync(`${name}.json`, JSON.stringify(s));
 let n = 0;

@@ -271,6 +271,10 @@ test('the comparison shows each plan\'s cost split (adding up to its cost), firs
     const { plans } = window.quadsteerDemo;
     return { multi: plans.multi.result.metrics, baseline: plans.baseline.result.metrics };
   });
+  const refinements = await page.evaluate(() => {
+    const { plans } = window.quadsteerDemo;
+    return { multi: plans.multi.result.refinement, baseline: plans.baseline.result.refinement };
+  });
   const words = { improvement: 'improvement budget', gap: 'proof of the gap', expansions: 'expansion budget', time: 'time limit' };
   for (const key of ['baseline', 'multi']) {
     const m = results[key];
@@ -292,6 +296,13 @@ test('the comparison shows each plan\'s cost split (adding up to its cost), firs
     assert.equal(await cell('first_expansions'), `at ${m.first_solution.expansions.toLocaleString('en-US')}`);
     assert.equal(await cell('cost'), `→ ${m.cost.toFixed(2)}`);
     assert.equal(await cell('expansions'), `after ${m.expansions.toLocaleString('en-US')}`);
+    // what refinement did: the multi-modal plan's report in words, the baseline (one mode) never refined
+    const f = refinements[key];
+    assert.equal(f === undefined, key === 'baseline', `${key}: refinement report`);
+    assert.equal(await cell('refinement'), !f ? 'not refined: one mode'
+      : f.replaced > 0 ? `from ${f.cost_before.toFixed(2)}, ${f.replaced} ${f.replaced === 1 ? 'stretch' : 'stretches'} re-connected`
+        : 'no cheaper curve found');
+    if (f) assert.ok(f.cost_after === m.cost && f.cost_after <= f.cost_before, `${key}: refined ${f.cost_before} → ${f.cost_after}`);
     const expected = m.stopped_by === 'none' ? (m.converged ? 'no cheaper path left' : 'search complete') : words[m.stopped_by];
     assert.equal(await cell('stopped_by'), expected);
     // the proven gap: the module's lower bound and gap, consistent with the cost, in words under "Proved"
@@ -326,6 +337,16 @@ test('the comparison shows each plan\'s cost split (adding up to its cost), firs
   assert.equal(await page.isVisible('#produced-by'), true);
   assert.match(await page.textContent('#produced-by'), /the Ackermann-only search found the cheaper path/);
   await shot(page, '13-produced-by-single-mode');
+
+  // refinement that lowered the cost: demo-rosmap's searched path re-connected, the module's report in words
+  const g2 = await gen();
+  await page.selectOption('#preset', 'demo-rosmap');
+  const rosmap = await waitForPlan(page, g2);
+  const rf = await page.evaluate(() => window.quadsteerDemo.plans.multi.result.refinement);
+  assert.ok(rf.replaced > 0 && rf.cost_after < rf.cost_before, JSON.stringify(rf));
+  assert.equal(rosmap.metrics.cost, rf.cost_after);
+  assert.equal(await page.$eval('#search-summary td[data-planner="multi"][data-key="refinement"]', (td) => td.textContent.trim()),
+    `from ${rf.cost_before.toFixed(2)}, ${rf.replaced} ${rf.replaced === 1 ? 'stretch' : 'stretches'} re-connected`);
 });
 
 test('a budget that runs out says which one, per search', async () => {

@@ -24,6 +24,7 @@ after(() => closeSuite({ server, browser }));
 function resultText(r) {
   const c = structuredClone(r);
   delete c.metrics.time_ms;
+  if (c.refinement) delete c.refinement.time_ms;
   if (c.trajectory) delete c.trajectory.metrics.time_ms;
   c.waypointArray = Array.from(c.waypointArray);
   return JSON.stringify(c);
@@ -35,6 +36,7 @@ const shown = () => page.evaluate(() => {
   const one = (p) => {
     const r = structuredClone(p.result);
     delete r.metrics.time_ms;
+    if (r.refinement) delete r.refinement.time_ms;
     if (r.trajectory) delete r.trajectory.metrics.time_ms;
     r.waypointArray = Array.from(r.waypointArray);
     return { world: p.world, text: JSON.stringify(r) };

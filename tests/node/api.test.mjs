@@ -79,10 +79,16 @@ test('results are plain JS values (no embind objects)', () => {
   assert.deepEqual(structuredClone(r.waypoints), r.waypoints, 'structured-cloneable, as posted from a worker');
   assert.deepEqual(structuredClone(r.trajectory), r.trajectory);
   assert.deepEqual(Object.keys(r).sort(), [
-    'format_version', 'label', 'metrics', 'modes', 'reason', 'scenario', 'searches', 'segments', 'success',
-    'trajectory', 'warnings', 'waypointArray', 'waypoints',
+    'format_version', 'label', 'metrics', 'modes', 'reason', 'refinement', 'scenario', 'searches', 'segments',
+    'success', 'trajectory', 'warnings', 'waypointArray', 'waypoints',
   ]);
   assert.equal(r.label, 'multi-modal');
+  assert.deepEqual(Object.keys(r.refinement).sort(), [
+    'cost_after', 'cost_before', 'curves_checked', 'passes', 'replaced', 'reversals_after', 'reversals_before',
+    'stopped_by', 'switches_after', 'switches_before', 'time_ms',
+  ]);
+  assert.ok(r.refinement.cost_after <= r.refinement.cost_before);
+  assert.equal(r.refinement.cost_after, r.metrics.cost);
 });
 
 test('curve(…, scenarioJson, {choice: "cheapest"}) = quadsteer curve --cheapest; bad options throw', () => {

@@ -64,6 +64,7 @@ function planShape(r) {
 function withoutTimes(r) {
   const c = structuredClone(r);
   delete c.metrics.time_ms;
+  if (c.refinement) delete c.refinement.time_ms;
   if (c.trajectory) delete c.trajectory.metrics.time_ms;
   return c;
 }
@@ -235,7 +236,8 @@ test('mode indexes: modeNames and phaseNames', () => {
   assert.deepEqual(qs.modeNames, ['ackermann', 'lateral', 'parallel', 'spin']);
   assert.deepEqual(qs.phaseNames, ['drive', 'switch', 'steer']);
   assert.ok(Object.isFrozen(qs.modeNames) && Object.isFrozen(qs.phaseNames));
-  const planner = qs.createPlanner(readText('scenarios/demo-spin.json'));
+  // demo-spin's searched path (refined, it spins at the start and translates: no steering at rest)
+  const planner = qs.createPlanner(readText('scenarios/demo-spin.json'), { refine: false });
   const r = planner.plan({ trajectory: true });
   assert.ok(new Set(r.waypoints.mode).has(3), 'demo-spin spins: index 3');
   assert.ok(new Set(r.trajectory.samples.phase).size === 3, 'drive, switch and steer phases');

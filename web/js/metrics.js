@@ -130,6 +130,15 @@ export function provedWords(gap) {
   return `within ${percent < 10 ? percent.toFixed(1) : percent.toFixed(0)} % of the best possible`;
 }
 
+/** What refinement did to a plan's searched path, in words (docs/planner.md, "Refinement"). */
+export function refinedWords(refinement) {
+  if (!refinement) return 'not refined: one mode';
+  if (refinement.stopped_by === 'time') return 'stopped by the time limit';
+  if (!(refinement.replaced > 0)) return 'no cheaper curve found';
+  const n = refinement.replaced;
+  return `from ${refinement.cost_before.toFixed(2)}, ${n} ${n === 1 ? 'stretch' : 'stretches'} re-connected`;
+}
+
 /** A search's own line, for the tooltip: what it did. */
 function searchLine(name, s) {
   const who = name === 'single_mode' || (s.modes && s.modes.length === 1) ? `${(s.modes || ['?'])[0]}-only search` : 'multi-modal search';
@@ -161,6 +170,14 @@ export function renderSearch(table, rows, note) {
     return (r.result.success ? cell(r, 'cost', m.cost, `<span class="muted">→</span> ${m.cost.toFixed(2)}`) : `<td data-planner="${r.key}" class="muted">—</td>`) +
       cell(r, 'expansions', m.expansions, `<span class="muted">after</span> ${thousands(m.expansions)}`);
   }).join('');
+  const refined = rows.map((r) => {
+    if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
+    if (!r.result.success) return `<td colspan="2" data-planner="${r.key}" class="muted">—</td>`;
+    const f = r.result.refinement;
+    const changed = f && f.replaced > 0;
+    return `<td colspan="2" class="words${changed ? '' : ' muted'}" data-planner="${r.key}" data-key="refinement" ` +
+      `data-value="${f ? f.cost_before : ''}">${escapeHtml(refinedWords(f))}</td>`;
+  }).join('');
   const proved = rows.map((r) => {
     if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
     if (!r.result.success) return `<td colspan="2" data-planner="${r.key}" class="muted">—</td>`;
@@ -176,6 +193,7 @@ export function renderSearch(table, rows, note) {
   const cols = `<colgroup><col style="width:20%">${rows.map(() => '<col style="width:16%"><col style="width:24%">').join('')}</colgroup>`;
   table.innerHTML = cols + head + `<tbody><tr><th scope="row" title="the plan’s first path: its cost, and the expansions (all searches) when it was found">First path</th>${first}</tr>` +
     `<tr><th scope="row" title="the path returned, after looking for cheaper ones: its cost, and the expansions in all">Final</th>${final}</tr>` +
+    `<tr><th scope="row" title="after the search, stretches of a multi-modal path re-connected by a mode’s cheapest curve where that is cheaper and free: switches and cusps move to where they cost least">Refined</th>${refined}</tr>` +
     `<tr><th scope="row" title="how far from the best possible path the search has proved this one to be: (cost − lower bound) / cost">Proved</th>${proved}</tr>` +
     `<tr><th scope="row" title="what ended the search">Ended by</th>${ended}</tr></tbody>`;
   // which search produced the multi-modal plan's path, when it was not the multi-modal search

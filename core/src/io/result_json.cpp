@@ -170,6 +170,20 @@ json trajectory_json(const trajectory::Trajectory& t) {
           {"samples", samples}};
 }
 
+json refinement_json(const RefinementReport& r) {
+  return {{"passes", r.passes},
+          {"replaced", r.replaced},
+          {"curves_checked", r.curves_checked},
+          {"cost_before", r.cost_before},
+          {"cost_after", r.cost_after},
+          {"switches_before", r.switches_before},
+          {"switches_after", r.switches_after},
+          {"reversals_before", r.reversals_before},
+          {"reversals_after", r.reversals_after},
+          {"stopped_by", r.stopped_by_time ? "time" : "none"},
+          {"time_ms", r.time_ms}};
+}
+
 }  // namespace
 
 nlohmann::json plan_result_to_json(const PlanResult& result, const Scenario& scenario, const std::string& label) {
@@ -189,6 +203,7 @@ nlohmann::json plan_result_to_json(const PlanResult& result, const Scenario& sce
     j["searches"] = {{"main", search_json(result.search)}};
     if (result.single_mode) j["searches"]["single_mode"] = search_json(*result.single_mode);
   }
+  if (result.refinement.ran) j["refinement"] = refinement_json(result.refinement);
   j["segments"] = segments_json(result.path);
   j["waypoints"] = waypoints_json(result.path);
   if (result.trajectory) j["trajectory"] = trajectory_json(*result.trajectory);

@@ -457,6 +457,7 @@ const PlannerReal kPlannerReals[] = {
     {"time_limit_ms", [](PlannerConfig& c) -> double& { return c.time_limit_ms; }, accepted(limits::kTimeLimitMs), false},
     {"improvement_ratio", [](PlannerConfig& c) -> double& { return c.improvement_ratio; }, accepted(limits::kImprovementRatio), false},
     {"max_gap", [](PlannerConfig& c) -> double& { return c.max_gap; }, accepted(limits::kMaxGap), false},
+    {"refine_reach", [](PlannerConfig& c) -> double& { return c.refine_reach; }, accepted(limits::kRefineReach), false},
 };
 
 struct PlannerInt {
@@ -488,7 +489,7 @@ const std::vector<std::string>& robot_keys() {
 
 const std::vector<std::string>& planner_keys() {
   static const std::vector<std::string> keys = [] {
-    std::vector<std::string> k{"modes", "mode_selection", "heuristic", "single_mode_search"};
+    std::vector<std::string> k{"modes", "mode_selection", "heuristic", "single_mode_search", "refine"};
     for (const PlannerReal& f : kPlannerReals) k.emplace_back(f.key);
     for (const PlannerInt& f : kPlannerInts) k.emplace_back(f.key);
     return k;
@@ -644,6 +645,11 @@ PlannerRead read_planner(Reader& r, const json& j, const std::string& path, Plan
   if (const json* v = r.member(j, path, "single_mode_search", false)) {
     const std::string p = child(path, "single_mode_search");
     if (v->is_boolean()) cfg.single_mode_search = v->get<bool>();
+    else r.error(p, "must be true or false, got " + r.describe(*v, p));
+  }
+  if (const json* v = r.member(j, path, "refine", false)) {
+    const std::string p = child(path, "refine");
+    if (v->is_boolean()) cfg.refine = v->get<bool>();
     else r.error(p, "must be true or false, got " + r.describe(*v, p));
   }
 
@@ -1313,6 +1319,7 @@ nlohmann::json planner_to_json(const PlannerConfig& planner) {
   for (const PlannerReal& f : kPlannerReals) j[f.key] = f.degrees ? degrees_for_json(f.ref(cfg)) : f.ref(cfg);
   for (const PlannerInt& f : kPlannerInts) j[f.key] = f.ref(cfg);
   j["single_mode_search"] = cfg.single_mode_search;
+  j["refine"] = cfg.refine;
   return j;
 }
 

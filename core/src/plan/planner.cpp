@@ -107,6 +107,7 @@ const PlannerConfig& HybridAStar::valid(const World& world, const PlannerConfig&
   require("planner.analytic_expansion_ratio", config.analytic_expansion_ratio, kAnalyticRatio);
   require("planner.improvement_ratio", config.improvement_ratio, kImprovementRatio);
   require("planner.time_limit_ms", config.time_limit_ms, kTimeLimitMs);
+  require("planner.refine_reach", config.refine_reach, kRefineReach);
   require("planner.max_expansions", config.max_expansions, Range{1.0, static_cast<double>(kMaxExpansions)});
   if (const std::string step = step_problem(world.robot().step_length(), config.xy_resolution); !step.empty())
     throw std::invalid_argument("planner.xy_resolution: " + step);
@@ -236,6 +237,8 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
     result.reason = budget ? FailureReason::budget_exhausted : FailureReason::no_path;
     return finish();
   }
+  // A single-mode plan is the baseline a multi-modal one never costs more than: refined too, it could cost less.
+  if (config_.refine && config_.modes.size() > 1) refine(result, request, deadline);
   if (auto wrong = check_path(result.path, request.start, request.start_mode, request.goal, world_)) {
     result.reason = FailureReason::invalid_path;
     result.message = *wrong;
@@ -248,6 +251,22 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
   result.lower_bound = std::max(0.0, std::min(main.report.lower_bound, cost_of_path));
   result.gap = cost_of_path > 0.0 ? (cost_of_path - result.lower_bound) / cost_of_path : 0.0;
   return finish();
+}
+
+void HybridAStar::refine(PlanResult& result, const PlanRequest& request, const Deadline& deadline) const {
+  const ModalConnector curves(world_.robot(), config_.weights);
+  const CostModel cost(config_.weights, world_.robot());
+  const RefinementOptions options{config_.modes, config_.refine_reach};
+  try {
+    result.path = refine_path(result.path, world_, curves, cost, request.goal.mode, options, result.refinement, deadline);
+  } catch (const TimeLimitReached&) {
+    // The searched path stands, and the report says why.
+    result.refinement.stopped_by_time = true;
+    result.refinement.replaced = 0;
+    result.refinement.cost_after = result.refinement.cost_before;
+    result.refinement.switches_after = result.refinement.switches_before;
+    result.refinement.reversals_after = result.refinement.reversals_before;
+  }
 }
 
 PlanResult plan_scenario(const Scenario& scenario, bool record_trace) {

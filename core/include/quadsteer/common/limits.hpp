@@ -40,6 +40,7 @@ inline constexpr Range kAnalyticDistance{0.0, 1.0e6};    ///< analytic_expansion
 inline constexpr Range kAnalyticRatio{0.1, 1.0e6};       ///< analytic_expansion_ratio
 inline constexpr Range kImprovementRatio{0.0, 1.0e9};    ///< improvement_ratio (1e9: never stop for it)
 inline constexpr Range kMaxGap{0.0, 1.0};                 ///< max_gap (1: stop at the first path)
+inline constexpr Range kRefineReach{0.0, 100.0};          ///< refine_reach [m] (0: no curve replaces anything)
 inline constexpr Range kTimeLimitMs{1.0, 1.0e7};         ///< time_limit_ms (about 2.8 hours at most)
 /// max_expansions: a search keeps about 300 bytes per expansion (its nodes, open list and cells; measured on
 /// env1-s3), so the cap bounds a search's memory near 3 GB whatever the time limit.

@@ -14,6 +14,7 @@
 #include "quadsteer/path/goal.hpp"
 #include "quadsteer/path/path.hpp"
 #include "quadsteer/plan/scenario.hpp"
+#include "quadsteer/refine/refinement.hpp"
 #include "quadsteer/search/heuristic.hpp"
 #include "quadsteer/search/plan_request.hpp"
 #include "quadsteer/search/planner_config.hpp"
@@ -61,6 +62,8 @@ struct PlanResult {
   double lower_bound = 0.0;
   /// (cost − lower_bound) / cost: the path is proved within this fraction of the best possible. 0: converged.
   double gap = 0.0;
+  /// What refinement did to the searched path (ran == false: planner.refine is off, or no path was found).
+  RefinementReport refinement;
   double time_ms = 0.0;              ///< wall time of the whole plan() call: set-up, searches and the path [ms]
   std::vector<TraceNode> trace;      ///< the main search's expanded nodes in order (only when requested)
   /// The path as a drivable trajectory: plan_scenario computes it for a successful plan unless the scenario's
@@ -107,6 +110,8 @@ class HybridAStar {
  private:
   /// `config`, or std::invalid_argument when it is unusable (checked before the members below are built).
   static const PlannerConfig& valid(const World& world, const PlannerConfig& config);
+  /// Refines result.path in place (refine/refinement.hpp), keeping it when the time runs out first.
+  void refine(PlanResult& result, const PlanRequest& request, const Deadline& deadline) const;
 
   const World& world_;
   PlannerConfig config_;

@@ -61,6 +61,11 @@ struct PlannerConfig {
   /// "The proven gap"). 0: never stop for it. The improvement budget still applies.
   double max_gap = 0.0;
 
+  /// Re-connect stretches of the searched path with the modes' cheapest curves where that is cheaper and free
+  /// (refine/refinement.hpp; docs/planner.md, "Refinement"), each curve replacing at most refine_reach metres.
+  bool refine = true;
+  double refine_reach = 6.0;
+
   int max_expansions = 200000;    ///< budget per search: expanded nodes
   double time_limit_ms = 5000.0;  ///< budget of the whole plan() call: wall-clock time
   int trace_limit = 20000;        ///< most expanded nodes recorded by a traced plan
