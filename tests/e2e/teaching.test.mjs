@@ -322,6 +322,13 @@ test('“Why this path won” splits both planners’ costs per term and per seg
     assert.ok(b.sentence.startsWith(`Multi-modal is ${delta} cheaper (${node.multi.metrics.cost.toFixed(2)} against ${node.baseline.metrics.cost.toFixed(2)} for Hybrid A*)`), b.sentence);
     assert.match(b.sentence, new RegExp(`saves \\d+\\.\\d\\d of ${NOUNS[biggest]} `), `${preset}: "${b.sentence}" names ${biggest} first`);
     if (node.multi.metrics.switches) assert.match(b.sentence, new RegExp(`spends \\d+\\.\\d\\d on ${node.multi.metrics.switches} mode switch`));
+    // and what the cost leaves out: both trajectories' driving times, the difference as shown
+    const [tm, tb] = [node.multi.trajectory.metrics.execution_time, node.baseline.trajectory.metrics.execution_time];
+    const hundredths = Math.round(tm * 100) - Math.round(tb * 100);
+    assert.ok(b.sentence.endsWith(hundredths === 0 ? ` Both drive in ${tm.toFixed(2)} s.`
+      : hundredths < 0 ? ` To drive it takes ${tm.toFixed(2)} s against ${tb.toFixed(2)} s: ${(-hundredths / 100).toFixed(2)} s faster.`
+        : ` But it takes ${(hundredths / 100).toFixed(2)} s longer to drive (${tm.toFixed(2)} s against ${tb.toFixed(2)} s): the cost does not count time.`),
+    `${preset}: the driving times in "${b.sentence}"`);
     assert.equal(await page.textContent('#why-won'), b.sentence, 'the Comparison card says the same');
     assert.doesNotMatch(b.text, /NaN|undefined/);
     await page.screenshot({ path: path.join(shotDir, `teaching-why-${preset}-${width}x${height}.png`) });

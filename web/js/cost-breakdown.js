@@ -95,6 +95,22 @@ function costlierWhy(multi, doc) {
   return 'its search found no path as cheap as Ackermann alone’s';
 }
 
+/**
+ * What the cost leaves out: the two trajectories' driving times (`trajectory.metrics.execution_time`), when both
+ * were computed. Empty otherwise. The cost counts metres, steering, reversing and switches; a robot, and a student
+ * watching it, feels the time, which also counts the stops at every switch and cusp and the wheels' turning.
+ */
+export function drivingTimeWords(base, multi) {
+  const t = (r) => r.result.trajectory && r.result.trajectory.metrics.execution_time;
+  const tm = t(multi), tb = t(base);
+  if (!(Number.isFinite(tm) && Number.isFinite(tb))) return '';
+  const s = (x) => `${x.toFixed(2)} s`;
+  const diff = Math.round(tm * 100) - Math.round(tb * 100);  // in hundredths, as shown
+  if (diff === 0) return ` Both drive in ${s(tm)}.`;
+  if (diff < 0) return ` To drive it takes ${s(tm)} against ${s(tb)}: ${(-diff / 100).toFixed(2)} s faster.`;
+  return ` But it takes ${(diff / 100).toFixed(2)} s longer to drive (${s(tm)} against ${s(tb)}): the cost does not count time.`;
+}
+
 /** Both solved: how much cheaper (or not) the multi-modal path is, and which terms make the difference. */
 function compare(base, multi, doc) {
   const B = shownPath(base), M = shownPath(multi), q = robotSymbols(doc);
@@ -104,19 +120,19 @@ function compare(base, multi, doc) {
   const largest = (sign) => diffs.filter((d) => sign * d.units > 0).sort((a, b) => sign * (b.units - a.units))[0];
   if (delta > 0) {
     return { kind: 'cheaper', delta, biggest: largest(1).term.key,
-      text: `Multi-modal is ${shown(delta)} cheaper ${costs}: ${trade(diffs, M, B, doc)}.` };
+      text: `Multi-modal is ${shown(delta)} cheaper ${costs}: ${trade(diffs, M, B, doc)}.${drivingTimeWords(base, multi)}` };
   }
   if (delta < 0) {
     const biggest = largest(-1);
     return { kind: 'costlier', delta, biggest: biggest ? biggest.term.key : null,
-      text: `Multi-modal is ${shown(-delta)} costlier ${costs}: ${costlierWhy(multi, doc)}; ${trade(diffs, M, B, doc)}.` };
+      text: `Multi-modal is ${shown(-delta)} costlier ${costs}: ${costlierWhy(multi, doc)}; ${trade(diffs, M, B, doc)}.${drivingTimeWords(base, multi)}` };
   }
   const same = diffs.every((d) => d.units === 0);
   const single = M.metrics.produced_by === 'single_mode' ? ' (its Ackermann-only search’s)' : '';
   const why = same ? `the multi-modal planner found the same path${single}: no path with a mode switch it found was cheaper — a switch costs ` +
     `C_switch = ${num(q.cSwitch)} (${num(q.cSwitchStart)} at the start) and must save more than that in steering, reversing or length`
     : trade(diffs, M, B, doc);
-  return { kind: 'equal', delta: 0, biggest: null, text: `Both paths cost ${shown(M.cost)}: ${why}.` };
+  return { kind: 'equal', delta: 0, biggest: null, text: `Both paths cost ${shown(M.cost)}: ${why}.${drivingTimeWords(base, multi)}` };
 }
 
 /** The modes a solved path is in, from the start's mode on, in order: "ackermann → parallel". */
