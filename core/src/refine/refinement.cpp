@@ -25,7 +25,7 @@ constexpr double kAnchorSpacing = 1.0;
 struct Anchor {
   Pose pose;
   double travelled = 0.0;  ///< path length from the start [m]
-  bool ends_curves = false;  ///< a curve may start or end here (see key_anchors)
+  bool ends_curves = false;  ///< a curve may start or end here (anchors_of)
 };
 
 /// The cheapest known way to reach an anchor in one mode.
@@ -72,8 +72,8 @@ Activity activity_of(const PathElement& element) {
 
 /// The path's element ends. Curves start and end only at some of them: the path's ends, every end where the
 /// robot starts doing something else (a switch, a cusp, another mode: where a segment begins), and between those,
-/// anchors at least `spacing` metres of travel apart. A curve to every 0.2 m step would try 25 times the curves
-/// for little more: a curve that can replace a stretch can mostly replace it from a neighbouring step too.
+/// anchors at least `spacing` metres of travel apart. Every 0.2 m step an anchor checked 13 times the curves on
+/// env1-s3 for no cheaper path: a curve that can replace a stretch can mostly replace it from a neighbouring step.
 std::vector<Anchor> anchors_of(const Path& path, double spacing) {
   // An anchor is where the next element starts, to the bit: a curve that ends there is continued by that element
   // exactly (a piece's computed end can differ from its successor's start in the last bit).
@@ -104,8 +104,8 @@ class Refiner {
           const Deadline& deadline)
       : world_(world), curves_(curves), cost_(cost), options_(options), deadline_(deadline) {}
 
-  /// One round over `path`: the cheapest chain of its elements and curves, as elements (empty when it is the
-  /// path itself).
+  /// One round over `path`: the cheapest chain of its elements and curves, as elements (nullopt when nothing is
+  /// cheaper than the path itself).
   std::optional<std::vector<PathElement>> round(const Path& path, const std::optional<Mode>& end_mode,
                                                 RefinementReport& report) {
     anchors_ = anchors_of(path, kAnchorSpacing);
@@ -126,7 +126,9 @@ class Refiner {
     double best = kInf;
     for (Mode m : all_modes()) {
       const Label& l = labels_[static_cast<std::size_t>(last)][static_cast<int>(m)];
-      const double total = l.cost + (end_mode && m != *end_mode ? cost_.switch_cost(!l.moved) : 0.0);
+      const bool needs_switch = end_mode && m != *end_mode;
+      if (needs_switch && l.just_switched) continue;  // no second switch in place
+      const double total = l.cost + (needs_switch ? cost_.switch_cost(!l.moved) : 0.0);
       if (total < best) best = total, best_mode = m;
     }
     if (!(best < path.metrics.cost * (1.0 - kImprovement))) return std::nullopt;
@@ -192,7 +194,7 @@ class Refiner {
   /// with spin enabled, by a curve to the later anchor's position followed by a spin to its heading, or a spin
   /// first — where that is cheaper than what reaches the anchor so far and collision-free.
   void try_curves(int j, Mode m, RefinementReport& report) {
-    const Label here = label(j, m);
+    const Label& here = label(j, m);  // labels of later anchors change below, never this one
     const Anchor& from = anchors_[static_cast<std::size_t>(j)];
     const bool spin = std::find(options_.modes.begin(), options_.modes.end(), Mode::spin) != options_.modes.end();
     for (std::size_t k = static_cast<std::size_t>(j) + 2; k < anchors_.size(); ++k) {
