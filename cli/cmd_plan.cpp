@@ -191,11 +191,12 @@ Command plan_command() {
            "[--trajectory-csv trajectory.csv] [--no-trajectory] [--trace] [--baseline]",
            "Plan one scenario; print a summary, write the result as JSON, CSV or an SVG figure.\n"
            "Plans with the multi-modal Hybrid A* (or --baseline: ackermann only) and prints one line: length,\n"
-           "cost, switches, reversals, expansions, time, the first path's cost and what ended the search, then the\n"
-           "trajectory's execution time (smoothed, timed within v_max, a_max and the wheels' steering rate;\n"
-           "docs/trajectory.md) against the raw path's. Exit 0 with a path, 3 when none was found (--out is still\n"
-           "written, with success false and the reason), 2 on bad input, 1 when the planner's own check rejected\n"
-           "its path (a defect: the message says why).",
+           "cost, switches, reversals, expansions, time, the first path's cost and what ended the search, the\n"
+           "searched path's cost when refinement lowered it, then the trajectory's execution time (smoothed,\n"
+           "timed within v_max, a_max and the wheels' steering rate; docs/trajectory.md) against the raw path's.\n"
+           "Exit 0 with a path, 3 when none was found (--out is still written, with success false and the\n"
+           "reason), 2 on bad input, 1 when the planner's own check rejected its path (a defect: the message\n"
+           "says why).",
            {{"modes", "LIST", "enabled modes, comma-separated (ackermann,lateral,parallel,spin); overrides planner.modes"},
             {"heuristic", "KIND", "paper, cost or admissible; overrides planner.heuristic"},
             {"mode-selection", "HOW", "all or heuristic; overrides planner.mode_selection"},
