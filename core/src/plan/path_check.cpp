@@ -21,10 +21,7 @@ std::string pose_text(const Pose& p) {
 
 bool finite(const Pose& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
 
-bool same_pose(const Pose& a, const Pose& b) {
-  return portable::hypot(a.x - b.x, a.y - b.y) <= kJoinTolerance &&
-         std::abs(angle_difference(a.theta, b.theta)) <= kJoinTolerance;
-}
+bool same_pose(const Pose& a, const Pose& b) { return poses_within(a, b, kJoinTolerance); }
 
 /// Whether the robot rectangle at `p` (not grown) lies inside the map and shares no point with any obstacle's
 /// exact shape or any occupied raster cell. The occupancy grid covers every obstacle, so a pose the grid

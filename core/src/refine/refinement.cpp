@@ -52,9 +52,7 @@ struct Jump {
 
 using Labels = std::array<Label, kModeCount>;
 
-bool same_pose(const Pose& a, const Pose& b) {
-  return portable::hypot(a.x - b.x, a.y - b.y) <= kJoin && std::abs(angle_difference(a.theta, b.theta)) <= kJoin;
-}
+bool same_pose(const Pose& a, const Pose& b) { return poses_within(a, b, kJoin); }
 
 /// What the robot does during an element, for where segments of the path begin and end.
 struct Activity {
@@ -86,10 +84,12 @@ std::vector<Anchor> anchors_of(const Path& path, double spacing) {
   for (std::size_t i = 0; i < path.elements.size(); ++i) {
     const PathElement& element = path.elements[i];
     const bool last = i + 1 == path.elements.size();
-    Anchor next = anchors.back();
-    if (const auto* piece = std::get_if<MotionPiece>(&element)) next.travelled += piece->length();
-    next.pose = last ? (std::holds_alternative<MotionPiece>(element) ? std::get<MotionPiece>(element).end() : next.pose)
-                     : start_of(path.elements[i + 1]);
+    Anchor next = anchors.back();  // a switch moves nothing: its end is where it starts
+    if (const auto* piece = std::get_if<MotionPiece>(&element)) {
+      next.travelled += piece->length();
+      next.pose = piece->end();
+    }
+    if (!last) next.pose = start_of(path.elements[i + 1]);
     const bool boundary = last || activity_of(element) != activity_of(path.elements[i + 1]);
     next.ends_curves = boundary || next.travelled - last_key >= spacing;
     if (next.ends_curves) last_key = next.travelled;
@@ -106,8 +106,12 @@ class Refiner {
 
   /// One round over `path`: the cheapest chain of its elements and curves, as elements (nullopt when nothing is
   /// cheaper than the path itself).
-  std::optional<std::vector<PathElement>> round(const Path& path, const std::optional<Mode>& end_mode,
-                                                RefinementReport& report) {
+  struct Round {
+    std::vector<PathElement> elements;
+    int replaced = 0;  ///< stretches a curve replaced
+  };
+
+  std::optional<Round> round(const Path& path, const std::optional<Mode>& end_mode, RefinementReport& report) {
     anchors_ = anchors_of(path, kAnchorSpacing);
     elements_ = &path.elements;
     labels_.assign(anchors_.size(), Labels{});
@@ -132,7 +136,7 @@ class Refiner {
       if (total < best) best = total, best_mode = m;
     }
     if (!(best < path.metrics.cost * (1.0 - kImprovement))) return std::nullopt;
-    return elements_to(last, best_mode, end_mode, report);
+    return elements_to(last, best_mode, end_mode);
   }
 
  private:
@@ -272,21 +276,20 @@ class Refiner {
   }
 
   /// The chain of labels that ends at anchor `last` in `mode`, as path elements.
-  std::vector<PathElement> elements_to(int last, Mode mode, const std::optional<Mode>& end_mode,
-                                       RefinementReport& report) {
+  Round elements_to(int last, Mode mode, const std::optional<Mode>& end_mode) {
     std::vector<const Label*> chain;  // from the end back
+    Round out;
     for (int k = last, m = static_cast<int>(mode); k > 0;) {
       const Label& l = labels_[static_cast<std::size_t>(k)][m];
       chain.push_back(&l);
-      report.replaced += l.by_curve;
+      out.replaced += l.by_curve;
       m = static_cast<int>(l.from_mode);
       k = l.from;
     }
-    std::vector<PathElement> elements;
     for (auto it = chain.rbegin(); it != chain.rend(); ++it)
-      elements.insert(elements.end(), (*it)->elements.begin(), (*it)->elements.end());
-    if (end_mode && mode != *end_mode) elements.push_back(ModeSwitch{anchors_.back().pose, mode, *end_mode});
-    return elements;
+      out.elements.insert(out.elements.end(), (*it)->elements.begin(), (*it)->elements.end());
+    if (end_mode && mode != *end_mode) out.elements.push_back(ModeSwitch{anchors_.back().pose, mode, *end_mode});
+    return out;
   }
 
   const World& world_;
@@ -315,16 +318,13 @@ Path refine_path(const Path& path, const World& world, const ModalConnector& cur
   Path best = path;
   while (report.passes < options.passes) {
     ++report.passes;
-    const int replaced_before = report.replaced;
-    std::optional<std::vector<PathElement>> elements = refiner.round(best, end_mode, report);
-    if (!elements) break;
-    Path refined = make_path(best.start, best.start_mode, std::move(*elements), world.robot(), cost);
+    std::optional<Refiner::Round> round = refiner.round(best, end_mode, report);
+    if (!round) break;
+    Path refined = make_path(best.start, best.start_mode, std::move(round->elements), world.robot(), cost);
     // The labels price each junction as make_path does; the whole path's cost decides.
-    if (!(refined.metrics.cost < best.metrics.cost * (1.0 - kImprovement))) {
-      report.replaced = replaced_before;
-      break;
-    }
+    if (!(refined.metrics.cost < best.metrics.cost * (1.0 - kImprovement))) break;
     best = std::move(refined);
+    report.replaced += round->replaced;
   }
   report.cost_after = best.metrics.cost;
   report.switches_after = best.metrics.switches;

@@ -52,6 +52,11 @@ struct Pose {
   Vec2 position() const { return {x, y}; }
 };
 
+/// Whether two poses are the same within `tolerance`, in metres for the position and radians for the heading.
+inline bool poses_within(const Pose& a, const Pose& b, double tolerance) {
+  return portable::hypot(a.x - b.x, a.y - b.y) <= tolerance && std::abs(angle_difference(a.theta, b.theta)) <= tolerance;
+}
+
 /// Expresses `p` (world frame) in the frame of `origin`.
 inline Pose to_local(const Pose& origin, const Pose& p) {
   const double dx = p.x - origin.x, dy = p.y - origin.y;
