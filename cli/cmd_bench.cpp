@@ -44,7 +44,7 @@ struct ScenarioBench {
 };
 
 Run run(const Scenario& s, const World& world, int repeat) {
-  const HybridAStar planner(world, s.planner);
+  const HybridAStar planner(world, planner_config(s));
   TimedPlans timed = time_plans(planner, plan_request(s), repeat);
   Run out;
   out.result = std::move(timed.first);

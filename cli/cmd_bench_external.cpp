@@ -63,7 +63,7 @@ struct BenchSettings {
 };
 
 Attempt attempt(const Scenario& s, const World& world) {
-  const HybridAStar planner(world, s.planner);
+  const HybridAStar planner(world, planner_config(s));
   Attempt a;
   a.result = planner.plan(plan_request(s));
   const PlanResult& r = a.result;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "table.hpp"
 #include "quadsteer/io/path_csv.hpp"
 #include "quadsteer/io/result_json.hpp"
 #include "quadsteer/io/svg.hpp"
@@ -43,15 +44,15 @@ std::string issues_text(const InputError& e) {
 
 }  // namespace
 
-/// Applies --modes, --heuristic and --mode-selection through the scenario reader's planner rules, so
+/// Applies --objective, --modes, --heuristic and --mode-selection through the scenario reader's planner rules, so
 /// they are validated exactly like a scenario's "planner" keys. Problems are usage errors naming the option.
 void apply_overrides(Scenario& s, const Args& args, const std::string& label) {
   struct Override {
     const char* option;
     const char* key;
   };
-  for (const Override& o : {Override{"modes", "modes"}, Override{"heuristic", "heuristic"},
-                            Override{"mode-selection", "mode_selection"}}) {
+  for (const Override& o : {Override{"objective", "objective"}, Override{"modes", "modes"},
+                            Override{"heuristic", "heuristic"}, Override{"mode-selection", "mode_selection"}}) {
     const auto text = args.value(o.option);
     if (!text) continue;
     nlohmann::json overrides = nlohmann::json::object();
@@ -106,17 +107,25 @@ std::string plan_summary(const Scenario& s, const PlanResult& r) {
   char buf[512];
   if (r.success) {
     const PathMetrics& m = r.path.metrics;
+    const bool for_time = s.planner.objective == Objective::time;
+    // The gap and the first path are in the objective's units: metres of cost, or seconds of driving.
+    const std::string objective =
+        for_time ? formatted(", drive time %.2f s", m.drive_time) +
+                       formatted(" (within %.1f %% of the fastest possible, proved)", 100.0 * r.gap)
+                 : formatted(" (within %.1f %% of the best possible, proved)", 100.0 * r.gap);
     std::snprintf(buf, sizeof buf,
-                  "success, length %.2f m, cost %.2f (within %.1f %% of the best possible, proved), %d %s, %d %s, "
-                  "%d expansions, %.1f ms (first path %.2f at %d %s; %s%s)",
-                  m.length, m.cost, 100.0 * r.gap, m.switches, m.switches == 1 ? "switch" : "switches", m.reversals,
-                  m.reversals == 1 ? "reversal" : "reversals", r.expansions, r.time_ms, r.first_cost, r.first_expansions,
-                  r.first_expansions == 1 ? "expansion" : "expansions", stop_text(r).c_str(),
+                  "success, length %.2f m, cost %.2f%s, %d %s, %d %s, %d expansions, %.1f ms (first path %.2f%s at %d %s; "
+                  "%s%s)",
+                  m.length, m.cost, objective.c_str(), m.switches, m.switches == 1 ? "switch" : "switches", m.reversals,
+                  m.reversals == 1 ? "reversal" : "reversals", r.expansions, r.time_ms, r.first_cost, for_time ? " s" : "",
+                  r.first_expansions, r.first_expansions == 1 ? "expansion" : "expansions", stop_text(r).c_str(),
                   r.source == PathSource::single_mode ? "; the single-mode search's path was cheaper" : "");
     if (r.refinement.replaced > 0) {
       const std::size_t used = std::strlen(buf);
-      std::snprintf(buf + used, sizeof buf - used, "; refined from %.2f (%d %s re-connected)", r.refinement.cost_before,
-                    r.refinement.replaced, r.refinement.replaced == 1 ? "stretch" : "stretches");
+      std::snprintf(buf + used, sizeof buf - used, for_time ? "; refined from %.2f s (%d %s re-connected)"
+                                                            : "; refined from %.2f (%d %s re-connected)",
+                    for_time ? r.refinement.drive_time_before : r.refinement.cost_before, r.refinement.replaced,
+                    r.refinement.replaced == 1 ? "stretch" : "stretches");
     }
     if (r.trajectory) {
       const trajectory::TrajectoryMetrics& t = r.trajectory->metrics;
@@ -186,7 +195,7 @@ int run_plan(const Args& args) {
 
 Command plan_command() {
   return {{"plan",
-           "quadsteer plan SCENARIO.json [--modes a,b,…] [--heuristic paper|cost|admissible] "
+           "quadsteer plan SCENARIO.json [--objective cost|time] [--modes a,b,…] [--heuristic paper|cost|admissible] "
            "[--mode-selection all|heuristic] [--out result.json] [--svg fig.svg] [--csv path.csv] "
            "[--trajectory-csv trajectory.csv] [--no-trajectory] [--trace] [--baseline]",
            "Plan one scenario; print a summary, write the result as JSON, CSV or an SVG figure.\n"
@@ -197,7 +206,8 @@ Command plan_command() {
            "Exit 0 with a path, 3 when none was found (--out is still written, with success false and the\n"
            "reason), 2 on bad input, 1 when the planner's own check rejected its path (a defect: the message\n"
            "says why).",
-           {{"modes", "LIST", "enabled modes, comma-separated (ackermann,lateral,parallel,spin); overrides planner.modes"},
+           {{"objective", "WHAT", "cost (the paper's) or time (the raw path's driving time); overrides planner.objective"},
+            {"modes", "LIST", "enabled modes, comma-separated (ackermann,lateral,parallel,spin); overrides planner.modes"},
             {"heuristic", "KIND", "paper, cost or admissible; overrides planner.heuristic"},
             {"mode-selection", "HOW", "all or heuristic; overrides planner.mode_selection"},
             {"out", "FILE", "write the result JSON (docs/result-format.md)"},

@@ -33,6 +33,8 @@ struct Outcome {
   bool success = false;
   std::string reason;
   double cost = 0.0, length = 0.0, time_ms = 0.0;
+  double drive_time = 0.0;  ///< the path's driving time (PathMetrics::drive_time) [s]
+  double value = 0.0;       ///< what the planner minimised: the cost, or under the time objective drive_time
   int expansions = 0, switches = 0;
   double first_cost = 0.0;
   int first_expansions = 0;
@@ -48,12 +50,14 @@ struct Problem {
   std::string kind, name;
   Outcome baseline, multimodal;
   std::optional<Outcome> reference;
+  /// Under the time objective: the multi-modal planner under the cost objective, for the time its path drives in.
+  std::optional<Outcome> cost_plan;
 };
 
 /// Plans `s` in a world of its own: every run starts as cold as the others, so their times compare.
 Outcome run(const Scenario& s) {
   const World world(s.map, s.robot);
-  const HybridAStar planner(world, s.planner);
+  const HybridAStar planner(world, planner_config(s));
   const PlanResult r = planner.plan(plan_request(s));
   Outcome o;
   o.success = r.success;
@@ -65,12 +69,18 @@ Outcome run(const Scenario& s) {
   if (r.reason == FailureReason::invalid_path) o.check = "the planner's own check: " + r.message;
   if (!r.success) return o;
   o.cost = r.path.metrics.cost;
+  o.drive_time = r.path.metrics.drive_time;
+  o.value = planner.objective_value(r.path);
   o.length = r.path.metrics.length;
   o.switches = r.path.metrics.switches;
   o.first_cost = r.first_cost;
   o.first_expansions = r.first_expansions;
   o.source = r.source;
-  if (r.refinement.cost_after < r.refinement.cost_before) o.refined_from = r.refinement.cost_before;
+  if (s.planner.objective == Objective::time) {
+    if (r.refinement.drive_time_after < r.refinement.drive_time_before) o.refined_from = r.refinement.drive_time_before;
+  } else if (r.refinement.cost_after < r.refinement.cost_before) {
+    o.refined_from = r.refinement.cost_before;
+  }
   o.check = tools::independent_check(s, r.path);
   if (o.check.empty() && s.trajectory.enabled)
     o.check = tools::independent_trajectory_check(s, r.path, trajectory::make_trajectory(r.path, world, s.trajectory));
@@ -91,7 +101,9 @@ double quantile(std::vector<double> v, double q) {
 struct Summary {
   int problems = 0, baseline_ok = 0, multimodal_ok = 0, both = 0, costlier = 0, check_failures = 0;
   int from_single_mode = 0, reference_ok = 0, reference_converged = 0, refined = 0;
+  int cost_plans = 0, slower_than_cost_plan = 0;  ///< under the time objective
   std::vector<double> reduction, time_ratio, reference_excess, first_excess, refinement_gain;
+  std::vector<double> change_vs_cost_plan, planning_vs_cost_plan;
 };
 
 Summary summarise(const std::vector<Problem>& problems, const std::string& kind) {
@@ -106,21 +118,27 @@ Summary summarise(const std::vector<Problem>& problems, const std::string& kind)
     if (p.reference && !p.reference->check.empty()) ++s.check_failures;
     if (p.baseline.success && p.multimodal.success) {
       ++s.both;
-      if (p.multimodal.cost > p.baseline.cost + 1e-9) ++s.costlier;
-      s.reduction.push_back(1.0 - p.multimodal.cost / p.baseline.cost);
+      if (p.multimodal.value > p.baseline.value + 1e-9) ++s.costlier;
+      s.reduction.push_back(1.0 - p.multimodal.value / p.baseline.value);
       s.time_ratio.push_back(p.multimodal.time_ms / std::max(p.baseline.time_ms, 1e-3));
     }
     if (p.multimodal.success) {
       s.from_single_mode += p.multimodal.source == PathSource::single_mode;
       s.refined += p.multimodal.refined_from.has_value();
-      s.refinement_gain.push_back(p.multimodal.refined_from ? 1.0 - p.multimodal.cost / *p.multimodal.refined_from : 0.0);
-      s.first_excess.push_back(p.multimodal.first_cost / p.multimodal.cost - 1.0);
+      s.refinement_gain.push_back(p.multimodal.refined_from ? 1.0 - p.multimodal.value / *p.multimodal.refined_from : 0.0);
+      s.first_excess.push_back(p.multimodal.first_cost / p.multimodal.value - 1.0);
+    }
+    if (p.cost_plan && p.cost_plan->success && p.multimodal.success) {
+      ++s.cost_plans;
+      s.slower_than_cost_plan += p.multimodal.drive_time > p.cost_plan->drive_time + 1e-9;
+      s.change_vs_cost_plan.push_back(p.multimodal.drive_time / p.cost_plan->drive_time - 1.0);
+      s.planning_vs_cost_plan.push_back(p.multimodal.time_ms / std::max(p.cost_plan->time_ms, 1e-3));
     }
     if (p.reference) {
       s.reference_ok += p.reference->success;
       s.reference_converged += p.reference->success && p.reference->converged;
       if (p.reference->success && p.reference->converged && p.multimodal.success)
-        s.reference_excess.push_back(p.multimodal.cost / p.reference->cost - 1.0);
+        s.reference_excess.push_back(p.multimodal.value / p.reference->value - 1.0);
     }
   }
   return s;
@@ -139,12 +157,16 @@ std::string ratio(double v) {
   return buf;
 }
 
-void print_markdown(const std::vector<Problem>& problems, bool with_reference, std::uint64_t seed) {
-  std::cout << "| problems | kind | baseline ok | multi-modal ok | multi-modal costlier | median cost change | p10 / p90 "
-               "| median time ratio | p90 time ratio | Ackermann path kept | refined (median / p90 change) | failed checks |";
+void print_markdown(const std::vector<Problem>& problems, bool with_reference, bool for_time, std::uint64_t seed) {
+  std::cout << (for_time ? "| problems | kind | baseline ok | multi-modal ok | multi-modal slower | median drive-time change "
+                         : "| problems | kind | baseline ok | multi-modal ok | multi-modal costlier | median cost change ")
+            << "| p10 / p90 | median time ratio | p90 time ratio | Ackermann path kept | refined (median / p90 change) "
+               "| failed checks |";
   if (with_reference) std::cout << " reference converged | multi-modal vs reference (median / p90) |";
+  if (for_time) std::cout << " slower than the cost objective's plan | drive time vs it (median / p10) | planning time vs it (median) |";
   std::cout << "\n|---:|:---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|";
   if (with_reference) std::cout << "---:|---:|";
+  if (for_time) std::cout << "---:|---:|---:|";
   std::cout << "\n";
   for (const std::string& kind : {std::string(), std::string("parking"), std::string("field"),
                                   std::string("corridor"), std::string("maze")}) {
@@ -160,9 +182,17 @@ void print_markdown(const std::vector<Problem>& problems, bool with_reference, s
       std::cout << " " << s.reference_converged << " of " << s.problems << " | "
                 << percent(quantile(s.reference_excess, 0.5)) << " / " << percent(quantile(s.reference_excess, 0.9))
                 << " |";
+    if (for_time)
+      std::cout << " " << s.slower_than_cost_plan << " of " << s.cost_plans << " | "
+                << percent(quantile(s.change_vs_cost_plan, 0.5)) << " / " << percent(quantile(s.change_vs_cost_plan, 0.1))
+                << " | " << ratio(quantile(s.planning_vs_cost_plan, 0.5)) << " |";
     std::cout << "\n";
   }
   std::cout << "\nSeed " << seed
+            << (for_time ? ". Objective: driving time (PathMetrics::drive_time, the raw path's), for both planners. Drive-time "
+                           "change: multi-modal / baseline − 1 (negative: faster). The cost objective's plan: the multi-modal "
+                           "planner under the paper's cost on the same problem; its path's driving time, and plan() time. "
+                         : "")
             << ". Cost change: multi-modal cost / baseline cost − 1 over the problems both solve (negative: cheaper). "
                "Time ratio: multi-modal plan() time / baseline plan() time, planned one after the other. Ackermann path kept: "
                "multi-modal plans whose single-mode search found the cheaper path. Refined: multi-modal plans whose "
@@ -175,7 +205,7 @@ json outcome_json(const Outcome& o) {
   json j = {{"success", o.success}, {"reason", o.reason}, {"time_ms", o.time_ms}, {"expansions", o.expansions},
             {"stopped_by", o.stopped_by}, {"converged", o.converged}};
   if (o.success) {
-    j.update({{"cost", o.cost}, {"length", o.length}, {"switches", o.switches}, {"first_cost", o.first_cost},
+    j.update({{"cost", o.cost}, {"drive_time", o.drive_time}, {"length", o.length}, {"switches", o.switches}, {"first_cost", o.first_cost},
               {"first_expansions", o.first_expansions}, {"produced_by", source_name(o.source)},
               {"check", o.check.empty() ? "passed" : o.check}});
     if (o.refined_from) j["refined_from"] = *o.refined_from;
@@ -189,6 +219,7 @@ void print_json(const std::vector<Problem>& problems, std::uint64_t seed) {
     json j = {{"index", p.index}, {"kind", p.kind}, {"name", p.name}, {"baseline", outcome_json(p.baseline)},
               {"multimodal", outcome_json(p.multimodal)}};
     if (p.reference) j["reference"] = outcome_json(*p.reference);
+    if (p.cost_plan) j["cost_objective"] = outcome_json(*p.cost_plan);
     out["problems"].push_back(j);
   }
   const Summary s = summarise(problems, "");
@@ -205,20 +236,25 @@ void print_json(const std::vector<Problem>& problems, std::uint64_t seed) {
                     {"failed_checks", s.check_failures},
                     {"reference_converged", s.reference_converged},
                     {"median_reference_excess", quantile(s.reference_excess, 0.5)}};
+  if (s.cost_plans > 0)
+    out["summary"].update({{"slower_than_cost_objective", s.slower_than_cost_plan},
+                           {"median_change_vs_cost_objective", quantile(s.change_vs_cost_plan, 0.5)},
+                           {"median_planning_time_vs_cost_objective", quantile(s.planning_vs_cost_plan, 0.5)}});
   std::cout << out.dump(2) << "\n";
 }
 
 void progress(const Problem& p, int done, int count) {
   auto text = [](const Outcome& o) {
     char buf[96];
-    if (o.success) std::snprintf(buf, sizeof buf, "%.2f (%.1f ms)", o.cost, o.time_ms);
+    if (o.success) std::snprintf(buf, sizeof buf, "%.2f (%.1f ms)", o.value, o.time_ms);
     else std::snprintf(buf, sizeof buf, "%s (%.1f ms)", o.reason.c_str(), o.time_ms);
     return std::string(buf);
   };
   std::cerr << "sweep " << done << "/" << count << " " << p.name << ": baseline " << text(p.baseline)
             << ", multi-modal " << text(p.multimodal);
   if (p.reference) std::cerr << ", reference " << text(*p.reference) << (p.reference->converged ? " converged" : "");
-  for (const Outcome* o : {&p.baseline, &p.multimodal, p.reference ? &*p.reference : nullptr})
+  if (p.cost_plan && p.cost_plan->success) std::cerr << ", cost objective's path " << p.cost_plan->drive_time << " s";
+  for (const Outcome* o : {&p.baseline, &p.multimodal, p.reference ? &*p.reference : nullptr, p.cost_plan ? &*p.cost_plan : nullptr})
     if (o && !o->check.empty()) std::cerr << " CHECK FAILED: " << o->check;
   std::cerr << "\n";
 }
@@ -303,6 +339,11 @@ int run_sweep(const Args& args) {
       reference.planner.single_mode_search = false;
       p.reference = run(reference);
     }
+    if (planner.objective == Objective::time) {
+      Scenario for_cost = multimodal;
+      for_cost.planner.objective = Objective::cost;
+      p.cost_plan = run(for_cost);
+    }
     progress(p, i - first + 1, count);
     problems.push_back(std::move(p));
   }
@@ -311,7 +352,7 @@ int run_sweep(const Args& args) {
     return kExitOk;
   }
   if (args.flag("json")) print_json(problems, seed);
-  else print_markdown(problems, with_reference, seed);
+  else print_markdown(problems, with_reference, planner.objective == Objective::time, seed);
   const Summary s = summarise(problems, "");
   return s.check_failures == 0 ? kExitOk : kExitInternal;
 }

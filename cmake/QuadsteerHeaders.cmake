@@ -13,7 +13,7 @@
 set(QUADSTEER_PUBLIC_HEADERS
   quadsteer/common/limits.hpp quadsteer/common/deadline.hpp
   quadsteer/kinematics/geometry.hpp quadsteer/kinematics/robot.hpp quadsteer/kinematics/motion.hpp
-  quadsteer/kinematics/cost.hpp
+  quadsteer/kinematics/cost.hpp quadsteer/kinematics/drive_time.hpp
   quadsteer/world/obstacle.hpp quadsteer/world/grid_map.hpp quadsteer/world/collision.hpp quadsteer/world/world.hpp
   quadsteer/curves/modal_curve.hpp quadsteer/curves/reeds_shepp.hpp
   quadsteer/path/path.hpp quadsteer/path/goal.hpp

@@ -144,8 +144,8 @@ inline void expect_valid_path(const Scenario& s, const PlanResult& r, const Plan
   EXPECT_NEAR(summed.total(), path.metrics.cost, 1e-9);
   EXPECT_NEAR(segment_length, path.metrics.length, 1e-9);
   EXPECT_NEAR(path.waypoints.back().s, path.metrics.length, 1e-9);
-  // The first path found is never cheaper than the one returned.
-  EXPECT_GE(r.first_cost, path.metrics.cost - 1e-9);
+  // The first path found is never cheaper (faster, under the time objective) than the one returned.
+  EXPECT_GE(r.first_cost, (cfg.objective == Objective::time ? path.metrics.drive_time : path.metrics.cost) - 1e-9);
 }
 
 inline MapSpec empty_map(double w, double h) {

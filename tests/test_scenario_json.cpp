@@ -299,6 +299,7 @@ Scenario everything_set() {
   p.modes = {Mode::parallel, Mode::spin, Mode::lateral};
   p.mode_selection = ModeSelection::all;
   p.heuristic = HeuristicKind::admissible;
+  p.objective = Objective::time;
   p.weights = {2.5, 1.5, 0.5, 3.0};
   p.xy_resolution = 0.15;
   p.theta_bins = 90;
@@ -368,6 +369,7 @@ void expect_same(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(p.modes, o.modes);
   EXPECT_EQ(p.mode_selection, o.mode_selection);
   EXPECT_EQ(p.heuristic, o.heuristic);
+  EXPECT_EQ(p.objective, o.objective);
   EXPECT_EQ(std::tie(p.weights.reverse, p.weights.steer, p.weights.steer_change, p.weights.direction_change),
             std::tie(o.weights.reverse, o.weights.steer, o.weights.steer_change, o.weights.direction_change));
   EXPECT_EQ(p.xy_resolution, o.xy_resolution);
@@ -528,6 +530,10 @@ std::vector<BadCase> bad_cases() {
        "planner.max_expansions", "must be an integer from 1 to 10000000, got 10000000000"},
       {"bad mode_selection", patched([](json& j) { j["planner"]["mode_selection"] = "some"; }),
        "planner.mode_selection", "must be \"all\" or \"heuristic\""},
+      {"bad objective", patched([](json& j) { j["planner"]["objective"] = "fastest"; }), "planner.objective",
+       "must be \"cost\" or \"time\", got \"fastest\""},
+      {"objective not a string", patched([](json& j) { j["planner"]["objective"] = true; }), "planner.objective",
+       "must be a string"},
       {"heuristic not a string", patched([](json& j) { j["planner"]["heuristic"] = 3; }), "planner.heuristic",
        "must be a string, got the number 3"},
       {"negative penalty", patched([](json& j) { j["planner"]["reverse_penalty"] = -1; }),

@@ -288,7 +288,7 @@ val benchmark_plan(const val& text, const val& repeat_arg, const val& overrides,
     const Scenario& s = load.scenario;
     ++g_world_builds;
     const World world(s.map, s.robot);
-    const HybridAStar planner(world, s.planner);
+    const HybridAStar planner(world, planner_config(s));
     const TimedPlans timed =
         time_plans(planner, plan_request(s), static_cast<int>(repeat));
     val out = val::object();
@@ -451,6 +451,8 @@ val refinement_val(const RefinementReport& r) {
   o.set("cost_after", number(r.cost_after));
   o.set("cost_before", number(r.cost_before));
   o.set("curves_checked", r.curves_checked);
+  o.set("drive_time_after", number(r.drive_time_after));
+  o.set("drive_time_before", number(r.drive_time_before));
   o.set("passes", r.passes);
   o.set("replaced", r.replaced);
   o.set("reversals_after", r.reversals_after);
@@ -462,17 +464,19 @@ val refinement_val(const RefinementReport& r) {
   return o;
 }
 
-val metrics_val(const PlanResult& r) {
+val metrics_val(const PlanResult& r, Objective objective) {
   const PathMetrics& m = r.path.metrics;
   val o = val::object();
   o.set("converged", r.converged());
   o.set("cost", number(m.cost));
   o.set("cost_terms", cost_terms_val(m.cost_terms));
+  o.set("drive_time", number(m.drive_time));
   o.set("expansions", r.expansions);
   if (r.success) o.set("first_solution", first_solution_val(r.first_cost, r.first_expansions));
   if (r.success) o.set("gap", number(r.gap));
   o.set("length", number(m.length));
   if (r.success) o.set("lower_bound", number(r.lower_bound));
+  o.set("objective", std::string(objective_name(objective)));
   if (r.success) o.set("produced_by", std::string(source_name(r.source)));
   o.set("reversals", m.reversals);
   o.set("stopped_by", std::string(stop_name(r.stopped_by())));
@@ -636,7 +640,7 @@ class PlannerHandle {
       : scenario_(std::move(load.scenario)),
         warnings_(std::move(load.warnings)),
         world_(scenario_.map, scenario_.robot),  // not under planner.time_limit_ms: that limits each plan
-        planner_(world_, scenario_.planner) {
+        planner_(world_, planner_config(scenario_)) {
     ++g_world_builds;
     ++g_live_planners;
   }
@@ -745,7 +749,7 @@ class PlannerHandle {
     o.set("format_version", io::kResultFormatVersion);
     o.set("label", std::string(kPlanLabel));
     if (!r.message.empty()) o.set("message", r.message);
-    o.set("metrics", metrics_val(r));
+    o.set("metrics", metrics_val(r, scenario_.planner.objective));
     o.set("modes", modes_val(scenario_.planner.modes));
     o.set("reason", std::string(reason_name(r.reason)));
     if (r.refinement.ran) o.set("refinement", refinement_val(r.refinement));

@@ -73,6 +73,9 @@ export interface CurveOptions {
  * a warning, ignored) is left out for the same reason. Code that forwards user-given keys can cast.
  */
 export interface PlannerOverrides {
+  /** What the planner minimises: `'cost'` (default, the paper's) or `'time'`, the driving time of the path as
+   * planned (`metrics.drive_time`); under `'time'` the first solution's cost, `lower_bound` and `gap` are in seconds. */
+  objective?: 'cost' | 'time';
   /** The modes to search with, in order; non-empty, no repeats. Default `['ackermann', 'lateral', 'parallel']`. */
   modes?: readonly Mode[];
   /** Which modes each node expands: `'all'` (default) or `'heuristic'`. */
@@ -235,7 +238,7 @@ export interface CostTerms {
 
 /** A search's (or the plan's) first path. */
 export interface FirstSolution {
-  /** Its cost [cost units]. */
+  /** Its cost [cost units]; under the `'time'` objective its driving time [s]. */
   cost: number;
   /** Expansions up to it. */
   expansions: number;
@@ -247,6 +250,11 @@ export interface PlanMetricsBase {
   length: number;
   /** The path's cost, exactly the sum of `cost_terms` [cost units]. */
   cost: number;
+  /** The time to drive the path as planned, stopping at every cusp, switch and change of input, at the trajectory's
+   * v_max: the trajectory's `raw_execution_time` [s]. What the `'time'` objective minimises. */
+  drive_time: number;
+  /** What the plan minimised: `'cost'` or `'time'`. */
+  objective: 'cost' | 'time';
   /** `cost` split by term. */
   cost_terms: CostTerms;
   /** Number of mode switches. */
@@ -269,9 +277,11 @@ export interface PlanMetricsSuccess extends PlanMetricsBase {
   first_solution: FirstSolution;
   /** Which search's path was returned. */
   produced_by: PathSource;
-  /** No path costs less than this, within the search's discretization (at most `cost`) [cost units]. */
+  /** No path costs less than this, within the search's discretization (at most `cost`) [cost units]; under the
+   * `'time'` objective no path drives faster than this (at most `drive_time`) [s]. */
   lower_bound: number;
-  /** (cost − lower_bound) / cost: the path is proved within this fraction of the best possible; 0 once converged. */
+  /** (objective − lower_bound) / objective: the path is proved within this fraction of the best possible; 0 once
+   * converged. */
   gap: number;
 }
 
@@ -336,8 +346,12 @@ export interface Refinement {
   curves_checked: number;
   /** The searched path's cost [cost units]. */
   cost_before: number;
-  /** The returned path's cost, never above `cost_before` [cost units]. */
+  /** The returned path's cost, never above `cost_before` under the cost objective [cost units]. */
   cost_after: number;
+  /** The searched path's driving time (`metrics.drive_time` before refinement) [s]. */
+  drive_time_before: number;
+  /** The returned path's, never above `drive_time_before` under the time objective [s]. */
+  drive_time_after: number;
   switches_before: number;
   switches_after: number;
   reversals_before: number;

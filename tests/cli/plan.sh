@@ -69,6 +69,16 @@ js "JSON.stringify(j.modes) === JSON.stringify(['ackermann', 'parallel'])" \
 expect_exit 0 "$Q" plan open.json --baseline --out result.json
 js "JSON.stringify(j.modes) === JSON.stringify(['ackermann']) && j.label === 'baseline'" \
    "!('single_mode' in j.searches)"
+# --objective time: the line gives the driving time, the result says what was minimised, and its drive_time is the
+# trajectory's raw time; the baseline too.
+expect_exit 0 "$Q" plan open.json --objective time --out result.json
+grep -Eq 'drive time [0-9.]+ s \(within [0-9.]+ % of the fastest possible, proved\)' out.txt || fail "time summary: $(cat out.txt)"
+js "j.metrics.objective === 'time' && Math.abs(j.metrics.drive_time - j.trajectory.metrics.raw_execution_time) < 1e-9" \
+   "j.metrics.lower_bound <= j.metrics.drive_time && j.refinement.drive_time_after <= j.refinement.drive_time_before"
+expect_exit 0 "$Q" plan open.json --objective time --baseline --out result.json
+js "j.metrics.objective === 'time' && j.label === 'baseline' && Math.abs(j.metrics.drive_time - j.trajectory.metrics.raw_execution_time) < 1e-9"
+expect_exit 0 "$Q" plan open.json --out result.json
+js "j.metrics.objective === 'cost' && j.metrics.drive_time > 0"
 # The baseline starts in ackermann even when the scenario starts in another mode.
 expect_exit 0 "$Q" plan lateral-start.json --baseline --out result.json
 js "j.waypoints.every(w => w.mode === 'ackermann')"
@@ -86,6 +96,8 @@ expect_exit 2 "$Q" plan open.json --modes ""
 grep -q -- '--modes' err.txt || fail "empty --modes message: $(cat err.txt)"
 expect_exit 2 "$Q" plan open.json --heuristic fast
 grep -q -- '--heuristic' err.txt || fail "bad --heuristic message: $(cat err.txt)"
+expect_exit 2 "$Q" plan open.json --objective fast
+grep -q -- '--objective' err.txt && grep -q '"cost" or "time"' err.txt || fail "bad --objective message: $(cat err.txt)"
 expect_exit 2 "$Q" plan open.json --mode-selection some
 grep -q -- '--mode-selection' err.txt || fail "bad --mode-selection message: $(cat err.txt)"
 expect_exit 2 "$Q" plan lateral-start.json --modes ackermann,parallel

@@ -205,11 +205,15 @@ test('every robot and planner key of the module has a field with the module\'s d
     assert.deepEqual(page_[section].map(([k]) => k).sort(), module.map(([k]) => k).sort(), `${section}: the same keys`);
     for (const [key, def] of page_[section]) assert.equal(def, exported[section][key], `${section}.${key}: default`);
   }
-  // and the fields show them where the scenario leaves the key out (env1-s1 sets only the modes)
+  // and the fields show them where the scenario leaves the key out (env1-s1 sets only the modes); the objective's
+  // control (Minimise: cost | driving time) stands beside the motion modes, not in the Planner panel
   const shown = await page.$$eval('#fields-planner .field, #fields-weights .field', (rows) => rows.map((r) => {
     const i = r.querySelector('input, select');
     return [i.dataset.path.replace('planner.', ''), i.type === 'checkbox' ? i.checked : i.value];
   }));
+  assert.ok(!shown.some(([key]) => key === 'objective'), 'the objective is not in the Planner panel');
+  shown.push(await page.$eval('#fields-objective input:checked', (i) => [i.dataset.path.replace('planner.', ''), i.value]));
+  assert.equal(await page.$$eval('#fields-objective input[type=radio]', (rs) => rs.length), 2, 'one choice per objective');
   assert.equal(shown.length, page_.planner.length, 'a field for every planner and weight key');
   for (const [key, value] of shown) {
     const def = exported.planner[key];

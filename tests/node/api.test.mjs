@@ -2,7 +2,7 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
 
-import { assertClose, qs, readText, runCli, scenarioFiles, smallScenario } from './helpers.mjs';
+import { assertClose, nativePlan, qs, readText, runCli, scenarioFiles, smallScenario } from './helpers.mjs';
 
 test('version() is the CLI version', () => {
   const native = runCli(['--version']);
@@ -84,8 +84,8 @@ test('results are plain JS values (no embind objects)', () => {
   ]);
   assert.equal(r.label, 'multi-modal');
   assert.deepEqual(Object.keys(r.refinement).sort(), [
-    'cost_after', 'cost_before', 'curves_checked', 'passes', 'replaced', 'reversals_after', 'reversals_before',
-    'stopped_by', 'switches_after', 'switches_before', 'time_ms',
+    'cost_after', 'cost_before', 'curves_checked', 'drive_time_after', 'drive_time_before', 'passes', 'replaced',
+    'reversals_after', 'reversals_before', 'stopped_by', 'switches_after', 'switches_before', 'time_ms',
   ]);
   assert.ok(r.refinement.cost_after <= r.refinement.cost_before);
   assert.equal(r.refinement.cost_after, r.metrics.cost);
@@ -205,4 +205,32 @@ test('trajectory options come from the scenario: enabled false leaves it out, ba
   const exported = JSON.parse(qs.exportScenario(JSON.stringify({ ...doc, trajectory: { sample_period: 0.02 } })));
   assert.equal(exported.trajectory.sample_period, 0.02);
   assert.equal(exported.trajectory.v_max, null);
+});
+
+test('plan(…, {objective: "time"}) = quadsteer plan --objective time: the driving time is minimised and reported', () => {
+  const file = scenarioFiles.find((f) => f.endsWith('env2-s3.json'));
+  const text = readText(file);
+  const native = nativePlan(file, ['--objective', 'time']);
+  assert.equal(native.status, 0, native.stderr);
+  const cli = native.result;
+  const timed = qs.plan(text, { objective: 'time' });
+  const costed = qs.plan(text);
+  assert.equal(timed.metrics.objective, 'time');
+  assert.equal(costed.metrics.objective, 'cost');
+  // Native = WASM, and the time is the raw trajectory's.
+  assert.equal(timed.metrics.drive_time, cli.metrics.drive_time);
+  assert.equal(timed.metrics.cost, cli.metrics.cost);
+  assert.ok(Math.abs(timed.metrics.drive_time - timed.trajectory.metrics.raw_execution_time) < 1e-9);
+  assert.ok(Math.abs(costed.metrics.drive_time - costed.trajectory.metrics.raw_execution_time) < 1e-9);
+  // The gap is in seconds: the lower bound is at most the time, not the cost.
+  assert.ok(timed.metrics.lower_bound <= timed.metrics.drive_time);
+  // On env2-s3 the time objective's path drives faster than the cost objective's (docs/planner.md).
+  assert.ok(timed.metrics.drive_time < costed.metrics.drive_time);
+  const planner = qs.createPlanner(text, { objective: 'time' });
+  try {
+    assert.equal(planner.plan().metrics.drive_time, timed.metrics.drive_time);
+  } finally {
+    planner.dispose();
+  }
+  assert.throws(() => qs.plan(text, { objective: 'fast' }), /objective: must be "cost" or "time"/);
 });

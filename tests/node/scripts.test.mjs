@@ -3,11 +3,12 @@
 // PORT=… in its message.
 import assert from 'node:assert/strict';
 import { spawn, spawnSync } from 'node:child_process';
+import fs from 'node:fs';
 import net from 'node:net';
 import path from 'node:path';
 import { test } from 'node:test';
 
-import { root } from './helpers.mjs';
+import { cli, root } from './helpers.mjs';
 
 const serve = path.join(root, 'scripts', 'serve.mjs');
 
@@ -65,4 +66,15 @@ test('npm start with its port taken stops before building, and says PORT=… npm
   } finally {
     busy.close();
   }
+});
+
+test('the cost-and-time table of docs/planner.md and the README is scripts/objective-table.mjs\'s output', () => {
+  const docs = ['docs/planner.md', 'README.md'].map((f) => fs.readFileSync(path.join(root, f), 'utf8'));
+  const files = ['env1-s1', 'env2-s3'].map((n) => path.join(root, 'scenarios', `${n}.json`));
+  const r = spawnSync(process.execPath, [path.join(root, 'scripts', 'objective-table.mjs'), '--bin', cli, ...files],
+    { encoding: 'utf8', timeout: 120000 });
+  assert.equal(r.status, 0, r.stderr);
+  const rows = r.stdout.trim().split('\n');
+  assert.equal(rows.length, 2 + 2 * files.length);  // header, rule, one row per scenario and objective
+  for (const row of rows) for (const [i, text] of docs.entries()) assert.ok(text.includes(row), `${i ? 'README' : 'planner.md'} lacks: ${row}`);
 });

@@ -194,7 +194,7 @@ std::string independent_trajectory_check(const Scenario& s, const Path& path, co
     if (std::abs(std::abs(x[i].speed) - std::abs(x[i - 1].speed)) / dt > a_max) return at + " exceeds a_max";
     // Samples nanoseconds apart (both ends of a tiny dwell) carry the rounding of their times: 1e-12 rad of slack.
     for (int w = 0; w < 4; ++w)
-      if (std::abs(trajectory::wheel_turn(x[i - 1].wheels[w].angle, x[i].wheels[w].angle)) / dt > rate + 1e-12 / dt)
+      if (std::abs(quadsteer::wheel_turn(x[i - 1].wheels[w].angle, x[i].wheels[w].angle)) / dt > rate + 1e-12 / dt)
         return at + ": wheel " + std::to_string(w) + " turns faster than max_steer_rate";
   }
   for (std::size_t i = 0; i < t.segments.size(); ++i) {

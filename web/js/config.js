@@ -39,8 +39,27 @@ export const WEIGHT_FIELDS = [
 
 const INT_MAX = 2147483647;
 
+/**
+ * What the planner minimises (planner.objective): its control stands with the motion modes (forms.js, "Minimise:
+ * cost | driving time"), not in the Planner panel. Both planners of the page plan with it.
+ */
+export const OBJECTIVE_FIELD = { key: 'objective', label: 'Minimise', kind: 'objective', options: ['cost', 'time'], def: 'cost',
+  tip: 'what both planners minimise: the cost (the paper’s weighted sum, in metres) or the driving time of the path as planned [s]' };
+
+/** The objectives in words: the control's labels, their tooltips, and how the page names each. */
+export const OBJECTIVES = {
+  cost: { label: 'cost', name: 'cost',
+    tip: 'cost: the paper’s weighted sum g(n), in metres — the length plus the penalties for steering, reversing, steer changes, cusps and mode switches' },
+  time: { label: 'driving time', name: 'driving time',
+    tip: 'driving time: how long the robot takes to drive the path as planned [s], stopping at every cusp, mode switch and change of steering input' },
+};
+
+/** The objective a scenario's planner section asks for ('cost' unless it says 'time'). */
+export function objectiveOf(planner) { return planner && planner.objective === 'time' ? 'time' : 'cost'; }
+
 /** The planner's settings (docs/scenario-format.md#planner, core/include/quadsteer/search/planner_config.hpp). */
 export const PLANNER_FIELDS = [
+  OBJECTIVE_FIELD,
   { key: 'heuristic', label: 'Heuristic', kind: 'select', options: ['paper', 'cost', 'admissible'], def: 'paper',
     tip: 'paper: each mode’s shortest curve length (the paper’s h) · cost: the same curves priced by the cost model · admissible: a lower bound, searched with w = 1 (plain A*: a reference optimum)' },
   { key: 'heuristic_weight', label: 'Heuristic weight w', unit: '', def: 1.5, ge: 1, tip: 'f = g + w·h (weighted A*); the admissible heuristic always uses 1' },

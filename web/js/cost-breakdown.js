@@ -3,8 +3,11 @@
 // by segment, side by side, and one sentence computed from them saying which terms make the difference; also when
 // the multi-modal path is not cheaper, and when either planner found none. From each result's metrics.cost_terms
 // and segments[] (docs/result-format.md); the shown numbers add up (table-rounding.js). The sentence stands in the
-// Comparison card under the cost split, the tables in a dialog opened from there.
-import { stopWords } from './config.js';
+// Comparison card under the cost split, the tables in a dialog opened from there. Under the time objective
+// (planner.objective "time") the sentence leads with the driving times as planned (metrics.drive_time), then says
+// what the paths cost; under each objective the card can also say which path wins (objectiveLine, for the
+// results main.js keeps per objective for the scene shown).
+import { OBJECTIVES, stopWords } from './config.js';
 import { COST_TERMS, escapeHtml, roundedTerms } from './metrics.js';
 import { Modal } from './modal.js';
 import { costWeights, num, robotSymbols } from './paper-symbols.js';
@@ -82,17 +85,21 @@ function trade(diffs, M, B, doc) {
   return paid.length ? `it spends ${list(paid)}` : 'term by term the same';
 }
 
-/** Why the multi-modal path costs more than the baseline's, when it does (the plan is built never to, unless…). */
-function costlierWhy(multi, doc) {
+/**
+ * Why the multi-modal path costs more than the baseline's (under the time objective: takes longer to drive), when
+ * it does (the plan is built never to, unless…).
+ */
+function costlierWhy(multi, doc, objective = 'cost') {
   const m = multi.result.metrics, start = doc.start && doc.start.mode, goal = doc.goal && doc.goal.mode;
+  const [asGood, better] = objective === 'time' ? ['as fast', 'faster'] : ['as cheap', 'cheaper'];
   const held = [start && start !== 'ackermann' ? `start in ${start} (the start’s mode)` : '', goal && goal !== 'ackermann' ? `end in ${goal} (the goal’s mode)` : '']
     .filter(Boolean);
   if (held.length) return `it has to ${held.join(' and ')}, where the baseline uses ackermann throughout`;
   if (m.stopped_by === 'time' || m.stopped_by === 'expansions')
-    return `its search was stopped by the ${stopWords(m.stopped_by)} before it found a path as cheap as Ackermann alone’s`;
+    return `its search was stopped by the ${stopWords(m.stopped_by)} before it found a path ${asGood} as Ackermann alone’s`;
   if (doc.planner && doc.planner.single_mode_search === false)
-    return '“Single-mode search” is off (under Planner), so it does not keep the Ackermann-only path when that is cheaper';
-  return 'its search found no path as cheap as Ackermann alone’s';
+    return `“Single-mode search” is off (under Planner), so it does not keep the Ackermann-only path when that is ${better}`;
+  return `its search found no path ${asGood} as Ackermann alone’s`;
 }
 
 /**
@@ -109,6 +116,68 @@ export function drivingTimeWords(base, multi) {
   if (diff === 0) return ` Both drive in ${s(tm)}.`;
   if (diff < 0) return ` To drive it takes ${s(tm)} against ${s(tb)}: ${(-diff / 100).toFixed(2)} s faster.`;
   return ` But it takes ${(diff / 100).toFixed(2)} s longer to drive (${s(tm)} against ${s(tb)}): the cost does not count time.`;
+}
+
+const seconds = (u) => `${shown(u)} s`; // a time in hundredths of a second, as shown
+const driveUnits = (r) => unitsOf(r.result.metrics.drive_time); // the driving time as planned, in hundredths
+
+/**
+ * What the smoothed trajectories take, for the time objective's sentence: the robot the page animates drives
+ * these, not the path as planned. Empty when either plan has no trajectory.
+ */
+function smoothedWords(base, multi) {
+  const t = (r) => r.result.trajectory && r.result.trajectory.metrics.execution_time;
+  const tm = t(multi), tb = t(base);
+  if (!(Number.isFinite(tm) && Number.isFinite(tb))) return '';
+  const [um, ub] = [unitsOf(tm), unitsOf(tb)];
+  return um === ub ? ` Smoothed, as the robot drives them here, both take ${seconds(um)}.`
+    : ` Smoothed, as the robot drives them here: ${seconds(um)} against ${seconds(ub)}.`;
+}
+
+/**
+ * Under the time objective, what the multi-modal path costs against the baseline's (M, B in hundredths): the
+ * objective leaves the cost out, the sentence does not. after: 'faster' (", and … less too" / ", but … more: …"),
+ * 'slower' ("; it costs … less, which …" / "; it also costs … more") or 'equal' (the same driving time).
+ */
+function costClause(M, B, after) {
+  const d = M - B, costs = `(${shown(M)} against ${shown(B)})`;
+  const unseen = 'the time objective does not count the cost';
+  if (after === 'faster') {
+    if (d === 0) return `, at the same cost (${shown(M)})`;
+    return d < 0 ? `, and costs ${shown(-d)} less too ${costs}` : `, but costs ${shown(d)} more ${costs}: ${unseen}`;
+  }
+  const subject = after === 'slower' ? '; it' : '; the multi-modal path';
+  if (d === 0) return `; both cost ${shown(M)}`;
+  return d < 0 ? `${subject} costs ${shown(-d)} less ${costs}, which the time objective does not count`
+    : `${subject}${after === 'slower' ? ' also' : ''} costs ${shown(d)} more ${costs}${after === 'slower' ? '' : `: ${unseen}`}`;
+}
+
+/**
+ * Both solved under the time objective: how much faster (or not) the multi-modal path is to drive as planned
+ * (metrics.drive_time, compared as shown: hundredths), then what each costs, then the smoothed trajectories' times.
+ * kind: faster, equal, slower; delta in hundredths of a second (baseline − multi).
+ */
+function compareTime(base, multi, doc) {
+  const tm = driveUnits(multi), tb = driveUnits(base);
+  const B = shownPath(base), M = shownPath(multi);
+  const delta = tb - tm, times = `(${seconds(tm)} against ${seconds(tb)} for Hybrid A*)`, smooth = smoothedWords(base, multi);
+  if (delta > 0) {
+    return { kind: 'faster', delta, biggest: null,
+      text: `Multi-modal is ${seconds(delta)} faster to drive as planned ${times}${costClause(M.cost, B.cost, 'faster')}.${smooth}` };
+  }
+  if (delta < 0) {
+    return { kind: 'slower', delta, biggest: null,
+      text: `Multi-modal is ${seconds(-delta)} slower to drive as planned ${times}: ${costlierWhy(multi, doc, 'time')}${costClause(M.cost, B.cost, 'slower')}.${smooth}` };
+  }
+  const same = M.cost === B.cost && M.terms.every((u, i) => u === B.terms[i]);
+  if (!same) {
+    return { kind: 'equal', delta: 0, biggest: null, text: `Both paths drive in ${seconds(tm)} as planned${costClause(M.cost, B.cost, 'equal')}.${smooth}` };
+  }
+  const q = robotSymbols(doc);
+  const single = M.metrics.produced_by === 'single_mode' ? ' (its Ackermann-only search’s)' : '';
+  return { kind: 'equal', delta: 0, biggest: null,
+    text: `Both paths drive in ${seconds(tm)} as planned: the multi-modal planner found the same path${single}: no path with a mode switch ` +
+      `it found was faster — at a switch the robot stops and turns its wheels, for at least t_switch = ${num(q.tSwitch)} s; both cost ${shown(M.cost)}.${smooth}` };
 }
 
 /** Both solved: how much cheaper (or not) the multi-modal path is, and which terms make the difference. */
@@ -148,29 +217,81 @@ function largestTerm(r) {
   return { term: COST_TERMS[i], units: P.terms[i], cost: P.cost };
 }
 
+/** The objective a row's result was planned for ('cost' unless its metrics say 'time'). */
+const objectiveOfRow = (r) => (r.result && r.result.metrics && r.result.metrics.objective === 'time' ? 'time' : 'cost');
+
 /**
- * The sentence: {kind, text, biggest (the term key it names first, or null), delta (hundredths, baseline − multi)}.
- * kind: pending, none (a plan cancelled, invalid or in error), cheaper, equal, costlier, only-multi, only-baseline,
- * neither.
+ * The sentence: {kind, text, biggest (the term key it names first, or null), delta (hundredths, baseline − multi:
+ * of the cost, or under the time objective of the driving time as planned), objective}.
+ * kind: pending, none (a plan cancelled, invalid or in error), cheaper, equal, costlier (cost objective), faster,
+ * equal, slower (time objective), only-multi, only-baseline, neither. The objective is the results' own; while the
+ * two results answer different objectives (one planner has not answered the newest request yet) it is pending.
  */
 export function explain(base, multi, doc) {
-  if (waiting(base) || waiting(multi)) return { kind: 'pending', biggest: null, delta: null, text: 'Planning… the comparison follows when both planners have answered.' };
+  const pending = { kind: 'pending', biggest: null, delta: null, text: 'Planning… the comparison follows when both planners have answered.' };
+  if (waiting(base) || waiting(multi)) return { ...pending, objective: null };
   const broken = [multi, base].find((r) => r.state !== 'done' || !r.result);
-  if (broken) return { kind: 'none', biggest: null, delta: null, text: `No comparison: ${who(broken)} ${brokenWords(broken)}.` };
-  if (solved(base) && solved(multi)) return compare(base, multi, doc);
+  if (broken) return { kind: 'none', biggest: null, delta: null, objective: null, text: `No comparison: ${who(broken)} ${brokenWords(broken)}.` };
+  const objective = objectiveOfRow(multi);
+  if (objectiveOfRow(base) !== objective) return { ...pending, objective: null };
+  return { ...explainSolved(base, multi, doc, objective), objective };
+}
+
+function explainSolved(base, multi, doc, objective) {
+  const time = objective === 'time';
+  if (solved(base) && solved(multi)) return time ? compareTime(base, multi, doc) : compare(base, multi, doc);
+  // under the time objective a path is named by its driving time as planned first, then its cost
+  const figures = (r) => (time ? `${seconds(driveUnits(r))} to drive as planned, cost ${shown(unitsOf(r.result.metrics.cost))}` : `cost ${shown(unitsOf(r.result.metrics.cost))}`);
   if (solved(multi)) {
     const big = largestTerm(multi);
     return { kind: 'only-multi', biggest: big.term.key, delta: null,
-      text: `Only the multi-modal planner found a path (cost ${shown(big.cost)}): Hybrid A*, with Ackermann alone, found none — ${reasonWords(base.result)}. ` +
+      text: `Only the multi-modal planner found a path (${figures(multi)}): Hybrid A*, with Ackermann alone, found none — ${reasonWords(base.result)}. ` +
         `The multi-modal path goes ${modeSequence(multi.result, doc)} (${plural(multi.result.metrics.switches, 'mode switch')}); its largest term is ${big.term.noun} (${shown(big.units)}).` };
   }
   if (solved(base)) {
     return { kind: 'only-baseline', biggest: null, delta: null,
-      text: `Only Hybrid A* found a path (cost ${shown(unitsOf(base.result.metrics.cost))}); the multi-modal planner found none — ${reasonWords(multi.result)}.` };
+      text: `Only Hybrid A* found a path (${figures(base)}); the multi-modal planner found none — ${reasonWords(multi.result)}.` };
   }
   const m = reasonWords(multi.result), b = reasonWords(base.result);
   return { kind: 'neither', biggest: null, delta: null,
     text: `Neither planner found a path: ${m === b ? m : `the multi-modal planner: ${m}; Hybrid A*: ${b}`}.` };
+}
+
+// ---- which path wins under each objective ----------------------------------------------------------------------
+
+const plannerName = (key) => (key === 'multi' ? 'multi-modal' : 'Hybrid A*');
+
+/**
+ * One objective's line: which planner wins under it, by how much, and the other figure of the winner (its driving
+ * time as planned under cost, its cost under time). run: {base, multi}, the two rows of plans made with that
+ * objective for the scene shown. {winner: multi | baseline | tie | only-multi | only-baseline | neither, html}.
+ */
+export function objectiveLine(objective, run) {
+  const time = objective === 'time';
+  const head = `<span class="objective-name">Minimising ${OBJECTIVES[objective].name}:</span> `;
+  const { base, multi } = run;
+  const cost = (r) => unitsOf(r.result.metrics.cost), drive = (r) => driveUnits(r);
+  const line = (winner, words) => ({ winner, html: head + escapeHtml(words) });
+  if (solved(base) && solved(multi)) {
+    const value = time ? drive : cost;
+    const [vm, vb] = [value(multi), value(base)];
+    if (vm === vb) {
+      const other = time ? (cost(multi) === cost(base) ? `both cost ${shown(cost(multi))}` : `multi-modal costs ${shown(cost(multi))}, Hybrid A* ${shown(cost(base))}`)
+        : drive(multi) === drive(base) ? `as planned both drive in ${seconds(drive(multi))}` : `as planned multi-modal drives in ${seconds(drive(multi))}, Hybrid A* in ${seconds(drive(base))}`;
+      return line('tie', time ? `a tie, both drive in ${seconds(vm)} as planned; ${other}.` : `a tie, both cost ${shown(vm)}; ${other}.`);
+    }
+    const [w, l] = vm < vb ? [multi, base] : [base, multi];
+    const by = Math.abs(vm - vb);
+    // and the figure the objective leaves out, of both
+    const other = time ? (cost(w) === cost(l) ? `both cost ${shown(cost(w))}` : `it costs ${shown(cost(w))} against ${shown(cost(l))}`)
+      : drive(w) === drive(l) ? `as planned both drive in ${seconds(drive(w))}` : `as planned it drives in ${seconds(drive(w))} against ${seconds(drive(l))}`;
+    return line(w.key, time ? `${plannerName(w.key)} wins, ${seconds(by)} faster (${seconds(drive(w))} against ${seconds(drive(l))}); ${other}.`
+      : `${plannerName(w.key)} wins, ${shown(by)} cheaper (${shown(cost(w))} against ${shown(cost(l))}); ${other}.`);
+  }
+  const only = solved(multi) ? multi : solved(base) ? base : null;
+  if (!only) return line('neither', 'neither planner found a path.');
+  return line(`only-${only.key}`, `only ${plannerName(only.key)} found a path (${time ? `${seconds(drive(only))} as planned, cost ${shown(cost(only))}`
+    : `cost ${shown(cost(only))}, ${seconds(drive(only))} as planned`}).`);
 }
 
 // ---- the tables ---------------------------------------------------------------------------------------------
@@ -259,23 +380,53 @@ function termTable(base, multi, doc) {
 }
 
 export class CostBreakdown {
-  /** summary: the sentence's element in the Comparison card; opener: its button; dialog: the breakdown's. */
-  constructor(summary, opener, dialog) {
+  /**
+   * summary: the sentence's element in the Comparison card; opener: its button; dialog: the breakdown's; each: the
+   * list under the sentence of which path wins under each objective.
+   */
+  constructor(summary, opener, dialog, each = null) {
     this.summary = summary;
+    this.each = each;
     this.dialog = dialog;
     this.rows = null;
     this.doc = null;
     this.modal = new Modal(dialog, opener, () => this.renderDialog());
   }
 
-  /** rows: the two planners' rows of the world shown ({key, label, state, result, error}); doc: its scenario. */
-  update(rows, doc) {
+  /**
+   * rows: the two planners' rows of the world shown ({key, label, state, result, error}); doc: its scenario;
+   * runs: per objective ('cost', 'time') the rows {base, multi} of its plans for the scene shown, 'pending' while
+   * the objective in force is being planned, or null (none for this scene).
+   */
+  update(rows, doc, runs = {}) {
     this.rows = rows;
     this.doc = doc;
     const why = this.explanation();
     this.summary.textContent = why.text;
-    Object.assign(this.summary.dataset, { kind: why.kind, biggest: why.biggest || '', delta: why.delta ?? '' });
+    Object.assign(this.summary.dataset, { kind: why.kind, biggest: why.biggest || '', delta: why.delta ?? '', objective: why.objective || '' });
+    this.renderEach(runs, doc);
     if (this.modal.isOpen) this.renderDialog();
+  }
+
+  /**
+   * Which path wins under each objective: shown once the scene has results under the objective not in force (the
+   * user switched), one line per objective with results for this scene (or "planning…" for the one in force).
+   */
+  renderEach(runs, doc) {
+    if (!this.each) return;
+    const current = doc && doc.planner && doc.planner.objective === 'time' ? 'time' : 'cost';
+    const other = current === 'time' ? 'cost' : 'time';
+    const known = (o) => runs[o] && runs[o] !== 'pending';
+    if (!known(other)) { this.each.hidden = true; this.each.replaceChildren(); return; }
+    this.each.innerHTML = ['cost', 'time'].map((o) => {
+      const attrs = `data-objective="${o}" data-current="${o === current}"`;
+      if (known(o)) {
+        const { winner, html } = objectiveLine(o, runs[o]);
+        return `<li ${attrs} data-winner="${winner}">${html}</li>`;
+      }
+      return runs[o] === 'pending' ? `<li ${attrs} data-winner=""><span class="objective-name">Minimising ${OBJECTIVES[o].name}:</span> planning…</li>` : '';
+    }).join('');
+    this.each.hidden = false;
   }
 
   explanation() {
@@ -290,8 +441,10 @@ export class CostBreakdown {
     const [base, multi] = this.planners(), why = this.explanation();
     const body = this.dialog.querySelector('.dialog-body');
     const scroll = body.scrollTop; // a new plan while it is open keeps the reader's place
-    body.innerHTML = `<p class="why-sentence" data-kind="${why.kind}" data-biggest="${why.biggest || ''}">${escapeHtml(why.text)}</p>` +
-      `<h3>Term by term</h3>${termTable(base, multi, this.doc)}` +
+    const timeNote = why.objective === 'time' ? '<p class="hint objective-note">Both planners minimised the driving time as planned; ' +
+      'the tables below are their paths’ costs, which that objective does not count.</p>' : '';
+    body.innerHTML = `<p class="why-sentence" data-kind="${why.kind}" data-biggest="${why.biggest || ''}" data-objective="${why.objective || ''}">${escapeHtml(why.text)}</p>` +
+      `${timeNote}<h3>Term by term</h3>${termTable(base, multi, this.doc)}` +
       `<h3>Segment by segment <span class="muted">— a segment is one mode and one direction; a switch belongs to the segment it begins</span></h3>` +
       `<div class="segment-tables">${segmentTable(base, this.doc)}${segmentTable(multi, this.doc)}</div>` +
       '<p class="hint">g(n) = g_prev + Δs + C_reverse·𝟙[d = −1] + C_steer·|φ| + C_steer-change·|Δφ| + C_direction-change·𝟙[d ≠ d_prev] + ' +

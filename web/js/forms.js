@@ -1,8 +1,8 @@
 // The parameter panels: map, start and goal (with the goal region: any heading, position and heading tolerance),
-// modes, robot (Table I), weights (Table II), planner, trajectory. Each field shows its unit and default; a value is
-// checked locally, then in the scenario by the module's validateScenario (through the worker), and refused at the
-// field with the message when either says no.
-import { DEG, GOAL_TOLERANCE_FIELDS, MODES, PLANNER_FIELDS, ROBOT_FIELDS, TRAJECTORY_FIELDS, WEIGHT_FIELDS, checkField } from './config.js';
+// modes and the objective (Minimise: cost | driving time), robot (Table I), weights (Table II), planner, trajectory.
+// Each field shows its unit and default; a value is checked locally, then in the scenario by the module's
+// validateScenario (through the worker), and refused at the field with the message when either says no.
+import { DEG, GOAL_TOLERANCE_FIELDS, MODES, OBJECTIVES, OBJECTIVE_FIELD, PLANNER_FIELDS, ROBOT_FIELDS, TRAJECTORY_FIELDS, WEIGHT_FIELDS, checkField } from './config.js';
 import { ROBOT_DEFAULTS } from './robot-draw.js';
 import { anyHeading } from './state.js';
 
@@ -62,7 +62,8 @@ export class ParamForms {
     this.goalRegion(q('#fields-goal-region'));
     this.fields(q('#fields-robot'), ROBOT_FIELDS.map((f) => ({ ...f, path: `robot.${f.key}` })));
     this.fields(q('#fields-weights'), WEIGHT_FIELDS.map((f) => ({ ...f, path: `planner.${f.key}` })));
-    this.fields(q('#fields-planner'), PLANNER_FIELDS.map((f) => ({ ...f, path: `planner.${f.key}` })));
+    this.fields(q('#fields-planner'), PLANNER_FIELDS.filter((f) => f !== OBJECTIVE_FIELD).map((f) => ({ ...f, path: `planner.${f.key}` })));
+    this.objective(q('#fields-objective'));
     this.fields(q('#fields-trajectory'), TRAJECTORY_FIELDS.map((f) => ({ ...f, path: `trajectory.${f.key}` })));
     // mode selectors for start and goal
     for (const name of ['start', 'goal']) {
@@ -141,6 +142,37 @@ export class ParamForms {
         this.refuse(f.path, err);
       });
     }
+  }
+
+  /**
+   * "Minimise: cost | driving time" — planner.objective as a two-option radio group drawn as a segmented control
+   * (the radios stay focusable: Tab reaches the chosen one, the arrow keys choose the other). The default (cost)
+   * leaves the key out, like every other field; the hint under it says what the chosen objective counts.
+   */
+  objective(container) {
+    const f = OBJECTIVE_FIELD, path = `planner.${f.key}`;
+    container.title = f.tip;
+    const legend = el('legend');
+    legend.textContent = `${f.label}:`;
+    const group = el('div', 'segmented');
+    for (const o of f.options) {
+      const label = el('label', 'segment');
+      const radio = el('input');
+      radio.type = 'radio';
+      radio.name = 'objective';
+      radio.value = o;
+      radio.id = `objective-${o}`;
+      radio.dataset.path = path;
+      label.title = OBJECTIVES[o].tip;
+      label.append(radio, document.createTextNode(OBJECTIVES[o].label));
+      group.append(label);
+      radio.addEventListener('change', () => { if (radio.checked) this.commit(path, o === f.def ? undefined : o, radio); });
+    }
+    const hint = el('p', 'hint objective-hint');
+    hint.id = 'objective-hint';
+    const msg = el('div', 'msg');
+    container.append(legend, group, hint, msg);
+    this.inputs.set(path, { field: { ...f, path }, input: container, msg });
   }
 
   /** The goal region: the "any heading" checkbox (goal.theta = null) and the goal.tolerance fields. */
@@ -319,6 +351,13 @@ export class ParamForms {
         for (const m of MODES) input.querySelector(`#mode-${m}`).checked = modes.includes(m);
         continue;
       }
+      if (field.kind === 'objective') {
+        const v = getPath(doc, path) ?? field.def;
+        for (const r of input.querySelectorAll('input[type=radio]')) r.checked = r.value === v;
+        input.classList.toggle('changed', v !== field.def);
+        input.querySelector('.objective-hint').textContent = (OBJECTIVES[v] || OBJECTIVES[field.def]).tip;
+        continue;
+      }
       if (path === 'start.mode' || path === 'goal.mode') {
         const cur = getPath(doc, path) || (path === 'start.mode' ? 'ackermann' : '');
         input.replaceChildren();
@@ -340,9 +379,9 @@ export class ParamForms {
   }
 }
 
-/** The text a field holds (a checkbox or the mode box: none, their state is the value in force once refreshed). */
+/** The text a field holds (a checkbox, a radio or the mode box: none, their state is the value in force once refreshed). */
 function textOf(input) {
-  return input && input.type !== 'checkbox' && typeof input.value === 'string' ? input.value : undefined;
+  return input && input.type !== 'checkbox' && input.type !== 'radio' && typeof input.value === 'string' ? input.value : undefined;
 }
 
 /** The warnings of BODY_CHECKS under their fields (.warn), for the robot in force; inputs: path → {input}. */

@@ -1,7 +1,7 @@
 // Wires the page together: the scenario state, the three workers (multi-modal plan, baseline plan, tools), the
 // map views and editor, the player and plots, the forms, the teaching tabs and dialogs, files and the URL hash.
 import { animationTarget, buildScene, currentPlan } from './scene.js';
-import { failureMessage } from './config.js';
+import { failureMessage, objectiveOf } from './config.js';
 import { CostBreakdown, termWeights } from './cost-breakdown.js';
 import { CurveExplorer } from './curves.js';
 import { TOOLS, WorldEditor } from './editor.js';
@@ -9,7 +9,7 @@ import { download, pathToCsv, pickFile, trajectoryToCsv } from './files.js';
 import { ParamForms } from './forms.js';
 import { Intro } from './intro.js';
 import { KinematicsPlayground } from './kinematics.js';
-import { escapeHtml, renderCostSplit, renderMetrics, renderSearch, renderTrajectory } from './metrics.js';
+import { escapeHtml, renderCostSplit, renderMetrics, renderObjective, renderSearch, renderTrajectory } from './metrics.js';
 import { modalOpen } from './modal.js';
 import { nowCard, nowLine } from './now-readout.js';
 import { PlanRunner } from './planning.js';
@@ -134,12 +134,13 @@ function replan() {
   const submittedAt = performance.now();
   const text = state.toText();
   const world = state.worldKey(); // what the results belong to: they are drawn only while it is the one shown
+  const scene = sceneKey(), objective = objectiveOf(state.doc.planner); // for the results kept per objective
   app.rows.multi = { state: 'pending' };
   app.rows.baseline = { state: 'pending' };
-  runners.multi.submit({ gen, world, editAt, submittedAt, op: 'plan', args: [{ text, trace: app.ui.trace }] });
+  runners.multi.submit({ gen, world, scene, objective, editAt, submittedAt, op: 'plan', args: [{ text, trace: app.ui.trace }] });
   // The baseline starts when the multi-modal plan has answered (or after a moment): on two cores the plan the
   // user looks at first should not share its core with the baseline's.
-  const baseJob = { gen, world, editAt, submittedAt, op: 'plan', args: [{ text: baselineText() }] };
+  const baseJob = { gen, world, scene, objective, editAt, submittedAt, op: 'plan', args: [{ text: baselineText() }] };
   clearTimeout(baselineTimer);
   app.baselineJob = baseJob;
   baselineTimer = setTimeout(submitBaseline, 300);
@@ -256,14 +257,58 @@ function busyChanged() {
   else { $('#btn-cancel').hidden = true; finalStatus(); }
 }
 
-const breakdown = new CostBreakdown($('#why-won'), $('#btn-why'), $('#why-dialog'));
+const breakdown = new CostBreakdown($('#why-won'), $('#btn-why'), $('#why-dialog'), $('#why-each'));
+
+/**
+ * The scene a plan is for, all but its objective: the world (map, start, goal), the robot, the planner's other
+ * settings (modes, weights, budgets) and the trajectory settings. Results of one scene under both objectives are
+ * compared (which path wins under each); another scene's are not.
+ */
+function sceneKey() {
+  const { objective, ...planner } = state.doc.planner || {};
+  return JSON.stringify([state.worldKey(), state.doc.robot || {}, planner, state.doc.trajectory ?? null]);
+}
+
+/**
+ * Per objective, the newest pair of results (both planners, one request) of a scene: {scene, gen, base, multi}.
+ * Kept when both planners have answered the same request; what the page shows of them is only ever for the scene
+ * shown (runsShown), and another scene's are dropped.
+ */
+app.objectiveRuns = { cost: null, time: null };
+function keepObjectiveRun() {
+  const m = app.plans.multi, b = app.plans.baseline, rows = app.rows;
+  if (!m || !b || m.job.gen !== b.job.gen || rows.multi.state !== 'done' || rows.baseline.state !== 'done') return;
+  if (rows.multi.result !== m.result || rows.baseline.result !== b.result) return;
+  const objective = m.job.objective;
+  if (m.result.metrics && m.result.metrics.objective && m.result.metrics.objective !== objective) return;
+  const kept = app.objectiveRuns[objective];
+  if (kept && kept.gen === m.job.gen) return;
+  app.objectiveRuns[objective] = { scene: m.job.scene, gen: m.job.gen,
+    base: { key: 'baseline', label: 'Hybrid A*', state: 'done', result: b.result }, multi: { key: 'multi', label: 'Multi-modal', state: 'done', result: m.result } };
+}
+
+/** The kept runs of the scene shown (others dropped); the objective in force is 'pending' while it plans. */
+function runsShown(rows) {
+  keepObjectiveRun();
+  const scene = sceneKey(), current = objectiveOf(state.doc.planner), out = {};
+  for (const o of ['cost', 'time']) {
+    const run = app.objectiveRuns[o];
+    if (run && run.scene !== scene) app.objectiveRuns[o] = null;
+    out[o] = app.objectiveRuns[o] && app.objectiveRuns[o].scene === scene ? app.objectiveRuns[o] : null;
+  }
+  // the objective in force, still planning (or its answer not yet both planners'): said so, not the old numbers
+  const fresh = out[current] && rows.every((r) => r.state === 'done' && r.result && r.result === out[current][r.key === 'multi' ? 'multi' : 'base'].result);
+  if (!fresh && rows.some((r) => r.state === 'pending' || r.state === 'idle')) out[current] = 'pending';
+  return out;
+}
 
 function updateMetrics() {
   const rows = shownRows();  // a result of another world is never shown as this one's (docs/web.md)
   renderMetrics($('#metrics'), rows, `Scenario ${state.doc.name || 'untitled'}`, state.doc.planner);
+  renderObjective($('#objective-summary'), rows, state.doc.planner);
   renderCostSplit($('#cost-split'), rows, termWeights(state.doc));
-  breakdown.update(rows, state.doc);
-  renderSearch($('#search-summary'), rows, $('#produced-by'));
+  breakdown.update(rows, state.doc, runsShown(rows));
+  renderSearch($('#search-summary'), rows, $('#produced-by'), state.doc.planner);
   renderTrajectory($('#trajectory-summary'), rows);
   // why the baseline failed, unless the multi-modal plan failed the same way (its message stands above)
   const [baseRow, multiRow] = rows;

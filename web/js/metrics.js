@@ -3,8 +3,11 @@
 // into its terms (metrics.cost_terms, numbers and a stacked bar on a common scale), and what each search did
 // (first path → final path, what stopped it, which search produced the path), and each plan's trajectory (how long
 // the smoothed motion and the raw path take to drive, the steering rate used against its limit, the clearance).
+// Beside Table III, both planners' cost and driving times (as planned, smoothed) under the objective
+// (planner.objective: cost or driving time), which is the results' own (metrics.objective): its column underlined,
+// the planner that wins under it marked; the search's figures are in the objective's units.
 // docs/result-format.md#metrics.
-import { failureMessage, stopWords, thousands } from './config.js';
+import { OBJECTIVES, failureMessage, objectiveOf, stopWords, thousands } from './config.js';
 
 /** Milliseconds: one decimal below 100 ms, whole above (keeps the column narrow), thousands separated. */
 const ms = (v) => (v < 100 ? v.toFixed(1) : thousands(v.toFixed(0)));
@@ -57,6 +60,40 @@ export function roundedTerms(terms, cost, digits = 2) {
   return out;
 }
 
+const column = (key) => COLUMNS.find(([k]) => k === key);
+
+/** The metric an objective minimises: cost → metrics.cost, time → metrics.drive_time. */
+export const objectiveKey = (objective) => (objective === 'time' ? 'drive_time' : 'cost');
+
+/**
+ * The objective of the rows' results: the one their metrics name when every answered row names the same, else
+ * (nothing answered yet, or one row still shows an answer to an earlier request) the scenario's. mixed: the
+ * answered rows disagree — then no winner is named.
+ */
+export function rowsObjective(rows, planner = {}) {
+  const named = [...new Set(rows.filter((r) => r.state === 'done' && r.result && r.result.metrics && r.result.metrics.objective)
+    .map((r) => r.result.metrics.objective))];
+  return { objective: named.length === 1 ? named[0] : objectiveOf(planner), mixed: named.length > 1 };
+}
+
+/** hundredths, as shown: values compared by what the page shows, never by digits it hides */
+const hundredths = (v) => Math.round(Number(v.toFixed(2)) * 100);
+
+/**
+ * Which planner wins under the objective: {winner: key | 'tie' | null, only}. Both solved: the smaller objective
+ * value as shown (hundredths); one solved: it, only; none: null.
+ */
+export function winnerOf(rows, objective) {
+  const solved = rows.filter((r) => r.state === 'done' && r.result && r.result.success);
+  const answered = rows.every((r) => r.state === 'done' && r.result);
+  if (!answered) return { winner: null, only: false };
+  if (solved.length === 1) return { winner: solved[0].key, only: true };
+  if (solved.length !== 2) return { winner: null, only: false };
+  const k = objectiveKey(objective);
+  const [a, b] = solved.map((r) => hundredths(r.result.metrics[k]));
+  return { winner: a === b ? 'tie' : solved[a < b ? 0 : 1].key, only: false };
+}
+
 /** rows: [{label, key, state: 'pending'|'done'|'error'|'cancelled'|'invalid', result, error}] */
 export function renderMetrics(table, rows, caption = '', planner = {}) {
   const head = `<thead><tr><th>Planner</th>${COLUMNS.map(([k, h, , tip]) => `<th data-key="${k}" title="${tip}">${h}</th>`).join('')}</tr></thead>`;
@@ -68,7 +105,7 @@ export function renderMetrics(table, rows, caption = '', planner = {}) {
     else if (!r.result.success) {
       const m = r.result.metrics;
       cells = `<td colspan="4" class="fail" title="${escapeHtml(failureMessage(r.result, planner))}">${r.result.reason}</td>` +
-        `<td data-key="expansions">${COLUMNS[4][2](m.expansions)}</td><td data-key="time_ms">${COLUMNS[5][2](m.time_ms)}</td>`;
+        `<td data-key="expansions">${column('expansions')[2](m.expansions)}</td><td data-key="time_ms">${column('time_ms')[2](m.time_ms)}</td>`;
     } else {
       const m = r.result.metrics;
       cells = COLUMNS.map(([k, , f]) => `<td data-key="${k}" data-value="${m[k]}">${f(m[k])}</td>`).join('');
@@ -82,6 +119,55 @@ export function renderMetrics(table, rows, caption = '', planner = {}) {
   if (done.length === 2) for (const k of ['length', 'cost']) {
     const [a, b] = done.map((r) => r.result.metrics[k]);
     if (a !== b) table.querySelector(`tr[data-planner="${done[a < b ? 0 : 1].key}"] td[data-key="${k}"]`).classList.add('best');
+  }
+}
+
+/** The columns of the cost-and-driving-time table: key, heading, tooltip, the value of a solved result. */
+const OBJECTIVE_COLUMNS = [
+  ['cost', 'Cost', 'the cost: the paper’s weighted sum g(n), in metres — length plus the steering, reversing, steer-change, cusp and switch penalties (metrics.cost)',
+    (r) => r.metrics.cost],
+  ['drive_time', 'Drive [s] <br><span class="sub-head">as planned</span>',
+    'driving time as planned: how long the robot takes to drive the path as the planner made it, within its limits, stopping at every cusp, mode switch and change of steering input (metrics.drive_time) — what “driving time” minimises',
+    (r) => r.metrics.drive_time],
+  ['execution_time', 'Smoothed [s] <br><span class="sub-head">trajectory</span>',
+    'driving time of the smoothed trajectory, dwells included: what the robot drives here, in the animation (trajectory.metrics.execution_time) — at most the time as planned',
+    (r) => (r.trajectory ? r.trajectory.metrics.execution_time : NaN)],
+];
+
+/**
+ * Both planners' cost and driving times side by side — the cost, the driving time as planned (what the time
+ * objective minimises) and the smoothed trajectory's — under the objective the results were planned for: its
+ * column underlined (class objective), the winner's row marked "wins" (objective values compared as shown), the
+ * better value of each column in bold. The caption says what both planners minimise.
+ */
+export function renderObjective(table, rows, planner = {}) {
+  const { objective, mixed } = rowsObjective(rows, planner);
+  const minimised = objectiveKey(objective);
+  const { winner, only } = mixed ? { winner: null, only: false } : winnerOf(rows, objective);
+  const head = `<thead><tr><th>Planner</th>${OBJECTIVE_COLUMNS.map(([k, h, tip]) => (k === minimised
+    ? `<th data-key="${k}" class="objective" title="minimised by both planners — ${tip}">${h}</th>` : `<th data-key="${k}" title="${tip}">${h}</th>`)).join('')}</tr></thead>`;
+  const body = rows.map((r) => {
+    const name = `<th scope="row"><span class="row-swatch ${r.key}"></span>${r.label}` +
+      (winner === r.key ? ` <span class="wins" title="${only ? 'the only planner that found a path' : `the ${objective === 'time' ? 'faster path to drive as planned' : 'cheaper path'}: the one that wins when both planners minimise ${OBJECTIVES[objective].name}`}">${only ? 'only path' : 'wins'}</span>` : '') + '</th>';
+    const res = r.state === 'done' && r.result && r.result.success ? r.result : null;
+    if (!res) return `<tr data-planner="${r.key}">${name}<td colspan="${OBJECTIVE_COLUMNS.length}" class="muted">${escapeHtml(noNumbers(r))}</td></tr>`;
+    const cells = OBJECTIVE_COLUMNS.map(([k, , , value]) => {
+      const v = value(res);
+      return Number.isFinite(v) ? `<td data-key="${k}" data-value="${v}">${v.toFixed(2)}</td>`
+        : `<td data-key="${k}" class="muted" title="no trajectory (“Compute trajectory” under Trajectory)">—</td>`;
+    }).join('');
+    return `<tr data-planner="${r.key}" data-wins="${winner === r.key}">${name}${cells}</tr>`;
+  }).join('');
+  const caption = `<caption>Cost and driving time <span class="muted">— both planners minimise <span class="objective-name">${OBJECTIVES[objective].name}</span>` +
+    `${winner === 'tie' ? `; the same ${objective === 'time' ? 'driving time' : 'cost'}` : ''}</span></caption>`;
+  const cols = '<colgroup><col style="width:37%"><col style="width:19%"><col style="width:22%"><col style="width:22%"></colgroup>';
+  table.innerHTML = caption + cols + head + `<tbody>${body}</tbody>`;
+  Object.assign(table.dataset, { objective, winner: winner || '' });
+  // the better value of each column in bold
+  const done = rows.filter((r) => r.state === 'done' && r.result && r.result.success);
+  if (done.length === 2) for (const [k, , , value] of OBJECTIVE_COLUMNS) {
+    const [a, b] = done.map((r) => value(r.result));
+    if (Number.isFinite(a) && Number.isFinite(b) && a !== b) table.querySelector(`tr[data-planner="${done[a < b ? 0 : 1].key}"] td[data-key="${k}"]`).classList.add('best');
   }
 }
 
@@ -123,38 +209,56 @@ export function renderCostSplit(table, rows, weights = {}) {
   table.innerHTML = '<caption>Cost split <span class="muted">— the terms add up to the cost</span></caption>' + head + `<tbody>${body}</tbody>`;
 }
 
-/** The proven gap in words: how close to the best possible path this one is known to be. */
-export function provedWords(gap) {
-  if (!(gap > 0)) return 'the best possible';
+/**
+ * The proven gap in words: how close to the best possible path this one is known to be — the cheapest under the
+ * cost objective, the fastest to drive under the time objective.
+ */
+export function provedWords(gap, objective = 'cost') {
+  const best = objective === 'time' ? 'the fastest possible' : 'the best possible';
+  if (!(gap > 0)) return best;
   const percent = 100 * gap;
-  return `within ${percent < 10 ? percent.toFixed(1) : percent.toFixed(0)} % of the best possible`;
+  return `within ${percent < 10 ? percent.toFixed(1) : percent.toFixed(0)} % of ${best}`;
 }
 
-/** What refinement did to a plan's searched path, in words (docs/planner.md, "Refinement"). */
-export function refinedWords(refinement) {
+/** A value in the objective's units: 21.10 (cost), 19.01 s (time). */
+export const objectiveValue = (v, objective) => `${v.toFixed(2)}${objective === 'time' ? ' s' : ''}`;
+
+/**
+ * What refinement did to a plan's searched path, in words (docs/planner.md, "Refinement"): under the time
+ * objective from the searched path's driving time (it lowers that; the cost may rise).
+ */
+export function refinedWords(refinement, objective = 'cost') {
   if (!refinement) return 'not refined: one mode';
   if (refinement.stopped_by === 'time') return 'stopped by the time limit';
-  if (!(refinement.replaced > 0)) return 'no cheaper curve found';
+  const time = objective === 'time';
+  if (!(refinement.replaced > 0)) return time ? 'no faster curve found' : 'no cheaper curve found';
   const n = refinement.replaced;
-  return `from ${refinement.cost_before.toFixed(2)}, ${n} ${n === 1 ? 'stretch' : 'stretches'} re-connected`;
+  const before = time ? `${refinement.drive_time_before.toFixed(2)} s` : refinement.cost_before.toFixed(2);
+  return `from ${before}, ${n} ${n === 1 ? 'stretch' : 'stretches'} re-connected`;
 }
 
-/** A search's own line, for the tooltip: what it did. */
-function searchLine(name, s) {
+/** A search's own line, for the tooltip: what it did (its figures in the objective's units). */
+function searchLine(name, s, objective) {
   const who = name === 'single_mode' || (s.modes && s.modes.length === 1) ? `${(s.modes || ['?'])[0]}-only search` : 'multi-modal search';
-  const found = s.found ? `first path ${s.first_solution.cost.toFixed(2)} at ${thousands(s.first_solution.expansions)}, best ${s.best_cost.toFixed(2)}` : 'no path';
+  const v = (x) => objectiveValue(x, objective);
+  const found = s.found ? `first path ${v(s.first_solution.cost)} at ${thousands(s.first_solution.expansions)}, best ${v(s.best_cost)}` : 'no path';
   return `${who}: ${thousands(s.expansions)} expansions, ${found}; ended by ${stopWords(s.stopped_by, s.converged)}` +
-    (s.lower_bound !== null && s.lower_bound !== undefined ? `; nothing cheaper than ${s.lower_bound.toFixed(2)} left to find` : '');
+    (s.lower_bound !== null && s.lower_bound !== undefined ? `; nothing ${objective === 'time' ? 'faster' : 'cheaper'} than ${v(s.lower_bound)} left to find` : '');
 }
 
 /**
  * What each search did, one column pair per planner: the first path (cost, at how many expansions), the final
  * path (cost, after how many in all), and what ended the search. The note says when the multi-modal plan's path
- * came from its single-mode search.
+ * came from its single-mode search. Under the time objective the first path, final, refined and proved figures are
+ * driving times [s] (first_solution, lower_bound and gap are in the objective's units).
  */
-export function renderSearch(table, rows, note) {
+export function renderSearch(table, rows, note, planner = {}) {
+  const { objective } = rowsObjective(rows, planner);
+  const time = objective === 'time';
+  const v = (x) => objectiveValue(x, objective);
   const head = `<thead><tr><th>Search</th>${rows.map((r) => {
-    const tip = r.state === 'done' && r.result ? Object.entries(r.result.searches || {}).map(([k, s]) => searchLine(k, s)).join('\n') : '';
+    const obj = r.state === 'done' && r.result && r.result.metrics ? r.result.metrics.objective || objective : objective;
+    const tip = r.state === 'done' && r.result ? Object.entries(r.result.searches || {}).map(([k, s]) => searchLine(k, s, obj)).join('\n') : '';
     return `<th colspan="2" data-planner="${r.key}" title="${escapeHtml(tip)}"><span class="row-swatch ${r.key}"></span>${r.label}</th>`;
   }).join('')}</tr></thead>`;
   const done = (r) => r.state === 'done' && r.result;
@@ -162,12 +266,13 @@ export function renderSearch(table, rows, note) {
   const first = rows.map((r) => {
     const f = done(r) && r.result.success && r.result.metrics.first_solution;
     if (!f) return `<td colspan="2" data-planner="${r.key}" class="muted">${escapeHtml(done(r) ? 'none' : noNumbers(r))}</td>`;
-    return cell(r, 'first_cost', f.cost, f.cost.toFixed(2)) + cell(r, 'first_expansions', f.expansions, `<span class="muted">at</span> ${thousands(f.expansions)}`);
+    return cell(r, 'first_cost', f.cost, v(f.cost)) + cell(r, 'first_expansions', f.expansions, `<span class="muted">at</span> ${thousands(f.expansions)}`);
   }).join('');
+  const key = objectiveKey(objective);
   const final = rows.map((r) => {
     if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
     const m = r.result.metrics;
-    return (r.result.success ? cell(r, 'cost', m.cost, `<span class="muted">→</span> ${m.cost.toFixed(2)}`) : `<td data-planner="${r.key}" class="muted">—</td>`) +
+    return (r.result.success ? cell(r, key, m[key], `<span class="muted">→</span> ${v(m[key])}`) : `<td data-planner="${r.key}" class="muted">—</td>`) +
       cell(r, 'expansions', m.expansions, `<span class="muted">after</span> ${thousands(m.expansions)}`);
   }).join('');
   const refined = rows.map((r) => {
@@ -176,14 +281,15 @@ export function renderSearch(table, rows, note) {
     const f = r.result.refinement;
     const changed = f && f.replaced > 0;
     return `<td colspan="2" class="words${changed ? '' : ' muted'}" data-planner="${r.key}" data-key="refinement" ` +
-      `data-value="${f ? f.cost_before : ''}">${escapeHtml(refinedWords(f))}</td>`;
+      `data-value="${f ? (time ? f.drive_time_before : f.cost_before) : ''}">${escapeHtml(refinedWords(f, objective))}</td>`;
   }).join('');
   const proved = rows.map((r) => {
     if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
     if (!r.result.success) return `<td colspan="2" data-planner="${r.key}" class="muted">—</td>`;
     const m = r.result.metrics;
-    return `<td colspan="2" class="words" data-planner="${r.key}" data-key="gap" data-value="${m.gap}" ` +
-      `title="no path can cost less than ${m.lower_bound.toFixed(2)}, within the search’s grid of cells and headings">${provedWords(m.gap)}</td>`;
+    const bound = time ? `no path can be driven (as planned) faster than ${v(m.lower_bound)}` : `no path can cost less than ${v(m.lower_bound)}`;
+    return `<td colspan="2" class="words" data-planner="${r.key}" data-key="gap" data-value="${m.gap}" data-lower-bound="${m.lower_bound}" ` +
+      `title="${bound}, within the search’s grid of cells and headings">${provedWords(m.gap, objective)}</td>`;
   }).join('');
   const ended = rows.map((r) => {
     if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
@@ -191,11 +297,14 @@ export function renderSearch(table, rows, note) {
     return `<td colspan="2" class="words" data-planner="${r.key}" data-key="stopped_by" data-value="${m.stopped_by}" data-produced-by="${m.produced_by || ''}">${stopWords(m.stopped_by, m.converged)}</td>`;
   }).join('');
   const cols = `<colgroup><col style="width:20%">${rows.map(() => '<col style="width:16%"><col style="width:24%">').join('')}</colgroup>`;
-  table.innerHTML = cols + head + `<tbody><tr><th scope="row" title="the plan’s first path: its cost, and the expansions (all searches) when it was found">First path</th>${first}</tr>` +
-    `<tr><th scope="row" title="the path returned, after looking for cheaper ones: its cost, and the expansions in all">Final</th>${final}</tr>` +
-    `<tr><th scope="row" title="after the search, stretches of a multi-modal path re-connected by a mode’s cheapest curve where that is cheaper and free: switches and cusps move to where they cost least">Refined</th>${refined}</tr>` +
-    `<tr><th scope="row" title="how far from the best possible path the search has proved this one to be: (cost − lower bound) / cost">Proved</th>${proved}</tr>` +
+  const what = time ? 'its driving time as planned [s]' : 'its cost';
+  const better = time ? 'faster' : 'cheaper';
+  table.innerHTML = cols + head + `<tbody><tr><th scope="row" title="the plan’s first path: ${what}, and the expansions (all searches) when it was found">First path</th>${first}</tr>` +
+    `<tr><th scope="row" title="the path returned, after looking for ${better} ones: ${what}, and the expansions in all">Final</th>${final}</tr>` +
+    `<tr><th scope="row" title="after the search, stretches of a multi-modal path re-connected by a mode’s cheapest curve where that is ${better} and free: switches and cusps move to where they ${time ? 'take least time' : 'cost least'}">Refined</th>${refined}</tr>` +
+    `<tr><th scope="row" title="how far from the ${time ? 'fastest' : 'best'} possible path the search has proved this one to be: (${time ? 'driving time' : 'cost'} − lower bound) / ${time ? 'driving time' : 'cost'}">Proved</th>${proved}</tr>` +
     `<tr><th scope="row" title="what ended the search">Ended by</th>${ended}</tr></tbody>`;
+  table.dataset.objective = objective;
   // which search produced the multi-modal plan's path, when it was not the multi-modal search
   const multi = rows.find((r) => r.key === 'multi' && done(r) && r.result.success);
   const single = multi && multi.result.metrics.produced_by === 'single_mode' && multi.result.searches && multi.result.searches.single_mode;
@@ -206,8 +315,8 @@ export function renderSearch(table, rows, note) {
       const mode = (single.modes || ['start mode'])[0];
       const main = multi.result.searches.main;
       const name = mode.charAt(0).toUpperCase() + mode.slice(1);
-      note.innerHTML = `<span class="row-swatch multi"></span>Multi-modal: the ${escapeHtml(name)}-only search found the cheaper path` +
-        (main && main.found ? ` (${single.best_cost.toFixed(2)}; the multi-modal search’s best was ${main.best_cost.toFixed(2)}).` : '.');
+      note.innerHTML = `<span class="row-swatch multi"></span>Multi-modal: the ${escapeHtml(name)}-only search found the ${better} path` +
+        (main && main.found ? ` (${v(single.best_cost)}; the multi-modal search’s best was ${v(main.best_cost)}).` : '.');
     }
   }
 }
@@ -215,15 +324,16 @@ export function renderSearch(table, rows, note) {
 const DEG_PER_RAD = 180 / Math.PI;
 
 /**
- * The trajectory table: per planner the execution time of its smoothed trajectory and of its raw path (driven
- * within the same limits, stopping at every steer step), the fastest wheel steering rate used against the limit,
+ * The trajectory table: per planner the execution time of its smoothed trajectory (Smoothed) and of its raw path
+ * (Planned: driven within the same limits, stopping at every steer step — metrics.drive_time, what the time
+ * objective minimises), the fastest wheel steering rate used against the limit,
  * and the smallest clearance; the shorter execution time in bold. The caption states the limits.
  */
 export function renderTrajectory(table, rows) {
   const traj = (r) => r.state === 'done' && r.result && r.result.success && r.result.trajectory;
   const head = '<thead><tr><th>Planner</th>' +
-    '<th data-key="execution_time" title="time to drive the smoothed trajectory, dwells included">Time<br>[s]</th>' +
-    '<th data-key="raw_execution_time" title="time to drive the raw path within the same limits, stopping to turn the wheels at every steer step">Raw<br>[s]</th>' +
+    '<th data-key="execution_time" title="time to drive the smoothed trajectory, dwells included: what the robot drives here (the animation)">Smoothed<br>[s]</th>' +
+    '<th data-key="raw_execution_time" title="time to drive the raw path within the same limits, stopping to turn the wheels at every cusp, switch and steer step: the driving time as planned (Drive in the table above)">Planned<br>[s]</th>' +
     '<th data-key="max_wheel_steer_rate" title="the fastest any wheel steers, against the robot’s max steer rate">Steer rate<br>[°/s]</th>' +
     '<th data-key="min_clearance" title="the smallest distance from the footprint to an obstacle or the map border along the trajectory">Clear&shy;ance [m]</th></tr></thead>';
   const body = rows.map((r) => {

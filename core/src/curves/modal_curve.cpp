@@ -69,15 +69,33 @@ rs::Pricing pricing_of(Mode mode, const Robot& robot, const CostWeights& w) {
   return p;
 }
 
+/// The time estimate of a mode's Reeds–Shepp words (ModalConnector's time pricing): every metre at v_max, and at a
+/// junction a stop — braking and accelerating again take v_max/a_max more than cruising through — with the wheels
+/// turning from straight to full lock (per unit of steer change) at φ̇max.
+rs::Pricing time_pricing_of(Mode mode, const Robot& robot, const MotionLimits& limits) {
+  const double per_metre = 1.0 / limits.v_max, stop = limits.v_max / limits.a_max;
+  const double lock_turn = largest_wheel_turn(robot.inverse_kinematics(mode, 0.0, 0.0),
+                                              robot.inverse_kinematics(mode, 0.0, robot.params().max_steer));
+  rs::Pricing p;
+  p.straight_forward = p.straight_reverse = p.arc_forward = p.arc_reverse = per_metre;
+  p.steer_change = stop + lock_turn / limits.steer_rate;
+  p.direction_change = stop;
+  return p;
+}
+
 }  // namespace
 
-ModalConnector::ModalConnector(const Robot& robot, const CostWeights& weights)
+ModalConnector::ModalConnector(const Robot& robot, const CostWeights& weights,
+                               const std::optional<MotionLimits>& time_limits)
     : robot_(robot),
       cost_(weights, robot),
       ackermann_rs_(1.0 / robot.max_curvature(Mode::ackermann)),
       lateral_rs_(1.0 / robot.max_curvature(Mode::lateral)),
-      ackermann_pricing_(pricing_of(Mode::ackermann, robot, weights)),
-      lateral_pricing_(pricing_of(Mode::lateral, robot, weights)) {}
+      ackermann_pricing_(time_limits ? time_pricing_of(Mode::ackermann, robot, *time_limits)
+                                     : pricing_of(Mode::ackermann, robot, weights)),
+      lateral_pricing_(time_limits ? time_pricing_of(Mode::lateral, robot, *time_limits)
+                                   : pricing_of(Mode::lateral, robot, weights)),
+      parallel_price_per_metre_(time_limits ? 1.0 / time_limits->v_max : 1.0) {}
 
 rs::Pricing ModalConnector::pricing(Mode mode, const std::optional<Motion>& previous) const {
   rs::Pricing p = rest_pricing(mode);
@@ -161,7 +179,7 @@ double ModalConnector::cheapest_cost(Mode mode, const Pose& from, const Pose& to
     case Mode::lateral:
       return solver(mode).cheapest_cost(solver_frame(mode, from), solver_frame(mode, to), rest_pricing(mode));
     case Mode::parallel:
-    case Mode::spin: return length(mode, from, to, heading_tolerance);  // from rest, cost = length
+    case Mode::spin: return parallel_price_per_metre_ * length(mode, from, to, heading_tolerance);  // from rest: length
   }
   return kInf;
 }

@@ -45,10 +45,12 @@ json search_json(const SearchReport& s) {
   return j;
 }
 
-json metrics_json(const PlanResult& r) {
+json metrics_json(const PlanResult& r, Objective objective) {
   const PathMetrics& m = r.path.metrics;
-  json j = {{"length", m.length},
+  json j = {{"objective", objective_name(objective)},
+            {"length", m.length},
             {"cost", m.cost},
+            {"drive_time", m.drive_time},
             {"cost_terms", cost_terms_json(m.cost_terms)},
             {"switches", m.switches},
             {"reversals", m.reversals},
@@ -176,6 +178,8 @@ json refinement_json(const RefinementReport& r) {
           {"curves_checked", r.curves_checked},
           {"cost_before", r.cost_before},
           {"cost_after", r.cost_after},
+          {"drive_time_before", r.drive_time_before},
+          {"drive_time_after", r.drive_time_after},
           {"switches_before", r.switches_before},
           {"switches_after", r.switches_after},
           {"reversals_before", r.reversals_before},
@@ -195,7 +199,7 @@ nlohmann::json plan_result_to_json(const PlanResult& result, const Scenario& sce
   j["scenario"] = scenario.name;
   if (!label.empty()) j["label"] = label;
   j["modes"] = modes_json(scenario.planner.modes);
-  j["metrics"] = metrics_json(result);
+  j["metrics"] = metrics_json(result, scenario.planner.objective);
   // No search runs when the start or goal already rules the request out.
   const bool searched = result.reason != FailureReason::start_in_collision &&
                         result.reason != FailureReason::goal_in_collision && result.reason != FailureReason::out_of_map;

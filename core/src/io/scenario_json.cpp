@@ -489,7 +489,7 @@ const std::vector<std::string>& robot_keys() {
 
 const std::vector<std::string>& planner_keys() {
   static const std::vector<std::string> keys = [] {
-    std::vector<std::string> k{"modes", "mode_selection", "heuristic", "single_mode_search", "refine"};
+    std::vector<std::string> k{"objective", "modes", "mode_selection", "heuristic", "single_mode_search", "refine"};
     for (const PlannerReal& f : kPlannerReals) k.emplace_back(f.key);
     for (const PlannerInt& f : kPlannerInts) k.emplace_back(f.key);
     return k;
@@ -613,6 +613,19 @@ PlannerRead read_planner(Reader& r, const json& j, const std::string& path, Plan
     }
   }
   result.modes_ok = r.errors.size() == errors_before;
+
+  if (const json* v = r.member(j, path, "objective", false)) {
+    const std::string p = child(path, "objective");
+    if (const auto s = r.string(*v, p)) {
+      if (*s == "cost") {
+        cfg.objective = Objective::cost;
+      } else if (*s == "time") {
+        cfg.objective = Objective::time;
+      } else {
+        r.error(p, "must be \"cost\" or \"time\", got " + quote_text(*s));
+      }
+    }
+  }
 
   if (const json* v = r.member(j, path, "mode_selection", false)) {
     const std::string p = child(path, "mode_selection");
@@ -1311,6 +1324,7 @@ nlohmann::json planner_to_json(const PlannerConfig& planner) {
   json j = json::object();
   json modes = json::array();
   for (const Mode m : cfg.modes) modes.push_back(std::string(mode_name(m)));
+  j["objective"] = objective_name(cfg.objective);
   j["modes"] = modes;
   j["mode_selection"] = cfg.mode_selection == ModeSelection::all ? "all" : "heuristic";
   j["heuristic"] = cfg.heuristic == HeuristicKind::admissible ? "admissible"

@@ -14,11 +14,12 @@ CostTerms& CostTerms::operator+=(const CostTerms& o) {
   return *this;
 }
 
-CostModel::CostModel(const CostWeights& weights, const Robot& robot)
+CostModel::CostModel(const CostWeights& weights, const Robot& robot, const std::optional<double>& drive_speed)
     : weights_(weights),
       step_length_(robot.step_length()),
       switch_cost_(robot.switch_cost(false)),
-      start_switch_cost_(robot.switch_cost(true)) {}
+      start_switch_cost_(robot.switch_cost(true)),
+      drive_limits_(quadsteer::drive_limits(robot, drive_speed)) {}
 
 CostTerms CostModel::piece_terms(const MotionPiece& piece, const std::optional<Motion>& previous) const {
   const Motion& m = piece.motion;

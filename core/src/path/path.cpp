@@ -46,6 +46,15 @@ void add_segment(std::vector<PathSegment>& segments, const Motion& m, bool after
 
 }  // namespace
 
+double drive_time(Mode start_mode, const std::vector<PathElement>& elements, const DriveTimer& timer) {
+  DriveState state = timer.start(start_mode);
+  for (const PathElement& element : elements) {
+    if (const auto* sw = std::get_if<ModeSwitch>(&element)) timer.add_switch(state, sw->to);
+    else timer.add_piece(state, std::get<MotionPiece>(element));
+  }
+  return timer.finish(state);
+}
+
 Path make_path(const Pose& start, Mode start_mode, std::vector<PathElement> elements, const Robot& robot,
                const CostModel& cost, const WaypointSpacing& spacing) {
   Path path;
@@ -107,6 +116,7 @@ Path make_path(const Pose& start, Mode start_mode, std::vector<PathElement> elem
   }
   for (const PathSegment& segment : path.segments) path.metrics.cost_terms += segment.cost_terms;
   path.metrics.cost = path.metrics.cost_terms.total();
+  path.metrics.drive_time = drive_time(start_mode, path.elements, DriveTimer(robot, cost.drive_limits()));
   return path;
 }
 

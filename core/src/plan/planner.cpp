@@ -33,6 +33,12 @@ StopCause PlanResult::stopped_by() const {
   return single_mode->stopped_by;
 }
 
+PlannerConfig planner_config(const Scenario& scenario) {
+  PlannerConfig config = scenario.planner;
+  config.drive_speed = scenario.trajectory.v_max;
+  return config;
+}
+
 PlanRequest plan_request(const Scenario& s, bool record_trace) {
   return {s.start, s.start_mode, Goal{s.goal, s.goal_mode, s.goal_tolerance}, record_trace};
 }
@@ -128,6 +134,10 @@ const PlannerConfig& HybridAStar::valid(const World& world, const PlannerConfig&
 
 PlanResult HybridAStar::plan(const PlanRequest& request) const { return plan(request, Clock::now()); }
 
+double HybridAStar::objective_value(const Path& path) const {
+  return config_.objective == Objective::time ? path.metrics.drive_time : path.metrics.cost;
+}
+
 namespace {
 
 /// The request's numbers as the scenario reader accepts them (common/limits.hpp): finite coordinates within
@@ -205,20 +215,21 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
   result.trace = std::move(main.trace);
   result.expansions = main.report.expansions + (single ? single->report.expansions : 0);
 
-  // The cheaper of the two paths, compared as the result reports them (the cost evaluated on the path).
-  const CostModel cost(config_.weights, world_.robot());
+  // The cheaper of the two paths (the faster, under the time objective), compared as the result reports them: the
+  // cost or driving time evaluated on the path.
+  const CostModel cost(config_.weights, world_.robot(), config_.drive_speed);
   auto path_of = [&](std::vector<PathElement> elements) {
     return make_path(request.start, request.start_mode, std::move(elements), world_.robot(), cost);
   };
   double main_path_cost = 0.0, single_path_cost = 0.0;
   if (main.report.found) {
     result.path = path_of(std::move(main.elements));
-    main_path_cost = result.path.metrics.cost;
+    main_path_cost = objective_value(result.path);
   }
   if (single && single->report.found) {
     Path alone = path_of(std::move(single->elements));
-    single_path_cost = alone.metrics.cost;
-    if (!main.report.found || alone.metrics.cost < result.path.metrics.cost) {
+    single_path_cost = objective_value(alone);
+    if (!main.report.found || single_path_cost < objective_value(result.path)) {
       result.path = std::move(alone);
       result.source = PathSource::single_mode;
     }
@@ -247,16 +258,20 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
   result.success = true;
   // The multi-modal search bounds every path of every mode (it pruned against the single-mode path, so that one
   // enters its bound too); rounding of g against the cost evaluated on the path is absorbed by the clamp.
-  const double cost_of_path = result.path.metrics.cost;
+  const double cost_of_path = objective_value(result.path);
   result.lower_bound = std::max(0.0, std::min(main.report.lower_bound, cost_of_path));
   result.gap = cost_of_path > 0.0 ? (cost_of_path - result.lower_bound) / cost_of_path : 0.0;
   return finish();
 }
 
 void HybridAStar::refine(PlanResult& result, const PlanRequest& request, const Deadline& deadline) const {
-  const ModalConnector curves(world_.robot(), config_.weights);
-  const CostModel cost(config_.weights, world_.robot());
-  const RefinementOptions options{config_.modes, config_.refine_reach};
+  const bool for_time = config_.objective == Objective::time;
+  const ModalConnector curves(world_.robot(), config_.weights,
+                              for_time ? std::optional<MotionLimits>(drive_limits(world_.robot(), config_.drive_speed))
+                                       : std::nullopt);
+  const CostModel cost(config_.weights, world_.robot(), config_.drive_speed);
+  RefinementOptions options{config_.modes, config_.refine_reach};
+  options.for_time = for_time;
   try {
     result.path = refine_path(result.path, world_, curves, cost, request.goal.mode, options, result.refinement, deadline);
   } catch (const TimeLimitReached&) {
@@ -264,6 +279,7 @@ void HybridAStar::refine(PlanResult& result, const PlanRequest& request, const D
     result.refinement.stopped_by_time = true;
     result.refinement.replaced = 0;
     result.refinement.cost_after = result.refinement.cost_before;
+    result.refinement.drive_time_after = result.refinement.drive_time_before;
     result.refinement.switches_after = result.refinement.switches_before;
     result.refinement.reversals_after = result.refinement.reversals_before;
   }
@@ -274,7 +290,7 @@ PlanResult plan_scenario(const Scenario& scenario, bool record_trace) {
   const Deadline deadline = Deadline::after(started, scenario.planner.time_limit_ms);
   try {
     const World world(scenario.map, scenario.robot, deadline);
-    const HybridAStar planner(world, scenario.planner, deadline);
+    const HybridAStar planner(world, planner_config(scenario), deadline);
     PlanResult result = planner.plan(plan_request(scenario, record_trace), started);
     if (result.success && scenario.trajectory.enabled)
       result.trajectory = trajectory::make_trajectory(result.path, world, scenario.trajectory);

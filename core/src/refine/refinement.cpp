@@ -40,6 +40,7 @@ struct Label {
   /// It ends with a switch: no second one may follow in place (two switches in a row are never a manoeuvre, only a
   /// way to reset the cost model's junction terms).
   bool just_switched = false;
+  DriveState drive;  ///< the time objective's clock here (cost == drive.time then)
 };
 
 /// A candidate jump from one anchor to another: one curve, or (spin enabled) a curve and a spin in place.
@@ -48,6 +49,7 @@ struct Jump {
   double cost = 0.0;  ///< of the elements, the junction with the label it leaves included
   std::optional<Motion> last;
   Mode mode = Mode::ackermann;  ///< the mode it arrives in
+  DriveState drive;             ///< the clock after it (the time objective)
 };
 
 using Labels = std::array<Label, kModeCount>;
@@ -102,7 +104,15 @@ class Refiner {
  public:
   Refiner(const World& world, const ModalConnector& curves, const CostModel& cost, const RefinementOptions& options,
           const Deadline& deadline)
-      : world_(world), curves_(curves), cost_(cost), options_(options), deadline_(deadline) {}
+      : world_(world),
+        curves_(curves),
+        cost_(cost),
+        options_(options),
+        deadline_(deadline),
+        timer_(world.robot(), cost.drive_limits()) {}
+
+  /// What the refinement lowers, on a whole path.
+  double objective_of(const Path& path) const { return options_.for_time ? path.metrics.drive_time : path.metrics.cost; }
 
   /// One round over `path`: the cheapest chain of its elements and curves, as elements (nullopt when nothing is
   /// cheaper than the path itself).
@@ -117,6 +127,7 @@ class Refiner {
     labels_.assign(anchors_.size(), Labels{});
     Label& start = labels_[0][static_cast<int>(path.start_mode)];
     start.cost = 0.0;
+    start.drive = timer_.start(path.start_mode);
     for (std::size_t j = 0; j + 1 < anchors_.size(); ++j) {
       deadline_.enforce("refining the path");
       for (Mode m : all_modes()) {
@@ -132,10 +143,15 @@ class Refiner {
       const Label& l = labels_[static_cast<std::size_t>(last)][static_cast<int>(m)];
       const bool needs_switch = end_mode && m != *end_mode;
       if (needs_switch && l.just_switched) continue;  // no second switch in place
-      const double total = l.cost + (needs_switch ? cost_.switch_cost(!l.moved) : 0.0);
+      double total = l.cost + (needs_switch ? cost_.switch_cost(!l.moved) : 0.0);
+      if (options_.for_time && std::isfinite(l.cost)) {
+        DriveState end = l.drive;
+        if (needs_switch) timer_.add_switch(end, *end_mode);
+        total = timer_.finish(end);
+      }
       if (total < best) best = total, best_mode = m;
     }
-    if (!(best < path.metrics.cost * (1.0 - kImprovement))) return std::nullopt;
+    if (!(best < objective_of(path) * (1.0 - kImprovement))) return std::nullopt;
     return elements_to(last, best_mode, end_mode);
   }
 
@@ -154,16 +170,16 @@ class Refiner {
   /// Take the path's element j from anchor j in mode m: a switch into its mode first when m is another.
   void follow_element(int j, Mode m) {
     const Label& here = label(j, m);
-    Label next{here.cost, here.last, here.moved, j, m, false, {}, here.just_switched};
+    Label next{here.cost, here.last, here.moved, j, m, false, {}, here.just_switched, here.drive};
     const Pose& at = anchors_[static_cast<std::size_t>(j)].pose;
     const PathElement& element = (*elements_)[static_cast<std::size_t>(j)];
     if (const auto* sw = std::get_if<ModeSwitch>(&element)) {
       // Arrived by a curve in another mode than the switch leaves, the robot may keep that mode (a curve from the
       // next anchor goes on in it) or take the switch's target mode, in one switch.
       if (m != sw->to) {
-        offer(j + 1, m, Label{here.cost, here.last, here.moved, j, m, false, {}, here.just_switched});
+        offer(j + 1, m, Label{here.cost, here.last, here.moved, j, m, false, {}, here.just_switched, here.drive});
         if (here.just_switched) return;
-        next.cost += cost_.switch_cost(!here.moved);
+        add_switch(next, sw->to);
         next.last.reset();
         next.elements.push_back(ModeSwitch{at, m, sw->to});
         next.just_switched = true;
@@ -174,11 +190,11 @@ class Refiner {
     const MotionPiece& piece = std::get<MotionPiece>(element);
     if (m != piece.motion.mode) {
       if (here.just_switched) return;
-      next.cost += cost_.switch_cost(!here.moved);
+      add_switch(next, piece.motion.mode);
       next.last.reset();
       next.elements.push_back(ModeSwitch{at, m, piece.motion.mode});
     }
-    next.cost += cost_.piece_cost(piece, next.last);
+    add_piece(next, piece);
     next.last = piece.motion;
     next.moved = next.moved || piece.length() > 0;
     next.elements.push_back(piece);
@@ -186,12 +202,36 @@ class Refiner {
     offer(j + 1, piece.motion.mode, std::move(next));
   }
 
+  /// A switch into `to` at the end of `l`: its cost, or its time.
+  void add_switch(Label& l, Mode to) const {
+    if (!options_.for_time) {
+      l.cost += cost_.switch_cost(!l.moved);
+      return;
+    }
+    timer_.add_switch(l.drive, to);
+    l.cost = l.drive.time;
+  }
+
+  /// `piece` after `l` (its `last` still the motion before the piece).
+  void add_piece(Label& l, const MotionPiece& piece) const {
+    if (!options_.for_time) {
+      l.cost += cost_.piece_cost(piece, l.last);
+      return;
+    }
+    timer_.add_piece(l.drive, piece);
+    l.cost = l.drive.time;
+  }
+
+  double switch_price() const {
+    return options_.for_time ? world_.robot().params().t_switch : cost_.switch_cost(false);
+  }
+
   /// The least a label of anchor k in mode m must cost to matter: less than the one it has, and less than the
   /// cheapest label of k switched into m.
   double worth_below(int k, Mode m) {
     double cheapest = kInf;
     for (const Label& l : labels_[static_cast<std::size_t>(k)]) cheapest = std::min(cheapest, l.cost);
-    return std::min(label(k, m).cost, cheapest + cost_.switch_cost(false));
+    return std::min(label(k, m).cost, cheapest + switch_price());
   }
 
   /// Jump from anchor j (in mode m) to each later anchor within reach by the cheapest curve of each mode — and,
@@ -229,20 +269,33 @@ class Refiner {
     // after the anchor continues at exactly the heading the curve keeps.
     if (c == Mode::parallel && a.theta != b.theta) return std::nullopt;
     if (c != m && here.just_switched) return std::nullopt;
-    const double switch_in = c != m ? cost_.switch_cost(!here.moved) : 0.0;
+    const double switch_in = c != m ? (options_.for_time ? world_.robot().params().t_switch
+                                                         : cost_.switch_cost(!here.moved))
+                                    : 0.0;
     const double limit = below - kImprovement - here.cost - switch_in;
-    // Every curve is at least as long as the straight line and costs at least its cheapest word from rest.
-    if (portable::hypot(b.x - a.x, b.y - a.y) >= limit) return std::nullopt;
-    if (curves_.cheapest_cost(c, a, b) >= limit) return std::nullopt;
+    // Every curve is at least as long as the straight line (and takes at least its length at v_max) and costs at
+    // least its cheapest word from rest.
+    const double per_metre = options_.for_time ? 1.0 / timer_.limits().v_max : 1.0;
+    if (per_metre * portable::hypot(b.x - a.x, b.y - a.y) >= limit) return std::nullopt;
+    if (!options_.for_time && curves_.cheapest_cost(c, a, b) >= limit) return std::nullopt;
     found_.clear();
     curves_.cheapest(c, a, b, c == m ? here.last : std::nullopt, 0.0, 1, found_);
     if (found_.empty() || !found_.front().exists || found_.front().pieces.empty()) return std::nullopt;
     ModalCurve& curve = found_.front();
-    if (!(curve.cost < limit) || !same_pose(curve.end(), b)) return std::nullopt;
+    if (!same_pose(curve.end(), b)) return std::nullopt;
     Jump jump;
+    if (options_.for_time) {
+      jump.drive = here.drive;
+      if (c != m) timer_.add_switch(jump.drive, c);
+      for (const MotionPiece& piece : curve.pieces) timer_.add_piece(jump.drive, piece);
+      jump.cost = jump.drive.time - here.cost;
+      if (!(jump.cost < below - kImprovement - here.cost)) return std::nullopt;
+    } else {
+      if (!(curve.cost < limit)) return std::nullopt;
+      jump.cost = switch_in + curve.cost;
+    }
     if (c != m) jump.elements.push_back(ModeSwitch{a, m, c});
     for (MotionPiece& piece : curve.pieces) jump.elements.push_back(std::move(piece));
-    jump.cost = switch_in + curve.cost;
     jump.last = std::get<MotionPiece>(jump.elements.back()).motion;
     jump.mode = c;
     return jump;
@@ -252,16 +305,17 @@ class Refiner {
   /// `below`. (From where it ends, not from `via`: a parallel curve keeps the heading it starts with exactly.)
   std::optional<Jump> two_curves(const Label& here, Mode m, const Pose& a, const Pose& via, Mode c1, const Pose& b,
                                  Mode c2, double below) {
-    std::optional<Jump> first = one_curve(here, m, a, via, c1, below - cost_.switch_cost(false));
+    std::optional<Jump> first = one_curve(here, m, a, via, c1, below - switch_price());
     if (!first) return std::nullopt;
     const Pose reached = std::get<MotionPiece>(first->elements.back()).end();
-    const Label after{here.cost + first->cost, first->last, true, -1, c1, true, {}};
+    const Label after{here.cost + first->cost, first->last, true, -1, c1, true, {}, false, first->drive};
     std::optional<Jump> second = one_curve(after, c1, reached, b, c2, below);
     if (!second) return std::nullopt;
     Jump jump = std::move(*first);
     for (PathElement& element : second->elements) jump.elements.push_back(std::move(element));
     jump.cost += second->cost;
     jump.last = second->last;
+    jump.drive = second->drive;
     jump.mode = c2;
     return jump;
   }
@@ -272,7 +326,8 @@ class Refiner {
     for (const PathElement& element : jump.elements)
       if (const auto* piece = std::get_if<MotionPiece>(&element); piece && !piece_is_free(world_, *piece)) return;
     const Label& here = label(j, m);
-    offer(k, jump.mode, Label{here.cost + jump.cost, jump.last, true, j, m, true, std::move(jump.elements)});
+    offer(k, jump.mode,
+          Label{here.cost + jump.cost, jump.last, true, j, m, true, std::move(jump.elements), false, jump.drive});
   }
 
   /// The chain of labels that ends at anchor `last` in `mode`, as path elements.
@@ -297,6 +352,7 @@ class Refiner {
   const CostModel& cost_;
   const RefinementOptions& options_;
   const Deadline& deadline_;
+  DriveTimer timer_;
   std::vector<Anchor> anchors_;
   const std::vector<PathElement>* elements_ = nullptr;
   std::vector<Labels> labels_;
@@ -312,6 +368,7 @@ Path refine_path(const Path& path, const World& world, const ModalConnector& cur
   report = {};
   report.ran = true;
   report.cost_before = path.metrics.cost;
+  report.drive_time_before = path.metrics.drive_time;
   report.switches_before = path.metrics.switches;
   report.reversals_before = path.metrics.reversals;
   Refiner refiner(world, curves, cost, options, deadline);
@@ -321,12 +378,13 @@ Path refine_path(const Path& path, const World& world, const ModalConnector& cur
     std::optional<Refiner::Round> round = refiner.round(best, end_mode, report);
     if (!round) break;
     Path refined = make_path(best.start, best.start_mode, std::move(round->elements), world.robot(), cost);
-    // The labels price each junction as make_path does; the whole path's cost decides.
-    if (!(refined.metrics.cost < best.metrics.cost * (1.0 - kImprovement))) break;
+    // The labels price each junction as make_path does; the whole path's cost (or driving time) decides.
+    if (!(refiner.objective_of(refined) < refiner.objective_of(best) * (1.0 - kImprovement))) break;
     best = std::move(refined);
     report.replaced += round->replaced;
   }
   report.cost_after = best.metrics.cost;
+  report.drive_time_after = best.metrics.drive_time;
   report.switches_after = best.metrics.switches;
   report.reversals_after = best.metrics.reversals;
   report.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();

@@ -167,19 +167,34 @@ Heuristic::Heuristic(const World& world, const PlannerConfig& config, const std:
   // Turning by α at a steer angle φ takes α/κ(φ) metres and charges C_steer·|φ| per Δs of them: per radian,
   // C_steer·|φ|/(κ(φ)·Δs) with κ = 2·tan|φ|/wheelbase. |φ|/tan|φ| falls as |φ| grows, so full lock is the
   // cheapest way to turn: C_steer·φmax·R/Δs per radian, least for the smallest radius R.
-  steer_cost_per_rad_ = std::isfinite(steered_radius_)
-                            ? config.weights.steer * robot.params().max_steer * steered_radius_ / robot.step_length()
-                            : kInf;
-  spin_cost_per_rad_ = enabled(Mode::spin) ? robot.wheel_circle_radius() : kInf;
+  prices_.steer_per_rad = std::isfinite(steered_radius_) ? config.weights.steer * robot.params().max_steer *
+                                                                     steered_radius_ / robot.step_length()
+                                                               : kInf;
+  prices_.spin_per_rad = enabled(Mode::spin) ? robot.wheel_circle_radius() : kInf;
+  prices_.switch_here = robot.switch_cost(false);
+  prices_.switch_at_start = robot.switch_cost(true);
+  if (config.objective == Objective::time) {
+    // Seconds: every metre takes at least 1/v_max (a run's time grows by at least that per metre, braking included,
+    // docs/planner.md), a spin's wheels roll at v_max at most, steering takes no time of its own (the turn's length
+    // is counted), a switch t_switch.
+    const double v_max = drive_limits(robot, config.drive_speed).v_max;
+    prices_.per_metre = 1.0 / v_max;
+    prices_.steer_per_rad = std::isfinite(steered_radius_) ? 0.0 : kInf;
+    prices_.spin_per_rad = enabled(Mode::spin) ? robot.wheel_circle_radius() / v_max : kInf;
+    prices_.switch_here = prices_.switch_at_start = robot.params().t_switch;
+  }
   exact_goal_ = goal.tolerance.xy == 0.0 && goal.tolerance.heading == 0.0 && !goal.tolerance.any_heading;
 }
 
 double Heuristic::bound(const Pose& pose, Mode mode, bool at_start) {
-  return lower_bound(pose, mode, at_start, distances_.chebyshev(pose.position()));
+  return lower_bound(pose, mode, at_start, distances_.chebyshev(pose.position()), prices_);
 }
+
 
 double Heuristic::order(const Pose& pose, Mode mode, bool at_start, double bound) {
   if (kind_ == HeuristicKind::admissible || !std::isfinite(bound)) return bound;
+  // The order is the cost's under either objective: it guides the search, the bound prunes it (docs/planner.md,
+  // "Planning for time").
   return paper(pose, mode, at_start, distances_.octile(pose.position()));
 }
 
@@ -223,7 +238,8 @@ double Heuristic::paper(const Pose& pose, Mode mode, bool at_start, double obsta
   return std::max(obstacle_distance, best_curve);
 }
 
-double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double chebyshev_distance) const {
+double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double chebyshev_distance,
+                              const Prices& prices) const {
   if (!std::isfinite(chebyshev_distance)) return kInf;
   // Distance still to cover: straight, and around obstacles (the Chebyshev grid distance ≤ length + cell,
   // docs/planner.md).
@@ -233,21 +249,22 @@ double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double
   const bool must_move = distance > kGoalPositionSlack, must_turn = turn > kGoalHeadingSlack;
   if (must_move && !can_translate_) return kInf;
 
-  double motion = distance;
+  const double per_metre = prices.per_metre, steer_per_rad = prices.steer_per_rad, spin_per_rad = prices.spin_per_rad;
+  double motion = per_metre * distance;
   if (must_turn) {
     // Turning α_s of the heading change in spin and the rest steered costs at least
     // max(distance, R·(turn − α_s)) + C_steer-rate·(turn − α_s) + spin-rate·α_s; the minimum over α_s of this
     // piecewise-linear function lies at α_s = 0, α_s = turn, or where R·(turn − α_s) = distance.
     auto split = [&](double spun) {
       const double steered = turn - spun;
-      const double steer_part = steered > 0 ? std::max(distance, steered_radius_ * steered) +
-                                                  steer_cost_per_rad_ * steered
-                                            : distance;
-      return steer_part + (spun > 0 ? spin_cost_per_rad_ * spun : 0.0);
+      const double steer_part = steered > 0 ? per_metre * std::max(distance, steered_radius_ * steered) +
+                                                  steer_per_rad * steered
+                                            : per_metre * distance;
+      return steer_part + (spun > 0 ? spin_per_rad * spun : 0.0);
     };
     motion = kInf;
     if (std::isfinite(steered_radius_)) motion = split(0.0);
-    if (std::isfinite(spin_cost_per_rad_)) {
+    if (std::isfinite(spin_per_rad)) {
       motion = std::min(motion, split(turn));
       if (std::isfinite(steered_radius_) && distance < steered_radius_ * turn)
         motion = std::min(motion, split(turn - distance / steered_radius_));
@@ -257,14 +274,14 @@ double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double
   // A switch that must still happen: parallel cannot turn, spin cannot move, the goal may ask for another mode.
   const bool must_switch = (goal_.mode && mode != *goal_.mode) || (mode == Mode::parallel && must_turn) ||
                            (mode == Mode::spin && must_move);
-  const double switch_here = curves_.cost_model().switch_cost(at_start);
+  const double switch_here = at_start ? prices.switch_at_start : prices.switch_here;
   const double any_path = motion + (must_switch ? switch_here : 0.0);
   if (!exact_goal_ || !(mode == Mode::ackermann || mode == Mode::lateral) || (goal_.mode && mode != *goal_.mode))
     return any_path;
   // A path that stays in a steered mode is no shorter than the mode's Reeds–Shepp curve (the shortest path of
   // bounded curvature, forwards and backwards); one that leaves it pays a switch on top of the bound above.
   const double curve = length_to_goal(mode, pose) - kReedsSheppSlack;
-  const double staying = std::max(distance, curve) + (must_turn ? steer_cost_per_rad_ * turn : 0.0);
+  const double staying = per_metre * std::max(distance, curve) + (must_turn ? steer_per_rad * turn : 0.0);
   const double leaving = modes_.size() > 1 ? motion + switch_here : kInf;
   return std::max(any_path, std::min(staying, leaving));
 }

@@ -26,6 +26,12 @@ struct Node {
   bool via_switch = false;           ///< reached from its parent by a mode switch in place
   std::optional<Motion> last_motion; ///< the motion that arrived here in this mode; nullopt at rest
   const Primitive* step = nullptr;   ///< the step from the parent (when not a switch and not the root)
+  /// Under the time objective g is the time at rest at the node (kinematics/drive_time.hpp), with the run it is in:
+  /// when that left its last stop and how far it has gone since (0: at rest); and `guide` is the cost g, which
+  /// orders the search (docs/planner.md, "Planning for time").
+  double run_start = 0.0;
+  double run_length = 0.0;
+  double guide = 0.0;
   std::uint64_t key = 0;
   int trace_index = -1;
 };
@@ -77,6 +83,10 @@ class Search {
         config_(setup.config),
         goal_(setup.request.goal),
         curves_(world_.robot(), config_.weights),
+        quickest_curves_(world_.robot(), config_.weights, drive_limits(world_.robot(), config_.drive_speed)),
+        timer_(world_.robot(), drive_limits(world_.robot(), config_.drive_speed)),
+        for_time_(config_.objective == Objective::time),
+        guided_by_cost_(for_time_ && config_.heuristic != HeuristicKind::admissible),
         heuristic_(world_, config_, setup_.modes, curves_, setup.distances, goal_),
         origin_(world_.map().origin()),
         heuristic_weight_(config_.heuristic == HeuristicKind::admissible ? 1.0 : config_.heuristic_weight),
@@ -195,7 +205,7 @@ class Search {
     const double h = heuristic_weight_ * heuristic_.order(node.pose, node.mode, at_start, to_goal);
     cells_.at(node.key).best_g = node.g;
     nodes_.push_back(std::move(node));
-    open_.push_back({nodes_.back().g + h, h, bound, static_cast<int>(nodes_.size()) - 1});
+    open_.push_back({guide_of(nodes_.back()) + h, h, bound, static_cast<int>(nodes_.size()) - 1});
     std::push_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
     if (setup_.role == Role::single_mode || config_.max_gap > 0.0) {
       bounds_.push_back({bound, static_cast<int>(nodes_.size()) - 1});
@@ -336,14 +346,26 @@ class Search {
   void expand_intra_modal(int n) {
     const OrientedPose from = OrientedPose::of(nodes_[n].pose);
     const double clearance = world_.footprint().clearance_lower_bound(from);
-    setup_.primitives.expand(nodes_[n].mode, nodes_[n].last_motion, steps_);
+    const bool after_arc = nodes_[n].step && nodes_[n].step->local.motion.mode == Mode::parallel &&
+                           nodes_[n].step->local.course_rate != 0.0;
+    setup_.primitives.expand(nodes_[n].mode, nodes_[n].last_motion, after_arc, steps_);
+    const DriveState at_node = for_time_ ? drive_state(n) : DriveState{};
     for (const Primitive* step : steps_) {
       const Node& parent = nodes_[n];
       Node child;
       child.pose = step->end_from(from).pose;
       child.mode = parent.mode;
       child.step = step;
-      child.g = parent.g + curves_.cost_model().piece_cost(step->placed_at(from), parent.last_motion);
+      if (for_time_) {
+        DriveState after = at_node;
+        timer_.add_piece(after, step->local.length(), step->drive_input);
+        child.g = after.time;
+        child.run_start = after.run_start;
+        child.run_length = after.run_length();
+        child.guide = parent.guide + curves_.cost_model().piece_cost(step->placed_at(from), parent.last_motion);
+      } else {
+        child.g = parent.g + curves_.cost_model().piece_cost(step->placed_at(from), parent.last_motion);
+      }
       child.parent = n;
       child.last_motion = step->local.motion;
       child.key = key_of(child.pose, child.mode);
@@ -362,7 +384,9 @@ class Search {
       Node child;
       child.pose = from.pose;
       child.mode = target;
-      child.g = from.g + curves_.cost_model().switch_cost(is_start(n));
+      child.g = from.g + switch_price(is_start(n));
+      child.run_start = child.g;
+      child.guide = from.guide + curves_.cost_model().switch_cost(is_start(n));
       child.parent = n;
       child.via_switch = true;
       child.key = key_of(child.pose, child.mode);
@@ -378,6 +402,42 @@ class Search {
   }
 
   bool is_start(int n) const { return nodes_[n].parent < 0; }
+
+  /// The g that orders the search: the cost g, under either objective, for the paper's and the cost heuristic
+  /// (docs/planner.md, "Planning for time"); the objective's own g for the admissible one, plain A* on it.
+  double guide_of(const Node& node) const { return guided_by_cost_ ? node.guide : node.g; }
+
+
+  /// What a mode switch adds to g: C_switch, or under the time objective t_switch (the wheels' turn beyond it is
+  /// added with the next piece, once its angles are known).
+  double switch_price(bool at_start) const {
+    return for_time_ ? world_.robot().params().t_switch : curves_.cost_model().switch_cost(at_start);
+  }
+
+  /// The input of the last piece driven on the way to node n (nullptr: none since the start).
+  const PieceInput* last_input(int n) const {
+    for (int i = n; i >= 0; i = nodes_[i].parent)
+      if (nodes_[i].step) return &nodes_[i].step->drive_input;
+    return nullptr;
+  }
+
+  /// The time objective's clock at node n.
+  DriveState drive_state(int n) const {
+    const Node& node = nodes_[n];
+    return timer_.resume(last_input(n), setup_.request.start_mode, node.mode, node.g, node.run_start, node.run_length,
+                         node.via_switch ? 1 : 0);
+  }
+
+  /// Under the time objective, the time at the goal after `curve` (in its mode, after a switch into it when that is
+  /// another mode) from node n and the switch to the goal's mode if it asks for one, less g(n).
+  double timed_connection(int n, const DriveState& at_node, const ModalCurve* curve, Mode curve_mode) const {
+    DriveState s = at_node;
+    if (curve_mode != nodes_[n].mode) timer_.add_switch(s, curve_mode);
+    if (curve)
+      for (const MotionPiece& piece : curve->pieces) timer_.add_piece(s, piece);
+    if (goal_.mode && curve_mode != *goal_.mode) timer_.add_switch(s, *goal_.mode);
+    return timer_.finish(s) - nodes_[n].g;
+  }
 
   /// The heuristic modal selection strategy (docs/planner.md): switch only toward a mode that the goal's
   /// relative pose or the local free space makes useful.
@@ -424,8 +484,10 @@ class Search {
   /// incumbent; the first collision-free one becomes the incumbent.
   void try_connections(int n) {
     const Node& node = nodes_[n];
+    const DriveState at_node = for_time_ ? drive_state(n) : DriveState{};
     if (goal_.reached_by(node.pose)) {
-      const double cost = node.g + goal_mode_switch(node.mode, is_start(n));
+      const double cost = node.g + (for_time_ ? timed_connection(n, at_node, nullptr, node.mode)
+                                              : goal_mode_switch(node.mode, is_start(n)));
       if (cost < prune_above() - kImprovementEpsilon) improve(n, ModalCurve{}, cost);
       return;  // any curve from here only adds cost
     }
@@ -437,12 +499,14 @@ class Search {
       const std::optional<Motion> previous = m == node.mode ? node.last_motion : std::nullopt;
       curves_of_mode_.clear();
       for (int t = 0; t < target_count; ++t)
-        curves_.cheapest(m, node.pose, targets[t], previous, goal_.tolerance.heading, config_.connection_curves,
-                         curves_of_mode_);
+        (for_time_ ? quickest_curves_ : curves_)
+            .cheapest(m, node.pose, targets[t], previous, goal_.tolerance.heading, config_.connection_curves,
+                      curves_of_mode_);
       const double switch_in = m != node.mode ? curves_.cost_model().switch_cost(is_start(n)) : 0.0;
       for (ModalCurve& curve : curves_of_mode_) {
         const bool still_at_start = is_start(n) && m == node.mode && curve.length == 0.0;
-        const double cost = curve.cost + switch_in + goal_mode_switch(m, still_at_start);
+        const double cost = for_time_ ? timed_connection(n, at_node, &curve, m)
+                                      : curve.cost + switch_in + goal_mode_switch(m, still_at_start);
         candidates_.push_back({std::move(curve), cost});
       }
     }
@@ -508,6 +572,10 @@ class Search {
   const PlannerConfig& config_;
   const Goal& goal_;
   ModalConnector curves_;
+  ModalConnector quickest_curves_;  ///< the connections' candidates under the time objective
+  DriveTimer timer_;
+  bool for_time_;  ///< g, bounds and the incumbent in seconds (Objective::time)
+  bool guided_by_cost_;  ///< ordered by the cost g and heuristic (Objective::time, not admissible)
   Heuristic heuristic_;
   Vec2 origin_;
   double heuristic_weight_;

@@ -196,11 +196,4 @@ double max_wheel_angle_slope(const DriveSegment& segment, const Robot& robot, in
   return angle_per_tan(v, u, -1.0) * dt_ds;
 }
 
-double wheel_turn(double from, double to) {
-  double d = normalize_angle(to - from);
-  if (d > kPi / 2) d -= kPi;
-  if (d <= -kPi / 2) d += kPi;
-  return d;
-}
-
 }  // namespace quadsteer::trajectory

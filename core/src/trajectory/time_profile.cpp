@@ -10,8 +10,6 @@ namespace {
 /// Wheel angles closer than this across a node count as continuous there [rad]: a smoothed stretch meets a kept raw
 /// piece with its wheel angles equal to about 1e-8 rad, not worth a stop.
 constexpr double kAngleJump = 1e-6;
-/// The steering-rate cap keeps this fraction in reserve for rounding.
-constexpr double kSlopeReserve = 1e-9;
 
 void place_nodes(const DriveSegment& segment, const Robot& robot, SpeedProfile& p) {
   if (segment.translates()) {
@@ -35,7 +33,7 @@ std::vector<double> node_caps(const DriveSegment& segment, const Robot& robot, c
   for (int k = 0; k < n && segment.translates(); ++k) {
     const double slope = max_wheel_angle_slope(segment, robot, p.interval[static_cast<std::size_t>(k)]);
     p.slope[static_cast<std::size_t>(k)] = slope;
-    if (slope > 0) interval_cap[static_cast<std::size_t>(k)] = std::min(limits.v_max, limits.steer_rate / (slope * (1.0 + kSlopeReserve)));
+    interval_cap[static_cast<std::size_t>(k)] = steering_rate_cap(slope, limits);
   }
   std::vector<double> cap(static_cast<std::size_t>(n) + 1, 0.0);
   p.dwell.assign(static_cast<std::size_t>(n) + 1, 0.0);
@@ -46,7 +44,7 @@ std::vector<double> node_caps(const DriveSegment& segment, const Robot& robot, c
     const CurveInterval& after = segment.curve.intervals()[static_cast<std::size_t>(p.interval[static_cast<std::size_t>(k)])];
     if (before.k1 == after.k0 && after.course_jump == 0.0) continue;  // the wheels' input is continuous here
     const double s = p.s[static_cast<std::size_t>(k)];
-    const double turn = largest_wheel_turn(wheels_at(segment, robot, s, p.interval[static_cast<std::size_t>(k) - 1], 0.0),
+    const double turn = largest_dwell_turn(wheels_at(segment, robot, s, p.interval[static_cast<std::size_t>(k) - 1], 0.0),
                                            wheels_at(segment, robot, s, p.interval[static_cast<std::size_t>(k)], 0.0));
     if (turn > kAngleJump) {  // a steer step: stop and turn the wheels at rest
       cap[static_cast<std::size_t>(k)] = 0.0;
@@ -57,12 +55,6 @@ std::vector<double> node_caps(const DriveSegment& segment, const Robot& robot, c
 }
 
 }  // namespace
-
-double largest_wheel_turn(const WheelStates& from, const WheelStates& to) {
-  double turn = 0.0;
-  for (int i = 0; i < 4; ++i) turn = std::max(turn, std::abs(wheel_turn(from[i].angle, to[i].angle)));
-  return turn;
-}
 
 namespace {
 

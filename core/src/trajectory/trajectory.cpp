@@ -27,12 +27,12 @@ Angles physical(const WheelStates& ik, const Flips& flipped) {
 /// Each wheel's turn (modulo π) from `from` to the inverse kinematics' `target`, and whether it then stands
 /// half a turn from the target's angle. A quarter turn either way takes the same time: then the wheel turns to the
 /// target's own angle, not half a turn from it (so that a switch to lateral and back leaves every wheel as the
-/// inverse kinematics has it, turning the same way, rather than some at ±180° by rounding).
+/// inverse kinematics has it, turning the same way, rather than some at ±180° by rounding). The dwell allows the
+/// longer way at a tie (dwell_turn), so that its length does not depend on which way the wheel turns.
 void plan_turn(const Angles& from, const WheelStates& target, Angles& turn, Flips& flipped) {
-  constexpr double kQuarterTie = 1e-3;
   for (int i = 0; i < 4; ++i) {
     turn[i] = wheel_turn(from[i], target[i].angle);
-    if (std::abs(std::abs(turn[i]) - kPi / 2) < kQuarterTie) turn[i] = angle_difference(target[i].angle, from[i]);
+    if (std::abs(std::abs(turn[i]) - kPi / 2) < kQuarterTurnTie) turn[i] = angle_difference(target[i].angle, from[i]);
     flipped[i] = std::abs(angle_difference(from[i] + turn[i], target[i].angle)) > kPi / 2;
   }
 }
@@ -80,7 +80,9 @@ std::vector<TrajectorySegment> lay_out(const std::vector<Form>& forms, const Seg
     seg.start_time = t;
     seg.dwell_from = wheels;
     plan_turn(wheels, target, seg.dwell_turn, flipped);
-    seg.dwell = std::max(t_switch * switches, largest(seg.dwell_turn) / limits.steer_rate);
+    WheelStates from{};
+    for (int i = 0; i < 4; ++i) from[i].angle = wheels[i];
+    seg.dwell = std::max(t_switch * switches, largest_dwell_turn(from, target) / limits.steer_rate);
   };
   for (const Form& form : forms) {
     TrajectorySegment seg;

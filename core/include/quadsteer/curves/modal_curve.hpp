@@ -46,7 +46,13 @@ class ModalConnector {
   /// Headings this close count as equal for a parallel curve: rounding, not tolerance [rad].
   static constexpr double kParallelHeadingSlack = 1e-9;
 
-  ModalConnector(const Robot& robot, const CostWeights& weights);
+  /// With `time_limits`, the cheapest curves are the quickest instead (the time objective): Reeds–Shepp words are
+  /// priced by an estimate of their driving time within those limits — 1/v_max a metre, and at every junction where
+  /// the steer changes or the direction reverses a stop (v_max/a_max) and the wheels' turn at φ̇max — and a parallel
+  /// or spin curve by its length at v_max. The estimate picks words; the planner times the chosen ones exactly
+  /// (kinematics/drive_time.hpp). ModalCurve::cost stays the cost model's.
+  ModalConnector(const Robot& robot, const CostWeights& weights,
+                 const std::optional<MotionLimits>& time_limits = std::nullopt);
 
   /// One curve of `mode` from `from` to `to`. `previous` is the motion arriving at `from` in the same
   /// mode (steer-change and direction-change costs at the junction; parallel's rolling direction);
@@ -89,6 +95,7 @@ class ModalConnector {
   rs::ReedsShepp lateral_rs_;
   rs::Pricing ackermann_pricing_;  ///< the cost model on the Reeds–Shepp arcs and lines, from rest
   rs::Pricing lateral_pricing_;
+  double parallel_price_per_metre_ = 1.0;  ///< cheapest_cost of a parallel or spin curve per metre
 };
 
 /// The pose in the lateral mode's virtual frame (forward axis = the body's right side), and back.

@@ -10,6 +10,7 @@
 
 #include <optional>
 
+#include "quadsteer/kinematics/drive_time.hpp"
 #include "quadsteer/kinematics/motion.hpp"
 
 namespace quadsteer {
@@ -38,9 +39,12 @@ struct CostTerms {
 
 class CostModel {
  public:
-  CostModel(const CostWeights& weights, const Robot& robot);
+  /// `drive_speed`: the v_max that driving times (PathMetrics::drive_time, the time objective) are taken at; the
+  /// robot's v_ref when absent. The trajectory's v_max, so that a plan's time is the one its trajectory drives.
+  CostModel(const CostWeights& weights, const Robot& robot, const std::optional<double>& drive_speed = std::nullopt);
 
   const CostWeights& weights() const { return weights_; }
+  const MotionLimits& drive_limits() const { return drive_limits_; }
   double step_length() const { return step_length_; }
 
   /// C_switch, with the acceleration part halved at the start node (the robot is already at rest).
@@ -60,6 +64,7 @@ class CostModel {
   double step_length_;
   double switch_cost_;
   double start_switch_cost_;
+  MotionLimits drive_limits_;
 };
 
 }  // namespace quadsteer

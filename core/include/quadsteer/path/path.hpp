@@ -45,6 +45,9 @@ struct PathMetrics {
   CostTerms cost_terms;   ///< the sum of the segments' terms
   int switches = 0;
   int reversals = 0;  ///< changes of direction within a mode (cusps)
+  /// The time to drive the path as it is, stopping at every cusp, switch and change of input, within the cost
+  /// model's drive limits (kinematics/drive_time.hpp): the trajectory's raw_execution_time [s].
+  double drive_time = 0.0;
 };
 
 struct Path {
@@ -65,6 +68,9 @@ struct WaypointSpacing {
 /// search samples every step and curve at (a multiple of) these, so a path it accepts passes the planner's own
 /// check of its waypoints (plan/path_check.hpp).
 int waypoint_intervals(const MotionPiece& piece, const WaypointSpacing& spacing = {});
+
+/// The driving time of `elements` from rest at `start_mode` (PathMetrics::drive_time).
+double drive_time(Mode start_mode, const std::vector<PathElement>& elements, const DriveTimer& timer);
 
 /// Derives segments, waypoints and metrics from the elements. Wheel speeds are those at v_ref.
 Path make_path(const Pose& start, Mode start_mode, std::vector<PathElement> elements, const Robot& robot,

@@ -56,11 +56,12 @@ struct PlanResult {
   int expansions = 0;                ///< nodes expanded by all of the plan's searches
   int first_expansions = 0;  ///< the expansions the multi-modal search took to its first path (the single-mode
                              ///< search's, when only that one found a path)
-  double first_cost = 0.0;   ///< that first path's cost
+  double first_cost = 0.0;   ///< that first path's cost (its driving time under the time objective)
   /// No path costs less than this (within the search's discretization: docs/planner.md, "The proven gap"): the
-  /// multi-modal search's bound over everything it left unexpanded, at most the path's cost. Set on success.
+  /// multi-modal search's bound over everything it left unexpanded, at most the path's cost. Set on success. In the
+  /// objective's units: metres of cost, or seconds under Objective::time.
   double lower_bound = 0.0;
-  /// (cost − lower_bound) / cost: the path is proved within this fraction of the best possible. 0: converged.
+  /// (objective − lower_bound) / objective: the path is proved within this fraction of the best possible.
   double gap = 0.0;
   /// What refinement did to the searched path (ran == false: planner.refine is off, or no path was found).
   RefinementReport refinement;
@@ -75,6 +76,10 @@ struct PlanResult {
   /// Every search of the plan converged: within the discretization, no cheaper path was left to find.
   bool converged() const { return search.converged && (!single_mode || single_mode->converged); }
 };
+
+/// The scenario's planner settings, with driving times taken at its trajectory's v_max (PlannerConfig::drive_speed):
+/// what a planner built for the scenario uses, so that a plan's time is the one its trajectory drives.
+PlannerConfig planner_config(const Scenario& scenario);
 
 /// The request a scenario describes.
 PlanRequest plan_request(const Scenario& scenario, bool record_trace = false);
@@ -106,6 +111,8 @@ class HybridAStar {
 
   const PlannerConfig& config() const { return config_; }
   const World& world() const { return world_; }
+  /// What the planner minimises, on a path: its cost, or under Objective::time its driving time.
+  double objective_value(const Path& path) const;
 
  private:
   /// `config`, or std::invalid_argument when it is unusable (checked before the members below are built).

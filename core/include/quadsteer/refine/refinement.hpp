@@ -26,6 +26,8 @@ struct RefinementOptions {
   std::vector<Mode> modes;  ///< the modes a curve may use
   double reach = 6.0;       ///< the most path travel one curve replaces [m]
   int passes = 3;           ///< rounds over the refined path, while a round still lowers the cost
+  /// Lower the driving time (PathMetrics::drive_time, at the cost model's drive limits) instead of the cost.
+  bool for_time = false;
 };
 
 /// What refinement did, for the result (docs/result-format.md, "refinement").
@@ -36,13 +38,15 @@ struct RefinementReport {
   int curves_checked = 0;  ///< candidate curves collision-checked
   double cost_before = 0.0;
   double cost_after = 0.0;
+  double drive_time_before = 0.0;  ///< [s]
+  double drive_time_after = 0.0;
   int switches_before = 0, switches_after = 0;
   int reversals_before = 0, reversals_after = 0;
   bool stopped_by_time = false;  ///< the plan's time limit ended it: the path is the searched one
   double time_ms = 0.0;
 };
 
-/// The refined path, or `path` itself when no round lowers its cost. It ends where `path` ends, in `end_mode` when
+/// The refined path, or `path` itself when no round lowers its cost (its driving time, with options.for_time). It ends where `path` ends, in `end_mode` when
 /// set (the goal's mode), else in any mode. Throws TimeLimitReached once `deadline` has passed (checked between
 /// anchors): the caller keeps the unrefined path then.
 Path refine_path(const Path& path, const World& world, const ModalConnector& curves, const CostModel& cost,

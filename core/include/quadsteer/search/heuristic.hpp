@@ -136,14 +136,24 @@ class Heuristic {
     return {order(pose, mode, at_start, b), b};
   }
 
-  /// The admissible bound: never more than the cost of any path from the node to the goal.
+  /// The admissible bound: never more than the cost of any path from the node to the goal (its driving time, under
+  /// the time objective).
   double bound(const Pose& pose, Mode mode, bool at_start);
   /// What the search orders by, given the node's bound (the bound itself for "admissible"). Separate from
-  /// bound() so that a node the bound prunes never pays for it.
+  /// bound() so that a node the bound prunes never pays for it. The paper's and the cost order are in metres of
+  /// cost under either objective: under the time objective they guide a search ordered by the cost g.
   double order(const Pose& pose, Mode mode, bool at_start, double bound);
 
  private:
-  double lower_bound(const Pose& pose, Mode mode, bool at_start, double chebyshev_distance) const;
+  /// What the bound charges: metres of cost, or seconds under the time objective.
+  struct Prices {
+    double per_metre = 1.0;        ///< of travel
+    double steer_per_rad = 0.0;    ///< of heading turned in a steered mode, besides the travel (+inf: none enabled)
+    double spin_per_rad = 0.0;     ///< of heading spun (+inf: spin not enabled)
+    double switch_here = 0.0;      ///< a switch
+    double switch_at_start = 0.0;  ///< a switch at the start node
+  };
+  double lower_bound(const Pose& pose, Mode mode, bool at_start, double chebyshev_distance, const Prices& prices) const;
   double paper(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const;
   /// The curve term of mode `mode` to the goal: its shortest curve's length (paper) or cheapest curve's cost.
   double curve_estimate(Mode mode, const Pose& pose, const std::array<Pose, 3>& targets, int target_count) const;
@@ -165,8 +175,9 @@ class Heuristic {
   std::array<bool, kModeCount> enabled_{};
   bool can_translate_ = false;  ///< some enabled mode moves the centre
   double steered_radius_;       ///< the smallest turning radius of the enabled steered modes [m] (+inf: none)
-  double steer_cost_per_rad_;   ///< the least C_steer cost per radian of heading change in a steered mode
-  double spin_cost_per_rad_;    ///< the cost per radian of spinning (+inf when spin is not enabled)
+  /// The objective's. Cost: steer_per_rad the least C_steer cost per radian of heading change in a steered mode,
+  /// spin_per_rad the wheels' arc per radian of spinning. Time: seconds (the constructor says why).
+  Prices prices_;
   /// The goal is a pose, not a region: the Reeds–Shepp length to it bounds a path that stays in a steered mode.
   /// (To a region it would not: a path may end beside the goal's centre, where Reeds–Shepp needs a manoeuvre.)
   bool exact_goal_ = false;

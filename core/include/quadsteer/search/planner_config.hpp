@@ -2,6 +2,7 @@
 // Documented field by field in docs/planner.md; scenario files set them under "planner".
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "quadsteer/kinematics/cost.hpp"
@@ -23,7 +24,21 @@ enum class HeuristicKind {
   admissible,  ///< the admissible bound itself, with weight 1: plain A*, whose converged result is a reference optimum
 };
 
+/// What the planner minimises (docs/planner.md, "Planning for time").
+enum class Objective {
+  cost,  ///< the paper's extended g(n), in metres (PathMetrics::cost)
+  time,  ///< the time to drive the path as planned, stopping at every cusp, switch and change of input: the
+         ///< trajectory's raw_execution_time (PathMetrics::drive_time, kinematics/drive_time.hpp) [s]
+};
+
+/// "cost" or "time", as scenario files and results name it.
+inline const char* objective_name(Objective objective) { return objective == Objective::time ? "time" : "cost"; }
+
 struct PlannerConfig {
+  Objective objective = Objective::cost;
+  /// The v_max driving times are taken at (the time objective, PathMetrics::drive_time); the robot's v_ref when
+  /// absent. plan_scenario sets it to the scenario's trajectory.v_max, so that a plan's time is its trajectory's.
+  std::optional<double> drive_speed;
   std::vector<Mode> modes{Mode::ackermann, Mode::lateral, Mode::parallel};
   /// "all" by default: with the incumbent and its bound pruning the search, offering every switch finds cheaper
   /// paths than the paper's selective rule at about the same cost (docs/planner.md, "Mode selection").

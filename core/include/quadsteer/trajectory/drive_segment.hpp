@@ -8,6 +8,7 @@
 #include <array>
 #include <vector>
 
+#include "quadsteer/kinematics/drive_time.hpp"
 #include "quadsteer/kinematics/robot.hpp"
 #include "quadsteer/path/path.hpp"
 #include "quadsteer/trajectory/curvature_curve.hpp"
@@ -68,9 +69,5 @@ std::array<double, 4> wheel_angle_slopes(const DriveSegment& segment, const Robo
 
 /// The largest |dφ_i/ds| over the four wheels anywhere in curve interval `interval` (exact).
 double max_wheel_angle_slope(const DriveSegment& segment, const Robot& robot, int interval);
-
-/// Wheel angles, compared modulo π: a wheel turned half a turn and rolling backwards moves the robot the same way.
-/// Returns the signed rotation in (−π/2, π/2] taking `from` to `to` modulo π.
-double wheel_turn(double from, double to);
 
 }  // namespace quadsteer::trajectory

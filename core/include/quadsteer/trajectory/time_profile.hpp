@@ -10,16 +10,13 @@
 
 #include <vector>
 
+#include "quadsteer/kinematics/drive_time.hpp"
 #include "quadsteer/kinematics/robot.hpp"
 #include "quadsteer/trajectory/drive_segment.hpp"
 
 namespace quadsteer::trajectory {
 
-struct MotionLimits {
-  double v_max = 1.0;       ///< [m/s]; in spin the wheels' rim speed
-  double a_max = 2.0;       ///< [m/s²]; in spin the rim's
-  double steer_rate = 6.0;  ///< every wheel's |dφ_i/dt| [rad/s]
-};
+using quadsteer::MotionLimits;  // kinematics/drive_time.hpp: the search's time objective drives within the same
 
 struct SpeedProfile {
   std::vector<double> s;         ///< nodes, in the segment's length (DriveSegment::length)
@@ -53,8 +50,5 @@ ProfileState profile_state(const SpeedProfile& profile, double t);
 
 /// When the profile first reaches distance s (its departure from the node, at a stop).
 double time_at_distance(const SpeedProfile& profile, double s);
-
-/// The largest rotation of a wheel (modulo π, wheel_turn) between two wheel sets [rad].
-double largest_wheel_turn(const WheelStates& from, const WheelStates& to);
 
 }  // namespace quadsteer::trajectory
