@@ -25,14 +25,6 @@ using namespace quadsteer::testing;
 
 namespace {
 
-MapSpec open_map() {
-  MapSpec m;
-  m.width = 60.0;
-  m.height = 60.0;
-  m.resolution = 0.1;
-  return m;
-}
-
 double raw_trajectory_time(const Path& path, const World& world) {
   trajectory::TrajectoryOptions options;
   options.smooth = false;
@@ -102,7 +94,7 @@ TEST(DriveTime, RestToRestClosedForms) {
 }
 
 TEST(DriveTime, StopsTurnsAndSwitchesAsTheTrajectoryDrivesThem) {
-  const World world(open_map(), RobotParams{});
+  const World world(empty_map(60, 60), RobotParams{});
   const Robot& robot = world.robot();
   const CostModel cost(CostWeights{}, robot);
   const Pose start{30, 30, 0};
@@ -123,7 +115,7 @@ TEST(DriveTime, StopsTurnsAndSwitchesAsTheTrajectoryDrivesThem) {
 }
 
 TEST(DriveTime, RandomElementSequencesMatchTheTrajectory) {
-  const World world(open_map(), RobotParams{});
+  const World world(empty_map(60, 60), RobotParams{});
   const Robot& robot = world.robot();
   const CostModel cost(CostWeights{}, robot);
   std::mt19937 rng(20261224);

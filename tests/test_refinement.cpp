@@ -13,14 +13,6 @@
 namespace quadsteer {
 namespace {
 
-MapSpec empty_map() {
-  MapSpec spec;
-  spec.width = 20.0;
-  spec.height = 10.0;
-  spec.resolution = 0.05;
-  return spec;
-}
-
 struct Refined {
   Path before, after;
   RefinementReport report;
@@ -41,7 +33,7 @@ Refined refine_elements(const World& world, const Pose& start, Mode start_mode, 
 // S and its mirror image): the cheapest way between the ends is the straight line, which costs its length and
 // nothing else.
 TEST(Refinement, ZigZagBecomesTheStraightLine) {
-  const World world(empty_map(), RobotParams{});
+  const World world(testing::empty_map(20, 10), RobotParams{});
   const Robot& robot = world.robot();
   const double phi = robot.params().max_steer, step = robot.step_length();
   const Pose start{2.0, 5.0, 0.0};
@@ -72,7 +64,7 @@ TEST(Refinement, ZigZagBecomesTheStraightLine) {
 // A switch into parallel to drive straight ahead and back into Ackermann buys nothing: the straight line in the start
 // mode costs its length, with no switch.
 TEST(Refinement, SwitchesThatBuyNothingAreRemoved) {
-  const World world(empty_map(), RobotParams{});
+  const World world(testing::empty_map(20, 10), RobotParams{});
   const Pose start{2.0, 5.0, 0.0};
   const MotionPiece sideways_free = MotionPiece::parallel(start, 0.0, 0.0, 2.0);
   const Pose middle = sideways_free.end();
@@ -92,7 +84,7 @@ TEST(Refinement, SwitchesThatBuyNothingAreRemoved) {
 
 // A path that is already the cheapest curve between its ends is left as it is.
 TEST(Refinement, TheCheapestCurveStaysAsItIs) {
-  const World world(empty_map(), RobotParams{});
+  const World world(testing::empty_map(20, 10), RobotParams{});
   const Pose start{2.0, 5.0, 0.0};
   const MotionPiece straight = MotionPiece::steered(world.robot(), Mode::ackermann, start, 1, 0.0, 4.0);
   const Refined r = refine_elements(world, start, Mode::ackermann, {straight}, {Mode::ackermann, Mode::parallel});
@@ -103,7 +95,7 @@ TEST(Refinement, TheCheapestCurveStaysAsItIs) {
 }
 
 TEST(Refinement, StopsAtTheDeadline) {
-  const World world(empty_map(), RobotParams{});
+  const World world(testing::empty_map(20, 10), RobotParams{});
   const CostWeights weights;
   const CostModel cost(weights, world.robot());
   const ModalConnector curves(world.robot(), weights);

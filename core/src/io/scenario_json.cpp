@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <initializer_list>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -577,6 +578,29 @@ const std::map<std::string, std::string>& retired_planner_keys() {
   return keys;
 }
 
+/// A key whose value is one of a few strings, e.g. "objective": "cost" | "time". Absent: `target` keeps its default;
+/// another string is an error listing the choices ("must be \"a\", \"b\" or \"c\", got …").
+template <class Choice>
+void read_choice(Reader& r, const json& j, const std::string& path, const char* key,
+                 std::initializer_list<std::pair<const char*, Choice>> choices, Choice& target) {
+  const json* v = r.member(j, path, key, false);
+  if (!v) return;
+  const std::string p = child(path, key);
+  const auto s = r.string(*v, p);
+  if (!s) return;
+  std::string listed;
+  std::size_t i = 0;
+  for (const auto& [name, value] : choices) {
+    if (*s == name) {
+      target = value;
+      return;
+    }
+    listed += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + quote_text(name);
+    ++i;
+  }
+  r.error(p, "must be " + listed + ", got " + quote_text(*s));
+}
+
 PlannerRead read_planner(Reader& r, const json& j, const std::string& path, PlannerConfig& cfg) {
   PlannerRead result;
   if (!r.object(j, path)) return result;
@@ -614,46 +638,12 @@ PlannerRead read_planner(Reader& r, const json& j, const std::string& path, Plan
   }
   result.modes_ok = r.errors.size() == errors_before;
 
-  if (const json* v = r.member(j, path, "objective", false)) {
-    const std::string p = child(path, "objective");
-    if (const auto s = r.string(*v, p)) {
-      if (*s == "cost") {
-        cfg.objective = Objective::cost;
-      } else if (*s == "time") {
-        cfg.objective = Objective::time;
-      } else {
-        r.error(p, "must be \"cost\" or \"time\", got " + quote_text(*s));
-      }
-    }
-  }
-
-  if (const json* v = r.member(j, path, "mode_selection", false)) {
-    const std::string p = child(path, "mode_selection");
-    if (const auto s = r.string(*v, p)) {
-      if (*s == "all") {
-        cfg.mode_selection = ModeSelection::all;
-      } else if (*s == "heuristic") {
-        cfg.mode_selection = ModeSelection::heuristic;
-      } else {
-        r.error(p, "must be \"all\" or \"heuristic\", got " + quote_text(*s));
-      }
-    }
-  }
-
-  if (const json* v = r.member(j, path, "heuristic", false)) {
-    const std::string p = child(path, "heuristic");
-    if (const auto s = r.string(*v, p)) {
-      if (*s == "paper") {
-        cfg.heuristic = HeuristicKind::paper;
-      } else if (*s == "cost") {
-        cfg.heuristic = HeuristicKind::cost;
-      } else if (*s == "admissible") {
-        cfg.heuristic = HeuristicKind::admissible;
-      } else {
-        r.error(p, "must be \"paper\", \"cost\" or \"admissible\", got " + quote_text(*s));
-      }
-    }
-  }
+  read_choice(r, j, path, "objective", {{"cost", Objective::cost}, {"time", Objective::time}}, cfg.objective);
+  read_choice(r, j, path, "mode_selection", {{"all", ModeSelection::all}, {"heuristic", ModeSelection::heuristic}},
+              cfg.mode_selection);
+  read_choice(r, j, path, "heuristic",
+              {{"paper", HeuristicKind::paper}, {"cost", HeuristicKind::cost}, {"admissible", HeuristicKind::admissible}},
+              cfg.heuristic);
 
   if (const json* v = r.member(j, path, "single_mode_search", false)) {
     const std::string p = child(path, "single_mode_search");

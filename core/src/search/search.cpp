@@ -75,6 +75,12 @@ struct Peer {
   int first_expansions = 0;  ///< the expansions it took to find its first path (when it has one)
 };
 
+/// The connector that offers the time objective's connections their quickest words; none under the cost objective.
+std::optional<ModalConnector> quickest_curves_for(const Robot& robot, const PlannerConfig& config) {
+  if (config.objective != Objective::time) return std::nullopt;
+  return ModalConnector(robot, config.weights, drive_limits(robot, config.drive_speed));
+}
+
 class Search {
  public:
   explicit Search(const SearchSetup& setup)
@@ -83,7 +89,7 @@ class Search {
         config_(setup.config),
         goal_(setup.request.goal),
         curves_(world_.robot(), config_.weights),
-        quickest_curves_(world_.robot(), config_.weights, drive_limits(world_.robot(), config_.drive_speed)),
+        quickest_curves_(quickest_curves_for(world_.robot(), config_)),
         timer_(world_.robot(), drive_limits(world_.robot(), config_.drive_speed)),
         for_time_(config_.objective == Objective::time),
         guided_by_cost_(for_time_ && config_.heuristic != HeuristicKind::admissible),
@@ -349,7 +355,8 @@ class Search {
     const bool after_arc = nodes_[n].step && nodes_[n].step->local.motion.mode == Mode::parallel &&
                            nodes_[n].step->local.course_rate != 0.0;
     setup_.primitives.expand(nodes_[n].mode, nodes_[n].last_motion, after_arc, steps_);
-    const DriveState at_node = for_time_ ? drive_state(n) : DriveState{};
+    std::optional<DriveState> at_node;  // the time objective's clock; nothing to build under the cost's
+    if (for_time_) at_node = drive_state(n);
     for (const Primitive* step : steps_) {
       const Node& parent = nodes_[n];
       Node child;
@@ -357,7 +364,7 @@ class Search {
       child.mode = parent.mode;
       child.step = step;
       if (for_time_) {
-        DriveState after = at_node;
+        DriveState after = *at_node;
         timer_.add_piece(after, step->local.length(), step->drive_input);
         child.g = after.time;
         child.run_start = after.run_start;
@@ -406,7 +413,6 @@ class Search {
   /// The g that orders the search: the cost g, under either objective, for the paper's and the cost heuristic
   /// (docs/planner.md, "Planning for time"); the objective's own g for the admissible one, plain A* on it.
   double guide_of(const Node& node) const { return guided_by_cost_ ? node.guide : node.g; }
-
 
   /// What a mode switch adds to g: C_switch, or under the time objective t_switch (the wheels' turn beyond it is
   /// added with the next piece, once its angles are known).
@@ -484,9 +490,10 @@ class Search {
   /// incumbent; the first collision-free one becomes the incumbent.
   void try_connections(int n) {
     const Node& node = nodes_[n];
-    const DriveState at_node = for_time_ ? drive_state(n) : DriveState{};
+    std::optional<DriveState> at_node;  // the time objective's clock; nothing to build under the cost's
+    if (for_time_) at_node = drive_state(n);
     if (goal_.reached_by(node.pose)) {
-      const double cost = node.g + (for_time_ ? timed_connection(n, at_node, nullptr, node.mode)
+      const double cost = node.g + (for_time_ ? timed_connection(n, *at_node, nullptr, node.mode)
                                               : goal_mode_switch(node.mode, is_start(n)));
       if (cost < prune_above() - kImprovementEpsilon) improve(n, ModalCurve{}, cost);
       return;  // any curve from here only adds cost
@@ -499,13 +506,13 @@ class Search {
       const std::optional<Motion> previous = m == node.mode ? node.last_motion : std::nullopt;
       curves_of_mode_.clear();
       for (int t = 0; t < target_count; ++t)
-        (for_time_ ? quickest_curves_ : curves_)
+        (quickest_curves_ ? *quickest_curves_ : curves_)
             .cheapest(m, node.pose, targets[t], previous, goal_.tolerance.heading, config_.connection_curves,
                       curves_of_mode_);
       const double switch_in = m != node.mode ? curves_.cost_model().switch_cost(is_start(n)) : 0.0;
       for (ModalCurve& curve : curves_of_mode_) {
         const bool still_at_start = is_start(n) && m == node.mode && curve.length == 0.0;
-        const double cost = for_time_ ? timed_connection(n, at_node, &curve, m)
+        const double cost = for_time_ ? timed_connection(n, *at_node, &curve, m)
                                       : curve.cost + switch_in + goal_mode_switch(m, still_at_start);
         candidates_.push_back({std::move(curve), cost});
       }
@@ -572,7 +579,8 @@ class Search {
   const PlannerConfig& config_;
   const Goal& goal_;
   ModalConnector curves_;
-  ModalConnector quickest_curves_;  ///< the connections' candidates under the time objective
+  /// The connections' candidates under the time objective (its quickest words); none under the cost's.
+  std::optional<ModalConnector> quickest_curves_;
   DriveTimer timer_;
   bool for_time_;  ///< g, bounds and the incumbent in seconds (Objective::time)
   bool guided_by_cost_;  ///< ordered by the cost g and heuristic (Objective::time, not admissible)

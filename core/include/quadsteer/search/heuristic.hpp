@@ -153,7 +153,7 @@ class Heuristic {
     double switch_here = 0.0;      ///< a switch
     double switch_at_start = 0.0;  ///< a switch at the start node
   };
-  double lower_bound(const Pose& pose, Mode mode, bool at_start, double chebyshev_distance, const Prices& prices) const;
+  double lower_bound(const Pose& pose, Mode mode, bool at_start, double chebyshev_distance) const;
   double paper(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const;
   /// The curve term of mode `mode` to the goal: its shortest curve's length (paper) or cheapest curve's cost.
   double curve_estimate(Mode mode, const Pose& pose, const std::array<Pose, 3>& targets, int target_count) const;
