@@ -163,26 +163,55 @@ std::vector<double> times_along(const Path& path, const DriveTimer& timer) {
 TEST(TimeObjective, TheSearchsTimeAtTheGoalIsTheRawTrajectorysOnEveryScenario) {
   for (const auto& entry : std::filesystem::directory_iterator(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios")) {
     if (entry.path().extension() != ".json") continue;
-    for (const bool refine : {false, true}) {
-      Scenario s = io::load_scenario_file(entry.path().string()).scenario;
-      s.planner.objective = Objective::time;
-      s.planner.refine = refine;
-      const PlanResult r = plan_scenario(s);
-      ASSERT_TRUE(r.success) << entry.path();
-      ASSERT_TRUE(r.trajectory.has_value());
-      const double raw = r.trajectory->metrics.raw_execution_time;
-      EXPECT_NEAR(r.path.metrics.drive_time, raw, 1e-9) << entry.path();
-      // g at the goal, as the search summed it step by step, is the searched path's raw time.
-      const SearchReport& winner = r.source == PathSource::single_mode ? *r.single_mode : r.search;
-      const double searched = r.refinement.ran ? r.refinement.drive_time_before : raw;
-      EXPECT_NEAR(winner.best_cost, searched, 1e-9) << entry.path() << (refine ? " refined" : "");
-      if (r.refinement.ran) {
-        EXPECT_LE(r.refinement.drive_time_after, r.refinement.drive_time_before + 1e-12);
-      }
-      EXPECT_LE(r.lower_bound, r.path.metrics.drive_time + 1e-12);
-      EXPECT_GE(r.gap, 0.0);
+    Scenario s = io::load_scenario_file(entry.path().string()).scenario;
+    s.planner.objective = Objective::time;
+    s.planner.refine = false;
+    const PlanResult searched = plan_scenario(s);
+    s.planner.refine = true;
+    const PlanResult refined = plan_scenario(s);
+    for (const PlanResult* r : {&searched, &refined}) {
+      ASSERT_TRUE(r->success) << entry.path();
+      ASSERT_TRUE(r->trajectory.has_value());
+      EXPECT_NEAR(r->path.metrics.drive_time, r->trajectory->metrics.raw_execution_time, 1e-9) << entry.path();
+      EXPECT_LE(r->lower_bound, r->path.metrics.drive_time + 1e-12);
+      EXPECT_GE(r->gap, 0.0);
     }
+    // Unrefined, the plan is the fastest path a search found, and g at the goal, as the search summed it step by
+    // step, is that path's raw time.
+    const SearchReport& winner = searched.source == PathSource::single_mode ? *searched.single_mode : searched.search;
+    EXPECT_NEAR(winner.best_cost, searched.path.metrics.drive_time, 1e-9) << entry.path();
+    // Refinement starts from the same searches' paths and keeps a change only where the time falls.
+    ASSERT_TRUE(refined.refinement.ran) << entry.path();
+    EXPECT_LE(refined.refinement.drive_time_after, refined.refinement.drive_time_before + 1e-12) << entry.path();
+    EXPECT_EQ(refined.refinement.drive_time_after, refined.path.metrics.drive_time) << entry.path();
+    EXPECT_LE(refined.path.metrics.drive_time, searched.path.metrics.drive_time + 1e-12) << entry.path();
+    EXPECT_EQ(refined.search.expansions, searched.search.expansions) << entry.path();
   }
+}
+
+TEST(TimeObjective, NeverSlowerThanTheCostObjectivesPlan) {
+  // The search runs as the cost objective's and the plan is the fastest of that objective's plan and the searches'
+  // fastest paths, each refined for time: never slower than what "cost" returns (docs/planner.md).
+  int faster = 0, problems = 0;
+  for (int index = 0; index < 24; ++index) {
+    PlannerConfig cfg;
+    if (index % 3 == 1) cfg.modes.push_back(Mode::spin);
+    Scenario by_cost = random_problem(7, index, RobotParams{}, cfg);
+    Scenario by_time = by_cost;
+    by_time.planner.objective = Objective::time;
+    const PlanResult c = plan_scenario(by_cost), t = plan_scenario(by_time);
+    ASSERT_EQ(c.success, t.success) << by_cost.name;
+    if (!c.success) continue;
+    ++problems;
+    expect_valid_path(by_time, t, by_time.planner);
+    EXPECT_LE(t.path.metrics.drive_time, c.path.metrics.drive_time + 1e-9) << by_cost.name;
+    // The multi-modal search is the cost objective's, node for node.
+    EXPECT_EQ(t.search.expansions, c.search.expansions) << by_cost.name;
+    EXPECT_EQ(t.search.first_expansions, c.search.first_expansions) << by_cost.name;
+    faster += t.path.metrics.drive_time < c.path.metrics.drive_time - 1e-9;
+  }
+  EXPECT_GE(problems, 20);
+  EXPECT_GE(faster, problems / 3) << "planning for time should often find a faster path than planning for cost";
 }
 
 TEST(TimeObjective, NeverSlowerThanTheStartModeAloneAndEveryCheckPasses) {
@@ -259,6 +288,15 @@ TEST(TimeObjective, TheTimeBoundIsAdmissibleAgainstAConvergedReference) {
     ++checked;
     const double total = r.path.metrics.drive_time;
     EXPECT_LE(r.lower_bound, total + 1e-12);
+    // The default search (ordered and pruned by cost, keeping the fastest path besides) proves its lower bound from
+    // every node the cost left out: it holds against the reference too.
+    Scenario by_default = s;
+    by_default.planner = for_time();
+    if (trial % 2 == 1) by_default.planner.modes.push_back(Mode::spin);
+    const PlanResult d = plan_scenario(by_default);
+    ASSERT_TRUE(d.success) << "trial " << trial;
+    EXPECT_LE(d.lower_bound, total + 1e-9) << "trial " << trial;
+    EXPECT_GT(d.lower_bound, 0.5 * total) << "trial " << trial << ": a bound worth having";
     const DriveTimer timer(world.robot(), drive_limits(world.robot()));
     const std::vector<double> times = times_along(r.path, timer);
     // The heuristic of a search of this plan, over the same grids.

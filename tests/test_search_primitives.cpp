@@ -98,7 +98,7 @@ TEST(MotionPrimitives, PlacedStepsAreTheClosedFormSteps) {
   int compared = 0;
   for (const OrientedPose& node : random_nodes(300, 6, 1.0, 11.0)) {
     for (Mode mode : kAllModes) {
-      primitives.expand(mode, std::nullopt, false, steps);
+      primitives.expand(mode, std::nullopt, steps);
       for (const Primitive* step : steps) {
         // The same step built directly at the node, as the planner built it before the table existed.
         const MotionPiece direct = [&] {
@@ -146,7 +146,7 @@ TEST(MotionPrimitives, StepIsFreeAgreesWithPieceIsFreeOnRandomNodes) {
   for (const OrientedPose& node : random_nodes(4000, 7, 0.3, 11.7)) {
     if (!world.footprint().is_free(node.pose)) continue;
     for (Mode mode : kAllModes) {
-      primitives.expand(mode, std::nullopt, false, steps);
+      primitives.expand(mode, std::nullopt, steps);
       for (const Primitive* step : steps) {
         const bool by_table = step_is_free(world.footprint(), *step, node);
         ASSERT_EQ(by_table, piece_is_free(world, step->placed_at(node))) << node.pose.x << " " << node.pose.y;
@@ -287,7 +287,7 @@ TEST(StepIsFree, RefusesStepsThatClipAWallBetweenTwoOfTheirSamples) {
   for (const OrientedPose& node : random_nodes(6000, 33, 0.5, 11.5)) {
     if (!world.footprint().is_free(node.pose)) continue;
     for (Mode mode : kAllModes) {
-      primitives.expand(mode, std::nullopt, false, steps);
+      primitives.expand(mode, std::nullopt, steps);
       for (const Primitive* step : steps) {
         const MotionPiece piece = step->placed_at(node);
         const bool sampled = std::all_of(step->checks.begin(), step->checks.end(),
@@ -321,17 +321,17 @@ TEST(MotionPrimitives, ParallelKeepsOnlyDirectionsWithinTheSteerRateOfThePreviou
   PlannerConfig config;
   const MotionPrimitives primitives(world, config);
   std::vector<const Primitive*> steps;
-  primitives.expand(Mode::parallel, std::nullopt, false, steps);
+  primitives.expand(Mode::parallel, std::nullopt, steps);
   EXPECT_EQ(static_cast<int>(steps.size()), config.parallel_directions);
   const double limit = RobotParams{}.max_steer_rate * RobotParams{}.dt;
   ASSERT_NEAR(rad_to_deg(limit), 72.0, 1e-9);  // Table I: 360°/s × 0.2 s
   // Rolling at 0.3 rad (17.2°), the 16 directions k·22.5° within 72° of it are −45°, −22.5°, 0°, 22.5°, 45°
   // and 67.5° (90° is 72.8° away, −67.5° is 84.7° away).
   const Motion previous{Mode::parallel, 1, 0.3, 0.1};
-  primitives.expand(Mode::parallel, previous, false, steps);
+  primitives.expand(Mode::parallel, previous, steps);
   EXPECT_EQ(steps.size(), 6u);
   for (const Primitive* p : steps) EXPECT_LE(std::abs(angle_difference(p->local.motion.steer, 0.3)), limit + 1e-9);
-  primitives.expand(Mode::spin, std::nullopt, false, steps);
+  primitives.expand(Mode::spin, std::nullopt, steps);
   EXPECT_EQ(steps.size(), 2u);
 }
 

@@ -45,6 +45,11 @@ PlanRequest plan_request(const Scenario& s, bool record_trace) {
 
 namespace {
 
+/// How much farther refinement reaches for time than planner.refine_reach: on the first 60 problems of sweep seeds 2
+/// and 3 the median saving against Ackermann-only grew from 9.1 % and 10.3 % at 1× to 11.3 % and 11.1 % at 2×, and no
+/// further at 3×, for about 3 % more planning time (docs/planner.md, "Planning for time").
+constexpr double kTimeRefineReachFactor = 2.0;
+
 bool contains(const std::vector<Mode>& modes, Mode m) { return std::find(modes.begin(), modes.end(), m) != modes.end(); }
 
 double milliseconds_since(Clock::time_point started) {
@@ -216,24 +221,17 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
   result.expansions = main.report.expansions + (single ? single->report.expansions : 0);
 
   // The cheaper of the two paths (the faster, under the time objective), compared as the result reports them: the
-  // cost or driving time evaluated on the path.
+  // cost or driving time evaluated on the path. Under the time objective searched by cost each search returns the
+  // fastest path it found.
+  const bool fastest_kept = config_.objective == Objective::time && !searches_in_seconds(config_);
   const CostModel cost(config_.weights, world_.robot(), config_.drive_speed);
-  auto path_of = [&](std::vector<PathElement> elements) {
-    return make_path(request.start, request.start_mode, std::move(elements), world_.robot(), cost);
+  auto path_of = [&](const std::vector<PathElement>& elements) {
+    return make_path(request.start, request.start_mode, elements, world_.robot(), cost);
   };
-  double main_path_cost = 0.0, single_path_cost = 0.0;
-  if (main.report.found) {
-    result.path = path_of(std::move(main.elements));
-    main_path_cost = objective_value(result.path);
-  }
-  if (single && single->report.found) {
-    Path alone = path_of(std::move(single->elements));
-    single_path_cost = objective_value(alone);
-    if (!main.report.found || single_path_cost < objective_value(result.path)) {
-      result.path = std::move(alone);
-      result.source = PathSource::single_mode;
-    }
-  }
+  auto returned = [&](const search::SearchOutcome& o) { return fastest_kept ? o.fastest_elements : o.elements; };
+  std::optional<Path> main_path, single_path;
+  if (main.report.found) main_path = path_of(returned(main));
+  if (single && single->report.found) single_path = path_of(returned(*single));
   // The first path: the multi-modal search's, or the single-mode search's when only that one found a path.
   const bool first_from_main = main.report.found || !single;
   const SearchReport& first = first_from_main ? main.report : single->report;
@@ -242,14 +240,22 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
   // path: the search's sum g + connection can differ from that in the last bit, and the first path would then
   // look cheaper than itself as the final one.
   const bool first_is_final = first.found && first.first_cost == first.best_cost;
-  result.first_cost = first_is_final ? (first_from_main ? main_path_cost : single_path_cost) : first.first_cost;
-  if (!main.report.found && !(single && single->report.found)) {
+  const std::optional<Path>& first_path = first_from_main ? main_path : single_path;
+  result.first_cost = first_is_final ? objective_value(*first_path) : first.first_cost;
+  if (!main_path && !single_path) {
     const bool budget = main.report.stopped_by != StopCause::none || (single && single->report.stopped_by != StopCause::none);
     result.reason = budget ? FailureReason::budget_exhausted : FailureReason::no_path;
     return finish();
   }
-  // A single-mode plan is the baseline a multi-modal one never costs more than: refined too, it could cost less.
-  if (config_.refine && config_.modes.size() > 1) refine(result, request, deadline);
+  if (fastest_kept) {
+    take_fastest(result, main, single ? &*single : nullptr, request, deadline);
+  } else {
+    const bool single_wins = single_path && (!main_path || objective_value(*single_path) < objective_value(*main_path));
+    result.path = std::move(single_wins ? *single_path : *main_path);
+    result.source = single_wins ? PathSource::single_mode : PathSource::search;
+    // A single-mode plan is the baseline a multi-modal one never costs more than: refined too, it could cost less.
+    if (config_.refine && config_.modes.size() > 1) refine(result, request, deadline);
+  }
   if (auto wrong = check_path(result.path, request.start, request.start_mode, request.goal, world_)) {
     result.reason = FailureReason::invalid_path;
     result.message = *wrong;
@@ -264,13 +270,92 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
   return finish();
 }
 
+namespace {
+
+/// One refinement after another, as one report: the first one's "before", the second one's "after".
+RefinementReport chained(const RefinementReport& a, const RefinementReport& b) {
+  if (!a.ran) return b;
+  RefinementReport r = b;
+  r.passes += a.passes;
+  r.replaced += a.replaced;
+  r.curves_checked += a.curves_checked;
+  r.cost_before = a.cost_before;
+  r.drive_time_before = a.drive_time_before;
+  r.switches_before = a.switches_before;
+  r.reversals_before = a.reversals_before;
+  r.stopped_by_time = a.stopped_by_time || b.stopped_by_time;
+  r.time_ms += a.time_ms;
+  return r;
+}
+
+}  // namespace
+
+void HybridAStar::take_fastest(PlanResult& result, const search::SearchOutcome& main,
+                               const search::SearchOutcome* single, const PlanRequest& request,
+                               const Deadline& deadline) const {
+  const CostModel cost(config_.weights, world_.robot(), config_.drive_speed);
+  auto candidate = [&](const std::vector<PathElement>& elements, PathSource source) {
+    PlanResult c;
+    c.path = make_path(request.start, request.start_mode, elements, world_.robot(), cost);
+    c.source = source;
+    return c;
+  };
+  const bool refining = config_.refine && config_.modes.size() > 1;
+  // The cost objective's plan, as that objective makes it (the cheaper searched path, refined for cost), then
+  // refined for time: the plan is never slower than it.
+  const bool main_found = main.report.found, single_found = single && single->report.found;
+  std::vector<PlanResult> candidates;
+  {
+    PlanResult cheapest = main_found ? candidate(main.elements, PathSource::search) : PlanResult{};
+    if (single_found) {
+      PlanResult alone = candidate(single->elements, PathSource::single_mode);
+      if (!main_found || alone.path.metrics.cost < cheapest.path.metrics.cost) cheapest = std::move(alone);
+    }
+    if (refining) refine(cheapest, request, deadline, Objective::cost);
+    candidates.push_back(std::move(cheapest));
+  }
+  // The multi-modal search's cheapest path refined for time alone, and each search's fastest path (each once).
+  std::vector<PathMetrics> searched;  // the same path twice has the same figures
+  auto add = [&](const std::vector<PathElement>& elements, PathSource source) {
+    PlanResult c = candidate(elements, source);
+    const PathMetrics& m = c.path.metrics;
+    for (const PathMetrics& other : searched)
+      if (other.cost == m.cost && other.drive_time == m.drive_time && other.length == m.length) return;
+    searched.push_back(m);
+    candidates.push_back(std::move(c));
+  };
+  if (main_found && refining) add(main.elements, PathSource::search);
+  if (main_found) add(main.fastest_elements, PathSource::search);
+  if (single_found) add(single->fastest_elements, PathSource::single_mode);
+  std::size_t fastest = 0;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (refining) {
+      const RefinementReport before = candidates[i].refinement;
+      refine(candidates[i], request, deadline, Objective::time);
+      candidates[i].refinement = chained(before, candidates[i].refinement);
+    }
+    if (candidates[i].path.metrics.drive_time < candidates[fastest].path.metrics.drive_time) fastest = i;
+  }
+  result.path = std::move(candidates[fastest].path);
+  result.source = candidates[fastest].source;
+  result.refinement = candidates[fastest].refinement;
+}
+
 void HybridAStar::refine(PlanResult& result, const PlanRequest& request, const Deadline& deadline) const {
-  const bool for_time = config_.objective == Objective::time;
+  refine(result, request, deadline, config_.objective);
+}
+
+void HybridAStar::refine(PlanResult& result, const PlanRequest& request, const Deadline& deadline,
+                         Objective objective) const {
+  const bool for_time = objective == Objective::time;
   const ModalConnector curves(world_.robot(), config_.weights,
                               for_time ? std::optional<MotionLimits>(drive_limits(world_.robot(), config_.drive_speed))
                                        : std::nullopt);
   const CostModel cost(config_.weights, world_.robot(), config_.drive_speed);
-  RefinementOptions options{config_.modes, config_.refine_reach};
+  // A stop costs seconds that a longer replacement removes with the pieces around it: refining for time reaches
+  // twice as far (docs/planner.md, "Planning for time").
+  const double reach = for_time ? kTimeRefineReachFactor * config_.refine_reach : config_.refine_reach;
+  RefinementOptions options{config_.modes, reach};
   options.for_time = for_time;
   try {
     result.path = refine_path(result.path, world_, curves, cost, request.goal.mode, options, result.refinement, deadline);

@@ -178,16 +178,24 @@ Heuristic::Heuristic(const World& world, const PlannerConfig& config, const std:
     // docs/planner.md), a spin's wheels roll at v_max at most, steering takes no time of its own (the turn's length
     // is counted), a switch t_switch.
     const double v_max = drive_limits(robot, config.drive_speed).v_max;
-    prices_.per_metre = 1.0 / v_max;
-    prices_.steer_per_rad = std::isfinite(steered_radius_) ? 0.0 : kInf;
-    prices_.spin_per_rad = enabled(Mode::spin) ? robot.wheel_circle_radius() / v_max : kInf;
-    prices_.switch_here = prices_.switch_at_start = robot.params().t_switch;
+    Prices seconds;
+    seconds.per_metre = 1.0 / v_max;
+    seconds.steer_per_rad = std::isfinite(steered_radius_) ? 0.0 : kInf;
+    seconds.spin_per_rad = enabled(Mode::spin) ? robot.wheel_circle_radius() / v_max : kInf;
+    seconds.switch_here = seconds.switch_at_start = robot.params().t_switch;
+    time_prices_ = seconds;
+    if (searches_in_seconds(config)) prices_ = seconds;
   }
   exact_goal_ = goal.tolerance.xy == 0.0 && goal.tolerance.heading == 0.0 && !goal.tolerance.any_heading;
 }
 
 double Heuristic::bound(const Pose& pose, Mode mode, bool at_start) {
-  return lower_bound(pose, mode, at_start, distances_.chebyshev(pose.position()));
+  return lower_bound(prices_, pose, mode, at_start, distances_.chebyshev(pose.position()));
+}
+
+double Heuristic::time_bound(const Pose& pose, Mode mode, bool at_start) {
+  if (!time_prices_) return kInf;
+  return lower_bound(*time_prices_, pose, mode, at_start, distances_.chebyshev(pose.position()));
 }
 
 
@@ -238,7 +246,8 @@ double Heuristic::paper(const Pose& pose, Mode mode, bool at_start, double obsta
   return std::max(obstacle_distance, best_curve);
 }
 
-double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double chebyshev_distance) const {
+double Heuristic::lower_bound(const Prices& prices, const Pose& pose, Mode mode, bool at_start,
+                              double chebyshev_distance) const {
   if (!std::isfinite(chebyshev_distance)) return kInf;
   // Distance still to cover: straight, and around obstacles (the Chebyshev grid distance ≤ length + cell,
   // docs/planner.md).
@@ -248,7 +257,7 @@ double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double
   const bool must_move = distance > kGoalPositionSlack, must_turn = turn > kGoalHeadingSlack;
   if (must_move && !can_translate_) return kInf;
 
-  const double per_metre = prices_.per_metre, steer_per_rad = prices_.steer_per_rad, spin_per_rad = prices_.spin_per_rad;
+  const double per_metre = prices.per_metre, steer_per_rad = prices.steer_per_rad, spin_per_rad = prices.spin_per_rad;
   double motion = per_metre * distance;
   if (must_turn) {
     // Turning α_s of the heading change in spin and the rest steered costs at least
@@ -273,7 +282,7 @@ double Heuristic::lower_bound(const Pose& pose, Mode mode, bool at_start, double
   // A switch that must still happen: parallel cannot turn, spin cannot move, the goal may ask for another mode.
   const bool must_switch = (goal_.mode && mode != *goal_.mode) || (mode == Mode::parallel && must_turn) ||
                            (mode == Mode::spin && must_move);
-  const double switch_here = at_start ? prices_.switch_at_start : prices_.switch_here;
+  const double switch_here = at_start ? prices.switch_at_start : prices.switch_here;
   const double any_path = motion + (must_switch ? switch_here : 0.0);
   if (!exact_goal_ || !(mode == Mode::ackermann || mode == Mode::lateral) || (goal_.mode && mode != *goal_.mode))
     return any_path;

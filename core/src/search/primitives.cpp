@@ -63,20 +63,9 @@ std::array<std::vector<MotionPiece>, kModeCount> steps_of(const Robot& robot, co
         const double phi = n == 1 ? 0.0 : -phi_max + 2.0 * phi_max * i / (n - 1);
         add(mode, MotionPiece::steered(robot, mode, origin, direction, phi, step));
       }
-  const double grid_turn = kTwoPi / config.parallel_directions;
-  // Under the time objective a jump of the travel direction is a stop (the wheels turn at rest), so parallel also
-  // rolls round: arcs from each direction to its neighbours one and two directions away within one step, at a
-  // curvature the wheels follow at v_max (docs/planner.md, "Planning for time").
-  const MotionLimits limits = drive_limits(robot, config.drive_speed);
   for (int k = 0; k < config.parallel_directions; ++k) {
-    const double psi = normalize_angle(grid_turn * k);
+    const double psi = normalize_angle(kTwoPi * k / config.parallel_directions);
     add(Mode::parallel, MotionPiece::parallel(origin, psi, 0.0, step));
-    if (config.objective != Objective::time) continue;
-    for (int turn : {1, -1, 2, -2}) {
-      const double curvature = turn * grid_turn / step;
-      if (steering_rate_cap(std::abs(curvature), limits) < limits.v_max) continue;  // the search's runs keep v_max
-      add(Mode::parallel, MotionPiece::parallel(origin, psi, curvature, step));
-    }
   }
   for (double yaw : {config.spin_step, -config.spin_step}) add(Mode::spin, MotionPiece::spin(robot, origin, yaw));
   return pieces;
@@ -122,14 +111,13 @@ MotionPrimitives::MotionPrimitives(const World& world, const PlannerConfig& conf
     }
 }
 
-void MotionPrimitives::expand(Mode mode, const std::optional<Motion>& previous, bool arc,
+void MotionPrimitives::expand(Mode mode, const std::optional<Motion>& previous,
                               std::vector<const Primitive*>& out) const {
   out.clear();
   const bool rolling = mode == Mode::parallel && previous && previous->mode == Mode::parallel;
-  const double allowed = arc ? 1e-9 : max_direction_change_ + 1e-9;
   for (const Primitive& p : by_mode_[static_cast<int>(mode)]) {
-    // The travel direction where the step starts (an arc's steer is where it ends).
-    if (rolling && std::abs(angle_difference(p.local.relative_course_at(0.0), previous->steer)) > allowed) continue;
+    if (rolling && std::abs(angle_difference(p.local.motion.steer, previous->steer)) > max_direction_change_ + 1e-9)
+      continue;
     out.push_back(&p);
   }
 }

@@ -26,14 +26,20 @@ struct Node {
   bool via_switch = false;           ///< reached from its parent by a mode switch in place
   std::optional<Motion> last_motion; ///< the motion that arrived here in this mode; nullopt at rest
   const Primitive* step = nullptr;   ///< the step from the parent (when not a switch and not the root)
-  /// Under the time objective g is the time at rest at the node (kinematics/drive_time.hpp), with the run it is in:
-  /// when that left its last stop and how far it has gone since (0: at rest); and `guide` is the cost g, which
-  /// orders the search (docs/planner.md, "Planning for time").
-  double run_start = 0.0;
-  double run_length = 0.0;
-  double guide = 0.0;
   std::uint64_t key = 0;
   int trace_index = -1;
+};
+
+/// The time objective's clock at a node, in a table beside the nodes (none is kept under the cost objective): the
+/// time at rest at the node (kinematics/drive_time.hpp) and the run it is in — when that left its last stop and
+/// how far it has gone since (0: at rest) — with the bound on the time of any path through the node.
+struct NodeClock {
+  enum State : std::uint8_t { open, expanded, dropped };
+  double seconds = 0.0;
+  double run_start = 0.0;
+  double run_length = 0.0;
+  double bound = std::numeric_limits<double>::infinity();  ///< seconds + the heuristic's time bound
+  State state = open;  ///< dropped: taken off the open list unexpanded (its bound went into the time floor)
 };
 
 /// A node's bound, for the least bound over the open nodes (peer_outbids_every_open_node).
@@ -71,8 +77,9 @@ struct Incumbent {
 
 /// What a search knows of the plan's other search.
 struct Peer {
-  double cost = kInf;        ///< its cheapest path's cost so far
+  double cost = kInf;        ///< its cheapest path's cost so far (in the search's own measure)
   int first_expansions = 0;  ///< the expansions it took to find its first path (when it has one)
+  double seconds = kInf;     ///< its fastest path's driving time (the time objective, searched by cost)
 };
 
 /// The connector that offers the time objective's connections their quickest words; none under the cost objective.
@@ -91,8 +98,9 @@ class Search {
         curves_(world_.robot(), config_.weights),
         quickest_curves_(quickest_curves_for(world_.robot(), config_)),
         timer_(world_.robot(), drive_limits(world_.robot(), config_.drive_speed)),
-        for_time_(config_.objective == Objective::time),
-        guided_by_cost_(for_time_ && config_.heuristic != HeuristicKind::admissible),
+        tracks_time_(config_.objective == Objective::time),
+        in_seconds_(searches_in_seconds(config_)),
+        keeps_fastest_(tracks_time_ && !in_seconds_),
         heuristic_(world_, config_, setup_.modes, curves_, setup.distances, goal_),
         origin_(world_.map().origin()),
         heuristic_weight_(config_.heuristic == HeuristicKind::admissible ? 1.0 : config_.heuristic_weight),
@@ -123,7 +131,7 @@ class Search {
       report_.stopped_by = *cause;
       return end();
     }
-    if (setup_.role == Role::single_mode && peer_outbids_every_open_node()) {
+    if (setup_.role == Role::single_mode && peer_outbids_every_open_node() && peer_outpaces_every_open_node()) {
       peer_won_ = true;
       return end();
     }
@@ -151,21 +159,30 @@ class Search {
     return end();
   }
 
-  Peer as_peer() const { return {best_.cost, report_.first_expansions}; }
+  Peer as_peer() const { return {best_.cost, report_.first_expansions, fastest_.cost}; }
 
   SearchOutcome finish() {
     SearchOutcome out;
     report_.expansions = expansions_;
     report_.converged = report_.stopped_by == StopCause::none && (std::isfinite(best_.cost) || peer_won_);
     report_.best_cost = report_.found ? best_.cost : 0.0;
-    report_.lower_bound = open_bound_floor();
-    if (report_.stopped_by != StopCause::none) {
-      for (const OpenEntry& e : open_)
-        if (!is_stale(nodes_[e.node])) report_.lower_bound = std::min(report_.lower_bound, e.bound);
-      if (nodes_.empty()) report_.lower_bound = 0.0;  // stopped before the start was even pushed: nothing known
+    if (keeps_fastest_) {
+      report_.lower_bound = final_time_floor();
+      report_.best_cost = report_.found ? fastest_.cost : 0.0;
+      report_.first_cost = first_seconds_;
+      // Converged in cost is not in time: only a floor that meets the fastest path proves nothing faster is left.
+      report_.converged = report_.converged && report_.lower_bound >= report_.best_cost - kImprovementEpsilon;
+    } else {
+      report_.lower_bound = open_bound_floor();
+      if (report_.stopped_by != StopCause::none) {
+        for (const OpenEntry& e : open_)
+          if (!is_stale(nodes_[e.node])) report_.lower_bound = std::min(report_.lower_bound, e.bound);
+      }
     }
+    if (nodes_.empty()) report_.lower_bound = 0.0;  // stopped before the start was even pushed: nothing known
     out.report = report_;
-    if (report_.found) out.elements = path_elements();
+    if (report_.found) out.elements = path_elements(best_);
+    if (report_.found && keeps_fastest_) out.fastest_elements = path_elements(fastest_);
     out.trace = std::move(trace_);
     return out;
   }
@@ -190,7 +207,7 @@ class Search {
     root.pose = setup_.request.start;
     root.mode = setup_.request.start_mode;
     root.key = key_of(root.pose, root.mode);
-    push(std::move(root));
+    push(std::move(root), NodeClock{});
   }
 
   /// Whether a node reaching a cell with cost-so-far g improves on it: the cell is new, or open and reached
@@ -202,22 +219,54 @@ class Search {
   /// Adds a node (its key set) unless its cell is closed or already reached more cheaply, or it cannot lead to
   /// a path cheaper than the incumbent. Returns whether it was added. The order is computed only for a node the
   /// bound keeps, and the cell is entered only for a node that is added.
-  bool push(Node&& node) {
-    if (!improves(cells_.find(node.key), node.g)) return false;
+  bool push(Node&& node, NodeClock clock) {
+    if (!improves(cells_.find(node.key), node.g)) return refuse(node);
     const bool at_start = node.parent < 0;
     const double to_goal = heuristic_.bound(node.pose, node.mode, at_start);
     const double bound = node.g + to_goal;
-    if (!std::isfinite(bound) || bound >= prune_above() - kImprovementEpsilon) return false;
+    if (!std::isfinite(bound)) return false;  // no path from here, in any measure
+    if (bound >= prune_above() - kImprovementEpsilon) return refuse(node);
     const double h = heuristic_weight_ * heuristic_.order(node.pose, node.mode, at_start, to_goal);
     cells_.at(node.key).best_g = node.g;
     nodes_.push_back(std::move(node));
-    open_.push_back({guide_of(nodes_.back()) + h, h, bound, static_cast<int>(nodes_.size()) - 1});
+    const int index = static_cast<int>(nodes_.size()) - 1;
+    open_.push_back({nodes_.back().g + h, h, bound, index});
     std::push_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
     if (setup_.role == Role::single_mode || config_.max_gap > 0.0) {
-      bounds_.push_back({bound, static_cast<int>(nodes_.size()) - 1});
+      bounds_.push_back({bound, index});
       std::push_heap(bounds_.begin(), bounds_.end(), std::greater<BoundEntry>());
     }
+    if (tracks_time_) keep_clock(index, clock, in_seconds_ ? bound : kInf);
     return true;
+  }
+
+  /// Enters the clock of the node just added, with its time bound (computed here unless given), and that bound in
+  /// the heap the single-mode search's end and the gap read.
+  void keep_clock(int index, NodeClock clock, double bound) {
+    const Node& node = nodes_[index];
+    clock.bound = std::isfinite(bound) ? bound
+                                       : clock.seconds + heuristic_.time_bound(node.pose, node.mode, node.parent < 0);
+    clocks_.push_back(clock);
+    if (keeps_fastest_ && (setup_.role == Role::single_mode || config_.max_gap > 0.0)) {
+      time_bounds_.push_back({clock.bound, index});
+      std::push_heap(time_bounds_.begin(), time_bounds_.end(), std::greater<BoundEntry>());
+    }
+  }
+
+  /// A node left out by the cost — its cell reached more cheaply, or no cheaper path through it — while the search
+  /// keeps the fastest path too: a faster path could pass it, so a bound on its time enters the time floor. Returns
+  /// false (not added).
+  bool refuse(const Node& node) {
+    // Any path through the node passes its parent, expanded: the parent's bound holds for it, and costs nothing.
+    if (keeps_fastest_ && node.parent >= 0) time_floor_ = std::min(time_floor_, clocks_[node.parent].bound);
+    return false;
+  }
+
+  /// An open node taken off the list unexpanded, by the cost (stale or pruned): as refuse().
+  void drop(int n) {
+    if (!keeps_fastest_) return;
+    clocks_[n].state = NodeClock::dropped;
+    time_floor_ = std::min(time_floor_, clocks_[n].bound);
   }
 
   /// Takes the cheapest open node off the list and closes its cell; −1 when the top entry was stale (its cell
@@ -226,11 +275,18 @@ class Search {
     std::pop_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
     const OpenEntry top = open_.back();
     open_.pop_back();
-    if (top.bound >= prune_above() - kImprovementEpsilon) return -1;
+    if (top.bound >= prune_above() - kImprovementEpsilon) {
+      drop(top.node);
+      return -1;
+    }
     Node& n = nodes_[top.node];
     CellTable::Entry* cell = cells_.find(n.key);  // entered when the node was pushed
-    if (cell->closed || n.g > cell->best_g) return -1;
+    if (cell->closed || n.g > cell->best_g) {
+      drop(top.node);
+      return -1;
+    }
     cell->closed = true;
+    if (tracks_time_) clocks_[top.node].state = NodeClock::expanded;
     ++expansions_;
     if (setup_.record_trace && static_cast<int>(trace_.size()) < config_.trace_limit) {
       n.trace_index = static_cast<int>(trace_.size());
@@ -238,7 +294,7 @@ class Search {
     }
     last_h_ = top.h;
     popped_ = top.node;
-    popped_bound_ = top.bound;
+    popped_bound_ = keeps_fastest_ ? clocks_[top.node].bound : top.bound;
     return top.node;
   }
 
@@ -255,6 +311,10 @@ class Search {
   /// the open nodes, from the heap of their bounds with stale entries dropped lazily.
   bool gap_proved() {
     if (!(config_.max_gap > 0.0)) return false;
+    if (keeps_fastest_) {
+      const double fastest = setup_.role == Role::main ? std::min(fastest_.cost, peer_.seconds) : fastest_.cost;
+      return std::isfinite(fastest) && fastest - time_floor() <= config_.max_gap * fastest;
+    }
     const double known = setup_.role == Role::main ? std::min(best_.cost, peer_.cost) : best_.cost;
     if (!std::isfinite(known)) return false;
     double least = open_bound_floor();
@@ -286,6 +346,45 @@ class Search {
       bounds_.pop_back();
     }
     return true;
+  }
+
+  /// The single-mode search keeping the fastest path too ends only once no open node can lead to a path faster than
+  /// the other's either (or its own, if faster): alone, it would find no path faster than that after this point.
+  bool peer_outpaces_every_open_node() {
+    if (!keeps_fastest_) return true;
+    return least_open_time_bound(true) >= std::min(peer_.seconds, fastest_.cost) - kImprovementEpsilon;
+  }
+
+  /// The least time bound in the heap of open nodes, expanded and dropped ones taken off lazily — and stale ones
+  /// too with `skip_stale` (for the single-mode search's end: alone it would never expand them); +inf when none.
+  double least_open_time_bound(bool skip_stale) {
+    while (!time_bounds_.empty()) {
+      const BoundEntry& top = time_bounds_.front();
+      if (clocks_[top.node].state == NodeClock::open && !(skip_stale && is_stale(nodes_[top.node]))) return top.bound;
+      std::pop_heap(time_bounds_.begin(), time_bounds_.end(), std::greater<BoundEntry>());
+      time_bounds_.pop_back();
+    }
+    return kInf;
+  }
+
+  /// What every path's driving time is at least besides the open nodes, while the search keeps the fastest path:
+  /// the time floor of every node the cost left out, the fastest paths known (this search's, the other's for the
+  /// main search, which pruned against it) and a node dropped unexpanded at the time limit.
+  double time_floor_besides_open() const {
+    double least = std::min({time_floor_, dropped_bound_, fastest_.cost});
+    if (setup_.role == Role::main || peer_won_) least = std::min(least, peer_.seconds);
+    return least;
+  }
+
+  /// The time floor with the open nodes, from their heap (kept for the gap and the single-mode search).
+  double time_floor() { return std::min(time_floor_besides_open(), least_open_time_bound(false)); }
+
+  /// The same at the end, over every open node.
+  double final_time_floor() const {
+    double least = time_floor_besides_open();
+    for (const OpenEntry& e : open_)
+      if (clocks_[e.node].state == NodeClock::open) least = std::min(least, clocks_[e.node].bound);
+    return least;
   }
 
   /// A node is stale once its cell is closed or reached more cheaply: its entries are skipped.
@@ -352,33 +451,34 @@ class Search {
   void expand_intra_modal(int n) {
     const OrientedPose from = OrientedPose::of(nodes_[n].pose);
     const double clearance = world_.footprint().clearance_lower_bound(from);
-    const bool after_arc = nodes_[n].step && nodes_[n].step->local.motion.mode == Mode::parallel &&
-                           nodes_[n].step->local.course_rate != 0.0;
-    setup_.primitives.expand(nodes_[n].mode, nodes_[n].last_motion, after_arc, steps_);
+    setup_.primitives.expand(nodes_[n].mode, nodes_[n].last_motion, steps_);
     std::optional<DriveState> at_node;  // the time objective's clock; nothing to build under the cost's
-    if (for_time_) at_node = drive_state(n);
+    if (tracks_time_) at_node = drive_state(n);
     for (const Primitive* step : steps_) {
       const Node& parent = nodes_[n];
       Node child;
       child.pose = step->end_from(from).pose;
       child.mode = parent.mode;
       child.step = step;
-      if (for_time_) {
+      NodeClock clock;
+      if (tracks_time_) {
         DriveState after = *at_node;
         timer_.add_piece(after, step->local.length(), step->drive_input);
-        child.g = after.time;
-        child.run_start = after.run_start;
-        child.run_length = after.run_length();
-        child.guide = parent.guide + curves_.cost_model().piece_cost(step->placed_at(from), parent.last_motion);
-      } else {
-        child.g = parent.g + curves_.cost_model().piece_cost(step->placed_at(from), parent.last_motion);
+        clock.seconds = after.time;
+        clock.run_start = after.run_start;
+        clock.run_length = after.run_length();
       }
+      child.g = in_seconds_ ? clock.seconds
+                            : parent.g + curves_.cost_model().piece_cost(step->placed_at(from), parent.last_motion);
       child.parent = n;
       child.last_motion = step->local.motion;
       child.key = key_of(child.pose, child.mode);
-      if (!worth_pushing(child)) continue;
+      if (!worth_pushing(child)) {
+        refuse(child);
+        continue;
+      }
       if (!step_is_free(world_.footprint(), *step, from, clearance)) continue;
-      push(std::move(child));
+      push(std::move(child), clock);
     }
   }
 
@@ -392,12 +492,16 @@ class Search {
       child.pose = from.pose;
       child.mode = target;
       child.g = from.g + switch_price(is_start(n));
-      child.run_start = child.g;
-      child.guide = from.guide + curves_.cost_model().switch_cost(is_start(n));
+      NodeClock clock;
+      if (tracks_time_) {
+        // The wheels' turn beyond t_switch is added with the next piece, once its angles are known.
+        clock.seconds = clocks_[n].seconds + world_.robot().params().t_switch;
+        clock.run_start = clock.seconds;
+      }
       child.parent = n;
       child.via_switch = true;
       child.key = key_of(child.pose, child.mode);
-      push(std::move(child));
+      push(std::move(child), clock);
     }
   }
 
@@ -410,14 +514,9 @@ class Search {
 
   bool is_start(int n) const { return nodes_[n].parent < 0; }
 
-  /// The g that orders the search: the cost g, under either objective, for the paper's and the cost heuristic
-  /// (docs/planner.md, "Planning for time"); the objective's own g for the admissible one, plain A* on it.
-  double guide_of(const Node& node) const { return guided_by_cost_ ? node.guide : node.g; }
-
-  /// What a mode switch adds to g: C_switch, or under the time objective t_switch (the wheels' turn beyond it is
-  /// added with the next piece, once its angles are known).
+  /// What a mode switch adds to g: C_switch, or t_switch when the search is in seconds.
   double switch_price(bool at_start) const {
-    return for_time_ ? world_.robot().params().t_switch : curves_.cost_model().switch_cost(at_start);
+    return in_seconds_ ? world_.robot().params().t_switch : curves_.cost_model().switch_cost(at_start);
   }
 
   /// The input of the last piece driven on the way to node n (nullptr: none since the start).
@@ -430,19 +529,20 @@ class Search {
   /// The time objective's clock at node n.
   DriveState drive_state(int n) const {
     const Node& node = nodes_[n];
-    return timer_.resume(last_input(n), setup_.request.start_mode, node.mode, node.g, node.run_start, node.run_length,
-                         node.via_switch ? 1 : 0);
+    const NodeClock& clock = clocks_[n];
+    return timer_.resume(last_input(n), setup_.request.start_mode, node.mode, clock.seconds, clock.run_start,
+                         clock.run_length, node.via_switch ? 1 : 0);
   }
 
   /// Under the time objective, the time at the goal after `curve` (in its mode, after a switch into it when that is
-  /// another mode) from node n and the switch to the goal's mode if it asks for one, less g(n).
+  /// another mode) from node n and the switch to the goal's mode if it asks for one, less the time at node n.
   double timed_connection(int n, const DriveState& at_node, const ModalCurve* curve, Mode curve_mode) const {
     DriveState s = at_node;
     if (curve_mode != nodes_[n].mode) timer_.add_switch(s, curve_mode);
     if (curve)
       for (const MotionPiece& piece : curve->pieces) timer_.add_piece(s, piece);
     if (goal_.mode && curve_mode != *goal_.mode) timer_.add_switch(s, *goal_.mode);
-    return timer_.finish(s) - nodes_[n].g;
+    return timer_.finish(s) - clocks_[n].seconds;
   }
 
   /// The heuristic modal selection strategy (docs/planner.md): switch only toward a mode that the goal's
@@ -491,42 +591,75 @@ class Search {
   void try_connections(int n) {
     const Node& node = nodes_[n];
     std::optional<DriveState> at_node;  // the time objective's clock; nothing to build under the cost's
-    if (for_time_) at_node = drive_state(n);
+    if (tracks_time_) at_node = drive_state(n);
     if (goal_.reached_by(node.pose)) {
-      const double cost = node.g + (for_time_ ? timed_connection(n, *at_node, nullptr, node.mode)
-                                              : goal_mode_switch(node.mode, is_start(n)));
+      const double cost = node.g + (in_seconds_ ? timed_connection(n, *at_node, nullptr, node.mode)
+                                                : goal_mode_switch(node.mode, is_start(n)));
+      if (keeps_fastest_)
+        offer_fastest(n, ModalCurve{}, clocks_[n].seconds + timed_connection(n, *at_node, nullptr, node.mode));
       if (cost < prune_above() - kImprovementEpsilon) improve(n, ModalCurve{}, cost);
       return;  // any curve from here only adds cost
     }
-    candidates_.clear();
     std::array<Pose, 3> targets;
     const int target_count = goal_targets(goal_, node.pose, targets);
-    for (Mode m : setup_.modes) {
-      if (node.via_switch && m != node.mode) continue;
-      const std::optional<Motion> previous = m == node.mode ? node.last_motion : std::nullopt;
-      curves_of_mode_.clear();
-      for (int t = 0; t < target_count; ++t)
-        (quickest_curves_ ? *quickest_curves_ : curves_)
-            .cheapest(m, node.pose, targets[t], previous, goal_.tolerance.heading, config_.connection_curves,
-                      curves_of_mode_);
-      const double switch_in = m != node.mode ? curves_.cost_model().switch_cost(is_start(n)) : 0.0;
-      for (ModalCurve& curve : curves_of_mode_) {
-        const bool still_at_start = is_start(n) && m == node.mode && curve.length == 0.0;
-        const double cost = for_time_ ? timed_connection(n, *at_node, &curve, m)
-                                      : curve.cost + switch_in + goal_mode_switch(m, still_at_start);
-        candidates_.push_back({std::move(curve), cost});
-      }
-    }
-    std::stable_sort(candidates_.begin(), candidates_.end(),
-                     [](const Connection& a, const Connection& b) { return a.cost < b.cost; });
+    gather_connections(n, at_node, targets, target_count, in_seconds_ ? *quickest_curves_ : curves_, in_seconds_);
     for (Connection& c : candidates_) {
       const double total = node.g + c.cost;
       if (!(total < prune_above() - kImprovementEpsilon)) break;  // sorted: none after it can beat the incumbent
       const Pose end = c.curve.pieces.empty() ? node.pose : c.curve.end();
       if (!goal_.reached_by(end) || !curve_is_free(c.curve)) continue;
+      if (keeps_fastest_)
+        offer_fastest(n, c.curve, clocks_[n].seconds + timed_connection(n, *at_node, &c.curve, c.curve.mode));
       improve(n, std::move(c.curve), total);
       break;
     }
+    if (keeps_fastest_ && clocks_[n].bound < fastest_.cost - kImprovementEpsilon)
+      try_fastest_connections(n, *at_node, targets, target_count);
+  }
+
+  /// Fills candidates_ with each enabled mode's curves to the goal's targets from node n by `connector`, priced
+  /// with every switch they need — in seconds when `timed` — cheapest first.
+  void gather_connections(int n, const std::optional<DriveState>& at_node, const std::array<Pose, 3>& targets,
+                          int target_count, const ModalConnector& connector, bool timed) {
+    const Node& node = nodes_[n];
+    candidates_.clear();
+    for (Mode m : setup_.modes) {
+      if (node.via_switch && m != node.mode) continue;
+      const std::optional<Motion> previous = m == node.mode ? node.last_motion : std::nullopt;
+      curves_of_mode_.clear();
+      for (int t = 0; t < target_count; ++t)
+        connector.cheapest(m, node.pose, targets[t], previous, goal_.tolerance.heading, config_.connection_curves,
+                           curves_of_mode_);
+      const double switch_in = m != node.mode ? curves_.cost_model().switch_cost(is_start(n)) : 0.0;
+      for (ModalCurve& curve : curves_of_mode_) {
+        const bool still_at_start = is_start(n) && m == node.mode && curve.length == 0.0;
+        const double cost = timed ? timed_connection(n, *at_node, &curve, m)
+                                  : curve.cost + switch_in + goal_mode_switch(m, still_at_start);
+        candidates_.push_back({std::move(curve), cost});
+      }
+    }
+    std::stable_sort(candidates_.begin(), candidates_.end(),
+                     [](const Connection& a, const Connection& b) { return a.cost < b.cost; });
+  }
+
+  /// While the search keeps the fastest path: the modes' quickest curves from node n, timed exactly, quickest first;
+  /// the first free one that is faster than the fastest path so far replaces it.
+  void try_fastest_connections(int n, const DriveState& at_node, const std::array<Pose, 3>& targets, int target_count) {
+    gather_connections(n, at_node, targets, target_count, *quickest_curves_, true);
+    for (Connection& c : candidates_) {
+      const double total = clocks_[n].seconds + c.cost;
+      if (!(total < fastest_.cost - kImprovementEpsilon)) break;
+      const Pose end = c.curve.pieces.empty() ? nodes_[n].pose : c.curve.end();
+      if (!goal_.reached_by(end) || !curve_is_free(c.curve)) continue;
+      offer_fastest(n, std::move(c.curve), total);
+      break;
+    }
+  }
+
+  /// A path to the goal (node n, then `curve`) of driving time `seconds`, kept when it is the fastest so far.
+  void offer_fastest(int n, ModalCurve curve, double seconds) {
+    if (!std::isfinite(first_seconds_)) first_seconds_ = seconds;
+    if (seconds < fastest_.cost - kImprovementEpsilon) fastest_ = {seconds, n, std::move(curve)};
   }
 
   bool curve_is_free(const ModalCurve& curve) const {
@@ -553,22 +686,22 @@ class Search {
     return false;
   }
 
-  std::vector<PathElement> path_elements() const {
+  std::vector<PathElement> path_elements(const Incumbent& best) const {
     std::vector<PathElement> elements;
-    for (int i = best_.node; nodes_[i].parent >= 0; i = nodes_[i].parent) {
+    for (int i = best.node; nodes_[i].parent >= 0; i = nodes_[i].parent) {
       const Node& node = nodes_[i];
       if (node.via_switch) elements.push_back(ModeSwitch{node.pose, nodes_[node.parent].mode, node.mode});
       else elements.push_back(node.step->placed_at(OrientedPose::of(nodes_[node.parent].pose)));
     }
     std::reverse(elements.begin(), elements.end());
-    const Node& last = nodes_[best_.node];
+    const Node& last = nodes_[best.node];
     Mode mode = last.mode;
     Pose end = last.pose;
-    if (best_.curve.exists) {
-      if (best_.curve.mode != mode) elements.push_back(ModeSwitch{end, mode, best_.curve.mode});
-      for (const MotionPiece& piece : best_.curve.pieces) elements.push_back(piece);
-      mode = best_.curve.mode;
-      if (!best_.curve.pieces.empty()) end = best_.curve.end();
+    if (best.curve.exists) {
+      if (best.curve.mode != mode) elements.push_back(ModeSwitch{end, mode, best.curve.mode});
+      for (const MotionPiece& piece : best.curve.pieces) elements.push_back(piece);
+      mode = best.curve.mode;
+      if (!best.curve.pieces.empty()) end = best.curve.end();
     }
     if (goal_.mode && mode != *goal_.mode) elements.push_back(ModeSwitch{end, mode, *goal_.mode});
     return elements;
@@ -582,17 +715,22 @@ class Search {
   /// The connections' candidates under the time objective (its quickest words); none under the cost's.
   std::optional<ModalConnector> quickest_curves_;
   DriveTimer timer_;
-  bool for_time_;  ///< g, bounds and the incumbent in seconds (Objective::time)
-  bool guided_by_cost_;  ///< ordered by the cost g and heuristic (Objective::time, not admissible)
+  bool tracks_time_;    ///< the time objective: every node's clock is kept (clocks_)
+  bool in_seconds_;     ///< g, bounds, dominance and the incumbent in seconds (searches_in_seconds)
+  bool keeps_fastest_;  ///< the time objective searched by cost: the fastest path found is kept beside the cheapest
   Heuristic heuristic_;
   Vec2 origin_;
   double heuristic_weight_;
   std::uint64_t bins_y_;
 
   std::vector<Node> nodes_;
+  std::vector<NodeClock> clocks_;  ///< one per node under the time objective, none under the cost's
   std::vector<OpenEntry> open_;  ///< a binary heap (std::push_heap / pop_heap), scanned for the final bound
   /// A min-heap of the open nodes' bounds (the single-mode search, and any search with max_gap).
   std::vector<BoundEntry> bounds_;
+  /// The open nodes' time bounds, while the search keeps the fastest path (the single-mode search, and with max_gap).
+  std::vector<BoundEntry> time_bounds_;
+  double time_floor_ = kInf;  ///< the least time bound of a node the cost left out (refuse(), drop())
   int popped_ = -1;              ///< the node being expanded
   double popped_bound_ = kInf;   ///< its g + bound
   double dropped_bound_ = kInf;  ///< g + bound of a node the time limit left half expanded
@@ -605,6 +743,8 @@ class Search {
   std::vector<ModalCurve> curves_of_mode_;
   std::vector<TraceNode> trace_;
   Incumbent best_;
+  Incumbent fastest_;  ///< while the search keeps the fastest path: its cost is the driving time [s]
+  double first_seconds_ = kInf;  ///< the driving time of the first path found
   SearchReport report_;
   std::optional<int> improvement_deadline_;  ///< stop at this many expansions (an incumbent, or the peer's, exists)
   int expansions_ = 0;

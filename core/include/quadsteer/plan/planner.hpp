@@ -24,6 +24,10 @@
 
 namespace quadsteer {
 
+namespace search {
+struct SearchOutcome;  // search/search.hpp, internal to the planner
+}
+
 enum class FailureReason {
   none,
   start_in_collision,
@@ -117,8 +121,13 @@ class HybridAStar {
  private:
   /// `config`, or std::invalid_argument when it is unusable (checked before the members below are built).
   static const PlannerConfig& valid(const World& world, const PlannerConfig& config);
-  /// Refines result.path in place (refine/refinement.hpp), keeping it when the time runs out first.
+  /// Refines result.path in place (refine/refinement.hpp) for the objective, keeping it when the time runs out first.
   void refine(PlanResult& result, const PlanRequest& request, const Deadline& deadline) const;
+  void refine(PlanResult& result, const PlanRequest& request, const Deadline& deadline, Objective objective) const;
+  /// Under the time objective searched by cost: the fastest of the cost objective's plan and each search's fastest
+  /// path, each refined for time (docs/planner.md, "Planning for time").
+  void take_fastest(PlanResult& result, const search::SearchOutcome& main,
+                    const search::SearchOutcome* single, const PlanRequest& request, const Deadline& deadline) const;
 
   const World& world_;
   PlannerConfig config_;

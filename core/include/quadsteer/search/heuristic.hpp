@@ -136,16 +136,18 @@ class Heuristic {
     return {order(pose, mode, at_start, b), b};
   }
 
-  /// The admissible bound: never more than the cost of any path from the node to the goal (its driving time, under
-  /// the time objective).
+  /// The admissible bound: never more than the cost of any path from the node to the goal (its driving time, when
+  /// the search is in seconds: searches_in_seconds).
   double bound(const Pose& pose, Mode mode, bool at_start);
+  /// The same bound on the driving time [s], under the time objective (+inf under the cost's: nothing to bound).
+  double time_bound(const Pose& pose, Mode mode, bool at_start);
   /// What the search orders by, given the node's bound (the bound itself for "admissible"). Separate from
   /// bound() so that a node the bound prunes never pays for it. The paper's and the cost order are in metres of
-  /// cost under either objective: under the time objective they guide a search ordered by the cost g.
+  /// cost under either objective: under the time objective the search runs as the cost objective's.
   double order(const Pose& pose, Mode mode, bool at_start, double bound);
 
  private:
-  /// What the bound charges: metres of cost, or seconds under the time objective.
+  /// What a bound charges: metres of cost, or seconds.
   struct Prices {
     double per_metre = 1.0;        ///< of travel
     double steer_per_rad = 0.0;    ///< of heading turned in a steered mode, besides the travel (+inf: none enabled)
@@ -153,7 +155,7 @@ class Heuristic {
     double switch_here = 0.0;      ///< a switch
     double switch_at_start = 0.0;  ///< a switch at the start node
   };
-  double lower_bound(const Pose& pose, Mode mode, bool at_start, double chebyshev_distance) const;
+  double lower_bound(const Prices& prices, const Pose& pose, Mode mode, bool at_start, double chebyshev_distance) const;
   double paper(const Pose& pose, Mode mode, bool at_start, double obstacle_distance) const;
   /// The curve term of mode `mode` to the goal: its shortest curve's length (paper) or cheapest curve's cost.
   double curve_estimate(Mode mode, const Pose& pose, const std::array<Pose, 3>& targets, int target_count) const;
@@ -175,9 +177,11 @@ class Heuristic {
   std::array<bool, kModeCount> enabled_{};
   bool can_translate_ = false;  ///< some enabled mode moves the centre
   double steered_radius_;       ///< the smallest turning radius of the enabled steered modes [m] (+inf: none)
-  /// The objective's. Cost: steer_per_rad the least C_steer cost per radian of heading change in a steered mode,
-  /// spin_per_rad the wheels' arc per radian of spinning. Time: seconds (the constructor says why).
+  /// The search's (bound()). Cost: steer_per_rad the least C_steer cost per radian of heading change in a steered
+  /// mode, spin_per_rad the wheels' arc per radian of spinning. Seconds when the search is in seconds.
   Prices prices_;
+  /// Seconds (time_bound(); the constructor says why), under the time objective.
+  std::optional<Prices> time_prices_;
   /// The goal is a pose, not a region: the Reeds–Shepp length to it bounds a path that stays in a steered mode.
   /// (To a region it would not: a path may end beside the goal's centre, where Reeds–Shepp needs a manoeuvre.)
   bool exact_goal_ = false;

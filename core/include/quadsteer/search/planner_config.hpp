@@ -86,4 +86,11 @@ struct PlannerConfig {
   int trace_limit = 20000;        ///< most expanded nodes recorded by a traced plan
 };
 
+/// Whether the search's own g, dominance and pruning are in seconds: the time objective's reference search (plain
+/// A* on time, heuristic "admissible"). Under "time" with the paper's or the cost heuristic the search runs as the
+/// cost's and keeps the fastest of the paths it finds besides (docs/planner.md, "Planning for time").
+inline bool searches_in_seconds(const PlannerConfig& config) {
+  return config.objective == Objective::time && config.heuristic == HeuristicKind::admissible;
+}
+
 }  // namespace quadsteer

@@ -45,11 +45,8 @@ class MotionPrimitives {
   MotionPrimitives(const World& world, const PlannerConfig& config);
 
   /// The steps of `mode` from a node; `previous` is the motion that arrived there in the same mode
-  /// (parallel limits its direction change per step to φ̇max·Δt), nullopt at rest. After a parallel arc (`arc`:
-  /// the step that arrived turned its course) only the steps that go on in its final direction: a jump there would
-  /// be a stop, which a straight step before it makes as well, and the path's waypoints (which show each piece's
-  /// input from where it starts) would not show where the arc ended.
-  void expand(Mode mode, const std::optional<Motion>& previous, bool arc, std::vector<const Primitive*>& out) const;
+  /// (parallel limits its direction change per step to φ̇max·Δt), nullopt at rest.
+  void expand(Mode mode, const std::optional<Motion>& previous, std::vector<const Primitive*>& out) const;
 
  private:
   double max_direction_change_;

@@ -14,6 +14,11 @@
 //
 // A plan with several modes runs two such searches side by side, one expansion each in turn (run_searches):
 // the multi-modal one and the start mode alone. Each sees the other's cheapest path so far.
+//
+// Under the time objective the loop is the same and expands the same nodes; every node also carries its clock (the
+// time at rest there), each connection the cost accepts is timed, each mode's quickest word is tried too, and the
+// fastest path found is returned beside the cheapest, with a lower bound on the time of any path the search could
+// have found (docs/planner.md, "Planning for time"). With the admissible heuristic it is plain A* on time instead.
 #pragma once
 
 #include <chrono>
@@ -53,6 +58,9 @@ struct SearchSetup {
 struct SearchOutcome {
   SearchReport report;
   std::vector<PathElement> elements;  ///< the cheapest path's elements, when report.found
+  /// Under the time objective searched by cost: the fastest path's elements (possibly the cheapest one's), when
+  /// report.found; empty otherwise.
+  std::vector<PathElement> fastest_elements;
   std::vector<TraceNode> trace;
 };
 
