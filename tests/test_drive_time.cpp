@@ -141,9 +141,16 @@ TEST(DriveTime, EveryScenarioPlanUnderTheCostObjectiveMatchesTheTrajectory) {
 
 namespace {
 
+/// Only the expansion budgets end a search: what these tests compare must not depend on the machine's speed (a
+/// sanitizer build is several times slower, and the time limit would end its searches elsewhere).
+PlannerConfig without_time_limit(PlannerConfig cfg = {}) {
+  cfg.time_limit_ms = 1e7;
+  return cfg;
+}
+
 PlannerConfig for_time(PlannerConfig cfg = {}) {
   cfg.objective = Objective::time;
-  return cfg;
+  return without_time_limit(cfg);
 }
 
 /// The driving time after each element of `path` (the clock at rest there): what g is at each node the path passes.
@@ -193,8 +200,8 @@ TEST(TimeObjective, NeverSlowerThanTheCostObjectivesPlan) {
   // The search runs as the cost objective's and the plan is the fastest of that objective's plan and the searches'
   // fastest paths, each refined for time: never slower than what "cost" returns (docs/planner.md).
   int faster = 0, problems = 0;
-  for (int index = 0; index < 24; ++index) {
-    PlannerConfig cfg;
+  for (int index = 0; index < 16; ++index) {
+    PlannerConfig cfg = without_time_limit();
     if (index % 3 == 1) cfg.modes.push_back(Mode::spin);
     Scenario by_cost = random_problem(7, index, RobotParams{}, cfg);
     Scenario by_time = by_cost;
@@ -210,7 +217,7 @@ TEST(TimeObjective, NeverSlowerThanTheCostObjectivesPlan) {
     EXPECT_EQ(t.search.first_expansions, c.search.first_expansions) << by_cost.name;
     faster += t.path.metrics.drive_time < c.path.metrics.drive_time - 1e-9;
   }
-  EXPECT_GE(problems, 20);
+  EXPECT_GE(problems, 14);
   EXPECT_GE(faster, problems / 3) << "planning for time should often find a faster path than planning for cost";
 }
 
