@@ -67,9 +67,15 @@ inline double cost_from_waypoints(const Path& path, const Robot& robot, const Co
   double cost = 0.0;
   bool moved = false;
   int previous_interval = -1;  // index of the previous motion interval's first waypoint, in the same mode
+  // A parallel curve that rolls round turns its course within its last interval too: at the end of a stretch in
+  // one mode, the turn from that interval's start to the end waypoint.
+  auto last_turn = [&](std::size_t end) {
+    if (previous_interval < 0 || w[end].mode != Mode::parallel) return 0.0;
+    return c.steer_change * std::abs(angle_difference(w[end].steer, w[previous_interval].steer));
+  };
   for (std::size_t i = 0; i + 1 < w.size(); ++i) {
     if (w[i + 1].mode != w[i].mode) {
-      cost += robot.switch_cost(!moved);
+      cost += last_turn(i) + robot.switch_cost(!moved);
       previous_interval = -1;
       continue;
     }
@@ -90,7 +96,7 @@ inline double cost_from_waypoints(const Path& path, const Robot& robot, const Co
     previous_interval = static_cast<int>(i);
     moved = true;
   }
-  return cost;
+  return w.empty() ? cost : cost + last_turn(w.size() - 1);
 }
 
 /// Where a successful path must end: within 1e-6 m and 1e-6 rad of an exact goal, or inside its region.
@@ -126,7 +132,7 @@ inline void expect_valid_path(const Scenario& s, const PlanResult& r, const Plan
   const Robot robot(s.robot);
   expect_kinematically_feasible(path, robot);
   // The cost from the waypoints alone, and the reported terms: each segment's sum to its part, all to the total.
-  EXPECT_NEAR(cost_from_waypoints(path, robot, cfg.weights), path.metrics.cost, 1e-6);
+  EXPECT_NEAR(cost_from_waypoints(path, robot, cfg.weights), path.metrics.cost, 1e-6) << s.name;
   const CostTerms& t = path.metrics.cost_terms;
   EXPECT_EQ(path.metrics.cost, t.length + t.reverse + t.steer + t.steer_change + t.direction_change + t.mode_switch);
   EXPECT_NEAR(t.length, path.metrics.length, 1e-9);

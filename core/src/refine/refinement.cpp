@@ -64,6 +64,13 @@ struct Activity {
   bool operator!=(const Activity& o) const { return switching != o.switching || mode != o.mode || direction != o.direction; }
 };
 
+/// Whether two pieces in a row drive different inputs (a steer step, or parallel's travel direction jumping).
+bool input_changes(const PathElement& a, const PathElement& b) {
+  const auto* first = std::get_if<MotionPiece>(&a);
+  const auto* second = std::get_if<MotionPiece>(&b);
+  return first && second && first->motion.steer != second->motion.steer;
+}
+
 Activity activity_of(const PathElement& element) {
   if (const auto* sw = std::get_if<ModeSwitch>(&element)) return {true, sw->to, 0};
   const Motion& m = std::get<MotionPiece>(element).motion;
@@ -71,10 +78,12 @@ Activity activity_of(const PathElement& element) {
 }
 
 /// The path's element ends. Curves start and end only at some of them: the path's ends, every end where the
-/// robot starts doing something else (a switch, a cusp, another mode: where a segment begins), and between those,
-/// anchors at least `spacing` metres of travel apart. Every 0.2 m step an anchor checked 13 times the curves on
-/// env1-s3 for no cheaper path: a curve that can replace a stretch can mostly replace it from a neighbouring step.
-std::vector<Anchor> anchors_of(const Path& path, double spacing) {
+/// robot starts doing something else (a switch, a cusp, another mode: where a segment begins), with `at_every_stop`
+/// every end where the input changes (refining for time: the robot stops there, and a curve from or to that stop
+/// can remove it), and between those, anchors at least `spacing` metres of travel apart. Every 0.2 m step an anchor
+/// checked 13 times the curves on env1-s3 for no cheaper path: a curve that can replace a stretch can mostly
+/// replace it from a neighbouring step.
+std::vector<Anchor> anchors_of(const Path& path, double spacing, bool at_every_stop) {
   // An anchor is where the next element starts, to the bit: a curve that ends there is continued by that element
   // exactly (a piece's computed end can differ from its successor's start in the last bit).
   auto start_of = [](const PathElement& e) {
@@ -92,7 +101,8 @@ std::vector<Anchor> anchors_of(const Path& path, double spacing) {
       next.pose = piece->end();
     }
     if (!last) next.pose = start_of(path.elements[i + 1]);
-    const bool boundary = last || activity_of(element) != activity_of(path.elements[i + 1]);
+    const bool boundary = last || activity_of(element) != activity_of(path.elements[i + 1]) ||
+                          (at_every_stop && input_changes(element, path.elements[i + 1]));
     next.ends_curves = boundary || next.travelled - last_key >= spacing;
     if (next.ends_curves) last_key = next.travelled;
     anchors.push_back(next);
@@ -122,7 +132,7 @@ class Refiner {
   };
 
   std::optional<Round> round(const Path& path, const std::optional<Mode>& end_mode, RefinementReport& report) {
-    anchors_ = anchors_of(path, kAnchorSpacing);
+    anchors_ = anchors_of(path, kAnchorSpacing, options_.for_time);
     elements_ = &path.elements;
     labels_.assign(anchors_.size(), Labels{});
     Label& start = labels_[0][static_cast<int>(path.start_mode)];
