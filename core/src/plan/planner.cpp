@@ -228,7 +228,9 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
   auto path_of = [&](const std::vector<PathElement>& elements) {
     return make_path(request.start, request.start_mode, elements, world_.robot(), cost);
   };
-  auto returned = [&](const search::SearchOutcome& o) { return fastest_kept ? o.fastest_elements : o.elements; };
+  auto returned = [&](const search::SearchOutcome& o) -> const std::vector<PathElement>& {
+    return fastest_kept ? o.fastest_elements : o.elements;
+  };
   std::optional<Path> main_path, single_path;
   if (main.report.found) main_path = path_of(returned(main));
   if (single && single->report.found) single_path = path_of(returned(*single));
