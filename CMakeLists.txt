@@ -45,7 +45,7 @@ endif()
 
 # --- core: the planner library, free of I/O -------------------------------------------------------
 # One folder per part, from the bottom up (docs/architecture.md, "Rooms"; scripts/check-layers.mjs checks the rule).
-set(QUADSTEER_CORE_PARTS common kinematics world curves path search refine trajectory plan)
+set(QUADSTEER_CORE_PARTS common kinematics world curves path search refine trajectory tracking plan)
 set(QUADSTEER_CORE_SOURCES "")
 foreach(part ${QUADSTEER_CORE_PARTS})
   file(GLOB part_sources CONFIGURE_DEPENDS core/src/${part}/*.cpp)

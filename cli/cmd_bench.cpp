@@ -1,6 +1,8 @@
 // quadsteer bench: the paper's Table III over a set of scenarios — baseline Hybrid A* (ackermann only)
 // against the multi-modal planner, plus the multi-modal planner with mode_selection "all" and "heuristic"; and for
 // each, its path's execution time as a trajectory (smoothed, and raw) and the back-end's share of the planning time.
+// With --track: what the back-end buys a controller, the raw path and the smoothed trajectory of each multi-modal plan
+// tracked by the simulated robot (tracking/tracker.hpp, default disturbances, seed 1).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -12,8 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "quadsteer/io/tracking_json.hpp"
 #include "quadsteer/plan/planner.hpp"
 #include "quadsteer/tools/benchmark.hpp"
+#include "quadsteer/tracking/tracker.hpp"
 #include "quadsteer/world/world.hpp"
 #include "table.hpp"
 
@@ -203,6 +207,128 @@ void print_json(const std::vector<ScenarioBench>& benches, int repeat) {
   std::cout.flush();
 }
 
+// ---- --track ----------------------------------------------------------------------------------------
+
+/// One trajectory of a plan tracked `repeat` times (the runs are identical but for their time).
+struct TrackedRun {
+  tracking::TrackingResult result;  ///< the first run
+  double median_ms = 0.0;           ///< of the runs' metrics.time_ms
+};
+
+struct TrackBench {
+  std::string file;
+  Scenario scenario;
+  PlanResult plan;  ///< the multi-modal plan, with its smoothed trajectory
+  std::optional<TrackedRun> raw, smoothed;
+};
+
+TrackedRun track_repeatedly(const trajectory::Trajectory& trajectory, const World& world, int repeat) {
+  TrackedRun out;
+  std::vector<double> times;
+  for (int k = 0; k < repeat; ++k) {
+    tracking::TrackingResult r = tracking::track(trajectory, world, tracking::TrackingOptions{});
+    times.push_back(r.metrics.time_ms);
+    if (k == 0) out.result = std::move(r);
+  }
+  out.median_ms = median(times);
+  return out;
+}
+
+/// "ok", or what failed: "collision", "not settled", "goal missed".
+std::string verdict(const tracking::TrackingMetrics& m) {
+  if (m.success) return "ok";
+  if (m.collision) return "collision";
+  return m.settled ? "goal missed" : "not settled";
+}
+
+/// result, mean and max lateral [cm], mean and max longitudinal [cm], goal error [cm], completion and planned [s].
+std::vector<std::string> tracked_cells(const std::optional<TrackedRun>& r) {
+  if (!r) return std::vector<std::string>(8, "–");
+  const tracking::TrackingMetrics& m = r->result.metrics;
+  const tracking::ErrorStats& e = m.overall;
+  return {verdict(m),
+          formatted("%.2f", 100.0 * e.mean_lateral),
+          formatted("%.2f", 100.0 * e.max_lateral),
+          formatted("%.2f", 100.0 * e.mean_longitudinal),
+          formatted("%.2f", 100.0 * e.max_longitudinal),
+          formatted("%.2f", 100.0 * m.goal_position_error),
+          formatted("%.2f", m.completion_time),
+          formatted("%.2f", m.planned_time)};
+}
+
+void print_track_markdown(const std::vector<TrackBench>& benches, int repeat) {
+  std::vector<std::string> header{"Scenario"};
+  for (const char* part : {"raw", "smoothed"})
+    for (const char* column : {"result", "mean lat [cm]", "max lat [cm]", "mean long [cm]", "max long [cm]",
+                               "goal err [cm]", "completion [s]", "planned [s]"})
+      header.push_back(std::string(part) + ": " + column);
+  header.push_back("tracking ms (raw / smoothed)");
+  print_header(header);
+  for (const TrackBench& b : benches) {
+    std::vector<std::string> row{b.scenario.name};
+    if (!b.plan.success) row[0] += " (" + std::string(reason_name(b.plan.reason)) + ")";
+    for (const auto& part : {tracked_cells(b.raw), tracked_cells(b.smoothed)})
+      row.insert(row.end(), part.begin(), part.end());
+    row.push_back(b.raw && b.smoothed ? ms_text(b.raw->median_ms) + " / " + ms_text(b.smoothed->median_ms) : "–");
+    print_row(row);
+  }
+  const tracking::TrackingOptions defaults;
+  std::cout << "\nEach scenario's multi-modal plan, tracked in closed loop by the simulated robot: raw, the raw path "
+               "(trajectory.smooth false); smoothed, the trajectory as planned. Disturbances \""
+            << tracking::noise_name(defaults.noise) << "\", seed " << defaults.seed
+            << ". Errors: mean and max of |error| over every control step, in the reference's frame of travel; goal "
+               "err: where the robot came to rest, from the trajectory's end; completion: when it came to rest, "
+               "against the planned execution time. result: ok, collision, not settled or goal missed. Times: median "
+               "of "
+            << repeat << (repeat == 1 ? " run" : " runs")
+            << " of track(). \"–\": no plan. A scenario whose plan failed shows its reason.\n";
+  std::cout.flush();
+}
+
+void print_track_json(const std::vector<TrackBench>& benches, int repeat) {
+  const tracking::TrackingOptions defaults;
+  json out = {{"repeat", repeat}, {"options", io::tracking_options_to_json(defaults)}, {"scenarios", json::array()}};
+  for (const TrackBench& b : benches) {
+    auto run_json = [](const std::optional<TrackedRun>& r) -> json {
+      if (!r) return nullptr;
+      json m = io::tracking_result_to_json(r->result)["metrics"];
+      m["median_ms"] = r->median_ms;
+      return m;
+    };
+    out["scenarios"].push_back({{"scenario", b.scenario.name},
+                                {"file", b.file},
+                                {"success", b.plan.success},
+                                {"reason", std::string(reason_name(b.plan.reason))},
+                                {"raw", run_json(b.raw)},
+                                {"smoothed", run_json(b.smoothed)}});
+  }
+  std::cout << out.dump(2) << "\n";
+  std::cout.flush();
+}
+
+int run_track_bench(std::vector<TrackBench> benches, int repeat, bool as_json) {
+  for (std::size_t i = 0; i < benches.size(); ++i) {
+    TrackBench& b = benches[i];
+    Scenario s = b.scenario;
+    s.trajectory.enabled = true;
+    s.trajectory.smooth = true;
+    b.plan = plan_scenario(s);
+    if (b.plan.success && b.plan.trajectory) {
+      const World world(s.map, s.robot);
+      trajectory::TrajectoryOptions raw_options = s.trajectory;
+      raw_options.smooth = false;  // as `quadsteer track --raw` plans it
+      b.raw = track_repeatedly(trajectory::make_trajectory(b.plan.path, world, raw_options), world, repeat);
+      b.smoothed = track_repeatedly(*b.plan.trajectory, world, repeat);
+    }
+    std::fprintf(stderr, "[%zu/%zu] %s: %s\n", i + 1, benches.size(), s.name.c_str(),
+                 b.raw ? ("raw " + verdict(b.raw->result.metrics) + ", smoothed " + verdict(b.smoothed->result.metrics)).c_str()
+                       : ("no plan (" + std::string(reason_name(b.plan.reason)) + ")").c_str());
+  }
+  if (as_json) print_track_json(benches, repeat);
+  else print_track_markdown(benches, repeat);
+  return kExitOk;
+}
+
 int run_bench(const Args& args) {
   const int repeat = args.integer("repeat").value_or(5);
   // As the module's benchmarkPlan: a bench that cannot end in a working day is a typo, not a request.
@@ -210,6 +336,12 @@ int run_bench(const Args& args) {
     throw UsageError("--repeat: must be from 1 to 100000, got " + std::to_string(repeat));
 
   // Load everything first: a bad file stops the bench before any planning.
+  if (args.flag("track")) {
+    std::vector<TrackBench> benches;
+    for (const std::string& file : scenario_files(args.positional))
+      benches.push_back({file, load_scenario_reporting_warnings(file).scenario, {}, {}, {}});
+    return run_track_bench(std::move(benches), repeat, args.flag("json"));
+  }
   std::vector<ScenarioBench> benches;
   for (const std::string& file : scenario_files(args.positional)) {
     ScenarioBench b;
@@ -245,15 +377,19 @@ int run_bench(const Args& args) {
 }  // namespace
 
 Command bench_command() {
-  return {{"bench", "quadsteer bench [DIR or SCENARIO.json …] [--repeat N] [--json]",
+  return {{"bench", "quadsteer bench [DIR or SCENARIO.json …] [--repeat N] [--track] [--json]",
            "Benchmark scenarios as in the paper's Table III (baseline against multi-modal).\n"
            "For each scenario plan with the Ackermann-only baseline and with the multi-modal planner (its\n"
            "own settings, and with mode_selection \"all\" and \"heuristic\"); print length, cost, switches,\n"
            "reversals, expansions and the median planning time, and the path's execution time as a trajectory\n"
            "(smoothed and raw) with the back-end's share of the planning time, as a Markdown table (or JSON).\n"
+           "With --track instead: each multi-modal plan's raw path and smoothed trajectory tracked in closed loop\n"
+           "by the simulated robot (default disturbances, seed 1), their errors, goal errors and completion times.\n"
            "Default: every *.json in scenarios/. Exit 0 when the bench ran (failed plans are rows with their\n"
            "reason), 2 on bad input.",
            {{"repeat", "N", "plan each configuration N times (after one untimed warm-up) and report the median time (default 5); the trajectory back-end likewise"},
+            {"track", "",
+             "track each multi-modal plan's raw path and smoothed trajectory instead (docs/cli.md, \"bench --track\")"},
             {"json", "", "print the results as JSON instead of a Markdown table"}},
            0,
            -1},

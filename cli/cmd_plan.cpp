@@ -2,7 +2,6 @@
 // the result as JSON, CSV and an SVG figure that also shows the baseline.
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -144,12 +143,6 @@ std::string plan_summary(const Scenario& s, const PlanResult& r) {
 }
 
 namespace {
-
-void write_file(const std::string& option, const std::string& path, const std::string& content) {
-  std::ofstream file(path, std::ios::binary);
-  if (!file || !(file << content) || !(file.flush()))
-    throw UsageError("--" + option + ": cannot write '" + path + "'");
-}
 
 int run_plan(const Args& args) {
   const std::string& file = args.positional.at(0);

@@ -18,6 +18,7 @@
 #include "quadsteer/plan/planner.hpp"
 #include "quadsteer/tools/independent_check.hpp"
 #include "quadsteer/tools/random_problems.hpp"
+#include "quadsteer/tracking/tracker.hpp"
 #include "quadsteer/world/obstacle.hpp"
 #include "quadsteer/world/world.hpp"
 
@@ -43,6 +44,9 @@ struct Outcome {
   std::string stopped_by;
   std::optional<double> refined_from;  ///< the searched path's cost, when refinement lowered it
   std::string check;  ///< what the independent check found wrong; empty when the path passed
+  double clearance = 0.0;          ///< the clearance the plan keeps by construction (PlanResult::clearance) [m]
+  double trajectory_clearance = 0.0;  ///< its trajectory's minimum clearance [m]
+  std::optional<tracking::TrackingMetrics> tracked;  ///< with --track: the simulated robot driving the trajectory
 };
 
 struct Problem {
@@ -54,9 +58,9 @@ struct Problem {
   std::optional<Outcome> cost_plan;
 };
 
-/// Plans `s` in a world of its own: every run starts as cold as the others, so their times compare.
-Outcome run(const Scenario& s) {
-  const World world(s.map, s.robot);
+/// Plans `s` in `world` (the scenario's robot, or grown by planner.clearance), checks the path independently of the
+/// planner, and with `track` drives its trajectory with the simulated robot in the true world.
+Outcome run_in(const World& world, const World& truth, const Scenario& s, const tracking::TrackingOptions* track) {
   const HybridAStar planner(world, planner_config(s));
   const PlanResult r = planner.plan(plan_request(s));
   Outcome o;
@@ -82,9 +86,27 @@ Outcome run(const Scenario& s) {
     o.refined_from = r.refinement.cost_before;
   }
   o.check = tools::independent_check(s, r.path);
-  if (o.check.empty() && s.trajectory.enabled)
-    o.check = tools::independent_trajectory_check(s, r.path, trajectory::make_trajectory(r.path, world, s.trajectory));
+  if (!s.trajectory.enabled) return o;
+  const trajectory::Trajectory trajectory = trajectory::make_trajectory(r.path, world, s.trajectory, truth.footprint());
+  o.trajectory_clearance = trajectory.metrics.min_clearance;
+  if (o.check.empty()) o.check = tools::independent_trajectory_check(s, r.path, trajectory);
+  if (track) o.tracked = tracking::track(trajectory, truth, *track).metrics;
   return o;
+}
+
+/// Plans `s` in a world of its own: every run starts as cold as the others, so their times compare. With
+/// planner.clearance, as plan_scenario: in the grown world, and where no path keeps the clearance in the true one.
+Outcome run(const Scenario& s, const tracking::TrackingOptions* track = nullptr) {
+  const World world(s.map, s.robot);
+  if (s.planner.clearance > 0) {
+    const World grown(s.map, planning_robot(s));
+    Outcome kept = run_in(grown, world, s, track);
+    if (kept.success) {
+      kept.clearance = s.planner.clearance;
+      return kept;
+    }
+  }
+  return run_in(world, world, s, track);
 }
 
 // ---- statistics -----------------------------------------------------------------------------------
@@ -104,6 +126,8 @@ struct Summary {
   int cost_plans = 0, slower_than_cost_plan = 0;  ///< under the time objective
   std::vector<double> reduction, time_ratio, reference_excess, first_excess, refinement_gain;
   std::vector<double> change_vs_cost_plan, planning_vs_cost_plan;
+  int tracked = 0, tracked_ok = 0, kept_clearance = 0;  ///< with --track; plans that kept planner.clearance
+  std::vector<double> tracked_lateral, tracked_longitudinal, tracked_goal;
 };
 
 Summary summarise(const std::vector<Problem>& problems, const std::string& kind) {
@@ -122,7 +146,16 @@ Summary summarise(const std::vector<Problem>& problems, const std::string& kind)
       s.reduction.push_back(1.0 - p.multimodal.value / p.baseline.value);
       s.time_ratio.push_back(p.multimodal.time_ms / std::max(p.baseline.time_ms, 1e-3));
     }
+    if (p.multimodal.tracked) {
+      const tracking::TrackingMetrics& m = *p.multimodal.tracked;
+      ++s.tracked;
+      s.tracked_ok += m.success;
+      s.tracked_lateral.push_back(m.overall.mean_lateral);
+      s.tracked_longitudinal.push_back(m.overall.mean_longitudinal);
+      s.tracked_goal.push_back(m.goal_position_error);
+    }
     if (p.multimodal.success) {
+      s.kept_clearance += p.multimodal.clearance > 0;
       s.from_single_mode += p.multimodal.source == PathSource::single_mode;
       s.refined += p.multimodal.refined_from.has_value();
       s.refinement_gain.push_back(p.multimodal.refined_from ? 1.0 - p.multimodal.value / *p.multimodal.refined_from : 0.0);
@@ -201,6 +234,51 @@ void print_markdown(const std::vector<Problem>& problems, bool with_reference, b
                "trajectory's limits, rest at cusps and switches, and exact geometry).\n";
 }
 
+std::string centimetres(double metres) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f cm", 100.0 * metres);
+  return buf;
+}
+
+/// With --track: the tracking table by kind, then every failed run with why and how close its plan came to an obstacle.
+void print_tracking_markdown(const std::vector<Problem>& problems, const tracking::TrackingOptions& options) {
+  std::cout << "\n| tracked | kind | success | median mean lateral | median mean longitudinal | median goal error | kept "
+               "planner.clearance |\n|---:|:---|---:|---:|---:|---:|---:|\n";
+  for (const std::string& kind : {std::string(), std::string("parking"), std::string("field"),
+                                  std::string("corridor"), std::string("maze")}) {
+    const Summary s = summarise(problems, kind);
+    if (s.tracked == 0) continue;
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%d (%.1f %%)", s.tracked_ok, 100.0 * s.tracked_ok / s.tracked);
+    std::cout << "| " << s.tracked << " | " << (kind.empty() ? "all" : kind) << " | " << rate << " | "
+              << centimetres(quantile(s.tracked_lateral, 0.5)) << " | " << centimetres(quantile(s.tracked_longitudinal, 0.5))
+              << " | " << centimetres(quantile(s.tracked_goal, 0.5)) << " | " << s.kept_clearance << " |\n";
+  }
+  std::cout << "\nTracking: the multi-modal plans' trajectories driven by the simulated robot (docs/tracking.md), noise "
+            << tracking::noise_name(options.noise) << ", seed " << options.seed
+            << ". Success: no collision, at rest within settle_time of the planned end, and within "
+            << centimetres(options.goal_tolerance) << " of the goal. Errors: means over every control step.\n";
+  bool header = false;
+  for (const Problem& p : problems) {
+    if (!p.multimodal.tracked || p.multimodal.tracked->success) continue;
+    if (!header) std::cout << "\nFailed runs:\n";
+    header = true;
+    const tracking::TrackingMetrics& m = *p.multimodal.tracked;
+    std::cout << "- " << p.name << ": " << tracking_failure(m, options) << "; the plan's trajectory passes "
+              << centimetres(p.multimodal.trajectory_clearance) << " from an obstacle, the robot strayed up to "
+              << centimetres(m.overall.max_lateral) << " sideways and " << centimetres(m.overall.max_longitudinal)
+              << " along it\n";
+  }
+}
+
+json tracking_json(const tracking::TrackingMetrics& m) {
+  return {{"success", m.success}, {"collision", m.collision}, {"settled", m.settled},
+          {"mean_lateral", m.overall.mean_lateral}, {"max_lateral", m.overall.max_lateral},
+          {"mean_longitudinal", m.overall.mean_longitudinal}, {"max_longitudinal", m.overall.max_longitudinal},
+          {"goal_position_error", m.goal_position_error}, {"min_clearance", m.min_clearance},
+          {"completion_time", m.completion_time}, {"planned_time", m.planned_time}};
+}
+
 json outcome_json(const Outcome& o) {
   json j = {{"success", o.success}, {"reason", o.reason}, {"time_ms", o.time_ms}, {"expansions", o.expansions},
             {"stopped_by", o.stopped_by}, {"converged", o.converged}};
@@ -209,6 +287,9 @@ json outcome_json(const Outcome& o) {
               {"first_expansions", o.first_expansions}, {"produced_by", source_name(o.source)},
               {"check", o.check.empty() ? "passed" : o.check}});
     if (o.refined_from) j["refined_from"] = *o.refined_from;
+    j["clearance"] = o.clearance;
+    j["trajectory_clearance"] = o.trajectory_clearance;
+    if (o.tracked) j["tracking"] = tracking_json(*o.tracked);
   }
   return j;
 }
@@ -236,6 +317,13 @@ void print_json(const std::vector<Problem>& problems, std::uint64_t seed) {
                     {"failed_checks", s.check_failures},
                     {"reference_converged", s.reference_converged},
                     {"median_reference_excess", quantile(s.reference_excess, 0.5)}};
+  if (s.tracked > 0)
+    out["summary"].update({{"tracked", s.tracked},
+                           {"tracking_success", s.tracked_ok},
+                           {"kept_clearance", s.kept_clearance},
+                           {"median_tracked_mean_lateral", quantile(s.tracked_lateral, 0.5)},
+                           {"median_tracked_mean_longitudinal", quantile(s.tracked_longitudinal, 0.5)},
+                           {"median_tracked_goal_error", quantile(s.tracked_goal, 0.5)}});
   if (s.cost_plans > 0)
     out["summary"].update({{"slower_than_cost_objective", s.slower_than_cost_plan},
                            {"median_change_vs_cost_objective", quantile(s.change_vs_cost_plan, 0.5)},
@@ -311,6 +399,18 @@ int run_sweep(const Args& args) {
     if (ec) throw UsageError("--write: cannot create '" + *write_dir + "': " + ec.message());
   }
 
+  const bool track = args.flag("track");
+  tracking::TrackingOptions track_options;
+  if (const auto noise = args.value("noise")) {
+    const auto level = tracking::noise_from_name(*noise);
+    if (!level) throw UsageError("--noise: must be none, default or high, got '" + *noise + "'");
+    track_options.noise = *level;
+  }
+  const auto track_seed = args.integer("track-seed").value_or(1);
+  if (track_seed < 0) throw UsageError("--track-seed: must be ≥ 0");
+  track_options.seed = static_cast<std::uint64_t>(track_seed);
+  if (!track && (args.value("noise") || args.value("track-seed")))
+    throw UsageError("--noise and --track-seed: only with --track");
   const PlannerConfig planner = planner_from_option(args);
   std::vector<Problem> problems;
   for (int i = first; i < first + count; ++i) {
@@ -326,7 +426,7 @@ int run_sweep(const Args& args) {
     }
     if (!plan) continue;
     p.baseline = run(baseline_scenario(multimodal));
-    p.multimodal = run(multimodal);
+    p.multimodal = run(multimodal, track ? &track_options : nullptr);
     if (with_reference) {
       Scenario reference = multimodal;
       reference.planner.heuristic = HeuristicKind::admissible;
@@ -353,6 +453,7 @@ int run_sweep(const Args& args) {
   }
   if (args.flag("json")) print_json(problems, seed);
   else print_markdown(problems, with_reference, planner.objective == Objective::time, seed);
+  if (track && !args.flag("json")) print_tracking_markdown(problems, track_options);
   const Summary s = summarise(problems, "");
   return s.check_failures == 0 ? kExitOk : kExitInternal;
 }
@@ -362,13 +463,15 @@ int run_sweep(const Args& args) {
 Command sweep_command() {
   return {{"sweep",
            "quadsteer sweep [--seed S] [--count N] [--first K] [--reference [--reference-expansions N] "
-           "[--reference-time-limit-ms T]] [--planner JSON] [--json] [--write DIR [--no-plan]]",
+           "[--reference-time-limit-ms T]] [--planner JSON] [--track [--noise none|default|high] [--track-seed N]] [--json] "
+           "[--write DIR [--no-plan]]",
            "Plan random problems with the baseline and the multi-modal planner and compare them.\n"
            "Problems come from the built-in generator (parking lots, obstacle fields, corridors, mazes; 10–40 m;\n"
            "default robot and settings): problem K of seed S is the same on every machine. Each path is checked\n"
            "independently of the planner (start, exact goal, exact obstacle geometry, spacing, cost terms); a\n"
            "progress line per problem goes to stderr, then a Markdown table (or JSON) to stdout. --reference also\n"
-           "plans with the admissible heuristic and a large budget, the reference optimum. Exit 0 when every\n"
+           "plans with the admissible heuristic and a large budget, the reference optimum. --track drives every\n"
+           "multi-modal trajectory with the simulated robot (docs/tracking.md) and lists the failed runs. Exit 0 when every\n"
            "path passed the check, 1 when one did not (or the planner's own check rejected one), 2 on bad usage.",
            {{"seed", "S", "the sweep's seed (default 1)"},
             {"count", "N", "how many problems (default 200)"},
@@ -377,6 +480,9 @@ Command sweep_command() {
             {"reference-expansions", "N", "the reference's max_expansions (default 4000000)"},
             {"reference-time-limit-ms", "T", "the reference's time_limit_ms (default 300000)"},
             {"planner", "JSON", "planner settings for every problem (both planners), as a scenario's \"planner\" object, e.g. '{\"improvement_ratio\": 1}'"},
+            {"track", "", "drive each multi-modal trajectory with the simulated robot and report the tracking"},
+            {"noise", "LEVEL", "with --track: the disturbances, none, default or high (default: default)"},
+            {"track-seed", "N", "with --track: the disturbances' seed (default 1)"},
             {"json", "", "print every problem's results and the summary as JSON"},
             {"write", "DIR", "also write each problem as a scenario file into DIR"},
             {"no-plan", "", "with --write: only write the problems, plan nothing (for scripts/bench-vs-release.sh)"}},

@@ -8,6 +8,8 @@
 #include "args.hpp"
 #include "quadsteer/io/benchmark_import.hpp"
 #include "quadsteer/io/scenario_json.hpp"
+#include "quadsteer/plan/planner.hpp"
+#include "quadsteer/tracking/tracker.hpp"
 
 namespace quadsteer::cli {
 
@@ -30,6 +32,7 @@ Command bench_command();
 Command sweep_command();
 Command import_command();
 Command bench_external_command();
+Command track_command();
 
 /// Applies --modes, --heuristic and --mode-selection (those of them `args` has) to `s` through the scenario
 /// reader's planner rules; problems are usage errors naming the option.
@@ -46,6 +49,17 @@ io::ImportedScenario checked_import(io::BenchmarkSet set, const std::string& fil
 
 /// The scenario as the Ackermann-only baseline plans it (modes = [ackermann], start and goal modes ackermann).
 Scenario baseline_scenario(const Scenario& s);
+
+/// plan's summary line of a plan of `s`: "NAME: success, length …" or "NAME: no path (REASON), …".
+std::string plan_summary(const Scenario& s, const PlanResult& r);
+
+/// Writes `content` to `path`; a UsageError naming --`option` when it cannot.
+void write_file(const std::string& option, const std::string& path, const std::string& content);
+/// A UsageError naming --`option` unless `path` names a file in a folder that exists (checked before the work).
+void check_output_path(const std::string& option, const std::string& path);
+
+/// Why a tracked run failed, in words ("collision at t = 4.57 s; …"); "" when it succeeded (track and sweep --track).
+std::string tracking_failure(const tracking::TrackingMetrics& m, const tracking::TrackingOptions& options);
 
 /// Loads a scenario file, printing its warnings to stderr; throws InputError on bad input.
 io::ScenarioLoad load_scenario_reporting_warnings(const std::string& path);

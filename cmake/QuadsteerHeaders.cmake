@@ -20,10 +20,12 @@ set(QUADSTEER_PUBLIC_HEADERS
   quadsteer/search/planner_config.hpp quadsteer/search/plan_request.hpp quadsteer/search/search_report.hpp
   quadsteer/refine/refinement.hpp
   quadsteer/trajectory/trajectory.hpp
+  quadsteer/tracking/tracker.hpp quadsteer/tracking/controllers.hpp quadsteer/tracking/simulated_robot.hpp
+  quadsteer/tracking/disturbances.hpp
   quadsteer/plan/planner.hpp quadsteer/plan/scenario.hpp quadsteer/plan/path_check.hpp
   quadsteer/io/errors.hpp quadsteer/io/scenario_json.hpp quadsteer/io/result_json.hpp quadsteer/io/path_csv.hpp
   quadsteer/io/trajectory_csv.hpp quadsteer/io/svg.hpp quadsteer/io/curve_json.hpp quadsteer/io/ros_map.hpp
-  quadsteer/io/benchmark_import.hpp)
+  quadsteer/io/benchmark_import.hpp quadsteer/io/tracking_json.hpp quadsteer/io/tracking_csv.hpp)
 # The 0.3 paths of the public headers that moved into the part folders in 0.4: one-line forwarding headers in
 # core/deprecated/, installed beside the others until 0.5 removes them (CHANGELOG.md). Every one of them, and
 # nothing else, is there.

@@ -13,6 +13,8 @@
 #include "quadsteer/io/path_csv.hpp"
 #include "quadsteer/io/result_json.hpp"
 #include "quadsteer/io/svg.hpp"
+#include "quadsteer/tracking/tracker.hpp"
+#include "quadsteer/world/world.hpp"
 
 using namespace quadsteer;
 using nlohmann::json;
@@ -387,6 +389,48 @@ TEST(PlanSvg, FailedPlanStillDrawsTheMapWithTheReason) {
   EXPECT_EQ(xml_problem(svg), "");
   EXPECT_EQ(count(svg, "class=\"run "), 0u);
   EXPECT_NE(svg.find("no path (no_path)"), std::string::npos);
+}
+
+TEST(PlanSvg, DrawsATrackedRunOverTheTrajectoryWithItsErrors) {
+  Scenario s = sample_scenario();
+  s.map.raster.clear();  // the hand-made raster is not the map's grid
+  s.map.raster_cols = s.map.raster_rows = 0;
+  const World world(s.map, s.robot);
+  PlanResult r = sample_result();
+  r.trajectory = trajectory::make_trajectory(r.path, world, s.trajectory);
+  tracking::TrackingResult run = tracking::track(*r.trajectory, world, tracking::TrackingOptions{});
+  ASSERT_FALSE(run.samples.empty());
+  io::PlanFigureOptions options;
+  options.tracking = &run;
+  std::string svg = io::plan_svg(s, r, nullptr, options);
+  EXPECT_EQ(xml_problem(svg), "");
+  EXPECT_EQ(count(svg, "class=\"tracked\""), 1u);
+  EXPECT_EQ(count(svg, "class=\"error-plot\""), 1u);
+  EXPECT_EQ(count(svg, "class=\"lateral-error\""), 1u);
+  EXPECT_EQ(count(svg, "class=\"longitudinal-error\""), 1u);
+  EXPECT_NE(svg.find(">Tracked (seed 1, noise default): "), std::string::npos);
+  EXPECT_NE(svg.find(">tracked robot (seed 1, noise default)<"), std::string::npos);  // the legend
+  // Without a baseline the run takes the baseline's header lines.
+  EXPECT_EQ(svg.find("Hybrid A* (ackermann only)"), std::string::npos);
+  EXPECT_EQ(svg.find("Execution time, Hybrid A*"), std::string::npos);
+  EXPECT_EQ(count(svg, "class=\"tracked-collision\""), run.metrics.collision ? 1u : 0u);
+  // A collision is marked where it happened, and in the legend.
+  run.metrics.collision = true;
+  run.metrics.collision_time = run.samples[run.samples.size() / 2].t;
+  run.metrics.success = false;
+  svg = io::plan_svg(s, r, nullptr, options);
+  EXPECT_EQ(xml_problem(svg), "");
+  EXPECT_EQ(count(svg, "class=\"tracked-collision\""), 1u);
+  EXPECT_NE(svg.find(">collision<"), std::string::npos);
+  EXPECT_NE(svg.find("failed, collided at "), std::string::npos);
+  // With a baseline the header keeps it; without a trajectory there is nothing to draw the run on.
+  svg = io::plan_svg(s, r, &r, options);
+  EXPECT_NE(svg.find("Hybrid A* (ackermann only)"), std::string::npos);
+  EXPECT_EQ(count(svg, "class=\"tracked\""), 1u);
+  r.trajectory.reset();
+  svg = io::plan_svg(s, r, nullptr, options);
+  EXPECT_EQ(count(svg, "class=\"tracked\""), 0u);
+  EXPECT_EQ(count(svg, "class=\"error-plot\""), 0u);
 }
 
 TEST(CurvesSvg, OnePanelPerCurveWithItsPieces) {

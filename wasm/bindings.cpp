@@ -3,12 +3,15 @@
 // (nothing that needs .delete()). Every C++ exception becomes a JS Error carrying the message the CLI prints
 // after "error: "; the module stays usable afterwards. The one class, PlannerHandle (a world kept between
 // plans), is wrapped by wasm/planner.js (--post-js) as createPlanner()'s Planner, whose dispose() deletes it.
+// track() and planner.track() add the closed-loop tracking of the plan's trajectory (tracking/, io/tracking_json),
+// as `quadsteer track` writes it.
 #include <emscripten/bind.h>
 #include <emscripten/em_js.h>
 #include <emscripten/heap.h>
 #include <emscripten/val.h>
 #include <malloc.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -17,6 +20,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,9 +32,11 @@
 #include "quadsteer/io/errors.hpp"
 #include "quadsteer/io/result_json.hpp"
 #include "quadsteer/io/scenario_json.hpp"
+#include "quadsteer/io/tracking_json.hpp"
 #include "quadsteer/kinematics/robot.hpp"
 #include "quadsteer/plan/planner.hpp"
 #include "quadsteer/tools/benchmark.hpp"
+#include "quadsteer/tracking/tracker.hpp"
 #include "quadsteer/trajectory/trajectory.hpp"
 #include "quadsteer/version.hpp"
 #include "quadsteer/world/world.hpp"
@@ -64,6 +70,10 @@ const char* const kMemoryLabel = "scenario";
 const char* const kOverridesLabel = "overrides";
 /// The file label of problems in a Planner's plan() request: "request: goal.x: …".
 const char* const kRequestLabel = "request";
+/// The path of problems in track()'s options (tracking options, raw, file): "options.noise: …".
+const char* const kTrackOptionsPath = "options";
+/// The path of a Planner track() request's tracking options: "request: tracking.noise: …".
+const char* const kRequestTrackingPath = "tracking";
 /// plan() records the run as `quadsteer plan --out` does (without --baseline).
 const char* const kPlanLabel = "multi-modal";
 
@@ -148,7 +158,9 @@ json to_json(const val& v, const std::string& path, const char* label = kOverrid
   if (type == "string") return v.as<std::string>();
   if (type == "number") {
     const double d = v.as<double>();
-    if (std::isfinite(d) && std::floor(d) == d && std::abs(d) <= 9007199254740992.0) return static_cast<long long>(d);
+    // a whole number as the JSON parser reads one: unsigned when not negative (the readers of seeds and counts ask)
+    if (std::isfinite(d) && std::floor(d) == d && std::abs(d) <= 9007199254740992.0)
+      return d >= 0 ? json(static_cast<std::uint64_t>(d)) : json(static_cast<std::int64_t>(d));
     return d;
   }
   if (v.isArray()) {
@@ -250,14 +262,24 @@ val validate_scenario(const val& text, const val& options) {
 }
 
 /// The scenario of plan() and benchmarkPlan(): parsed, with the overrides applied and checked again.
-io::ScenarioLoad scenario_argument(const val& text, const val& overrides, const val& options) {
-  const Source source = source_argument(options);
+io::ScenarioLoad scenario_argument(const val& text, const val& overrides, const Source& source) {
   io::ScenarioLoad load = io::parse_scenario(text_argument(text, "jsonText"), source.label, source.base_dir);
   if (!absent(overrides)) {
     io::apply_planner_overrides(load.scenario.planner, to_json(overrides, ""), kOverridesLabel, load.warnings);
     io::check_scenario(load.scenario, source.label);
   }
   return load;
+}
+io::ScenarioLoad scenario_argument(const val& text, const val& overrides, const val& options) {
+  return scenario_argument(text, overrides, source_argument(options));
+}
+
+/// plan()'s waypointArray: the poses, stride 3, a fresh Float64Array.
+val waypoint_array(const std::vector<Waypoint>& waypoints) {
+  std::vector<double> xyt;
+  xyt.reserve(3 * waypoints.size());
+  for (const Waypoint& w : waypoints) xyt.insert(xyt.end(), {w.pose.x, w.pose.y, w.pose.theta});
+  return val::global("Float64Array").new_(emscripten::typed_memory_view(xyt.size(), xyt.data()));
 }
 
 val plan_text(const val& text, const val& overrides, const val& options, bool trace) {
@@ -268,10 +290,77 @@ val plan_text(const val& text, const val& overrides, const val& options, bool tr
     const PlanResult result = plan_scenario(s, trace);  // set-up within planner.time_limit_ms, as in the CLI
 
     val out = parse_json_text(io::plan_result_to_string(result, s, kPlanLabel, -1));
-    std::vector<double> xyt;
-    xyt.reserve(3 * result.path.waypoints.size());
-    for (const Waypoint& w : result.path.waypoints) xyt.insert(xyt.end(), {w.pose.x, w.pose.y, w.pose.theta});
-    out.set("waypointArray", val::global("Float64Array").new_(emscripten::typed_memory_view(xyt.size(), xyt.data())));
+    out.set("waypointArray", waypoint_array(result.path.waypoints));
+    out.set("warnings", issues_val(load.warnings));
+    return out;
+  });
+}
+
+/// The trajectory `quadsteer track` drives: the scenario's trajectory options, computed whatever `enabled` says, and
+/// with `raw` (the CLI's --raw) not smoothed: the planner's path as it is, stopping at every steer step.
+trajectory::TrajectoryOptions tracked_trajectory(trajectory::TrajectoryOptions options, bool raw) {
+  options.enabled = true;
+  if (raw) options.smooth = false;
+  return options;
+}
+
+/// The tracking run of a trajectory as the JS value of `quadsteer track --out`'s "tracking" key. Options that the
+/// reader took one by one but whose mix the tracker refuses are bad input named after the options (`file`, `path`).
+val tracking_val(const trajectory::Trajectory& t, const World& world, const tracking::TrackingOptions& options,
+                 const char* file, const char* path) {
+  std::optional<tracking::TrackingResult> run;
+  try {
+    run = tracking::track(t, world, options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError({{file, path, e.what()}});
+  }
+  return parse_json_text(io::tracking_result_to_json(*run).dump());
+}
+
+/// track()'s options: {file?, raw?, ...the tracking options}, each problem named "options.…".
+struct TrackArguments {
+  Source source;
+  bool raw = false;
+  tracking::TrackingOptions options;
+};
+
+TrackArguments track_arguments(const val& options) {
+  TrackArguments out;
+  if (absent(options)) return out;
+  if (options.typeOf().as<std::string>() != "object" || options.isArray())
+    argument_error(kTrackOptionsPath, "must be an object such as {seed: 2, noise: \"high\"}, got " + describe(options));
+  out.source = source_argument(options);
+  json tracking = to_json(options, kTrackOptionsPath, "");
+  tracking.erase("file");
+  if (tracking.contains("raw")) {
+    const val raw = options["raw"];
+    if (raw.typeOf().as<std::string>() != "boolean")
+      argument_error(std::string(kTrackOptionsPath) + ".raw", "must be true or false, got " + describe(raw));
+    out.raw = raw.as<bool>();
+    tracking.erase("raw");
+  }
+  out.options = io::read_tracking_options(tracking, {}, "", kTrackOptionsPath);
+  return out;
+}
+
+/// `quadsteer track FILE --out`: plan() of the scenario with the trajectory tracking follows, plus "tracking" (on a
+/// successful plan). Two worlds: plan_scenario's, and the one the tracked robot drives in.
+val track_text(const val& text, const val& overrides, const val& options) {
+  return guarded([&] {
+    const TrackArguments args = track_arguments(options);
+    io::ScenarioLoad load = scenario_argument(text, overrides, args.source);
+    Scenario& s = load.scenario;
+    s.trajectory = tracked_trajectory(s.trajectory, args.raw);
+    ++g_world_builds;
+    const PlanResult result = plan_scenario(s);
+
+    val out = parse_json_text(io::plan_result_to_string(result, s, kPlanLabel, -1));
+    if (result.trajectory) {
+      ++g_world_builds;
+      const World world(s.map, s.robot);
+      out.set("tracking", tracking_val(*result.trajectory, world, args.options, "", kTrackOptionsPath));
+    }
+    out.set("waypointArray", waypoint_array(result.path.waypoints));
     out.set("warnings", issues_val(load.warnings));
     return out;
   });
@@ -467,6 +556,7 @@ val refinement_val(const RefinementReport& r) {
 val metrics_val(const PlanResult& r, Objective objective) {
   const PathMetrics& m = r.path.metrics;
   val o = val::object();
+  if (r.success) o.set("clearance", number(r.clearance));
   o.set("converged", r.converged());
   o.set("cost", number(m.cost));
   o.set("cost_terms", cost_terms_val(m.cost_terms));
@@ -633,14 +723,14 @@ bool under_section(const std::string& path, const char* section) {
   return path.compare(0, n, section) == 0 && (path.size() == n || path[n] == '.' || path[n] == '[');
 }
 
-/// What createPlanner() keeps: the scenario with its overrides applied, its World and HybridAStar, built once.
+/// What createPlanner() keeps: the scenario with its overrides applied and its ScenarioPlanner (its World and
+/// HybridAStar, and with planner.clearance those of the footprint grown by it), built once.
 class PlannerHandle {
  public:
   explicit PlannerHandle(io::ScenarioLoad load)
       : scenario_(std::move(load.scenario)),
         warnings_(std::move(load.warnings)),
-        world_(scenario_.map, scenario_.robot),  // not under planner.time_limit_ms: that limits each plan
-        planner_(world_, planner_config(scenario_)) {
+        planners_(scenario_) {  // not under planner.time_limit_ms: that limits each plan
     ++g_world_builds;
     ++g_live_planners;
   }
@@ -673,71 +763,113 @@ class PlannerHandle {
 
   val plan(const val& request) const {
     return guarded([&] {
-      bool trace = false, with_trajectory = false;  // the trajectory only on request: docs/js-api.md says why
-      json sections = json::object();
-      std::vector<InputIssue> issues, request_warnings;
-      if (!absent(request)) {
-        if (request.typeOf().as<std::string>() != "object" || request.isArray())
-          throw InputError({{kRequestLabel, "", "must be an object such as {start, goal}, got " + describe(request)}});
-        for (const std::string& key :
-             emscripten::vecFromJSArray<std::string>(val::global("Object").call<val>("keys", request))) {
-          const val v = request[key];
-          if (key == "start" || key == "goal") {
-            if (absent(v)) continue;  // as left out: the scenario's own
-            try {
-              sections[key] = to_json(v, key, kRequestLabel);
-            } catch (const InputError& e) {
-              issues.insert(issues.end(), e.issues().begin(), e.issues().end());
-            }
-          } else if (key == "trace" || key == "trajectory") {
-            if (absent(v)) continue;  // undefined or null: as left out, like start and goal
-            if (v.typeOf().as<std::string>() != "boolean") {
-              issues.push_back({kRequestLabel, key, "must be true or false, got " + describe(v)});
-            } else {
-              (key == "trace" ? trace : with_trajectory) = v.as<bool>();
-            }
-          } else {
-            issues.push_back({kRequestLabel, key, "unknown key (expected start, goal, trace or trajectory)"});
-          }
-        }
-      }
-      std::optional<PlanRequest> parsed;
-      try {
-        parsed = io::read_plan_request(scenario_, sections, kRequestLabel, request_warnings);
-      } catch (const InputError& e) {
-        issues.insert(issues.end(), e.issues().begin(), e.issues().end());
-      }
-      if (!issues.empty()) throw InputError(std::move(issues));
-      PlanRequest& req = *parsed;
-      req.record_trace = trace;
+      const Request r = read_request(request, kPlanKeys);
+      // The trajectory when asked, whatever the scenario's enabled says.
+      const PlanResult result = plan_request(r, r.trajectory ? std::optional(scenario_.trajectory) : std::nullopt);
+      return result_val(result, r.warnings);
+    });
+  }
 
-      PlanResult result;
-      if (outside_map(req.start.position()) || outside_map(req.goal.pose.position())) {
-        // What HybridAStar::plan answers for a start or an exact goal whose footprint leaves the map, also for a
-        // goal region centred outside it (which parse_scenario refuses and the planner is not built for).
-        const Clock::time_point started = Clock::now();
-        result.search.modes = planner_.config().modes;
-        result.reason = FailureReason::out_of_map;
-        result.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
-      } else {
-        result = planner_.plan(req);
-      }
-      if (result.success && with_trajectory)  // with the scenario's options, whatever its trajectory.enabled says
-        result.trajectory = trajectory::make_trajectory(result.path, world_, scenario_.trajectory);
-
-      // plan()'s warnings: the scenario's and the overrides', but those of a replaced section, then the request's.
-      std::vector<InputIssue> warnings;
-      for (const InputIssue& w : warnings_) {
-        if (!(sections.contains("start") && under_section(w.path, "start")) &&
-            !(sections.contains("goal") && under_section(w.path, "goal")))
-          warnings.push_back(w);
-      }
-      warnings.insert(warnings.end(), request_warnings.begin(), request_warnings.end());
-      return result_val(result, warnings);
+  /// plan({start, goal, trajectory: true}) with the trajectory `quadsteer track` drives (raw: not smoothed), and
+  /// track()'s "tracking" in the kept world.
+  val track(const val& request) const {
+    return guarded([&] {
+      const Request r = read_request(request, kTrackKeys);
+      const PlanResult result = plan_request(r, tracked_trajectory(scenario_.trajectory, r.raw));
+      val out = result_val(result, r.warnings);
+      // the robot drives in the true world, as `quadsteer track`'s
+      if (result.trajectory)
+        out.set("tracking",
+                tracking_val(*result.trajectory, planners_.world(), r.tracking, kRequestLabel, kRequestTrackingPath));
+      return out;
     });
   }
 
  private:
+  /// A request's keys: plan()'s and track()'s; the message of an unknown key lists them.
+  struct RequestKeys {
+    std::vector<std::string> flags;  ///< the boolean keys besides start and goal
+    bool tracking;                   ///< the "tracking" key (tracking options)
+    const char* expected;
+  };
+  inline static const RequestKeys kPlanKeys{{"trace", "trajectory"}, false, "start, goal, trace or trajectory"};
+  inline static const RequestKeys kTrackKeys{{"raw"}, true, "start, goal, tracking or raw"};
+
+  /// A request as read: the plan request, its flags, the tracking options, and plan()'s warnings (the
+  /// scenario's and the overrides', but those of a replaced section, then the request's).
+  struct Request {
+    PlanRequest plan;
+    bool trace = false, trajectory = false, raw = false;
+    tracking::TrackingOptions tracking;
+    std::vector<InputIssue> warnings;
+  };
+
+  Request read_request(const val& request, const RequestKeys& keys) const {
+    Request out;
+    json sections = json::object();
+    std::vector<InputIssue> issues, request_warnings;
+    if (!absent(request)) {
+      if (request.typeOf().as<std::string>() != "object" || request.isArray())
+        throw InputError({{kRequestLabel, "", "must be an object such as {start, goal}, got " + describe(request)}});
+      for (const std::string& key :
+           emscripten::vecFromJSArray<std::string>(val::global("Object").call<val>("keys", request))) {
+        const val v = request[key];
+        const bool flag = std::find(keys.flags.begin(), keys.flags.end(), key) != keys.flags.end();
+        if (key == "start" || key == "goal" || (keys.tracking && key == kRequestTrackingPath)) {
+          if (absent(v)) continue;  // as left out: the scenario's own (the default tracking options)
+          try {
+            json section = to_json(v, key, kRequestLabel);
+            if (key == kRequestTrackingPath)
+              out.tracking = io::read_tracking_options(section, {}, kRequestLabel, kRequestTrackingPath);
+            else
+              sections[key] = std::move(section);
+          } catch (const InputError& e) {
+            issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+          }
+        } else if (flag) {
+          if (absent(v)) continue;  // undefined or null: as left out, like start and goal
+          if (v.typeOf().as<std::string>() != "boolean") {
+            issues.push_back({kRequestLabel, key, "must be true or false, got " + describe(v)});
+          } else {
+            (key == "trace" ? out.trace : key == "trajectory" ? out.trajectory : out.raw) = v.as<bool>();
+          }
+        } else {
+          issues.push_back({kRequestLabel, key, std::string("unknown key (expected ") + keys.expected + ")"});
+        }
+      }
+    }
+    try {
+      out.plan = io::read_plan_request(scenario_, sections, kRequestLabel, request_warnings);
+    } catch (const InputError& e) {
+      issues.insert(issues.end(), e.issues().begin(), e.issues().end());
+    }
+    if (!issues.empty()) throw InputError(std::move(issues));
+    out.plan.record_trace = out.trace;
+    for (const InputIssue& w : warnings_) {
+      if (!(sections.contains("start") && under_section(w.path, "start")) &&
+          !(sections.contains("goal") && under_section(w.path, "goal")))
+        out.warnings.push_back(w);
+    }
+    out.warnings.insert(out.warnings.end(), request_warnings.begin(), request_warnings.end());
+    return out;
+  }
+
+  /// Plans a request in the kept planners, as plan_scenario does (ScenarioPlanner::plan).
+  PlanResult plan_request(const Request& r, const std::optional<trajectory::TrajectoryOptions>& trajectory) const {
+    const PlanRequest& req = r.plan;
+    const Clock::time_point started = Clock::now();
+    if (outside_map(req.start.position()) || outside_map(req.goal.pose.position())) {
+      // What HybridAStar::plan answers for a start or an exact goal whose footprint leaves the map, also for a
+      // goal region centred outside it (which parse_scenario refuses and the planner is not built for).
+      PlanResult result;
+      result.search.modes = planners_.planner().config().modes;
+      result.reason = FailureReason::out_of_map;
+      result.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
+      return result;
+    }
+    return planners_.plan(req, started, trajectory);
+  }
+
   bool outside_map(const Vec2& p) const {
     const MapSpec& m = scenario_.map;
     const double x0 = m.origin.x(), y0 = m.origin.y();
@@ -774,8 +906,7 @@ class PlannerHandle {
 
   Scenario scenario_;
   std::vector<InputIssue> warnings_;
-  World world_;
-  HybridAStar planner_;
+  ScenarioPlanner planners_;
 };
 
 // embind dispatches on the number of arguments, so each optional trailing argument is one more overload.
@@ -794,6 +925,8 @@ val bench_4(const val& t, const val& r, const val& o, const val& opt) { return b
 val curve_3(const val& m, const val& a, const val& b) { return curve(m, a, b, none(), none()); }
 val curve_4(const val& m, const val& a, const val& b, const val& t) { return curve(m, a, b, t, none()); }
 val wheels_3(const val& m, const val& v, const val& phi) { return wheel_states(m, v, phi, none()); }
+val track_1(const val& t) { return track_text(t, none(), none()); }
+val track_2(const val& t, const val& o) { return track_text(t, o, none()); }
 
 }  // namespace
 
@@ -805,6 +938,9 @@ EMSCRIPTEN_BINDINGS(quadsteer) {
   function("plan", &plan_1);
   function("plan", &plan_2);
   function("plan", &plan_3);
+  function("track", &track_1);
+  function("track", &track_2);
+  function("track", &track_text);
   function("planWithTrace", &trace_1);
   function("planWithTrace", &trace_2);
   function("planWithTrace", &trace_3);
@@ -823,5 +959,6 @@ EMSCRIPTEN_BINDINGS(quadsteer) {
   emscripten::class_<PlannerHandle>("PlannerHandle")
       .class_function("create", &PlannerHandle::create, emscripten::allow_raw_pointers())
       .function("info", &PlannerHandle::info)
-      .function("plan", &PlannerHandle::plan);
+      .function("plan", &PlannerHandle::plan)
+      .function("track", &PlannerHandle::track);
 }

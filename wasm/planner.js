@@ -48,6 +48,11 @@ Module['createPlanner'] = (function () {
     return live(this, 'plan')['plan'](request);
   };
 
+  /** Plans a request ({start, goal, tracking, raw}, each optional) and tracks its trajectory in the kept world. */
+  Planner.prototype['track'] = function (request) {
+    return live(this, 'track')['track'](request);
+  };
+
   /** Frees the C++ world. Harmless to call again; plan() afterwards throws. */
   Planner.prototype['dispose'] = function () {
     var handle = handles.get(this);

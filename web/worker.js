@@ -3,14 +3,16 @@
 //   worker → page, once: {type: 'ready', version} or {type: 'fatal', message}
 //   page → worker:       {id, op, args: [...]}
 //   worker → page:       {id, ok: true, result, ms, world?} | {id, ok: false, error: {message}}
-// ops: version · validate(text) · plan({text, overrides, trace}) · curve(mode, from, to, robotText)
-//      · wheelStates(mode, v, phi, robotText)
+// ops: version · validate(text) · plan({text, overrides, trace}) · track({text, overrides, tracking, raw})
+//      · curve(mode, from, to, robotText) · wheelStates(mode, v, phi, robotText)
 // plan validates first and answers {invalid: true, errors, warnings} for a scenario with errors (no throw), so
 // the page can put each message next to its field. It keeps one Planner (createPlanner) per world — the scenario
 // without its start and goal, plus the overrides — and while only the start or the goal changes (dragging them)
 // plans in that world again (world: 'reused' in the answer; 'built' after a new world). Its result is given the
-// shape of plan()'s, which the page draws (waypoint objects, waypointArray). The worker answers one request at a
-// time, in order; a long plan is cancelled by terminating the worker (worker-client.js starts a fresh one).
+// shape of plan()'s, which the page draws (waypoint objects, waypointArray). track re-plans a scenario the page has
+// planned, in that world, and drives it with the simulated robot (planner.track): {success, reason, tracking}. The
+// worker answers one request at a time, in order; a long plan is cancelled by terminating the worker
+// (worker-client.js starts a fresh one).
 'use strict';
 importScripts('wasm/quadsteer.js');
 
@@ -78,6 +80,32 @@ function planShape(qs, r) {
   return out;
 }
 
+/**
+ * The kept Planner of this world ({planner, world: 'built' | 'reused'}), building it (and dropping the one before)
+ * when the key differs or `rebuild` says so.
+ */
+function plannerFor(qs, key, text, overrides, rebuild = false) {
+  if (!rebuild && key !== null && kept && kept.key === key) return { planner: kept.planner, world: 'reused' };
+  if (kept) {
+    kept.planner.dispose();
+    kept = null;
+  }
+  const planner = qs.createPlanner(text, overrides);  // throws as plan() does
+  kept = { key, planner };
+  return { planner, world: 'built' };
+}
+
+/**
+ * Tracks the plan of a scenario the page has planned (so valid): planner.track in the kept world, the same plan
+ * again and its trajectory driven by the simulated robot. Only the run goes back (the page has the plan).
+ */
+function track(qs, { text, overrides, tracking, raw }) {
+  const doc = JSON.parse(text);
+  const { planner, world } = plannerFor(qs, worldKey(doc, overrides), text, overrides);
+  const r = planner.track({ start: doc.start, goal: doc.goal, tracking, raw: !!raw });
+  return new Answer({ success: r.success, reason: r.reason, tracking: r.tracking || null }, { world });
+}
+
 function plan(qs, { text, overrides, trace }) {
   let doc = null;
   try {
@@ -110,12 +138,7 @@ function plan(qs, { text, overrides, trace }) {
     const refused = invalid();
     if (refused) return refused;
   }
-  if (kept) {
-    kept.planner.dispose();
-    kept = null;
-  }
-  const planner = qs.createPlanner(text, overrides);  // throws as plan() does
-  kept = { key, planner };
+  const { planner } = plannerFor(qs, key, text, overrides, true);
   return new Answer(planShape(qs, planner.plan(request)), { world: 'built' });
 }
 
@@ -123,6 +146,7 @@ const OPS = {
   version: (qs) => qs.version(),
   validate: (qs, text) => qs.validateScenario(text),
   plan,
+  track,
   curve: (qs, mode, from, to, robotText) => (robotText ? qs.curve(mode, from, to, robotText) : qs.curve(mode, from, to)),
   wheelStates: (qs, mode, v, phi, robotText) =>
     robotText ? qs.wheelStates(mode, v, phi, robotText) : qs.wheelStates(mode, v, phi),

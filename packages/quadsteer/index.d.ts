@@ -128,6 +128,9 @@ export interface PlannerOverrides {
   time_limit_ms?: number;
   /** Trace nodes recorded by `planWithTrace()`, an integer 0 … 2147483647 (default 20000). */
   trace_limit?: number;
+  /** Plan with the footprint grown by this on every side [m], 0 … 1 (default 0): the path keeps that clearance, or
+   * `metrics.clearance` is 0 where none does. A robot that drives the plan needs a few centimetres. */
+  clearance?: number;
 }
 
 // ---- small result types -----------------------------------------------------------------------------------
@@ -273,6 +276,9 @@ export interface PlanMetricsBase {
 
 /** `metrics` of a successful plan. */
 export interface PlanMetricsSuccess extends PlanMetricsBase {
+  /** The clearance the path keeps from every obstacle and the map border by construction: `planner.clearance`, or 0
+   * when no path keeps it (or the start or the goal lacks it) and the plan was made with the true footprint [m]. */
+  clearance: number;
   /** The plan's first path. */
   first_solution: FirstSolution;
   /** Which search's path was returned. */
@@ -657,6 +663,214 @@ export type BenchmarkResult = BenchmarkTimes &
       }
   );
 
+// ---- tracking -------------------------------------------------------------------------------------------
+
+/** The disturbance presets of `track()` (`quadsteer track --noise`). */
+export type NoiseLevel = 'none' | 'default' | 'high';
+
+/** The tracking controllers' gains (SI units; distances in metres), each optional. */
+export interface TrackingGains {
+  /** k_x: speed per metre of along-track error [1/s], 0 … 1000 (default 3). */
+  along?: number;
+  /** k_y: curvature per metre of lateral error (ackermann, lateral) [1/m²], 0 … 1000 (default 25). */
+  lateral?: number;
+  /** k_θ: curvature per radian of heading error (ackermann, lateral) [1/m], 0 … 1000 (default 10). */
+  heading?: number;
+  /** Parallel: cross-track speed per metre of error [1/s], 0 … 1000 (default 3). */
+  cross?: number;
+  /** Parallel and spin: yaw rate per radian of heading error [1/s], 0 … 1000 (default 3). */
+  yaw?: number;
+  /** Ackermann and lateral: the controller may steer up to (1 + this)·φmax to correct, 0 … 2 (default 0.25). */
+  steer_margin?: number;
+  /** Each wheel's command adds this × its distance from its target to the lag's lead, 0 … 1000 (default 2). */
+  steer_feedback?: number;
+  /** Parallel: the reference speed at which the cross-track feedback is whole [m/s], 0.001 … 100 (default 0.2). */
+  fade_speed?: number;
+  /** Spin: the reference yaw rate at which the position hold is whole [rad/s], 0.001 … 100 (default 0.5). */
+  fade_yaw_rate?: number;
+  /** How far a wheel may stand from its command when the robot departs [rad], 0.001 … 1 (default 0.05). */
+  depart_tolerance?: number;
+  /** While driving, the wheel speeds scale down from this misalignment of the worst wheel [rad], 0.001 … 1 (default 0.05). */
+  slow_misalignment?: number;
+  /** … to 0 at this one [rad], 0.001 … 1 and above `slow_misalignment` (default 0.3). */
+  stop_misalignment?: number;
+}
+
+/** A push of the tracked robot: at `time` its true pose jumps by the offsets (each optional, default 0). */
+export interface TrackingPush {
+  /** When [s], 0 … 10⁵. */
+  time?: number;
+  /** Along the body's +x axis [m], −1 … 1. */
+  longitudinal?: number;
+  /** To the body's left [m], −1 … 1. */
+  lateral?: number;
+  /** [rad], −0.5 … 0.5. */
+  heading?: number;
+}
+
+/**
+ * The tracking options (docs/tracking.md), each optional. Exact, as at run time: an unknown key throws
+ * (`options.nosie: unknown key …`).
+ */
+export interface TrackingOptions {
+  /** The disturbances' generator: a whole number 0 … 2⁵³ (default 1). The same seed gives the same run. */
+  seed?: number;
+  /** The disturbances: none, the default preset or three times it (default `'default'`). */
+  noise?: NoiseLevel;
+  /** Control and integration rate [Hz], 10 … 1000 (default 100). */
+  rate?: number;
+  /** Recorded samples every this many seconds [s], 0.001 … 10 (default 0.05). */
+  sample_period?: number;
+  /** The steering actuators' first-order lag [s], 0 … 1 (default 0.05; 0: no lag). */
+  steer_time_constant?: number;
+  /** Rim speed limit as a multiple of the trajectory's v_max, 1 … 10 (default 2). */
+  wheel_speed_factor?: number;
+  /** Rim acceleration limit as a multiple of a_max, 1 … 10 (default 2). */
+  wheel_acceleration_factor?: number;
+  /** How long past the planned end the robot may take to stop [s], 0 … 60 (default 3). */
+  settle_time?: number;
+  /** Success: the robot stops within this of the goal [m], 0.001 … 100 (default 0.1). */
+  goal_tolerance?: number;
+  /** "Near a switch": the reference within this of a switch point [m], 0 … 100 (default 0.5). */
+  switch_radius?: number;
+  /** The controllers' gains. */
+  gains?: TrackingGains;
+  /** A push during the run; `null` (the default): none. */
+  push?: TrackingPush | null;
+}
+
+/** `options` of `track()`: the tracking options, `raw` and `file`. */
+export interface TrackOptions extends TrackingOptions, ScenarioOptions {
+  /** Track the planner's raw path (the trajectory back-end without smoothing, as `quadsteer track --raw`). Default false. */
+  raw?: boolean;
+}
+
+/** The options a run used, every one given. */
+export interface ResolvedTrackingOptions extends Required<Omit<TrackingOptions, 'gains' | 'push'>> {
+  /** The gains used. */
+  gains: Required<TrackingGains>;
+  /** The push, every offset given; `null`: none. */
+  push: Required<TrackingPush> | null;
+}
+
+/** The standard deviations of the run's disturbances (0: none of that kind). */
+export interface TrackingDisturbances {
+  /** Each wheel's constant steering offset [rad]. */
+  steer_offset: number;
+  /** Each wheel's mean slip, a fraction of its rim speed lost. */
+  slip_mean: number;
+  /** The slip's variation about its mean. */
+  slip: number;
+  /** The pose estimate's error along x and along y [m]. */
+  position_noise: number;
+  /** The pose estimate's heading error [rad]. */
+  heading_noise: number;
+  /** How far each wheel's steering lag may be from the controller's model (a fraction). */
+  lag_mismatch: number;
+  /** Of the slip and estimate processes [s]. */
+  correlation_time: number;
+}
+
+/** Means and maxima of the absolute errors over the control steps of a part of the run [m, rad]. */
+export interface TrackingErrorStats {
+  /** Control steps counted. */
+  steps: number;
+  mean_lateral: number;
+  max_lateral: number;
+  mean_longitudinal: number;
+  max_longitudinal: number;
+  mean_heading: number;
+  max_heading: number;
+}
+
+/** A tracking run's figures. */
+export interface TrackingMetrics {
+  /** Over the whole run. */
+  overall: TrackingErrorStats;
+  /** By the reference's mode: the modes the trajectory drives in only. */
+  per_mode: Partial<Record<Mode, TrackingErrorStats>>;
+  /** While the reference is within `switch_radius` of a switch point. */
+  near_switches: TrackingErrorStats;
+  /** Switch points in the trajectory. */
+  switches: number;
+  /** Where the robot stopped, from the trajectory's end [m]. */
+  goal_position_error: number;
+  /** [rad] */
+  goal_heading_error: number;
+  /** The trajectory's execution time [s]. */
+  planned_time: number;
+  /** When the robot came to rest at the end [s]. */
+  completion_time: number;
+  /** It came to rest within `settle_time` of the planned end. */
+  settled: boolean;
+  /** The tracked footprint's least distance to an obstacle or the map border [m]. */
+  min_clearance: number;
+  /** When [s]. */
+  min_clearance_time: number;
+  /** The tracked footprint touched an obstacle or the map border. */
+  collision: boolean;
+  /** When first [s] (0 without a collision). */
+  collision_time: number;
+  /** No collision, settled, and the goal within `goal_tolerance`. */
+  success: boolean;
+  /** Wall time of the run [ms] (a measurement, not a result). */
+  time_ms: number;
+}
+
+/** A recorded state of the tracked robot. */
+export interface TrackingSample {
+  /** Time since the start [s]. */
+  t: number;
+  /** The true pose [m]. */
+  x: number;
+  /** The true pose [m]. */
+  y: number;
+  /** The true pose [rad]. */
+  theta: number;
+  /** The reference's mode (what the controller drives in). */
+  mode: Mode;
+  /** To the left of the reference (+) [m]. */
+  lateral_error: number;
+  /** Ahead of the reference (+) or behind (−) [m]. */
+  longitudinal_error: number;
+  /** θ − θ_ref [rad]. */
+  heading_error: number;
+  /** The wheel angles commanded, FL, FR, RL, RR [rad]. */
+  wheels_commanded: [fl: number, fr: number, rl: number, rr: number];
+  /** The wheel angles as they point (actuator plus offset) [rad]. */
+  wheels_actual: [fl: number, fr: number, rl: number, rr: number];
+}
+
+/** A tracking run: the `tracking` key of `quadsteer track --out` (docs/result-format.md). */
+export interface TrackingRun {
+  /** The options used. */
+  options: ResolvedTrackingOptions;
+  /** The disturbances' sizes. */
+  disturbances: TrackingDisturbances;
+  /** The run's draw of each wheel's steering offset, FL, FR, RL, RR [deg]. */
+  steer_offsets_deg: [fl: number, fr: number, rl: number, rr: number];
+  /** Each wheel's steering lag in the run: `options.steer_time_constant` × its drawn mismatch [s]. */
+  steer_time_constants: [fl: number, fr: number, rl: number, rr: number];
+  /** Time between samples [s] (coarser than asked on a very long run). */
+  sample_period: number;
+  /** Its figures. */
+  metrics: TrackingMetrics;
+  /** The recorded samples, `t` from 0. */
+  samples: TrackingSample[];
+}
+
+/** `track()` of a plan that found a path: `plan()`'s result with the trajectory tracked and the run. */
+export interface TrackSuccess extends PlanSuccess {
+  /** The trajectory tracked (raw: not smoothed). */
+  trajectory: Trajectory;
+  /** The tracking run. */
+  tracking: TrackingRun;
+}
+
+/** What `track()` returns: as `quadsteer track --out` writes it, plus `waypointArray` and `warnings`; a failed plan
+ *  has no `tracking`. */
+export type TrackResult = TrackSuccess | PlanFailure;
+
 // ---- curves -----------------------------------------------------------------------------------------------
 
 /** A motion piece of an analytic curve. */
@@ -766,6 +980,20 @@ export interface PlanRequest {
    * its `enabled` is false (default false).
    */
   trajectory?: boolean;
+}
+
+/**
+ * What `planner.track()` plans and tracks: each key optional. Exact, as at run time: an unknown key throws.
+ */
+export interface TrackRequest {
+  /** As in {@link PlanRequest}. */
+  start?: StartSection | null;
+  /** As in {@link PlanRequest}. */
+  goal?: GoalSection | null;
+  /** The tracking options, as `track()`'s (default: every default). */
+  tracking?: TrackingOptions | null;
+  /** Track the raw path (not smoothed), as `track()`'s `raw` (default false). */
+  raw?: boolean;
 }
 
 /** The planner's start, as exported: the mode always given. */
@@ -919,6 +1147,17 @@ export interface PlannerSuccess extends Omit<PlanSuccess, 'waypoints' | 'waypoin
 /** `planner.plan()` of a plan without a path. */
 export interface PlannerFailure extends Omit<PlanFailure, 'waypoints' | 'waypointArray'>, PlannerResultColumns {}
 
+/** `planner.track()` of a plan that found a path: its trajectory as columns and the tracking run (`track()`'s). */
+export interface PlannerTrackSuccess extends PlannerSuccess {
+  /** The trajectory tracked. */
+  trajectory: TrajectoryColumns;
+  /** The tracking run, exactly `track()`'s. */
+  tracking: TrackingRun;
+}
+
+/** What `planner.track()` returns. */
+export type PlannerTrackResult = PlannerTrackSuccess | PlannerFailure;
+
 /** What `planner.plan()` returns. */
 export type PlannerResult = PlannerSuccess | PlannerFailure;
 
@@ -933,6 +1172,11 @@ export interface Planner extends PlannerFacts {
    * `Error` (`request: goal.x: …`), and so does a call after `dispose()`.
    */
   plan(this: Planner, request?: PlanRequest | null): PlannerResult;
+  /**
+   * Plans in the kept world and tracks the trajectory with the simulated robot, as `track()` does. A bad request
+   * (`request: tracking.noise: …`) throws, and so does a call after `dispose()`.
+   */
+  track(this: Planner, request?: TrackRequest | null): PlannerTrackResult;
   /** Frees the world; harmless to call again. */
   dispose(): void;
   /** `dispose()` was called. */
@@ -980,6 +1224,12 @@ export interface Quadsteer {
     overrides?: PlannerOverrides | null,
     options?: ScenarioOptions | null,
   ): TracedPlanResult;
+
+  /**
+   * Plans the scenario and drives its trajectory with a simulated 4WIS robot (actuator lags and limits, seeded
+   * disturbances) under closed-loop control: `plan()`'s result plus `tracking`, as `quadsteer track --out`.
+   */
+  track(jsonText: string, overrides?: PlannerOverrides | null, options?: TrackOptions | null): TrackResult;
 
   /** Times `repeat` plans (a whole number 1 … 100000) after one untimed plan, as `quadsteer bench`. */
   benchmarkPlan(

@@ -4,7 +4,7 @@
 # Usage: help.sh QUADSTEER_BINARY SOURCE_DIR
 source "$(dirname "$0")/common.bash" "$@"
 
-for sub in check curve plan bench sweep import bench-external; do
+for sub in check curve plan track bench sweep import bench-external; do
   expect_exit 0 "$Q" help "$sub"
   cp out.txt help.txt
   expect_exit 0 "$Q" "$sub" --help

@@ -110,6 +110,23 @@ test('every scenario: planner.plan() gives plan()\'s result, number for number (
   }
 });
 
+test('planner.clearance: the Planner plans in the grown world as plan() does, and falls back where the ends lack it', () => {
+  // env2-s2 and demo-corridor keep 10 cm; no path keeps 1 m and 30 cm there (the start, the goal or a door lacks
+  // it): those plans are made with the true footprint (metrics.clearance 0)
+  for (const [file, clearance, kept] of [['scenarios/env2-s2.json', 0.1, true], ['scenarios/demo-corridor.json', 0.1, true],
+    ['scenarios/env2-s2.json', 1, false], ['scenarios/demo-corridor.json', 0.3, false]]) {
+    const text = readText(file);
+    const expected = qs.plan(text, { clearance }, { file });
+    assert.equal(expected.metrics.clearance, kept ? clearance : 0, `${file}, clearance ${clearance}: plan()'s metrics.clearance`);
+    const planner = qs.createPlanner(text, { clearance }, { file });
+    try {
+      assertSameResult(planner.plan({ trajectory: true }), expected, `${file} with clearance ${clearance}`);
+    } finally {
+      planner.dispose();
+    }
+  }
+});
+
 test('trace: true gives planWithTrace()\'s trace, as typed arrays', () => {
   for (const file of ['scenarios/env2-s2.json', 'scenarios/demo-corridor.json']) {
     const text = readText(file);

@@ -78,3 +78,16 @@ test('the cost-and-time table of docs/planner.md and the README is scripts/objec
   assert.equal(rows.length, 2 + 2 * files.length);  // header, rule, one row per scenario and objective
   for (const row of rows) for (const [i, text] of docs.entries()) assert.ok(text.includes(row), `${i ? 'README' : 'planner.md'} lacks: ${row}`);
 });
+
+test('the tracking tables of docs/tracking.md and the README are scripts/tracking-table.mjs\'s output', () => {
+  const docs = ['docs/tracking.md', 'README.md'].map((f) => fs.readFileSync(path.join(root, f), 'utf8'));
+  const files = ['env1-s1', 'env2-s3'].map((n) => path.join(root, 'scenarios', `${n}.json`));
+  const r = spawnSync(process.execPath, [path.join(root, 'scripts', 'tracking-table.mjs'), '--bin', cli, ...files],
+    { encoding: 'utf8', timeout: 120000 });
+  assert.equal(r.status, 0, r.stderr);
+  const rows = r.stdout.trim().split('\n').filter((row) => row.startsWith('| env'));
+  assert.equal(rows.length, 2 * files.length);  // one row per scenario in each table
+  for (const row of rows) assert.ok(docs[0].includes(row), `tracking.md lacks: ${row}`);
+  // The README carries the first table (errors of the smoothed trajectory).
+  for (const row of rows.slice(0, files.length)) assert.ok(docs[1].includes(row), `README lacks: ${row}`);
+});

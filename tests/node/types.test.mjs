@@ -68,6 +68,15 @@ function collectSamples() {
     qs.plan(smallScenario, { modes: ['ackermann'], no_such_key: 1 }));
   sample('plan(): trajectory disabled', 'Q.PlanResult', qs.plan(scenario({ trajectory: { enabled: false } })));
   sample('planWithTrace(): trace_limit 0', 'Q.TracedPlanResult', qs.planWithTrace(smallScenario, { trace_limit: 0 }));
+  // track(): runs with and without noise, of the raw path, a run whose modes include spin, and a plan without a run
+  sample('track(env2-s2)', 'Q.TrackResult', qs.track(readText('scenarios/env2-s2.json'), undefined, { file: 'scenarios/env2-s2.json' }));
+  sample('track(demo-spin, high)', 'Q.TrackResult',
+    qs.track(readText('scenarios/demo-spin.json'), undefined, { file: 'scenarios/demo-spin.json', noise: 'high', seed: 3 }));
+  sample('track(): noise none, raw, options', 'Q.TrackResult',
+    qs.track(smallScenario, { modes: ['ackermann'] }, { noise: 'none', raw: true, rate: 50, gains: { lateral: 20 } }));
+  const failedTrack = qs.track(post({ goal: { x: 4, y: 1.5, theta: 0 } }));
+  assert.equal('tracking' in failedTrack, false);
+  sample('track(): goal_in_collision', 'Q.TrackResult', failedTrack);
 
   sample('validateScenario(): errors', 'Q.ValidationReport', qs.validateScenario('{"map": 3}'));
   sample('validateScenario(): warnings', 'Q.ValidationReport',
@@ -111,6 +120,11 @@ function collectSamples() {
       'goal in collision (trace)': { goal: { x: 4, y: 3.3, theta: 0 }, trace: true },
       'warnings of the request': { start: { ...planner.start, theta: 7 } },
     };
+    sample('planner.track()', 'Q.PlannerTrackResult', planner.track());
+    sample('planner.track(): options, raw, moved goal', 'Q.PlannerTrackResult',
+      planner.track({ goal: { x: planner.goal.x, y: planner.goal.y, theta: null, tolerance: { xy: 0.3 } }, raw: true,
+        tracking: { seed: 9, noise: 'none' } }));
+    sample('planner.track(): out of the map', 'Q.PlannerTrackResult', planner.track({ goal: { x: 1e6, y: planner.goal.y, theta: 0 } }));
     for (const [what, request] of Object.entries(requests)) {
       const result = planner.plan(request);
       const reason = /outside the map/.test(what) ? 'out_of_map' : /collision/.test(what) ? 'goal_in_collision' : 'none';
@@ -269,6 +283,12 @@ export async function main(): Promise<number> {
     for (let i = 0; i + 2 < a.length; i += 3) console.log(a[i], a[i + 1], a[i + 2]);
     for (const w of result.waypoints) console.log(w.mode, w.wheels[3].angle);
     const execution: number | undefined = result.trajectory?.metrics.execution_time;
+    const tracked = qs.track(text, { modes: ['ackermann'] }, { file, seed: 2, noise: 'high', raw: true, gains: { lateral: 20 } });
+    if (tracked.success) {
+      const m = tracked.tracking.metrics;
+      console.log(m.overall.mean_lateral, m.per_mode.ackermann?.max_lateral, m.collision, tracked.trajectory.metrics.execution_time);
+      for (const s of tracked.tracking.samples) console.log(s.t, s.lateral_error, s.wheels_actual[0], s.mode);
+    }
     const traced = qs.planWithTrace(text, { trace_limit: 100 });
     for (const n of traced.trace ?? []) if (n.parent >= 0) console.log(n.x, n.mode);
     const [ackermann, , , spin] = qs.curve('all', [0, 0, 0], { x: 2, y: 1, theta: 0.5 });
@@ -289,6 +309,10 @@ export async function main(): Promise<number> {
       console.log(planner.start.mode, planner.goal.theta ?? 'any heading', planner.map.origin[0], planner.disposed);
       // @ts-expect-error: the planner's facts are read-only
       planner.start.x = 1;
+      const run = planner.track({ goal: { x: 3, y: 2 }, tracking: { seed: 4 }, raw: false });
+      if (run.success) console.log(run.tracking.metrics.goal_position_error, run.trajectory.samples.count);
+      // @ts-expect-error: the tracking options are exact
+      planner.track({ tracking: { sead: 4 } });
       const { plan } = planner;
       // @ts-expect-error: plan() must be called on its Planner
       plan({});
@@ -311,6 +335,10 @@ qs.plan('{}', { time_limit: 500 });
 qs.curve('spin', [0, 0], [0, 0, 1]);
 // @ts-expect-error: first_solution exists only on success
 qs.plan('{}').metrics.first_solution;
+// @ts-expect-error: 'loud' is no noise level
+qs.track('{}', null, { noise: 'loud' });
+// @ts-expect-error: a failed plan has no tracking run
+qs.track('{}').tracking;
 `;
 
 /** Writes the sources and a tsconfig resolving 'quadsteer' to `dts`; returns tsc's exit status and output. */

@@ -82,6 +82,8 @@ export const PLANNER_FIELDS = [
   { key: 'refine', label: 'Refine the path', kind: 'checkbox', def: true,
     tip: 'after the search, re-connect stretches of a multi-modal path with each mode’s cheapest curve where that is cheaper and free: switches and cusps move to where they cost least' },
   { key: 'refine_reach', label: 'Refine reach', unit: 'm', def: 6.0, ge: 0, le: 100, tip: 'the most path travel one refining curve replaces' },
+  { key: 'clearance', label: 'Clearance', unit: 'm', def: 0, ge: 0, le: 1,
+    tip: 'plan with the footprint grown by this on every side, so the path keeps that clearance from every obstacle and the map border (0: it may touch); where no path keeps it, the plan is made with the true footprint. A robot that drives the plan (Track) needs a few centimetres' },
   { key: 'max_expansions', label: 'Max expansions', unit: '', def: 200000, kind: 'integer', ge: 1, le: INT_MAX, tip: 'budget of each search: expanded nodes' },
   { key: 'time_limit_ms', label: 'Time limit', unit: 'ms', def: 5000, gt: 0, tip: 'budget of the whole plan (all its searches): wall-clock time' },
   { key: 'trace_limit', label: 'Trace limit', unit: 'nodes', def: 20000, kind: 'integer', ge: 0, le: INT_MAX, tip: 'most expanded nodes recorded for the search tree view' },

@@ -1,6 +1,6 @@
 // Wires the page together: the scenario state, the three workers (multi-modal plan, baseline plan, tools), the
 // map views and editor, the player and plots, the forms, the teaching tabs and dialogs, files and the URL hash.
-import { animationTarget, buildScene, currentPlan } from './scene.js';
+import { animationTarget, buildScene, currentPlan, currentTracking } from './scene.js';
 import { failureMessage, objectiveOf } from './config.js';
 import { CostBreakdown, termWeights } from './cost-breakdown.js';
 import { CurveExplorer } from './curves.js';
@@ -21,6 +21,8 @@ import { rasterImage } from './render.js';
 import { robotOf } from './robot-draw.js';
 import { ScenarioState, blankScenario } from './state.js';
 import { decodeHash, encodeHash, presetHash } from './url-hash.js';
+import { TrackControl } from './track-control.js';
+import { NOISE_LEVELS, checkSeed, renderTracking } from './tracking.js';
 import { WheelView } from './wheel-view.js';
 import { WorldView } from './world-view.js';
 import { PlannerWorker } from './worker-client.js';
@@ -37,7 +39,8 @@ const app = {
   rows: { multi: { state: 'idle' }, baseline: { state: 'idle' } },
   gen: 0,
   planCount: 0,
-  ui: { compare: 'overlay', trace: false, footprints: false, arrows: false, raw: false, animate: 'multi', tab: 'plan' },
+  ui: { compare: 'overlay', trace: false, footprints: false, arrows: false, raw: false, animate: 'multi', tab: 'plan',
+    track: false, noise: 'default', seed: 1 },
   perf: { firstPlanDrawnMs: null, replans: [] },
   presets: [],
   currentPreset: '',
@@ -47,7 +50,7 @@ const app = {
 window.quadsteerDemo = app;
 // the view options as the page starts: a preset link names only those that differ (url-hash.js presetHash)
 const UI_DEFAULTS = { ...app.ui };
-const LINK_UI = ['compare', 'trace', 'footprints', 'arrows', 'raw', 'animate'];
+const LINK_UI = ['compare', 'trace', 'footprints', 'arrows', 'raw', 'animate', 'track', 'noise', 'seed'];
 
 /** A scenario carrying only the robot and the curve weights: for curve() and wheelStates(), which read no map. */
 function robotScenarioText() {
@@ -114,6 +117,21 @@ const runners = {
   baseline: new PlanRunner(workers.baseline, { onDone: (j, a, o) => planDone('baseline', j, a, o), onFail: (j, e) => planFailed('baseline', j, e), onBusy: busyChanged }),
 };
 
+// Track: the multi-modal plan shown, driven by the simulated robot in the multi-modal worker once the plan is in
+const tracker = new TrackControl(app, workers.multi,
+  { toggle: $('#track-toggle'), options: $('#track-options'), noise: $('#track-noise'), seed: $('#track-seed'), message: $('#track-seed-msg') },
+  { planShown: () => currentPlan(app, 'multi'), changed: trackingChanged, uiChanged: () => scheduleHash() });
+
+/** What is shown of the tracking changed: the player's end, the error plot, the map, the card. */
+function trackingChanged() {
+  const tracking = currentTracking(app);
+  const target = animationTarget(app);
+  plots.setTracking(tracking ? tracking.timeline : null);
+  setAnimationSpan(target);
+  renderTracking($('#tracking-summary'), tracker.view());
+  invalidateViews();
+}
+
 let replanTimer = 0, pendingEditAt = 0, baselineTimer = 0;
 function submitBaseline() {
   clearTimeout(baselineTimer);
@@ -177,6 +195,7 @@ function multiArrived(job, stale) {
   else showFailure(r);
   forms.clearMarks();
   resetAnimation();
+  tracker.planArrived(stale); // after the plan is drawn: its tracked run follows in milliseconds
   requestAnimationFrame(() => {
     const now = performance.now();
     if (app.perf.firstPlanDrawnMs === null && r.success) {
@@ -310,6 +329,7 @@ function updateMetrics() {
   breakdown.update(rows, state.doc, runsShown(rows));
   renderSearch($('#search-summary'), rows, $('#produced-by'), state.doc.planner);
   renderTrajectory($('#trajectory-summary'), rows);
+  renderTracking($('#tracking-summary'), tracker.view());
   // why the baseline failed, unless the multi-modal plan failed the same way (its message stands above)
   const [baseRow, multiRow] = rows;
   const base = baseRow.state === 'done' && baseRow.result, multi = multiRow.state === 'done' && multiRow.result;
@@ -338,13 +358,22 @@ function resetAnimation() {
   animatedWorld = target ? state.worldKey() : null;
   const wasPlaying = player.playing;
   player.pause();
-  const duration = target ? target.timeline.duration : 0;
-  player.setDuration(duration);
-  // the scrubber is the time itself, in seconds: its end is the trajectory's execution time
-  $('#scrubber').max = String(duration);
+  setAnimationSpan(target);
   plots.setTimeline(target ? target.timeline : null);
+  plots.setTracking(currentTracking(app) ? currentTracking(app).timeline : null);
   player.seek(0);
   if (target && (wasPlaying || app.autoplay !== false)) player.play();
+}
+
+/**
+ * The player's end: the scrubber is the time itself, in seconds, to the trajectory's execution time — or, with a
+ * tracked run shown, to the later of that and the tracked robot's end (the planned robot waits at its goal).
+ */
+function setAnimationSpan(target) {
+  const tracking = currentTracking(app);
+  const duration = target ? Math.max(target.timeline.duration, tracking ? tracking.timeline.duration : 0) : 0;
+  player.setDuration(duration);
+  $('#scrubber').max = String(duration);
 }
 
 function onFrame(t) {
@@ -415,11 +444,12 @@ function scheduleHash() {
 
 /** The view options of a preset link (text) as values, those the page knows and offers only. */
 function linkUi(params = {}) {
-  const ui = {}, selects = { compare: '#compare', animate: '#animate-which' };
+  const ui = {}, selects = { compare: '#compare', animate: '#animate-which', noise: '#track-noise' };
   for (const k of LINK_UI) {
     const v = params[k];
     if (v === undefined) continue;
     if (typeof UI_DEFAULTS[k] === 'boolean') ui[k] = v === '1' || v === 'true';
+    else if (k === 'seed') ui.seed = v; // checked by applyUi, which shows a refusal at the field
     else if ([...$(selects[k]).options].some((o) => o.value === v)) ui[k] = v;
   }
   return ui;
@@ -462,7 +492,14 @@ async function loadFromHash() {
 }
 
 function applyUi(ui) {
-  Object.assign(app.ui, ui);
+  // the Track settings of a link: a seed that is no seed stands in its field with the message, never replaced by a
+  // default in silence (the seed in force stays); a noise level that is none of the three is not taken
+  const { seed, noise, ...rest } = ui;
+  const seedCheck = seed === undefined ? null : checkSeed(seed);
+  Object.assign(app.ui, rest, seedCheck && seedCheck.ok ? { seed: seedCheck.value } : {},
+    NOISE_LEVELS.includes(noise) ? { noise } : {});
+  tracker.sync(seedCheck && !seedCheck.ok ? String(seed) : undefined);
+  tracker.applied();
   $('#compare').value = app.ui.compare;
   $('#show-trace').checked = !!app.ui.trace;
   $('#show-footprints').checked = !!app.ui.footprints;

@@ -2,10 +2,13 @@
 // dragging seeks). For a trajectory: each wheel's steering angle, its steering rate with the ±φ̇max limit, and the
 // speed with the ±v_max limit (the a_max ramps are its straight slopes). For a path without a trajectory: the
 // wheel angles and wheel speeds at v_ref. Behind them the mode bands, and the dwells shaded (at rest switching
-// mode, darker; at rest turning the wheels, lighter). `drawn` says what the last draw showed (for the tests).
+// mode, darker; at rest turning the wheels, lighter). With Track on (tracking.js), a fourth panel: the tracked
+// robot's lateral and longitudinal error, and the time axis runs to the later of the plan's end and the tracked
+// robot's. `drawn` says what the last draw showed (for the tests).
 import { MODE_COLORS } from './config.js';
 import { wheelName } from './robot-labels.js';
 import { angleDiff, drivenSpeed, wheelTurn } from './timeline.js';
+import { errorPanel } from './tracking.js';
 import { fitCanvasToCss, niceStep } from './viewport.js';
 
 export const WHEEL_COLORS = ['#ff7f0e', '#17becf', '#8c564b', '#e377c2'];
@@ -22,6 +25,8 @@ export class WheelPlots {
     this.ctx = canvas.getContext('2d');
     this.onSeek = onSeek;
     this.timeline = null;
+    this.tracked = null;
+    this.span = 0;  // the time axis: the timeline's duration, or the tracked run's when that is longer [s]
     this.panels = null;
     this.t = 0;
     this.drawn = null;
@@ -33,7 +38,7 @@ export class WheelPlots {
       if (!this.timeline) return;
       const r = canvas.getBoundingClientRect();
       const f = (e.clientX - r.left - PAD.l) / (r.width - PAD.l - PAD.r);
-      this.onSeek(Math.max(0, Math.min(1, f)) * this.timeline.duration);
+      this.onSeek(Math.max(0, Math.min(1, f)) * this.span);
     };
     canvas.addEventListener('pointerdown', (e) => { dragging = true; canvas.setPointerCapture(e.pointerId); seek(e); });
     canvas.addEventListener('pointermove', (e) => dragging && seek(e));
@@ -44,7 +49,21 @@ export class WheelPlots {
   /** A timeline (animation.js), or null to clear. */
   setTimeline(timeline) {
     this.timeline = timeline && timeline.duration > 0 ? timeline : null;
-    this.panels = this.timeline ? (this.timeline.kind === 'trajectory' ? trajectoryPanels(this.timeline) : pathPanels(this.timeline)) : null;
+    this.base = this.timeline ? (this.timeline.kind === 'trajectory' ? trajectoryPanels(this.timeline) : pathPanels(this.timeline)) : null;
+    this.rebuild();
+  }
+
+  /** The tracked run of the plan shown (tracking.js trackedTimeline), or null: adds or removes the error panel. */
+  setTracking(tracked) {
+    this.tracked = tracked || null;
+    this.rebuild();
+  }
+
+  rebuild() {
+    const tracked = this.timeline && this.tracked;
+    this.panels = this.base ? [...this.base, ...(tracked ? [errorPanel(this.tracked)] : [])] : null;
+    this.span = this.timeline ? Math.max(this.timeline.duration, tracked ? this.tracked.duration : 0) : 0;
+    this.canvas.classList.toggle('tracking', !!tracked);
     this.layerKey = '';
     this.draw();
   }
@@ -69,7 +88,7 @@ export class WheelPlots {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.strokeStyle = '#111';
     ctx.lineWidth = 1;
-    const T = this.timeline.duration;
+    const T = this.span;
     for (const p of this.drawn.panels) {
       const cx = Math.round(p.x0 + ((p.x1 - p.x0) * Math.min(this.t, T)) / T) + 0.5;
       ctx.beginPath(); ctx.moveTo(cx, p.y0); ctx.lineTo(cx, p.y1); ctx.stroke();
@@ -92,7 +111,7 @@ export class WheelPlots {
     const n = this.panels.length;
     const h = (H - PAD.b - GAP * (n - 1)) / n; // every panel the same plotting height; the last also has the time axis
     this.drawn = {
-      kind: this.timeline.kind, duration: this.timeline.duration, dpr,
+      kind: this.timeline.kind, duration: this.timeline.duration, span: this.span, dpr,
       panels: this.panels.map((p, i) => this.panel(ctx, p, { x: 0, y: i * (h + GAP), w: W, h: h + (i === n - 1 ? PAD.b : 0) }, i === n - 1)),
     };
   }
@@ -101,7 +120,7 @@ export class WheelPlots {
   panel(ctx, p, box, xAxis) {
     const { timeline } = this;
     const x0 = box.x + PAD.l, x1 = box.x + box.w - PAD.r, y0 = box.y + PAD.t, y1 = box.y + box.h - (xAxis ? PAD.b : 4);
-    const T = timeline.duration || 1;
+    const T = this.span || 1;
     const X = (t) => x0 + ((x1 - x0) * t) / T;
     let lo = Infinity, hi = -Infinity;
     for (const s of p.lines) for (const v of s.v) { if (v === null) continue; if (v < lo) lo = v; if (v > hi) hi = v; }
@@ -154,7 +173,9 @@ export class WheelPlots {
     ctx.textAlign = 'center';
     ctx.textBaseline = 'middle';
     ctx.fillStyle = '#4b5563';
-    ctx.fillText(p.label, 0, 0);
+    // a panel too low for its label (four panels in a small window) gives it without the unit: "speed", not "speed [m/s]"
+    const label = ctx.measureText(p.label).width > y1 - y0 + 6 ? p.label.replace(/\s*\[.*\]$/, '') : p.label;
+    ctx.fillText(label, 0, 0);
     ctx.restore();
     // the limits: straight lines the series stays within
     ctx.save();
@@ -180,7 +201,8 @@ export class WheelPlots {
     }
     ctx.restore();
     legend(ctx, p.legend || [], x1 - 4, y0 + 3);
-    return { key: p.key, label: p.label, x0, x1, y0, y1, lo, hi, limits, limitName: p.limitName || null, lines: p.lines.length };
+    return { key: p.key, label: p.label, x0, x1, y0, y1, lo, hi, limits, limitName: p.limitName || null, lines: p.lines.length,
+      points: p.lines.map((s) => s.v.filter((v) => v !== null && !Number.isNaN(v)).length) };
   }
 }
 

@@ -166,6 +166,8 @@ export function waypointMarkers(waypoints) {
 export function drawPath(ctx, vp, points, opts = {}) {
   if (!points || points.length < 2) return { points: 0, markers: 0 };
   vp.worldTransform(ctx);
+  ctx.save();
+  if (opts.alpha !== undefined) ctx.globalAlpha = opts.alpha;  // a faint path (the tracked robot's)
   const width = opts.width ?? 3;
   ctx.lineCap = 'round';
   ctx.lineJoin = 'round';
@@ -206,6 +208,7 @@ export function drawPath(ctx, vp, points, opts = {}) {
     ctx.strokeStyle = m.kind === 'cusp' && opts.color ? opts.color : m.color;
     ctx.stroke();
   }
+  ctx.restore();
   return { points: points.length, markers: markers.length };
 }
 
@@ -422,13 +425,14 @@ export function drawScaleBar(ctx, vp, avoid = []) {
 }
 
 /** Mode colours, the baseline, reverse and (given its style) the raw path; at the top left of the canvas. */
-export function drawLegend(ctx, vp, modes, withBaseline, raw = null) {
+export function drawLegend(ctx, vp, modes, withBaseline, raw = null, tracked = null) {
   vp.screenTransform(ctx);
   ctx.font = FONT;
   const items = modes.map((m) => [m, MODE_COLORS[m], [], 3]);
   if (withBaseline) items.push(['baseline (Hybrid A*)', BASELINE_COLOR, [6, 4], 3]);
   items.push(['reverse', '#555', [7, 5], 3]);
   if (raw) items.push(['raw path (planner)', raw.color, raw.dashAll, raw.width]);
+  if (tracked) items.push(['tracked robot', tracked.color, [], 3]);
   let x = 10;
   const y = 12;
   const widths = items.map(([t]) => ctx.measureText(t).width + 34);

@@ -1,9 +1,11 @@
 // What each map canvas shows, from the app's state: the paths to draw (overlaid or side by side) — each plan's
 // trajectory as driven (its samples) and, when asked, the planner's raw geometric path beside it — the search
 // tree, the legend, a title, and the animated robot at the player's time — of the plans made for the world shown
-// (currentPlan), never of another.
+// (currentPlan), never of another. With Track on, the main map also shows the multi-modal plan's tracked run: its
+// path, faint, and its robot, translucent, at the same time t (currentTracking).
 import { BASELINE_COLOR } from './config.js';
 import { RAW_PATH_STYLE } from './render.js';
+import { TRACKED_PATH_STYLE, TRACK_COLOR } from './tracking.js';
 import { trajectoryMarkers } from './trajectory-timeline.js';
 
 /**
@@ -14,6 +16,16 @@ import { trajectoryMarkers } from './trajectory-timeline.js';
 export function currentPlan(app, kind) {
   const p = app.plans[kind];
   return p && p.job && p.job.world === app.state.worldKey() ? p : null;
+}
+
+/**
+ * The tracked run shown: Track on, and the run of the multi-modal plan shown (app.tracking: {state, job, run,
+ * timeline}; its job names the plan's generation), else null.
+ */
+export function currentTracking(app) {
+  const t = app.tracking;
+  const plan = currentPlan(app, 'multi');
+  return app.ui.track && t && t.state === 'done' && plan && t.job.gen === plan.job.gen ? t : null;
 }
 
 /** The plan being animated: {kind, result, timeline} or null. */
@@ -77,6 +89,12 @@ export function buildScene(app, which, raster) {
     scene.baseline = true;
   }
   if (ok(multi)) scene.paths.push(...planPaths(multi, 'multi', { raw, footprints }));
+  const tracking = currentTracking(app);
+  if (tracking) {
+    scene.paths.push({ points: tracking.timeline.samples, ...TRACKED_PATH_STYLE, planner: 'multi', source: 'tracking', role: 'tracked' });
+    const s = tracking.timeline.sampleAt(app.t || 0);
+    scene.tracked = { pose: s, wheels: s.wheels, color: TRACK_COLOR };
+  }
   // the raw paths on top of every trajectory, so that they show where smoothing moved the path
   scene.paths.sort((a, b) => (a.role === 'raw') - (b.role === 'raw'));
   if (app.ui.trace && multi && multi.result.trace) scene.trace = multi.result.trace;

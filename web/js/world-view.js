@@ -3,10 +3,13 @@
 import { RAW_PATH_STYLE, drawBackground, drawGrid, drawLegend, drawObstacles, drawPath, drawPoses, drawScaleBar, drawTitle, drawTrace } from './render.js';
 import { drawRobot, robotOf } from './robot-draw.js';
 import { MODE_COLORS } from './config.js';
+import { TRACKED_PATH_STYLE } from './tracking.js';
 import { Viewport } from './viewport.js';
 
+const pick = ({ t, x, y, theta }) => ({ t, x, y, theta });
+
 export class WorldView {
-  /** getScene() → {doc, raster, trace, paths: [{points, color, dash, dashAll, width, markers, footprints, planner, source, role}], legend, baseline, raw, title, titleColor, robot: {pose, wheels, color}} */
+  /** getScene() → {doc, raster, trace, paths: [{points, color, dash, dashAll, width, alpha, markers, footprints, planner, source, role}], legend, baseline, raw, title, titleColor, robot: {pose, wheels, color}, tracked: {pose, wheels, color}} */
   constructor(canvas, getScene) {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
@@ -94,7 +97,7 @@ export class WorldView {
     const paths = (s.paths || []).map((p) => ({ planner: p.planner, source: p.source, role: p.role, ...drawPath(ctx, vp, p.points, { ...p, robot }) }));
     // what was drawn of the paths, start, goal and goal region (tests read it)
     this.drawn = { ...drawPoses(ctx, vp, s.doc, s.highlight), paths, axisLabels };
-    drawLegend(ctx, vp, s.legend || [], s.baseline, s.raw ? RAW_PATH_STYLE : null);
+    drawLegend(ctx, vp, s.legend || [], s.baseline, s.raw ? RAW_PATH_STYLE : null, s.tracked ? TRACKED_PATH_STYLE : null);
     if (s.title) drawTitle(ctx, vp, s.title, s.titleColor, 28); // below the legend
     this.drawn.scaleBar = drawScaleBar(ctx, vp, axisLabels.x);
   }
@@ -115,6 +118,17 @@ export class WorldView {
       drawRobot(ctx, r.pose, robotOf(s.doc), { color: r.color || MODE_COLORS[r.pose.mode], fill: 0.35, wheels: r.wheels,
         px: this.vp.px(1), lineWidth: 2, arrows: r.arrows || 0 });
     }
+    if (s.tracked) {
+      // the tracked robot: translucent over the planned one, so that both show where they differ
+      this.vp.worldTransform(ctx);
+      ctx.save();
+      ctx.globalAlpha = 0.7;
+      drawRobot(ctx, s.tracked.pose, robotOf(s.doc), { color: s.tracked.color, fill: 0.18, wheels: s.tracked.wheels,
+        px: this.vp.px(1), lineWidth: 1.6, dashed: true });
+      ctx.restore();
+    }
+    // where the robots stood in this frame (tests): the planned one and the tracked one
+    this.robots = { robot: s.robot ? pick(s.robot.pose) : null, tracked: s.tracked ? pick(s.tracked.pose) : null };
   }
 
   /** The canvas as drawn now, as a PNG blob. */

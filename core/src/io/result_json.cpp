@@ -63,6 +63,7 @@ json metrics_json(const PlanResult& r, Objective objective) {
     j["produced_by"] = source_name(r.source);
     j["lower_bound"] = r.lower_bound;
     j["gap"] = r.gap;
+    j["clearance"] = r.clearance;
   }
   return j;
 }

@@ -19,6 +19,7 @@
 
 #include "quadsteer/common/limits.hpp"
 #include "quadsteer/io/input_file.hpp"
+#include "quadsteer/io/json_input.hpp"
 #include "quadsteer/io/ros_map.hpp"
 #include "quadsteer/plan/planner.hpp"
 #include "quadsteer/search/primitives.hpp"
@@ -35,24 +36,10 @@ constexpr std::size_t kMaxIssues = 200;  // per list; a runaway document should 
 // ---------------------------------------------------------------------------------------------------
 // Paths and text
 
-bool is_plain_key(const std::string& key) {
-  if (key.empty()) return false;
-  for (const char c : key) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-    if (!ok) return false;
-  }
-  return true;
-}
+using json_input::child;
+using json_input::item;
 
-std::string json_text(const json& v) { return v.dump(-1, ' ', false, json::error_handler_t::replace); }
-
-/// "map" + "width" → "map.width"; keys that are not identifiers are quoted: map["my key"].
-std::string child(const std::string& parent, const std::string& key) {
-  if (!is_plain_key(key)) return parent + "[" + json_text(json(key)) + "]";
-  return parent.empty() ? key : parent + "." + key;
-}
-
-std::string item(const std::string& parent, std::size_t i) { return parent + "[" + std::to_string(i) + "]"; }
+std::string json_text(const json& v) { return json_input::text(v); }
 
 std::string num(double v) {
   char buf[40];
@@ -60,7 +47,7 @@ std::string num(double v) {
   return buf;
 }
 
-std::string quote_text(const std::string& s) { return json_text(json(s)); }
+std::string quote_text(const std::string& s) { return json_input::quote(s); }
 
 std::string mode_list(const std::vector<Mode>& modes) {
   std::string out;
@@ -72,19 +59,6 @@ std::string all_mode_names() {
   std::string out;
   for (const Mode m : kAllModes) out += (out.empty() ? "" : ", ") + std::string(mode_name(m));
   return out;
-}
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -271,16 +245,7 @@ class Reader {
       if (it != overflowed.end()) return "a number too large for a double (" + it->second + ")";
       return "null";
     }
-    if (v.is_string()) {
-      std::string s = v.get<std::string>();
-      if (s.size() > 40) s = s.substr(0, 37) + "...";
-      return "the string " + quote_text(s);
-    }
-    if (v.is_boolean()) return std::string("a boolean (") + (v.get<bool>() ? "true" : "false") + ")";
-    if (v.is_number()) return "the number " + json_text(v);
-    if (v.is_object()) return "an object";
-    if (v.is_array()) return "an array";
-    return v.type_name();
+    return json_input::describe(v);
   }
 
   bool object(const json& v, const std::string& path) {
@@ -372,26 +337,7 @@ class Reader {
     for (auto it = obj.begin(); it != obj.end(); ++it) {
       const std::string& k = it.key();
       if (std::find(known.begin(), known.end(), k) != known.end()) continue;
-      std::string hint;
-      if (std::find(known.begin(), known.end(), k + "_deg") != known.end()) {
-        hint = "; angles are given in degrees: did you mean " + quote_text(k + "_deg") + "?";
-      } else if (const auto unit = std::find_if(known.begin(), known.end(),
-                                                [&](const std::string& c) {
-                                                  return c.size() > k.size() + 1 && c.compare(0, k.size() + 1, k + "_") == 0 &&
-                                                         c.find('_', k.size() + 1) == std::string::npos;
-                                                });
-                 unit != known.end()) {
-        hint = "; did you mean " + quote_text(*unit) + "?";  // the key with its unit suffix, e.g. time_limit_ms
-      } else {
-        std::size_t best = 3;
-        for (const std::string& cand : known) {
-          const std::size_t d = edit_distance(k, cand);
-          if (d < best && d * 3 <= std::max(k.size(), cand.size())) {
-            best = d;
-            hint = "; did you mean " + quote_text(cand) + "?";
-          }
-        }
-      }
+      const std::string hint = json_input::unknown_key_hint(k, known);
       warn(child(path, k), "unknown key (ignored)" + hint);
     }
   }
@@ -459,6 +405,7 @@ const PlannerReal kPlannerReals[] = {
     {"improvement_ratio", [](PlannerConfig& c) -> double& { return c.improvement_ratio; }, accepted(limits::kImprovementRatio), false},
     {"max_gap", [](PlannerConfig& c) -> double& { return c.max_gap; }, accepted(limits::kMaxGap), false},
     {"refine_reach", [](PlannerConfig& c) -> double& { return c.refine_reach; }, accepted(limits::kRefineReach), false},
+    {"clearance", [](PlannerConfig& c) -> double& { return c.clearance; }, accepted(limits::kClearance), false},
 };
 
 struct PlannerInt {

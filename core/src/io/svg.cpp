@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -330,16 +331,26 @@ std::string spin_arc_d(const Frame& f, const Vec2& centre, double from, double y
   return d;
 }
 
+/// An × of half size `r` [px] at (x, y), white-haloed so that it shows on any colour.
+std::string cross_element(double x, double y, double r, const std::string& colour, const std::string& css_class) {
+  const std::string d = "M" + num(x - r) + "," + num(y - r) + "L" + num(x + r) + "," + num(y + r) + "M" + num(x - r) +
+                        "," + num(y + r) + "L" + num(x + r) + "," + num(y - r);
+  return "<g" + (css_class.empty() ? "" : " class=\"" + css_class + "\"") + "><path d=\"" + d +
+         "\" stroke=\"#ffffff\" stroke-width=\"5\" stroke-linecap=\"round\"/><path d=\"" + d + "\" stroke=\"" + colour +
+         "\" stroke-width=\"2.4\" stroke-linecap=\"round\"/></g>";
+}
+
 // ---- Legend ----------------------------------------------------------------------------------------
 
 struct LegendItem {
-  enum class Kind { line, dashed, switch_marker, cusp, footprint, arrow, heading, row_break, thin, band, ramp };
+  enum class Kind { line, dashed, switch_marker, cusp, cross, footprint, arrow, heading, row_break, thin, band, ramp };
   LegendItem(Kind kind_, std::string colour_, std::string label_, std::string low_ = "", std::string high_ = "")
       : kind(kind_), colour(std::move(colour_)), label(std::move(label_)), low(std::move(low_)), high(std::move(high_)) {}
   Kind kind;
   std::string colour;  ///< ramp: the id of its linearGradient
   std::string label;
-  std::string low, high;  ///< ramp: the values at its ends; line: `high` its width, band: `low` its opacity (if set)
+  std::string low, high;  ///< ramp: the values at its ends; line: `high` its width, band: `low` its opacity,
+                          ///< footprint: `low` its dash pattern (each if set)
 };
 
 constexpr double kRampLength = 72.0;  ///< the legend's speed ramp [px]
@@ -387,9 +398,13 @@ double draw_legend(Svg& svg, double x, double y, double max_width, const std::ve
         svg.add("<rect x=\"" + num(cx + 9) + "\" y=\"" + num(cy - 3) + "\" width=\"6\" height=\"6\" fill=\"" + c +
                 "\" transform=\"rotate(45 " + num(cx + 12) + " " + num(cy) + ")\"/>");
         break;
+      case LegendItem::Kind::cross:
+        svg.add(cross_element(cx + 12, cy, 5.0, c, ""));
+        break;
       case LegendItem::Kind::footprint:
         svg.add("<rect x=\"" + num(cx + 3) + "\" y=\"" + num(cy - 6) + "\" width=\"18\" height=\"12\" fill=\"" + c +
-                "\" fill-opacity=\"0.12\" stroke=\"" + c + "\" stroke-width=\"1\"/>");
+                "\" fill-opacity=\"0.12\" stroke=\"" + c + "\" stroke-width=\"1\"" +
+                (item.low.empty() ? "" : " stroke-dasharray=\"" + item.low + "\"") + "/>");
         break;
       case LegendItem::Kind::arrow:
         svg.add("<line x1=\"" + num(cx + 2) + "\" y1=\"" + num(cy) + "\" x2=\"" + num(cx + 16) + "\" y2=\"" + num(cy) +
@@ -774,7 +789,8 @@ std::string execution_text(const Trajectory& tr) {
          (drives == 1 ? " segment" : " segments") + " smoothed";
 }
 
-/// The trajectory's header lines: the limits, both planners' execution times, their difference.
+/// The trajectory's header lines: the limits, both planners' execution times (the baseline's left out when a tracked
+/// run stands in its place: no baseline and options.tracking), their difference.
 std::vector<std::string> trajectory_lines(const Trajectory& tr, const PlanResult* base,
                                           const PlanFigureOptions& options) {
   const trajectory::MotionLimits& l = tr.limits;
@@ -782,6 +798,7 @@ std::vector<std::string> trajectory_lines(const Trajectory& tr, const PlanResult
   lines.push_back("Trajectory: segments smoothed where it helps, timed within v_max " + fixed(l.v_max, 2) + " m/s, a_max " +
                   fixed(l.a_max, 2) + " m/s², wheel steering rate " + fixed(l.steer_rate, 2) + " rad/s");
   lines.push_back("Execution time, " + options.multimodal_label + ": " + execution_text(tr));
+  if (!base && options.tracking) return lines;
   std::string b = "Execution time, " + options.baseline_label + ": ";
   if (!base) b += "not planned";
   else if (!base->success) b += "no path (" + std::string(reason_name(base->reason)) + ")";
@@ -800,14 +817,107 @@ std::vector<std::string> trajectory_lines(const Trajectory& tr, const PlanResult
   return lines;
 }
 
+// ---- A tracked run ----------------------------------------------------------------------------------
+
+/// The tracked robot: magenta, a hue that none of the modes, the speed ramp, the baseline or the wheels have.
+constexpr const char* kTrackedColour = "#e7298a";
+constexpr const char* kLongitudinalColour = "#222222";
+
+WheelStates actual_wheels(const tracking::TrackingSample& x) {
+  WheelStates out{};
+  for (std::size_t i = 0; i < 4; ++i) out[i] = {x.actual[i], 0.0};
+  return out;
+}
+
+/// The recorded sample nearest time `t` (`samples` not empty, in time order).
+const tracking::TrackingSample& sample_near(const std::vector<tracking::TrackingSample>& samples, double t) {
+  const auto later = std::lower_bound(samples.begin(), samples.end(), t,
+                                      [](const tracking::TrackingSample& x, double at) { return x.t < at; });
+  if (later == samples.end()) return samples.back();
+  if (later == samples.begin() || later->t - t <= t - std::prev(later)->t) return *later;
+  return *std::prev(later);
+}
+
+/// The run on the map: footprints a quarter, half and three quarters of the way and where it ended (dashed, the wheels
+/// as they pointed), the true path over them, and a cross where the footprint first touched an obstacle.
+void draw_tracked(Svg& svg, const Frame& f, const Robot& robot, const tracking::TrackingResult& run) {
+  const std::vector<tracking::TrackingSample>& samples = run.samples;
+  if (samples.empty()) return;
+  const double last = static_cast<double>(samples.size() - 1);
+  for (const double share : {0.25, 0.5, 0.75, 1.0}) {
+    const tracking::TrackingSample& x = samples[static_cast<std::size_t>(std::lround(share * last))];
+    draw_footprint(svg, f, robot, x.pose, actual_wheels(x), kTrackedColour, 0.05, true);
+  }
+  std::string d, previous;
+  for (const tracking::TrackingSample& x : samples) {
+    const std::string p = f.pt(x.pose.x, x.pose.y);
+    if (p == previous) continue;
+    d += (d.empty() ? "M" : "L") + p;
+    previous = p;
+  }
+  if (d.find('L') == std::string::npos) d += "L" + previous;
+  svg.add("<path class=\"tracked\" d=\"" + d + "\" fill=\"none\" stroke=\"" + kTrackedColour +
+          "\" stroke-width=\"1.8\" stroke-linejoin=\"round\" stroke-linecap=\"round\"/>");
+  if (run.metrics.collision) {
+    const tracking::TrackingSample& x = sample_near(samples, run.metrics.collision_time);
+    draw_footprint(svg, f, robot, x.pose, actual_wheels(x), kInk, 0.12);
+    svg.add(cross_element(f.px(x.pose.x), f.py(x.pose.y), 7.0, kInk, "tracked-collision"));
+  }
+}
+
+/// "Tracked (seed 1, noise default): success; lateral error mean 1.2 cm, max 3.4 cm; …".
+std::string tracked_line(const tracking::TrackingResult& run) {
+  const tracking::TrackingMetrics& m = run.metrics;
+  const tracking::ErrorStats& e = m.overall;
+  std::string verdict = m.success ? "success" : "failed";
+  if (m.collision) verdict += ", collided at " + seconds(m.collision_time);
+  else if (!m.settled) verdict += ", not at rest " + seconds(run.options.settle_time) + " after the planned end";
+  else if (!m.success) verdict += ", stopped beyond the goal tolerance " + fixed(100.0 * run.options.goal_tolerance, 1) + " cm";
+  return "Tracked (seed " + std::to_string(run.options.seed) + ", noise " + std::string(tracking::noise_name(run.options.noise)) +
+         "): " + verdict + "; lateral error mean " + fixed(100.0 * e.mean_lateral, 1) + " cm, max " +
+         fixed(100.0 * e.max_lateral, 1) + " cm; longitudinal mean " + fixed(100.0 * e.mean_longitudinal, 1) +
+         " cm, max " + fixed(100.0 * e.max_longitudinal, 1) + " cm; goal " + fixed(100.0 * m.goal_position_error, 1) +
+         " cm; at rest after " + seconds(m.completion_time) + " (planned " + seconds(m.planned_time) + ")";
+}
+
+/// The run's lateral and longitudinal errors over time [cm], on `p` (its time axis as the plots above it).
+void draw_error_plot(Svg& svg, Plot p, const std::vector<TrajectorySample>& series, const tracking::TrackingResult& run,
+                     double time_step) {
+  double largest = 0.0;
+  for (const tracking::TrackingSample& x : run.samples)
+    largest = std::max({largest, std::abs(x.error.lateral), std::abs(x.error.longitudinal)});
+  p.v1 = std::max(1.0, 120.0 * largest);  // cm, with a margin; at least ±1 cm
+  p.v0 = -p.v1;
+  const std::string id = "error-plot-clip";
+  svg.add("<defs><clipPath id=\"" + id + "\"><rect x=\"" + num(p.left) + "\" y=\"" + num(p.top) + "\" width=\"" +
+          num(p.width) + "\" height=\"" + num(p.height) + "\"/></clipPath></defs>");
+  svg.add("<g class=\"error-plot\">");
+  svg.add("<g clip-path=\"url(#" + id + ")\">");
+  draw_bands(svg, p, series);
+  svg.add("</g>");
+  const double step = nice_step(p.v1 / 2.5);
+  draw_plot_axes(svg, p, step, step < 0.1 ? 2 : (step < 1 ? 1 : 0), time_step, true, "tracking error [cm]");
+  svg.add("<g clip-path=\"url(#" + id + ")\">");
+  for (const bool lateral : {false, true}) {
+    std::string d;
+    for (const tracking::TrackingSample& x : run.samples)
+      d += (d.empty() ? "M" : "L") + num(p.x(x.t)) + "," +
+           num(p.y(100.0 * (lateral ? x.error.lateral : x.error.longitudinal)));
+    svg.add("<path class=\"" + std::string(lateral ? "lateral-error" : "longitudinal-error") + "\" d=\"" + d +
+            "\" fill=\"none\" stroke=\"" + (lateral ? kTrackedColour : kLongitudinalColour) + "\" stroke-width=\"" +
+            (lateral ? "1.6" : "1.2") + "\" stroke-linejoin=\"round\"/>");
+  }
+  svg.add("</g></g>");
+}
+
 constexpr double kPlotHeight = 120.0;
 constexpr double kPlotGap = 14.0;
 constexpr double kPlotLeft = 62.0;  ///< room for the value labels and the rotated axis label
 
 /// The trajectory panel from `top` across `width`: header lines, speed over time, wheel steering rates over time, a
-/// legend. Returns its height.
+/// tracked run's errors over time (when `run` is set), a legend. Returns its height.
 double draw_trajectory_panel(Svg& svg, double top, double width, const Robot& robot, const Trajectory& tr,
-                             const std::vector<std::string>& lines) {
+                             const std::vector<std::string>& lines, const tracking::TrackingResult* run) {
   double y = top;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     y += kTextSize + 5;
@@ -822,13 +932,14 @@ double draw_trajectory_panel(Svg& svg, double top, double width, const Robot& ro
   speed.width = std::max(100.0, width - speed.left - kMargin);
   speed.height = kPlotHeight;
   speed.t1 = total;
+  if (run && !run->samples.empty()) speed.t1 = std::max(total, run->samples.back().t);  // the robot may stop late
   const double v_max = std::max(tr.limits.v_max, 1e-9);
   speed.v1 = 1.25 * v_max;
   Plot rate = speed;
   rate.top = speed.top + speed.height + kPlotGap;
   const double rate_max = std::max(tr.limits.steer_rate, 1e-9);
   rate.v0 = -1.3 * rate_max, rate.v1 = 1.3 * rate_max;
-  const double time_step = nice_step(total * 55.0 / speed.width);
+  const double time_step = nice_step(speed.t1 * 55.0 / speed.width);
 
   const std::vector<TrajectorySample> series = plot_series(tr, robot, speed.width);
   bool spin = false;
@@ -844,7 +955,7 @@ double draw_trajectory_panel(Svg& svg, double top, double width, const Robot& ro
     svg.add("</g>");
     const double step = p == &speed ? nice_step(speed.v1 / 4) : nice_step(rate.v1 / 2.5);
     const int decimals = step < 0.1 ? 2 : (step < 1 ? 1 : 0);
-    draw_plot_axes(svg, *p, step, decimals, time_step, p == &rate,
+    draw_plot_axes(svg, *p, step, decimals, time_step, p == &rate && !run,
                    p == &speed ? (spin ? "|v| (spin: rim) [m/s]" : "speed |v| [m/s]") : "steer rate [rad/s]");
     svg.add("<g clip-path=\"url(#" + id + ")\">");
     if (p == &speed) {
@@ -861,8 +972,13 @@ double draw_trajectory_panel(Svg& svg, double top, double width, const Robot& ro
     }
     svg.add("</g></g>");
   }
-  const double axis_y = rate.top + rate.height + 30;
-  svg.text(rate.left + rate.width / 2, axis_y, "time [s]", kSmallSize, "text-anchor=\"middle\"");
+  Plot bottom = rate;
+  if (run) {
+    bottom.top = rate.top + rate.height + kPlotGap;
+    draw_error_plot(svg, bottom, series, *run, time_step);
+  }
+  const double axis_y = bottom.top + bottom.height + 30;
+  svg.text(bottom.left + bottom.width / 2, axis_y, "time [s]", kSmallSize, "text-anchor=\"middle\"");
 
   std::vector<LegendItem> legend;
   std::vector<Mode> used;
@@ -878,6 +994,11 @@ double draw_trajectory_panel(Svg& svg, double top, double width, const Robot& ro
   for (std::size_t w = 0; w < 4; ++w)
     legend.push_back({LegendItem::Kind::line, kWheelColours[w], std::string(kWheelNames[w]) + " wheel", "",
                       num(kWheelWidths[w])});
+  if (run) {
+    legend.push_back({LegendItem::Kind::row_break, "", ""});
+    legend.push_back({LegendItem::Kind::line, kTrackedColour, "lateral error", "", "1.6"});
+    legend.push_back({LegendItem::Kind::line, kLongitudinalColour, "longitudinal error", "", "1.2"});
+  }
   const double legend_h = draw_legend(svg, rate.left, axis_y + 6, width - rate.left - kMargin, legend);
   return axis_y + 6 + legend_h - top;
 }
@@ -896,13 +1017,15 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
   // Header text.
   const std::string title = scenario.name.empty() ? "scenario" : scenario.name;
   const PlanResult* base = baseline;
-  const std::string base_line = summary_text(options.baseline_label, "ackermann only", base);
   const std::string mm_line = summary_text(options.multimodal_label, modes_text(scenario.planner.modes), &multimodal);
-  // The trajectory, when the plan has one (and a path that moves or stands somewhere).
+  // The trajectory, when the plan has one (and a path that moves or stands somewhere), and a run of it.
   const Trajectory* traj = options.trajectory && multimodal.success && multimodal.trajectory &&
                                    !multimodal.path.waypoints.empty()
                                ? &*multimodal.trajectory
                                : nullptr;
+  const tracking::TrackingResult* run = traj ? options.tracking : nullptr;
+  const std::string base_line =
+      !base && run ? tracked_line(*run) : summary_text(options.baseline_label, "ackermann only", base);
   const std::vector<std::string> traj_lines = traj ? trajectory_lines(*traj, base, options) : std::vector<std::string>{};
 
   Frame f;
@@ -990,6 +1113,7 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
       svg.add("<circle class=\"switch\" cx=\"" + num(f.px(w[i].pose.x)) + "\" cy=\"" + num(f.py(w[i].pose.y)) +
               "\" r=\"4.5\" fill=\"#ffffff\" stroke=\"" + kInk + "\" stroke-width=\"1.6\"/>");
     }
+    if (run) draw_tracked(svg, f, robot, *run);
     legend.push_back({LegendItem::Kind::heading, kInk, options.multimodal_label + ":"});
     for (const Mode m : kAllModes)
       if (std::find(used.begin(), used.end(), m) != used.end())
@@ -1001,6 +1125,15 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
       legend.push_back({LegendItem::Kind::ramp, "speed-ramp", "trajectory (outline: mode), speed |v|", "0",
                         fixed(traj->limits.v_max, 2) + " m/s"});
       legend.push_back({LegendItem::Kind::thin, "#777777", "raw path"});
+      legend.push_back({LegendItem::Kind::row_break, "", ""});
+    }
+    if (run) {
+      legend.push_back({LegendItem::Kind::line, kTrackedColour,
+                        "tracked robot (seed " + std::to_string(run->options.seed) + ", noise " +
+                            std::string(tracking::noise_name(run->options.noise)) + ")",
+                        "", "1.8"});
+      legend.push_back({LegendItem::Kind::footprint, kTrackedColour, "its footprint", "4 3"});
+      if (run->metrics.collision) legend.push_back({LegendItem::Kind::cross, kInk, "collision"});
       legend.push_back({LegendItem::Kind::row_break, "", ""});
     }
   } else {
@@ -1027,7 +1160,7 @@ std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, con
   const double legend_x = kMargin + bar + 24;
   const double legend_h = draw_legend(svg, legend_x, below + 2, width - legend_x - kMargin, legend);
   double height = below + std::max(legend_h, 24.0) + kMargin;
-  if (traj) height += draw_trajectory_panel(svg, height, width, robot, *traj, traj_lines) + kMargin;
+  if (traj) height += draw_trajectory_panel(svg, height, width, robot, *traj, traj_lines, run) + kMargin;
   return svg.finish(width, height);
 }
 

@@ -372,16 +372,47 @@ void HybridAStar::refine(PlanResult& result, const PlanRequest& request, const D
   }
 }
 
+RobotParams planning_robot(const Scenario& scenario) {
+  RobotParams grown = scenario.robot;
+  grown.length += 2.0 * scenario.planner.clearance;
+  grown.width += 2.0 * scenario.planner.clearance;
+  return grown;
+}
+
+ScenarioPlanner::ScenarioPlanner(const Scenario& scenario, const Deadline& deadline)
+    : clearance_(scenario.planner.clearance),
+      world_(scenario.map, scenario.robot, deadline),
+      planner_(world_, planner_config(scenario), deadline) {
+  if (clearance_ <= 0) return;
+  grown_world_ = std::make_unique<World>(scenario.map, planning_robot(scenario), deadline);
+  grown_planner_ = std::make_unique<HybridAStar>(*grown_world_, planner_config(scenario), deadline);
+}
+
+PlanResult ScenarioPlanner::plan(const PlanRequest& request, Clock::time_point started,
+                                 const std::optional<trajectory::TrajectoryOptions>& trajectory) const {
+  const auto with_trajectory = [&](PlanResult result, const World& world) {
+    if (result.success && trajectory)
+      result.trajectory = trajectory::make_trajectory(result.path, world, *trajectory, world_.footprint());
+    return result;
+  };
+  if (grown_planner_) {
+    PlanResult result = grown_planner_->plan(request, started);
+    if (result.success) {
+      result.clearance = clearance_;
+      return with_trajectory(std::move(result), *grown_world_);
+    }
+  }  // no path keeps the clearance (or the start or goal lacks it): the path may touch, and says so
+  return with_trajectory(planner_.plan(request, started), world_);
+}
+
 PlanResult plan_scenario(const Scenario& scenario, bool record_trace) {
   const Clock::time_point started = Clock::now();
   const Deadline deadline = Deadline::after(started, scenario.planner.time_limit_ms);
   try {
-    const World world(scenario.map, scenario.robot, deadline);
-    const HybridAStar planner(world, planner_config(scenario), deadline);
-    PlanResult result = planner.plan(plan_request(scenario, record_trace), started);
-    if (result.success && scenario.trajectory.enabled)
-      result.trajectory = trajectory::make_trajectory(result.path, world, scenario.trajectory);
-    return result;
+    const ScenarioPlanner planner(scenario, deadline);
+    std::optional<trajectory::TrajectoryOptions> trajectory;
+    if (scenario.trajectory.enabled) trajectory = scenario.trajectory;
+    return planner.plan(plan_request(scenario, record_trace), started, trajectory);
   } catch (const TimeLimitReached& phase) {
     return out_of_time(scenario.planner, phase, started);
   }

@@ -92,4 +92,25 @@ double footprint_clearance(const FootprintChecker& footprint, const Pose& pose, 
   return best;
 }
 
+ClosestApproach closest_approach(const FootprintChecker& footprint, const std::vector<TimedPose>& poses) {
+  struct Candidate {
+    double bound;  // the centre's clearance less the circumscribed radius: looser than the disc cover's, one look-up
+    const TimedPose* at;
+  };
+  std::vector<Candidate> candidates;
+  candidates.reserve(poses.size());
+  for (const TimedPose& p : poses) candidates.push_back({centre_clearance_bound(footprint, p.pose), &p});
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.bound < b.bound || (a.bound == b.bound && a.at->t < b.at->t);
+  });
+  ClosestApproach best;
+  for (const Candidate& c : candidates) {
+    if (c.bound >= best.clearance) break;  // no pose left can come closer
+    if (clearance_lower_bound(footprint, c.at->pose) >= best.clearance) continue;  // nor this one, by the tighter bound
+    const double exact = footprint_clearance(footprint, c.at->pose, best.clearance);
+    if (exact < best.clearance) best = {exact, c.at->t};
+  }
+  return best;
+}
+
 }  // namespace quadsteer::trajectory

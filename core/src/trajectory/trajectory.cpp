@@ -197,8 +197,8 @@ void turning_wheels(const Angles& from, const Angles& turn, double elapsed, doub
 }
 
 /// The body twist and the wheels while driving at distance s of node interval k at `speed`: angles, speeds, and each
-/// angle's rate from its slope along the segment.
-void driving_state(const TrajectorySegment& seg, const Robot& robot, double s, int k, double speed, BodyTwist& twist,
+/// angle's rate from its slope along the segment. Returns the steer input.
+double driving_state(const TrajectorySegment& seg, const Robot& robot, double s, int k, double speed, BodyTwist& twist,
                    std::array<WheelSample, 4>& wheels) {
   const SpeedProfile& p = seg.profile;
   const int interval = p.interval[static_cast<std::size_t>(k)];
@@ -211,6 +211,7 @@ void driving_state(const TrajectorySegment& seg, const Robot& robot, double s, i
   const Angles angles = physical(ik, flipped);
   for (int i = 0; i < 4; ++i)
     wheels[i] = {angles[i], slopes[i] * speed, flipped[i] ? -ik[i].speed : ik[i].speed};
+  return steer;
 }
 
 TrajectorySample sample_in(const TrajectorySegment& seg, const Robot& robot, const MotionLimits& limits, double t) {
@@ -249,7 +250,7 @@ TrajectorySample sample_in(const TrajectorySegment& seg, const Robot& robot, con
   out.phase = Phase::drive;
   out.speed = seg.drive.translates() ? seg.drive.direction * st.speed : 0.0;
   out.acceleration = st.acceleration;
-  driving_state(seg, robot, st.s, k, st.speed, out.twist, out.wheels);
+  out.steer = driving_state(seg, robot, st.s, k, st.speed, out.twist, out.wheels);
   return out;
 }
 
@@ -286,51 +287,29 @@ std::vector<double> sample_times(const std::vector<TrajectorySegment>& segments,
   return out;
 }
 
-/// Clearance metric: the exact footprint clearance minimised over poses every ≤ 5 cm and ≤ 0.05 rad of the
-/// trajectory. A pose's clearance is at least the centre's distance-field clearance less the circumscribed radius, so
-/// the poses are taken in increasing order of that bound until it reaches the best so far; each is computed exactly
-/// unless the disc cover's tighter bound (clearance_lower_bound) already rules it out.
-void measure_clearance(const std::vector<TrajectorySegment>& segments, const World& world, TrajectoryMetrics& m) {
-  struct Candidate {
-    double bound;
-    Pose pose;
-    double t;
-  };
-  std::vector<Candidate> poses;
-  const Robot& robot = world.robot();
-  const FootprintChecker& footprint = world.footprint();
+/// Clearance metric: the exact footprint clearance minimised over poses every ≤ 5 cm and ≤ 0.05 rad of the trajectory.
+void measure_clearance(const std::vector<TrajectorySegment>& segments, const Robot& robot,
+                       const FootprintChecker& footprint, TrajectoryMetrics& m) {
+  std::vector<TimedPose> poses;
   for (const TrajectorySegment& seg : segments) {
     if (seg.in_place) continue;
     const double length = seg.drive.length(robot);
     const int n = std::max(1, saturating_int(std::ceil(std::max(length, heading_turn(seg.drive)) / kClearanceSpacing)));
     for (int i = 0; i <= n; ++i) {
       const double s = length * i / n;
-      const Pose pose = pose_at(seg.drive, robot, s);
-      // The centre's clearance less the circumscribed radius: a looser bound than the disc cover's, but one look-up.
-      const double quick = centre_clearance_bound(footprint, pose);
-      poses.push_back({quick, pose, seg.depart_time() + time_at_distance(seg.profile, s)});
+      poses.push_back({pose_at(seg.drive, robot, s), seg.depart_time() + time_at_distance(seg.profile, s)});
     }
   }
   if (poses.empty()) {
     m.min_clearance = footprint_clearance(footprint, segments.empty() ? Pose{} : segments.front().drive.start_pose);
     return;
   }
-  std::sort(poses.begin(), poses.end(), [](const Candidate& a, const Candidate& b) {
-    return a.bound < b.bound || (a.bound == b.bound && a.t < b.t);
-  });
-  m.min_clearance = std::numeric_limits<double>::infinity();
-  for (const Candidate& c : poses) {
-    if (c.bound >= m.min_clearance) break;  // no pose left can come closer
-    if (clearance_lower_bound(footprint, c.pose) >= m.min_clearance) continue;  // nor this one, by the tighter bound
-    const double exact = footprint_clearance(footprint, c.pose, m.min_clearance);
-    if (exact < m.min_clearance) {
-      m.min_clearance = exact;
-      m.min_clearance_time = c.t;
-    }
-  }
+  const ClosestApproach closest = closest_approach(footprint, poses);
+  m.min_clearance = closest.clearance;
+  m.min_clearance_time = closest.t;
 }
 
-TrajectoryMetrics measure(const Trajectory& tr, double raw_time, const World& world) {
+TrajectoryMetrics measure(const Trajectory& tr, double raw_time, const Robot& robot, const FootprintChecker& footprint) {
   TrajectoryMetrics m;
   m.execution_time = end_time(tr.segments);
   m.raw_execution_time = raw_time;
@@ -350,7 +329,7 @@ TrajectoryMetrics measure(const Trajectory& tr, double raw_time, const World& wo
     }
     if (turns) m.max_wheel_steer_rate = std::max(m.max_wheel_steer_rate, tr.limits.steer_rate);
   }
-  measure_clearance(tr.segments, world, m);
+  measure_clearance(tr.segments, robot, footprint, m);
   return m;
 }
 
@@ -384,6 +363,11 @@ void require_accepted(const TrajectoryOptions& options) {
 }  // namespace
 
 Trajectory make_trajectory(const Path& path, const World& world, const TrajectoryOptions& options) {
+  return make_trajectory(path, world, options, world.footprint());
+}
+
+Trajectory make_trajectory(const Path& path, const World& world, const TrajectoryOptions& options,
+                           const FootprintChecker& measured_against) {
   require_accepted(options);
   const Clock::time_point started = Clock::now();
   const Robot& robot = world.robot();
@@ -410,7 +394,7 @@ Trajectory make_trajectory(const Path& path, const World& world, const Trajector
   const double total = end_time(tr.segments);
   tr.sample_period = std::max(options.sample_period, total / kMaxSamples);
   for (const double t : sample_times(tr.segments, tr.sample_period)) tr.samples.push_back(sample_at(tr, robot, t));
-  tr.metrics = measure(tr, raw_time, world);
+  tr.metrics = measure(tr, raw_time, robot, measured_against);
   tr.metrics.time_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
   return tr;
 }

@@ -41,6 +41,7 @@ inline constexpr Range kAnalyticRatio{0.1, 1.0e6};       ///< analytic_expansion
 inline constexpr Range kImprovementRatio{0.0, 1.0e9};    ///< improvement_ratio (1e9: never stop for it)
 inline constexpr Range kMaxGap{0.0, 1.0};                 ///< max_gap (1: stop at the first path)
 inline constexpr Range kRefineReach{0.0, 100.0};          ///< refine_reach [m] (0: no curve replaces anything)
+inline constexpr Range kClearance{0.0, 1.0};               ///< clearance [m]: the footprint grown by it on every side
 inline constexpr Range kTimeLimitMs{1.0, 1.0e7};         ///< time_limit_ms (about 2.8 hours at most)
 /// max_expansions: a search keeps about 300 bytes per expansion (its nodes, open list and cells; measured on
 /// env1-s3), so the cap bounds a search's memory near 3 GB whatever the time limit.
@@ -68,6 +69,24 @@ inline constexpr Range kSamplePeriod{0.001, 10.0};     ///< trajectory.sample_pe
 inline constexpr Range kSmoothingLength{0.01, 10.0};   ///< trajectory.smoothing_length [m]
 inline constexpr Range kKnotSpacing{0.01, 1.0};        ///< trajectory.knot_spacing [m]
 inline constexpr Range kFreeClearance{0.01, 10.0};     ///< trajectory.free_clearance [m]
+
+// --- closed-loop tracking (tracking::TrackingOptions) ----------------------------------------------------
+inline constexpr Range kTrackingRate{10.0, 1000.0};           ///< tracking rate [Hz]
+inline constexpr Range kTrackingSamplePeriod{0.001, 10.0};    ///< tracking sample_period [s]
+inline constexpr Range kSteerTimeConstant{0.0, 1.0};          ///< steer_time_constant [s] (0: no lag)
+inline constexpr Range kWheelLimitFactor{1.0, 10.0};          ///< wheel_speed_factor, wheel_acceleration_factor
+inline constexpr Range kSettleTime{0.0, 60.0};                ///< settle_time [s]
+inline constexpr Range kGoalTolerance{0.001, 100.0};          ///< tracking goal_tolerance [m]
+inline constexpr Range kSwitchRadius{0.0, 100.0};             ///< switch_radius [m]
+inline constexpr Range kGain{0.0, 1.0e3};                     ///< each controller gain
+inline constexpr Range kFade{0.001, 100.0};                   ///< fade_speed [m/s], fade_yaw_rate [rad/s]
+inline constexpr Range kDepartTolerance{0.001, 1.0};          ///< depart_tolerance [rad]
+inline constexpr Range kSteerMargin{0.0, 2.0};                ///< steer_margin (a fraction of φmax)
+inline constexpr Range kPushTime{0.0, 1.0e5};                ///< push.time [s]
+inline constexpr Range kPushOffset{-1.0, 1.0};                ///< push.longitudinal, push.lateral [m]
+inline constexpr Range kPushHeading{-0.5, 0.5};               ///< push.heading [rad]
+/// The most control steps one run takes (about 5.5 hours at 100 Hz): a run is bounded whatever the trajectory.
+inline constexpr double kMaxTrackingSteps = 2.0e6;
 
 /// The motion primitives' collision-check poses, summed over every step (a few hundred with Table I values): a
 /// robot that sweeps far per step over a fine map would otherwise need gigabytes before the search starts.

@@ -10,6 +10,7 @@
 #include "quadsteer/curves/modal_curve.hpp"
 #include "quadsteer/plan/planner.hpp"
 #include "quadsteer/plan/scenario.hpp"
+#include "quadsteer/tracking/tracker.hpp"
 
 namespace quadsteer::io {
 
@@ -22,6 +23,8 @@ struct PlanFigureOptions {
   std::string baseline_label = "Hybrid A*";
   std::string multimodal_label = "Multi-modal Hybrid A*";
   bool trajectory = true;  ///< draw the multi-modal result's trajectory when it has one
+  /// A closed-loop run of that trajectory (tracking::track) to draw over it, or null.
+  const tracking::TrackingResult* tracking = nullptr;
 };
 
 /// The plan figure for `scenario`: obstacles (exact shapes, and raster cells merged into rectangles), map
@@ -34,6 +37,10 @@ struct PlanFigureOptions {
 /// class="trajectory-speed">), the raw path thin beneath it, footprints on the trajectory; below the map a panel with
 /// both planners' execution times (smoothed and raw path; the baseline's from `baseline->trajectory`), |v| over time
 /// with the v_max line and mode bands, and the four wheels' steering rates with the ±max_steer_rate lines.
+/// With `options.tracking` the figure also shows the tracked run: on the map the robot's true path (<path
+/// class="tracked">, magenta) with a few footprints, the wheels as they pointed, and a cross where it first touched
+/// an obstacle (class="tracked-collision"); a header line with its errors; below the plots, its lateral and
+/// longitudinal errors over time (class="error-plot"). Without a baseline the header gives the run in its place.
 std::string plan_svg(const Scenario& scenario, const PlanResult& multimodal, const PlanResult* baseline,
                      const PlanFigureOptions& options = {});
 

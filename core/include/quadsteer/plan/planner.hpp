@@ -6,6 +6,7 @@
 // returns a costlier path than that single-mode search. The single-mode baseline is the same search with one mode.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -74,6 +75,9 @@ struct PlanResult {
   /// The path as a drivable trajectory: plan_scenario computes it for a successful plan unless the scenario's
   /// trajectory.enabled is false; HybridAStar::plan leaves it empty (call trajectory::make_trajectory).
   std::optional<trajectory::Trajectory> trajectory;
+  /// The clearance the plan keeps from obstacles by construction (plan_scenario): planner.clearance, or 0 when no
+  /// path keeps it (or the start or the goal lacks it) and the plan was made with the true footprint.
+  double clearance = 0.0;
 
   /// The budget that stopped the main search, or the single-mode search's when the main one ended by itself.
   StopCause stopped_by() const;
@@ -84,6 +88,9 @@ struct PlanResult {
 /// The scenario's planner settings, with driving times taken at its trajectory's v_max (PlannerConfig::drive_speed):
 /// what a planner built for the scenario uses, so that a plan's time is the one its trajectory drives.
 PlannerConfig planner_config(const Scenario& scenario);
+
+/// The robot plan_scenario plans with: the scenario's, its body grown by planner.clearance on every side.
+RobotParams planning_robot(const Scenario& scenario);
 
 /// The request a scenario describes.
 PlanRequest plan_request(const Scenario& scenario, bool record_trace = false);
@@ -133,6 +140,34 @@ class HybridAStar {
   PlannerConfig config_;
   MotionPrimitives primitives_;  ///< the steps of every mode with their collision samples, shared by every plan
   CentreGrid centres_;           ///< the 2-D heuristic's grid, shared likewise (built after the cheap checks)
+};
+
+/// A scenario's planners, built once: its World and HybridAStar, and with planner.clearance > 0 those of its robot
+/// grown by the clearance (planning_robot). plan_scenario builds one per call; the module's createPlanner() keeps one
+/// per Planner and plans many requests in it.
+class ScenarioPlanner {
+ public:
+  /// Throws std::invalid_argument as World and HybridAStar do, TimeLimitReached once `deadline` has passed.
+  explicit ScenarioPlanner(const Scenario& scenario, const Deadline& deadline = {});
+  ScenarioPlanner(const ScenarioPlanner&) = delete;
+  ScenarioPlanner& operator=(const ScenarioPlanner&) = delete;
+
+  /// Plans `request`: with planner.clearance in the grown world first (PlanResult::clearance set), and in the true one
+  /// where no path keeps the clearance or the start or the goal lacks it. With `trajectory`, a successful plan gets
+  /// its trajectory, smoothed in the world it was planned in and its clearance measured against the true footprint.
+  PlanResult plan(const PlanRequest& request, Clock::time_point started,
+                  const std::optional<trajectory::TrajectoryOptions>& trajectory) const;
+
+  /// The scenario's own world (the robot's true footprint) and its planner.
+  const World& world() const { return world_; }
+  const HybridAStar& planner() const { return planner_; }
+
+ private:
+  double clearance_;
+  World world_;
+  HybridAStar planner_;
+  std::unique_ptr<World> grown_world_;
+  std::unique_ptr<HybridAStar> grown_planner_;
 };
 
 /// The one-shot plan of the CLI and the module: builds the world and the planner for `scenario` and plans its

@@ -81,6 +81,12 @@ struct PlannerConfig {
   bool refine = true;
   double refine_reach = 6.0;
 
+  /// How far the planned motion keeps the footprint from every obstacle and the map border [m]: plan_scenario plans in
+  /// a World whose robot is grown by it on every side (planning_robot), and where no path keeps it (or the start or the
+  /// goal lacks it), in the true one (PlanResult::clearance says which). HybridAStar plans in the World it is given and ignores it. A robot
+  /// that drives the plan needs a few centimetres (docs/tracking.md); 0, the default, lets the path touch.
+  double clearance = 0.0;
+
   int max_expansions = 200000;    ///< budget per search: expanded nodes
   double time_limit_ms = 5000.0;  ///< budget of the whole plan() call: wall-clock time
   int trace_limit = 20000;        ///< most expanded nodes recorded by a traced plan

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <limits>
+#include <vector>
 
 #include "quadsteer/world/collision.hpp"
 
@@ -27,5 +28,20 @@ double clearance_bound_above(const FootprintChecker& footprint, const Pose& pose
 /// cells within min(at_most, the distance field's bound on the nearest one) of the footprint.
 double footprint_clearance(const FootprintChecker& footprint, const Pose& pose,
                            double at_most = std::numeric_limits<double>::infinity());
+
+/// A pose at a time.
+struct TimedPose {
+  Pose pose;
+  double t = 0.0;
+};
+
+/// The smallest footprint_clearance over `poses` and the time of the first pose that attains it (the earliest of equal
+/// ones). The poses are taken in increasing order of centre_clearance_bound until it reaches the best so far, each
+/// computed exactly unless clearance_lower_bound already rules it out. +inf for no poses.
+struct ClosestApproach {
+  double clearance = std::numeric_limits<double>::infinity();
+  double t = 0.0;
+};
+ClosestApproach closest_approach(const FootprintChecker& footprint, const std::vector<TimedPose>& poses);
 
 }  // namespace quadsteer::trajectory

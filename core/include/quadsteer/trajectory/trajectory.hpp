@@ -55,6 +55,7 @@ struct TrajectorySample {
   double s = 0.0;         ///< distance the centre has travelled since the start [m]
   double speed = 0.0;     ///< signed speed of the centre along the mode's forward axis (0 in spin) [m/s]
   double acceleration = 0.0;  ///< d|v|/dt along the segment (spin: of the wheels' rim) [m/s²]
+  double steer = 0.0;     ///< the mode's input φ while driving: steer angle, or parallel's travel direction (0 at rest)
   BodyTwist twist;        ///< body-frame velocity and yaw rate
   std::array<WheelSample, 4> wheels{};  ///< FL, FR, RL, RR
 };
@@ -115,6 +116,10 @@ MotionLimits motion_limits(const Robot& robot, const TrajectoryOptions& options)
 /// The trajectory of `path` (a path the planner returned for `world`). Deterministic: the same path and options give
 /// the same trajectory. Throws std::invalid_argument for options outside common/limits.hpp's ranges (the scenario reader's).
 Trajectory make_trajectory(const Path& path, const World& world, const TrajectoryOptions& options);
+/// The same with the clearance metric measured against `measured_against` (the robot's true footprint when `world`'s is
+/// grown by planner.clearance; it must be a checker of the same map).
+Trajectory make_trajectory(const Path& path, const World& world, const TrajectoryOptions& options,
+                           const FootprintChecker& measured_against);
 
 /// The state at time t of a trajectory's timeline (t clamped to [0, execution_time]).
 TrajectorySample sample_at(const Trajectory& trajectory, const Robot& robot, double t);
