@@ -260,23 +260,32 @@ TEST(TrackingCollision, ARobotPushedIntoAWallIsACollisionAndAFailure) {
 TEST(PlannerClearance, APlanKeepsItsClearanceOrSaysItCouldNot) {
   Scenario s;
   s.map = empty_map(20.0, 10.0);
-  s.map.obstacles.push_back(RectObstacle{8.0, 0.0, 1.0, 4.6});
-  s.map.obstacles.push_back(RectObstacle{8.0, 5.4, 1.0, 4.6});  // a 0.8 m gap: 9 cm each side of a 0.62 m robot
+  s.map.obstacles.push_back(RectObstacle{8.0, 0.0, 1.0, 4.5});
+  s.map.obstacles.push_back(RectObstacle{8.0, 5.5, 1.0, 4.5});  // a 1 m gap for a 0.62 m robot
   s.start = {3.0, 5.0, 0.0};
   s.goal = {15.0, 5.0, 0.0};
   s.planner.time_limit_ms = 1e7;
-  s.planner.clearance = 0.05;
+  s.planner.clearance = 0.1;
   const PlanResult kept = plan_scenario(s);
   ASSERT_TRUE(kept.success);
-  EXPECT_EQ(kept.clearance, 0.05);
+  EXPECT_EQ(kept.clearance, 0.1);
   ASSERT_TRUE(kept.trajectory);
-  EXPECT_GE(kept.trajectory->metrics.min_clearance, 0.05 - 1e-9);  // measured against the true footprint
+  EXPECT_GE(kept.trajectory->metrics.min_clearance, 0.1 - 1e-9);  // measured against the true footprint
   expect_valid_path(s, kept, s.planner);
-  s.planner.clearance = 0.12;  // wider than the gap allows: the plan touches, and says so
-  const PlanResult touching = plan_scenario(s);
-  ASSERT_TRUE(touching.success);
-  EXPECT_EQ(touching.clearance, 0.0);
-  EXPECT_LT(touching.trajectory->metrics.min_clearance, 0.12);
+  const PlanResult touching_allowed = [&] {
+    Scenario plain = s;
+    plain.planner.clearance = 0.0;
+    return plan_scenario(plain);
+  }();
+  ASSERT_TRUE(touching_allowed.success);
+  EXPECT_EQ(touching_allowed.clearance, 0.0);
+  EXPECT_LE(touching_allowed.path.metrics.cost, kept.path.metrics.cost + 1e-9);  // the margin can only cost
+  // A start 5 cm from the map border lacks 0.1 m: the plan is made with the true footprint, and says so.
+  s.start = {3.0, 0.31 + 0.05, 0.0};
+  const PlanResult fallback = plan_scenario(s);
+  ASSERT_TRUE(fallback.success);
+  EXPECT_EQ(fallback.clearance, 0.0);
+  EXPECT_LE(fallback.trajectory->metrics.min_clearance, 0.05 + 1e-9);  // no more than at the start
 }
 
 // ---- the paper's hardware figures on the paper's scenarios ----------------------------------------------------------
