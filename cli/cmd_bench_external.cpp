@@ -463,6 +463,8 @@ int run_bench_external(const Args& args) {
   std::vector<io::BenchmarkSet> sets;
   if (name == "all")
     sets = {io::BenchmarkSet::tpcap, io::BenchmarkSet::benchmr, io::BenchmarkSet::barn, io::BenchmarkSet::movingai};
+  else if (!io::benchmark_set_from_name(name))
+    throw UsageError("unknown benchmark set '" + name + "' (tpcap, benchmr, barn, movingai or all)");
   else
     sets = {benchmark_set_argument(name)};
   if (args.value("dir") && sets.size() > 1) throw UsageError("--dir names one set's folder: give one set, not all");

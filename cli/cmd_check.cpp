@@ -34,8 +34,8 @@ int run_check(const Args& args) {
     const PlanRequest request = plan_request(s);
     const GoalFootprint goal = goal_footprint(world.footprint(), request.goal);
     std::printf("%s: %s\n", path.c_str(), s.name.c_str());
-    std::printf("  map   %d x %d cells (%.2f m x %.2f m at %.3f m), %zu obstacles\n", map.cols(), map.rows(),
-                map.width(), map.height(), map.resolution(), s.map.obstacles.size());
+    std::printf("  map   %d x %d cells (%.2f m x %.2f m at %.3f m), %zu %s\n", map.cols(), map.rows(), map.width(),
+                map.height(), map.resolution(), s.map.obstacles.size(), s.map.obstacles.size() == 1 ? "obstacle" : "obstacles");
     print_pose("start", s.start, false, std::string(mode_name(s.start_mode)).c_str(), start_free ? "free" : "IN COLLISION");
     print_pose("goal", s.goal, s.goal_tolerance.any_heading, s.goal_mode ? std::string(mode_name(*s.goal_mode)).c_str() : "",
                goal_state(goal, s.goal_tolerance));

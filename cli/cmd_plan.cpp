@@ -156,6 +156,9 @@ int run_plan(const Args& args) {
     if (args.value("trajectory-csv")) throw UsageError("--trajectory-csv needs the trajectory: drop --no-trajectory");
     multimodal.trajectory.enabled = false;
   }
+  // Every output is checked before the work, so that a missing folder is not found after seconds of planning.
+  for (const char* option : {"out", "csv", "trajectory-csv", "svg"})
+    if (const auto path = args.value(option)) check_output_path(option, *path);
   const Scenario baseline = baseline_scenario(multimodal);
   const bool want_baseline = args.flag("baseline");
   const Scenario& planned = want_baseline ? baseline : multimodal;

@@ -1,10 +1,13 @@
 // quadsteer: command-line front end of the multi-modal Hybrid A* planner.
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "quadsteer/io/errors.hpp"
+#include "quadsteer/io/json_input.hpp"
 #include "quadsteer/version.hpp"
 
 using namespace quadsteer;
@@ -23,13 +26,31 @@ void print_overview(std::ostream& out) {
   out << "quadsteer " << QUADSTEER_VERSION_STRING
       << " — multi-modal Hybrid A* for four-wheel independent steering robots\n\n"
          "usage: quadsteer SUBCOMMAND [options]\n\nsubcommands:\n";
+  std::size_t width = 0;  // the longest name and two spaces: "bench-external" must not run into its summary
+  for (const Command& c : all_commands()) width = std::max(width, c.spec.name.size() + 4);
   for (const Command& c : all_commands()) {
     std::string name = "  " + c.spec.name;
-    name.resize(12, ' ');
+    name.resize(width, ' ');
     out << name << first_sentence(c.spec.summary) << "\n";
   }
   out << "\n`quadsteer SUBCOMMAND --help` (or `quadsteer help SUBCOMMAND`) describes every option.\n"
          "exit codes: 0 success, 1 internal error, 2 bad input, 3 valid problem without a solution\n";
+}
+
+/// "error: unknown subcommand 'plna'; did you mean \"plan\"?" and the overview, on stderr.
+int unknown_subcommand(const std::string& name) {
+  std::vector<std::string> names;
+  for (const Command& c : all_commands()) names.push_back(c.spec.name);
+  std::string hint = io::json_input::unknown_key_hint(name, names);
+  for (const std::string& known : names) {  // two letters swapped ("plna") is one slip, not two edits
+    std::string a = name, b = known;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    if (hint.empty() && a == b) hint = "; did you mean \"" + known + "\"?";
+  }
+  std::cerr << "error: unknown subcommand '" << name << "'" << hint << "\n\n";
+  print_overview(std::cerr);
+  return kExitBadInput;
 }
 
 }  // namespace
@@ -48,9 +69,7 @@ int main(int argc, char** argv) {
           std::cout << help_text(c.spec);
           return kExitOk;
         }
-      std::cerr << "error: unknown subcommand '" << argv[2] << "'\n\n";
-      print_overview(std::cerr);
-      return kExitBadInput;
+      return unknown_subcommand(argv[2]);
     }
     print_overview(std::cout);
     return kExitOk;
@@ -79,7 +98,5 @@ int main(int argc, char** argv) {
       return kExitInternal;
     }
   }
-  std::cerr << "error: unknown subcommand '" << sub << "'\n\n";
-  print_overview(std::cerr);
-  return kExitBadInput;
+  return unknown_subcommand(sub);
 }

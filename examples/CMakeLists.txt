@@ -15,3 +15,7 @@ endforeach()
 # path ends exactly at the goal (9, 1, 0) and is at least the 8 m between start and goal.
 set_tests_properties(example_quickstart PROPERTIES
   PASS_REGULAR_EXPRESSION "^path: ([89]|[1-9][0-9])\\.[0-9][0-9] m, mode switches: [0-9]+, ends at \\(9\\.00, 1\\.00, (-)?0\\.00\\)")
+# Run anywhere else, the example that reads scenarios/ says where to run it from instead of dying on an exception.
+add_test(NAME example_scenario_io_elsewhere COMMAND example_scenario_io WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(example_scenario_io_elsewhere PROPERTIES LABELS example
+  PASS_REGULAR_EXPRESSION "example_scenario_io: run it from the repository root: it reads scenarios/env2-s1.json")

@@ -35,6 +35,10 @@ bool has_issue(const std::vector<InputIssue>& issues, const std::string& path, c
 }  // namespace
 
 int main() {
+  if (!std::filesystem::exists("scenarios/env2-s1.json")) {  // run elsewhere, the snippet's load would throw
+    std::cerr << "example_scenario_io: run it from the repository root: it reads scenarios/env2-s1.json\n";
+    return 2;
+  }
   std::cout << std::fixed << std::setprecision(2);
   // A fresh folder for the files this example writes (several builds may run it at once).
   const std::filesystem::path out_dir =

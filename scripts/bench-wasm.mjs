@@ -177,7 +177,10 @@ async function main() {
   const native = startNativeRunner(cli);  // before the module: this is the process's last fork
   const qs = await loadQuadsteer({ root, dir: wasmDir });
   const { files, note } = scenarioFiles(args.files);
-  const perRound = Math.max(1, Math.ceil(args.repeat / ROUNDS));
+  // Up to ROUNDS alternating rounds: --repeat 3 is 3 rounds of one plan, not 10; a count the rounds cannot split
+  // evenly is rounded up, and the header says to what.
+  const rounds = Math.min(ROUNDS, args.repeat);
+  const perRound = Math.ceil(args.repeat / rounds);
 
   const cases = files.map((file) => ({
     file,
@@ -195,7 +198,7 @@ async function main() {
   }
   // Rounds outermost: every scenario is sampled natively and in WASM within seconds of each other, again and
   // again, so a change in the machine's load moves both sides of each round's ratio alike.
-  for (let r = 0; r < ROUNDS; r++) {
+  for (let r = 0; r < rounds; r++) {
     for (const c of cases) {
       c.n = await native.round(c.file, perRound);
       c.w = wasmRound(qs, c.planner, c.text, c.file, perRound);
@@ -225,8 +228,9 @@ async function main() {
     same: c.same,
   }));
 
-  console.log(`${note}quadsteer ${qs.version()}, Node ${process.version}: ${perRound * ROUNDS} plans per scenario and ` +
-              `side, in ${ROUNDS} alternating rounds of ${perRound}; times are medians of all plans, WASM/native the ` +
+  const rounded = perRound * rounds === args.repeat ? '' : ` (--repeat ${args.repeat} rounded up)`;
+  console.log(`${note}quadsteer ${qs.version()}, Node ${process.version}: ${perRound * rounds} plans per scenario and ` +
+              `side${rounded}, in ${rounds} alternating rounds of ${perRound}; times are medians of all plans, WASM/native the ` +
               `median of the rounds' ratios; ${cpu === null ? 'not pinned (no taskset)' : `both pinned to CPU ${cpu}`}\n`);
   console.log('| scenario | expansions | native search [ms] | WASM search [ms] | WASM/native | WASM plan() [ms] | ' +
               'plan() ÷ search | Planner plan() [ms] | Planner ÷ search | with trajectory ÷ search |');

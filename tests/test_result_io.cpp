@@ -330,6 +330,8 @@ TEST(PathCsv, ValuesParseBackToTheSameDoubles) {
 TEST(PathCsv, ExactNumberIsShortestThatRoundTrips) {
   EXPECT_EQ(io::exact_number(0.1), "0.1");
   EXPECT_EQ(io::exact_number(-2.5), "-2.5");
+  EXPECT_EQ(io::exact_number(-0.0), "0");  // a CSV cell never reads "-0"
+  EXPECT_EQ(io::exact_number(0.0), "0");
   EXPECT_EQ(io::exact_number(0.1 + 0.2), "0.30000000000000004");
   EXPECT_EQ(std::strtod(io::exact_number(kPi).c_str(), nullptr), kPi);
 }

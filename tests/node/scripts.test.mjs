@@ -91,3 +91,22 @@ test('the tracking tables of docs/tracking.md and the README are scripts/trackin
   // The README carries the first table (errors of the smoothed trajectory).
   for (const row of rows.slice(0, files.length)) assert.ok(docs[1].includes(row), `README lacks: ${row}`);
 });
+
+test('bench-wasm.mjs runs as many plans as --repeat asks, and says when it rounds up', () => {
+  const run = (repeat) => spawnSync(process.execPath,
+    [path.join(root, 'scripts', 'bench-wasm.mjs'), '--repeat', String(repeat), path.join(root, 'scenarios', 'env2-s2.json')],
+    { encoding: 'utf8', timeout: 240000, cwd: root, env: { ...process.env, QUADSTEER_CLI: cli } });
+  const three = run(3);
+  assert.equal(three.status, 0, three.stderr);
+  assert.match(three.stdout, /: 3 plans per scenario and side, in 3 alternating rounds of 1;/);
+  const odd = run(12);
+  assert.equal(odd.status, 0, odd.stderr);
+  assert.match(odd.stdout, /: 20 plans per scenario and side \(--repeat 12 rounded up\), in 10 alternating rounds of 2;/);
+});
+
+test('the tarball `npm pack` leaves, as the README says to run it, is ignored by git', () => {
+  for (const file of ['quadsteer-0.3.0.tgz', 'packages/quadsteer/quadsteer-0.3.0.tgz']) {
+    const r = spawnSync('git', ['check-ignore', '--no-index', '-q', file], { cwd: root });
+    assert.equal(r.status, 0, `${file} is not ignored`);
+  }
+});

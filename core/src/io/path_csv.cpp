@@ -11,6 +11,7 @@ const char* const kPathCsvHeader =
     "s,x,y,theta,mode,direction,steer,fl_angle,fl_speed,fr_angle,fr_speed,rl_angle,rl_speed,rr_angle,rr_speed";
 
 std::string exact_number(double v) {
+  if (v == 0.0) return "0";  // −0 too: a CSV cell "-0" reads as a sign where there is none
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char buf[32];

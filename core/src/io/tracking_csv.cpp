@@ -6,13 +6,6 @@
 
 namespace quadsteer::io {
 
-namespace {
-
-/// exact_number, with −0 written as 0.
-std::string cell(double v) { return exact_number(v == 0.0 ? 0.0 : v); }
-
-}  // namespace
-
 const char* const kTrackingCsvHeader =
     "t,x,y,theta,mode,lateral_error,longitudinal_error,heading_error,fl_commanded,fr_commanded,rl_commanded,"
     "rr_commanded,fl_actual,fr_actual,rl_actual,rr_actual";
@@ -20,11 +13,11 @@ const char* const kTrackingCsvHeader =
 void write_tracking_csv(std::ostream& out, const tracking::TrackingResult& result) {
   out << kTrackingCsvHeader << '\n';
   for (const tracking::TrackingSample& x : result.samples) {
-    out << cell(x.t) << ',' << cell(x.pose.x) << ',' << cell(x.pose.y) << ',' << cell(x.pose.theta) << ','
-        << mode_name(x.mode) << ',' << cell(x.error.lateral) << ',' << cell(x.error.longitudinal) << ','
-        << cell(x.error.heading);
-    for (const double a : x.commanded) out << ',' << cell(a);
-    for (const double a : x.actual) out << ',' << cell(a);
+    out << exact_number(x.t) << ',' << exact_number(x.pose.x) << ',' << exact_number(x.pose.y) << ',' << exact_number(x.pose.theta) << ','
+        << mode_name(x.mode) << ',' << exact_number(x.error.lateral) << ',' << exact_number(x.error.longitudinal) << ','
+        << exact_number(x.error.heading);
+    for (const double a : x.commanded) out << ',' << exact_number(a);
+    for (const double a : x.actual) out << ',' << exact_number(a);
     out << '\n';
   }
 }

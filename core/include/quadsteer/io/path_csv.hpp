@@ -19,8 +19,8 @@ void write_path_csv(std::ostream& out, const Path& path);
 /// write_path_csv into a string.
 std::string path_to_csv(const Path& path);
 
-/// Shortest decimal text (%.15g, %.16g or %.17g) that strtod reads back as exactly `v`; "nan", "inf", "-inf"
-/// for non-finite values. Shared by the CSV and SVG writers.
+/// Shortest decimal text (%.15g, %.16g or %.17g) that strtod reads back as exactly `v`; "0" for both zeros (a cell
+/// never reads "-0"); "nan", "inf", "-inf" for non-finite values. Shared by the CSV and SVG writers.
 std::string exact_number(double v);
 
 }  // namespace quadsteer::io
