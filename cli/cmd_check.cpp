@@ -30,13 +30,15 @@ int run_check(const Args& args) {
     const Scenario& s = load.scenario;
     const World world(s.map, s.robot);
     const GridMap& map = world.map();
-    const bool start_free = world.footprint().inside_map(s.start) && world.footprint().is_free(s.start);
+    // Named as plan names it: a start sticking out of the map is out_of_map there, not a collision.
+    const bool start_inside = world.footprint().inside_map(s.start);
+    const char* start_state = !start_inside ? "OUTSIDE THE MAP" : world.footprint().is_free(s.start) ? "free" : "IN COLLISION";
     const PlanRequest request = plan_request(s);
     const GoalFootprint goal = goal_footprint(world.footprint(), request.goal);
     std::printf("%s: %s\n", path.c_str(), s.name.c_str());
     std::printf("  map   %d x %d cells (%.2f m x %.2f m at %.3f m), %zu %s\n", map.cols(), map.rows(), map.width(),
                 map.height(), map.resolution(), s.map.obstacles.size(), s.map.obstacles.size() == 1 ? "obstacle" : "obstacles");
-    print_pose("start", s.start, false, std::string(mode_name(s.start_mode)).c_str(), start_free ? "free" : "IN COLLISION");
+    print_pose("start", s.start, false, std::string(mode_name(s.start_mode)).c_str(), start_state);
     print_pose("goal", s.goal, s.goal_tolerance.any_heading, s.goal_mode ? std::string(mode_name(*s.goal_mode)).c_str() : "",
                goal_state(goal, s.goal_tolerance));
     if (endpoint_failure(world.footprint(), request)) status = kExitNoSolution;

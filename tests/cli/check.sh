@@ -45,4 +45,29 @@ rc=0; "$Q" check 2> /dev/null || rc=$?
 [[ "$rc" == 2 ]] || fail "no argument: exit $rc"
 "$Q" check --help | grep -q 'usage: quadsteer check' || fail "--help"
 "$Q" --help | grep -q 'subcommands:' || fail "top-level --help"
+# A goal heading tolerance above 90°: the goal is free if any heading of the interval is, not only its ends. In a
+# 0.8 m vertical corridor the robot fits only heading up or down, θ = 0 ± 100° takes in θ = 90°, while its ends
+# (±100°) and θ itself collide.
+cat > corridor-goal.json <<'JSON'
+{"name": "corridor-goal", "map": {"width": 6, "height": 7, "resolution": 0.05, "obstacles": [
+   {"type": "rect", "x": 0, "y": 3, "w": 2.6, "h": 4}, {"type": "rect", "x": 3.4, "y": 3, "w": 2.6, "h": 4}]},
+ "start": {"x": 3, "y": 1.2, "theta": 1.5707963267948966},
+ "goal": {"x": 3, "y": 5, "theta": 0, "tolerance": {"theta_deg": 100}}}
+JSON
+"$Q" check corridor-goal.json > out.txt || fail "check corridor-goal: exit $?"
+grep -q 'goal  (3.000, 5.000, 0.0000 rad): free' out.txt || fail "a tolerance of 100° around θ = 0: $(cat out.txt)"
+"$Q" plan corridor-goal.json > out.txt || fail "plan corridor-goal: exit $?"
+grep -q '^corridor-goal: success' out.txt || fail "plan corridor-goal: $(cat out.txt)"
+sed 's/"theta_deg": 100/"theta_deg": 60/' corridor-goal.json > corridor-60.json  # 0 ± 60° never fits
+rc=0; "$Q" plan corridor-60.json > out.txt || rc=$?
+[[ "$rc" == 3 ]] && grep -q 'goal_in_collision' out.txt || fail "θ = 0 ± 60° in the corridor: exit $rc, $(cat out.txt)"
+# check names a start that sticks out of the map as plan does (out_of_map), not as a collision.
+cat > sticks-out.json <<'JSON'
+{"name": "sticks-out", "map": {"width": 6, "height": 4, "resolution": 0.1},
+ "start": {"x": 0.3, "y": 2, "theta": 0}, "goal": {"x": 4, "y": 2, "theta": 0}}
+JSON
+rc=0; "$Q" check sticks-out.json > out.txt || rc=$?
+[[ "$rc" == 3 ]] && grep -q 'start (0.300, 2.000, 0.0000 rad) ackermann: OUTSIDE THE MAP' out.txt || fail "check sticks-out: exit $rc, $(cat out.txt)"
+rc=0; "$Q" plan sticks-out.json > out.txt || rc=$?
+[[ "$rc" == 3 ]] && grep -q 'no path (out_of_map)' out.txt || fail "plan sticks-out: exit $rc, $(cat out.txt)"
 echo "check CLI: all checks passed"

@@ -73,4 +73,8 @@ expect_exit 2 "$Q" bench-external all --dir two
 expect_exit 2 "$Q" bench-external tpcap --dir grid
 grep -q 'holds no tpcap files' err.txt || fail "empty set folder: $(cat err.txt)"
 expect_exit 2 "$Q" bench-external tpcap --scale-sweep
+# docs/cli.md's example of what import says is what it says.
+expect_exit 0 "$Q" import tpcap "$DATA/tpcap/Case4.csv" --out case4.json
+said="$(head -1 err.txt | sed 's/; start free, goal free$//')"
+grep -qF "e.g. \`$said;" "$SRC/docs/cli.md" || fail "docs/cli.md's import example is not what import says: $said"
 echo "import: ok"

@@ -71,12 +71,14 @@ PlanResult out_of_time(const PlannerConfig& config, const TimeLimitReached& phas
 }  // namespace
 
 GoalFootprint goal_footprint(const FootprintChecker& footprint, const Goal& goal) {
+  // Every accepted heading, every 5° at most: the goal heading first, then the whole interval θ ± tolerance ends
+  // included (not only its ends, which may both collide where a heading between them is free), or the full turn.
+  constexpr double kStep = kTwoPi / 72;
   std::vector<double> headings{goal.pose.theta};
-  if (goal.tolerance.any_heading) {
-    for (int k = 1; k < 72; ++k) headings.push_back(normalize_angle(goal.pose.theta + kTwoPi * k / 72));
-  } else if (goal.tolerance.heading > 0) {
-    headings.push_back(goal.pose.theta - goal.tolerance.heading);
-    headings.push_back(goal.pose.theta + goal.tolerance.heading);
+  const double half = goal.tolerance.any_heading ? kPi : std::min(goal.tolerance.heading, kPi);
+  if (half > 0) {
+    const int n = std::max(2, static_cast<int>(std::ceil(2.0 * half / kStep - 1e-9)));
+    for (int k = 0; k <= n; ++k) headings.push_back(normalize_angle(goal.pose.theta - half + 2.0 * half * k / n));
   }
   bool inside = false;
   for (double theta : headings) {

@@ -95,7 +95,8 @@ RobotParams planning_robot(const Scenario& scenario);
 /// The request a scenario describes.
 PlanRequest plan_request(const Scenario& scenario, bool record_trace = false);
 
-/// Where a footprint at the goal position stands, over the headings the goal accepts (any heading: every 5°):
+/// Where a footprint at the goal position stands, over the headings the goal accepts, every 5° at most (any heading:
+/// the full turn; a heading tolerance: the whole interval θ ± tolerance, its ends included):
 /// free at one of them at least, colliding at all of them, or outside the map at all of them.
 enum class GoalFootprint { free, collides, outside };
 GoalFootprint goal_footprint(const FootprintChecker& footprint, const Goal& goal);
