@@ -89,7 +89,7 @@ int main() {
     "map": {"width": 10, "height": 5, "obstacles": [{"type": "circle", "x": 5, "y": 2.5, "r": 0.8}]},
     "start": {"x": 1, "y": 1, "theta": 0},
     "goal": {"x": 9, "y": 4, "theta": null, "tolerance": {"xy": 0.3}},
-    "planner": {"modes": ["ackermann", "parallel"], "theta_bin": 36}
+    "planner": {"modes": ["ackermann", "parallel"], "steer_samples": 4}
   })";
   const io::ScenarioLoad parsed = io::parse_scenario(text, "inline.json", ".");  // label for messages, base dir
   for (const InputIssue& warning : parsed.warnings) std::cout << "warning: " << warning.to_string() << '\n';
@@ -97,8 +97,8 @@ int main() {
   check(parsed.scenario.planner.modes == std::vector<Mode>{Mode::ackermann, Mode::parallel}, "modes from the text");
   check(parsed.scenario.goal_tolerance.any_heading && parsed.scenario.goal_tolerance.xy == 0.3, "the goal region");
   check(parsed.scenario.name == "inline", "the default name is the label's stem");
-  check(parsed.warnings.size() == 1 && has_issue(parsed.warnings, "planner.theta_bin", "did you mean \"theta_bins\""),
-        "the unknown key is a warning, with a suggestion");
+  check(parsed.warnings.size() == 1 && has_issue(parsed.warnings, "planner.steer_samples", "leaves out driving straight"),
+        "the suspicious value is a warning");
   check(plan_scenario(parsed.scenario).success, "the parsed scenario plans");
 
   // [snippet:input-error]

@@ -245,7 +245,7 @@ TEST(ScenarioGoal, ToleranceGivesARegionInMetresAndDegrees) {
   EXPECT_TRUE(any.scenario.goal_tolerance.any_heading);
   EXPECT_TRUE(has_issue(any.warnings, "goal.tolerance.theta_deg", "ignored: the goal has no theta")) << all(any.warnings);
   j["goal"]["tolerance"] = {{"xy", 0.5}, {"heading", 3}};
-  EXPECT_TRUE(has_issue(parse_scenario(j.dump(), "", "").warnings, "goal.tolerance.heading", "unknown key"));
+  EXPECT_TRUE(has_issue(validate_scenario(j.dump(), "", "").errors, "goal.tolerance.heading", "unknown key"));
 }
 
 TEST(ScenarioGoal, TheRetiredParallelToleranceWarnsAndSaysWhatReplacedIt) {
@@ -710,7 +710,7 @@ TEST(ScenarioErrors, UnreadableScenarioFileIsAnInputError) {
 
 // --- warnings ---------------------------------------------------------------------------------------
 
-TEST(ScenarioWarnings, UnknownKeysAtEveryLevelWarnWithTheirPathAndDoNotFail) {
+TEST(ScenarioErrors, UnknownKeysAtEveryLevelAreRefusedWithTheirPathAndASuggestion) {
   const std::string text = patched([](json& j) {
     j["version"] = 2;
     j["map"]["colour"] = "grey";
@@ -724,26 +724,32 @@ TEST(ScenarioWarnings, UnknownKeysAtEveryLevelWarnWithTheirPathAndDoNotFail) {
     j["planner"]["time_limit"] = 100;
   });
   const ValidationReport report = validate_scenario(text, "scenarios/x.json", "");
-  EXPECT_TRUE(report.ok) << all(report.errors);
+  EXPECT_FALSE(report.ok);
   const std::vector<std::pair<std::string, std::string>> expected = {
-      {"version", "unknown key (ignored)"},
-      {"map.colour", "unknown key (ignored)"},
-      {"map.obstacles[1].label", "unknown key (ignored)"},
-      {"start.heading", "unknown key (ignored)"},
-      {"goal.z", "unknown key (ignored)"},
+      {"version", "unknown key"},
+      {"map.colour", "unknown key"},
+      {"map.obstacles[1].label", "unknown key"},
+      {"start.heading", "unknown key"},
+      {"goal.z", "unknown key"},
       {"robot.max_steer", "angles are given in degrees: did you mean \"max_steer_deg\"?"},
-      {"planner.stepsize", "unknown key (ignored)"},
+      {"planner.stepsize", "unknown key"},
       {"planner.theta_bin", "did you mean \"theta_bins\"?"},
-      {"planner[\"my key\"]", "unknown key (ignored)"},
+      {"planner[\"my key\"]", "unknown key"},
       {"planner.time_limit", "did you mean \"time_limit_ms\"?"},
   };
-  for (const auto& [path, part] : expected) EXPECT_TRUE(has_issue(report.warnings, path, part)) << path << all(report.warnings);
-  EXPECT_EQ(report.warnings.size(), expected.size()) << all(report.warnings);
+  for (const auto& [path, part] : expected) EXPECT_TRUE(has_issue(report.errors, path, part)) << path << all(report.errors);
+  EXPECT_EQ(report.errors.size(), expected.size()) << all(report.errors);
+  EXPECT_TRUE(report.warnings.empty()) << all(report.warnings);
   bool found = false;
-  for (const InputIssue& w : report.warnings) found = found || w.to_string() == "scenarios/x.json: planner.stepsize: unknown key (ignored)";
+  for (const InputIssue& e : report.errors) found = found || e.to_string() == "scenarios/x.json: planner.stepsize: unknown key";
   EXPECT_TRUE(found);
-  // parse_scenario returns the same warnings with the scenario.
-  EXPECT_EQ(parse_scenario(text, "scenarios/x.json", "").warnings.size(), expected.size());
+  // parse_scenario refuses the same, every one of them.
+  try {
+    parse_scenario(text, "scenarios/x.json", "");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.issues().size(), expected.size());
+  }
 }
 
 TEST(ScenarioWarnings, SuspiciousButValidValuesWarn) {
@@ -786,9 +792,13 @@ TEST(PlannerOverrides, ApplyTheSameKeysAndUnits) {
   EXPECT_EQ(cfg.theta_bins, PlannerConfig{}.theta_bins);
   EXPECT_TRUE(warnings.empty());
 
-  apply_planner_overrides(cfg, json{{"stepsize", 1}}, "overrides", warnings, "planner");
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_EQ(warnings[0].to_string(), "overrides: planner.stepsize: unknown key (ignored)");
+  try {
+    apply_planner_overrides(cfg, json{{"stepsize", 1}}, "overrides", warnings, "planner");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 1u);
+    EXPECT_EQ(e.issues()[0].to_string(), "overrides: planner.stepsize: unknown key");
+  }
 }
 
 TEST(PlannerOverrides, BadOverridesThrowAndLeaveTheConfigUnchanged) {
@@ -843,18 +853,22 @@ TEST(PlanRequestSections, ReplaceTheScenariosStartAndGoalWholeWithTheReadersRule
   EXPECT_TRUE(warnings.empty());
 
   // A goal replaces the section whole: no mode and no tolerance unless it gives them; no theta: any heading. A
-  // position outside the map is the planner's out_of_map, not an error here; unknown keys warn as in a file.
+  // position outside the map is the planner's out_of_map, not an error here; unknown keys are refused as in a file.
   const PlanRequest moved = read_plan_request(
-      s, json::parse(R"({"start": {"x": -3, "y": 2, "theta": 1}, "goal": {"x": 5, "y": 2, "colour": "red"}})"),
-      "request", warnings);
+      s, json::parse(R"({"start": {"x": -3, "y": 2, "theta": 1}, "goal": {"x": 5, "y": 2}})"), "request", warnings);
   EXPECT_EQ(moved.start_mode, Mode::ackermann);
   EXPECT_DOUBLE_EQ(moved.start.x, -3.0);
   EXPECT_TRUE(moved.goal.tolerance.any_heading);
   EXPECT_FALSE(moved.goal.mode.has_value());
   EXPECT_EQ(moved.goal.tolerance.xy, 0.0);
-  ASSERT_EQ(warnings.size(), 1u) << all(warnings);
-  EXPECT_EQ(warnings[0].path, "goal.colour");
-  EXPECT_EQ(warnings[0].file, "request");
+  EXPECT_TRUE(warnings.empty()) << all(warnings);
+  try {
+    read_plan_request(s, json::parse(R"({"goal": {"x": 5, "y": 2, "thetta": 1}})"), "request", warnings);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 1u) << all(e.issues());
+    EXPECT_EQ(e.issues()[0].to_string(), "request: goal.thetta: unknown key; did you mean \"theta\"?");
+  }
 
   try {
     read_plan_request(s, json::parse(R"({"start": {"x": "1", "y": 1, "theta": 0, "mode": "spin"}, "goal": 3})"),

@@ -91,10 +91,11 @@ test('bad overrides: Error naming the key, labelled "overrides"', () => {
                   String(pattern));
     assertStillPlans();
   }
-  // An unknown key is a warning, as in a scenario's "planner" section.
-  const r = qs.plan(smallScenario, { no_such_key: 1 });
-  assert.equal(r.success, true);
-  assert.ok(r.warnings.some((w) => w.file === 'overrides' && /no_such_key/.test(`${w.path} ${w.message}`)));
+  // An unknown key throws, as in a scenario's "planner" section, with the key it was probably meant to be.
+  assert.throws(() => qs.plan(smallScenario, { no_such_key: 1 }), { message: 'overrides: no_such_key: unknown key' });
+  assert.throws(() => qs.plan(smallScenario, { theta_bin: 36 }),
+    { message: 'overrides: theta_bin: unknown key; did you mean "theta_bins"?' });
+  assertStillPlans();
 });
 
 test('bad arguments of curve() and wheelStates(): Error naming the argument', () => {
@@ -123,12 +124,16 @@ test('bad arguments of curve() and wheelStates(): Error naming the argument', ()
 });
 
 test('validateScenario() never throws for bad content and reports warnings of a good scenario', () => {
-  const report = qs.validateScenario(variant((s) => (s.extra = true)));
+  const report = qs.validateScenario(variant((s) => (s.planner = { ...(s.planner || {}), steer_samples: 4 })));
   assert.equal(report.ok, true);
   assert.deepEqual(report.errors, []);
   assert.equal(report.warnings.length, 1);
   assert.equal(report.warnings[0].file, 'scenario');
-  assert.match(`${report.warnings[0].path} ${report.warnings[0].message}`, /extra/);
+  assert.match(`${report.warnings[0].path} ${report.warnings[0].message}`, /steer_samples.*even/);
+  // An unknown key is an error, with the key it was probably meant to be.
+  const typo = qs.validateScenario(variant((s) => (s.goal.thetta = 1)));
+  assert.equal(typo.ok, false);
+  assert.deepEqual(typo.errors.map((e) => `${e.path}: ${e.message}`), ['goal.thetta: unknown key; did you mean "theta"?']);
   for (const text of ['', 'null', '{', '{"map": 3}', '"text"']) {
     const r = qs.validateScenario(text);
     assert.equal(r.ok, false, text);

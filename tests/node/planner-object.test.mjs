@@ -321,17 +321,22 @@ test('createPlanner() throws what plan() throws, with the same messages', () => 
   assert.throws(() => qs.createPlanner(smallScenario, { heuristic_weight: NaN }),
     { message: 'overrides: heuristic_weight: must be a finite number, got NaN' });
   // warnings are kept and returned as plan() returns them
-  const warned = moved(smallScenario, { start: { x: 1, y: 1.5, theta: 0, colour: 'red' } });
-  const planner = qs.createPlanner(warned, { stepsize: 1 });
-  const expected = qs.plan(warned, { stepsize: 1 }).warnings;
+  const warned = moved(smallScenario, { start: { x: 1, y: 1.5, theta: 400 } });
+  const planner = qs.createPlanner(warned, { steer_samples: 4 });
+  const expected = qs.plan(warned, { steer_samples: 4 }).warnings;
   assert.equal(expected.length, 2);
   assert.deepEqual(planner.warnings, expected);
   assert.deepEqual(planner.plan().warnings, expected);
   // a request that replaces the start drops the start's warnings and adds its own, labelled "request"
-  assert.deepEqual(planner.plan({ start: { x: 1, y: 1.5, theta: 0, size: 2 } }).warnings, [
-    expected[1],
-    { file: 'request', path: 'start.size', message: 'unknown key (ignored)' },
-  ]);
+  const own = planner.plan({ start: { x: 1, y: 1.5, theta: 500 } }).warnings;
+  assert.equal(own.length, 2);
+  assert.deepEqual(own[0], expected.find((w) => w.path !== 'start.theta'));
+  assert.equal(own[1].file, 'request');
+  assert.equal(own[1].path, 'start.theta');
+  assert.match(own[1].message, /^500 is more than 2π/);
+  // and an unknown key inside a section throws, as in a file
+  assert.throws(() => planner.plan({ start: { x: 1, y: 1.5, theta: 0, size: 2 } }),
+    { message: 'request: start.size: unknown key' });
   assert.deepEqual(planner.plan({ goal: { x: 2.5, y: 1.5, theta: 0 } }).warnings, expected, 'the goal\'s replaced');
   planner.dispose();
 });

@@ -65,7 +65,7 @@ function collectSamples() {
     sample(`planWithTrace(): ${reason}`, 'Q.TracedPlanResult', qs.planWithTrace(...args));
   }
   sample('plan(): one mode (no single_mode search), warnings', 'Q.PlanResult',
-    qs.plan(smallScenario, { modes: ['ackermann'], no_such_key: 1 }));
+    qs.plan(smallScenario, { modes: ['ackermann'], parallel_heading_tolerance_deg: 5 }));
   sample('plan(): trajectory disabled', 'Q.PlanResult', qs.plan(scenario({ trajectory: { enabled: false } })));
   sample('planWithTrace(): trace_limit 0', 'Q.TracedPlanResult', qs.planWithTrace(smallScenario, { trace_limit: 0 }));
   // track(): runs with and without noise, of the raw path, a run whose modes include spin, and a plan without a run
@@ -106,7 +106,7 @@ function collectSamples() {
 
   // createPlanner(): the planner's facts (its own properties) and its results, successes and failures.
   const corridor = 'scenarios/demo-corridor.json';
-  const planner = qs.createPlanner(readText(corridor), { trace_limit: 200, no_such_key: 1 }, { file: corridor });
+  const planner = qs.createPlanner(readText(corridor), { trace_limit: 200, parallel_heading_tolerance_deg: 5 }, { file: corridor });
   try {
     sample('createPlanner(): facts', 'Q.PlannerFacts', { ...planner });
     const { x, y } = planner.goal;

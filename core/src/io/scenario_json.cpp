@@ -332,13 +332,14 @@ class Reader {
     return m;
   }
 
-  /// Warns about every key of `obj` not in `known`, suggesting the closest known key.
+  /// Refuses every key of `obj` not in `known`, suggesting the closest known key: a misspelt key left as a warning
+  /// let its value silently fall back to the default (goal.thetta made the goal "any heading").
   void unknown_keys(const json& obj, const std::string& path, const std::vector<std::string>& known) {
     for (auto it = obj.begin(); it != obj.end(); ++it) {
       const std::string& k = it.key();
       if (std::find(known.begin(), known.end(), k) != known.end()) continue;
       const std::string hint = json_input::unknown_key_hint(k, known);
-      warn(child(path, k), "unknown key (ignored)" + hint);
+      error(child(path, k), "unknown key" + hint);
     }
   }
 

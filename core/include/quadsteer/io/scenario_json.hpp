@@ -14,7 +14,7 @@
 
 namespace quadsteer::io {
 
-/// A parsed scenario and the warnings (unknown keys, suspicious values) found on the way.
+/// A parsed scenario and the warnings (suspicious values; an unknown key is an error) found on the way.
 struct ScenarioLoad {
   Scenario scenario;
   std::vector<InputIssue> warnings;
@@ -40,7 +40,8 @@ ValidationReport validate_scenario_file(const std::string& path);
 
 /// Applies a JSON object of planner keys (the same keys, units and rules as a scenario's "planner") on top of
 /// `cfg`. Issues name `label` as the file and `path_prefix` + key as the path (e.g. prefix "" → "modes[1]").
-/// Unknown keys are appended to `warnings`. Throws InputError and leaves `cfg` unchanged on any error.
+/// Warnings (the retired keys) are appended to `warnings`. Throws InputError, an unknown key included, and leaves
+/// `cfg` unchanged on any error.
 /// Afterwards call check_scenario: the start and goal modes must still be enabled.
 void apply_planner_overrides(PlannerConfig& cfg, const nlohmann::json& overrides, const std::string& label,
                              std::vector<InputIssue>& warnings, const std::string& path_prefix = "");
