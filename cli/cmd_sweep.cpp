@@ -58,11 +58,14 @@ struct Problem {
   std::optional<Outcome> cost_plan;
 };
 
-/// Plans `s` in `world` (the scenario's robot, or grown by planner.clearance), checks the path independently of the
-/// planner, and with `track` drives its trajectory with the simulated robot in the true world.
-Outcome run_in(const World& world, const World& truth, const Scenario& s, const tracking::TrackingOptions* track) {
-  const HybridAStar planner(world, planner_config(s));
-  const PlanResult r = planner.plan(plan_request(s));
+/// Plans `s` in planners of its own (every run starts as cold as the others, so their times compare), as
+/// plan_scenario does (with planner.clearance in the grown world, and where no path keeps it in the true one), checks
+/// the path independently of the planner, and with `track` drives its trajectory with the simulated robot.
+Outcome run(const Scenario& s, const tracking::TrackingOptions* track = nullptr) {
+  const ScenarioPlanner planners(s);
+  std::optional<trajectory::TrajectoryOptions> trajectory;
+  if (s.trajectory.enabled) trajectory = s.trajectory;
+  const PlanResult r = planners.plan(plan_request(s), Clock::now(), trajectory);
   Outcome o;
   o.success = r.success;
   o.reason = std::string(reason_name(r.reason));
@@ -74,39 +77,24 @@ Outcome run_in(const World& world, const World& truth, const Scenario& s, const 
   if (!r.success) return o;
   o.cost = r.path.metrics.cost;
   o.drive_time = r.path.metrics.drive_time;
-  o.value = planner.objective_value(r.path);
+  o.value = planners.planner().objective_value(r.path);
   o.length = r.path.metrics.length;
   o.switches = r.path.metrics.switches;
   o.first_cost = r.first_cost;
   o.first_expansions = r.first_expansions;
   o.source = r.source;
+  o.clearance = r.clearance;
   if (s.planner.objective == Objective::time) {
     if (r.refinement.drive_time_after < r.refinement.drive_time_before) o.refined_from = r.refinement.drive_time_before;
   } else if (r.refinement.cost_after < r.refinement.cost_before) {
     o.refined_from = r.refinement.cost_before;
   }
   o.check = tools::independent_check(s, r.path);
-  if (!s.trajectory.enabled) return o;
-  const trajectory::Trajectory trajectory = trajectory::make_trajectory(r.path, world, s.trajectory, truth.footprint());
-  o.trajectory_clearance = trajectory.metrics.min_clearance;
-  if (o.check.empty()) o.check = tools::independent_trajectory_check(s, r.path, trajectory);
-  if (track) o.tracked = tracking::track(trajectory, truth, *track).metrics;
+  if (!r.trajectory) return o;
+  o.trajectory_clearance = r.trajectory->metrics.min_clearance;
+  if (o.check.empty()) o.check = tools::independent_trajectory_check(s, r.path, *r.trajectory);
+  if (track) o.tracked = tracking::track(*r.trajectory, planners.world(), *track).metrics;
   return o;
-}
-
-/// Plans `s` in a world of its own: every run starts as cold as the others, so their times compare. With
-/// planner.clearance, as plan_scenario: in the grown world, and where no path keeps the clearance in the true one.
-Outcome run(const Scenario& s, const tracking::TrackingOptions* track = nullptr) {
-  const World world(s.map, s.robot);
-  if (s.planner.clearance > 0) {
-    const World grown(s.map, planning_robot(s));
-    Outcome kept = run_in(grown, world, s, track);
-    if (kept.success) {
-      kept.clearance = s.planner.clearance;
-      return kept;
-    }
-  }
-  return run_in(world, world, s, track);
 }
 
 // ---- statistics -----------------------------------------------------------------------------------

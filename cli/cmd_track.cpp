@@ -59,7 +59,7 @@ tracking::TrackingOptions tracking_options(const Args& args) {
 
 std::string cm(double metres) { return formatted("%.1f", 100.0 * metres); }
 
-/// Why a run failed, in words ("" when it succeeded).
+/// The summary line of a run: how closely the robot followed, or why it failed.
 std::string tracking_summary(const std::string& name, const tracking::TrackingResult& r, bool raw) {
   const tracking::TrackingMetrics& m = r.metrics;
   const tracking::ErrorStats& e = m.overall;
@@ -80,22 +80,22 @@ int run_track(const Args& args) {
   Scenario scenario = load.scenario;
   apply_overrides(scenario, args, file);
   const tracking::TrackingOptions options = tracking_options(args);
+  try {
+    tracking::require_accepted(options);
+  } catch (const std::invalid_argument& e) {  // the reader checked each option; this is what their mix refuses
+    throw UsageError(std::string("tracking options: ") + e.what());
+  }
   for (const char* option : {"out", "csv", "svg"})
     if (const auto path = args.value(option)) check_output_path(option, *path);
-  // The robot drives the trajectory, whatever the scenario says about making one.
-  scenario.trajectory.enabled = true;
   const bool raw = args.flag("raw");
+  // As track_scenario plans it, for the outputs that describe the scenario.
+  scenario.trajectory.enabled = true;
   if (raw) scenario.trajectory.smooth = false;
 
-  const PlanResult result = plan_scenario(scenario);
-  std::optional<tracking::TrackingResult> run;
-  if (result.success && result.trajectory) {
-    const World world(scenario.map, scenario.robot);
-    try {
-      run = tracking::track(*result.trajectory, world, options);
-    } catch (const std::invalid_argument& e) {  // the reader checked each option; this is what their mix refuses
-      throw UsageError(std::string("tracking options: ") + e.what());
-    }
+  const TrackedPlan tracked = track_scenario(scenario, options, raw);
+  const PlanResult& result = tracked.plan;
+  const std::optional<tracking::TrackingResult>& run = tracked.run;
+  if (run) {
     std::cout << tracking_summary(scenario.name, *run, raw) << "\n";
     if (run->metrics.collision && result.clearance == 0.0)
       std::cerr << "note: the planned trajectory passes " << formatted("%.1f", 100.0 * result.trajectory->metrics.min_clearance)

@@ -340,11 +340,16 @@ TrackArguments track_arguments(const val& options) {
     tracking.erase("raw");
   }
   out.options = io::read_tracking_options(tracking, {}, "", kTrackOptionsPath);
+  try {  // what the reader took key by key but whose mix the tracker refuses, before anything is planned
+    tracking::require_accepted(out.options);
+  } catch (const std::invalid_argument& e) {
+    throw InputError({{"", kTrackOptionsPath, e.what()}});
+  }
   return out;
 }
 
 /// `quadsteer track FILE --out`: plan() of the scenario with the trajectory tracking follows, plus "tracking" (on a
-/// successful plan). Two worlds: plan_scenario's, and the one the tracked robot drives in.
+/// successful plan): track_scenario, in one world.
 val track_text(const val& text, const val& overrides, const val& options) {
   return guarded([&] {
     const TrackArguments args = track_arguments(options);
@@ -352,14 +357,11 @@ val track_text(const val& text, const val& overrides, const val& options) {
     Scenario& s = load.scenario;
     s.trajectory = tracked_trajectory(s.trajectory, args.raw);
     ++g_world_builds;
-    const PlanResult result = plan_scenario(s);
+    const TrackedPlan tracked = track_scenario(s, args.options, args.raw);
+    const PlanResult& result = tracked.plan;
 
     val out = parse_json_text(io::plan_result_to_string(result, s, kPlanLabel, -1));
-    if (result.trajectory) {
-      ++g_world_builds;
-      const World world(s.map, s.robot);
-      out.set("tracking", tracking_val(*result.trajectory, world, args.options, "", kTrackOptionsPath));
-    }
+    if (tracked.run) out.set("tracking", parse_json_text(io::tracking_result_to_json(*tracked.run).dump()));
     out.set("waypointArray", waypoint_array(result.path.waypoints));
     out.set("warnings", issues_val(load.warnings));
     return out;

@@ -32,51 +32,13 @@ std::string num(double v) {
   return buf;
 }
 
-/// A real option of `Owner` (the options, or their gains): its key, where it is stored, the range common/limits.hpp
-/// accepts.
-template <class Owner>
-struct RealKey {
-  const char* key;
-  double Owner::*member;
-  limits::Range range;
-};
-
 using tracking::ControllerGains;
 using tracking::TrackingOptions;
-
-const RealKey<TrackingOptions> kRealOptions[] = {
-    {"rate", &TrackingOptions::rate, limits::kTrackingRate},
-    {"sample_period", &TrackingOptions::sample_period, limits::kTrackingSamplePeriod},
-    {"steer_time_constant", &TrackingOptions::steer_time_constant, limits::kSteerTimeConstant},
-    {"wheel_speed_factor", &TrackingOptions::wheel_speed_factor, limits::kWheelLimitFactor},
-    {"wheel_acceleration_factor", &TrackingOptions::wheel_acceleration_factor, limits::kWheelLimitFactor},
-    {"settle_time", &TrackingOptions::settle_time, limits::kSettleTime},
-    {"goal_tolerance", &TrackingOptions::goal_tolerance, limits::kGoalTolerance},
-    {"switch_radius", &TrackingOptions::switch_radius, limits::kSwitchRadius},
-};
-
-const RealKey<ControllerGains> kGainOptions[] = {
-    {"along", &ControllerGains::along, limits::kGain},
-    {"lateral", &ControllerGains::lateral, limits::kGain},
-    {"heading", &ControllerGains::heading, limits::kGain},
-    {"cross", &ControllerGains::cross, limits::kGain},
-    {"yaw", &ControllerGains::yaw, limits::kGain},
-    {"steer_margin", &ControllerGains::steer_margin, limits::kSteerMargin},
-    {"steer_feedback", &ControllerGains::steer_feedback, limits::kGain},
-    {"fade_speed", &ControllerGains::fade_speed, limits::kFade},
-    {"fade_yaw_rate", &ControllerGains::fade_yaw_rate, limits::kFade},
-    {"depart_tolerance", &ControllerGains::depart_tolerance, limits::kDepartTolerance},
-    {"slow_misalignment", &ControllerGains::slow_misalignment, limits::kDepartTolerance},
-    {"stop_misalignment", &ControllerGains::stop_misalignment, limits::kDepartTolerance},
-};
-
-/// The push's offsets: given, the object turns the push on ("push": {"time": 5, "lateral": 0.1}); null turns it off.
-const RealKey<tracking::Push> kPushOptions[] = {
-    {"time", &tracking::Push::time, limits::kPushTime},
-    {"longitudinal", &tracking::Push::longitudinal, limits::kPushOffset},
-    {"lateral", &tracking::Push::lateral, limits::kPushOffset},
-    {"heading", &tracking::Push::heading, limits::kPushHeading},
-};
+using tracking::kGainOptions;
+using tracking::kPushOptions;
+using tracking::kRealOptions;
+template <class Owner>
+using RealKey = tracking::RealOption<Owner>;
 
 constexpr tracking::NoiseLevel kNoiseLevels[] = {tracking::NoiseLevel::none, tracking::NoiseLevel::moderate,
                                                  tracking::NoiseLevel::high};

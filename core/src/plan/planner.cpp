@@ -407,17 +407,45 @@ PlanResult ScenarioPlanner::plan(const PlanRequest& request, Clock::time_point s
   return with_trajectory(planner_.plan(request, started), world_);
 }
 
-PlanResult plan_scenario(const Scenario& scenario, bool record_trace) {
+namespace {
+
+/// Builds the scenario's planners under planner.time_limit_ms (counted from the call, set-up included) and hands them
+/// to `use`; a set-up the limit cuts short gives the failed result out_of_time makes.
+template <typename Use>
+PlanResult with_planners(const Scenario& scenario, Use&& use) {
   const Clock::time_point started = Clock::now();
-  const Deadline deadline = Deadline::after(started, scenario.planner.time_limit_ms);
   try {
-    const ScenarioPlanner planner(scenario, deadline);
-    std::optional<trajectory::TrajectoryOptions> trajectory;
-    if (scenario.trajectory.enabled) trajectory = scenario.trajectory;
-    return planner.plan(plan_request(scenario, record_trace), started, trajectory);
+    const ScenarioPlanner planners(scenario, Deadline::after(started, scenario.planner.time_limit_ms));
+    return use(planners, started);
   } catch (const TimeLimitReached& phase) {
     return out_of_time(scenario.planner, phase, started);
   }
+}
+
+std::optional<trajectory::TrajectoryOptions> trajectory_of(const Scenario& scenario) {
+  if (!scenario.trajectory.enabled) return std::nullopt;
+  return scenario.trajectory;
+}
+
+}  // namespace
+
+PlanResult plan_scenario(const Scenario& scenario, bool record_trace) {
+  return with_planners(scenario, [&](const ScenarioPlanner& planners, Clock::time_point started) {
+    return planners.plan(plan_request(scenario, record_trace), started, trajectory_of(scenario));
+  });
+}
+
+TrackedPlan track_scenario(Scenario scenario, const tracking::TrackingOptions& options, bool raw) {
+  tracking::require_accepted(options);
+  scenario.trajectory.enabled = true;
+  if (raw) scenario.trajectory.smooth = false;
+  TrackedPlan out;
+  out.plan = with_planners(scenario, [&](const ScenarioPlanner& planners, Clock::time_point started) {
+    PlanResult result = planners.plan(plan_request(scenario), started, trajectory_of(scenario));
+    if (result.trajectory) out.run = tracking::track(*result.trajectory, planners.world(), options);
+    return result;
+  });
+  return out;
 }
 
 }  // namespace quadsteer

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "quadsteer/common/limits.hpp"
 #include "quadsteer/trajectory/clearance.hpp"
@@ -109,6 +110,12 @@ void scale_within(WheelCommand& command, double limit) {
   for (WheelState& w : command) w.speed *= limit / fastest;
 }
 
+/// Throws std::invalid_argument for the first option of `table` outside its range, named `prefix` + its key.
+template <class Owner, std::size_t N>
+void require_all(const std::string& prefix, const Owner& owner, const RealOption<Owner> (&table)[N]) {
+  for (const RealOption<Owner>& option : table) limits::require((prefix + option.key).c_str(), owner.*option.member, option.range);
+}
+
 /// Steps between recorded samples: the requested period, coarser when the run would record more than kMaxSamples.
 int sample_stride(double sample_period, double dt, double steps) {
   const int stride = std::max(1, saturating_int(std::round(sample_period / dt)));
@@ -118,34 +125,10 @@ int sample_stride(double sample_period, double dt, double steps) {
 }  // namespace
 
 void require_accepted(const TrackingOptions& o) {
-  using namespace limits;
-  require("tracking.rate", o.rate, kTrackingRate);
-  require("tracking.sample_period", o.sample_period, kTrackingSamplePeriod);
-  require("tracking.steer_time_constant", o.steer_time_constant, kSteerTimeConstant);
-  require("tracking.wheel_speed_factor", o.wheel_speed_factor, kWheelLimitFactor);
-  require("tracking.wheel_acceleration_factor", o.wheel_acceleration_factor, kWheelLimitFactor);
-  require("tracking.settle_time", o.settle_time, kSettleTime);
-  require("tracking.goal_tolerance", o.goal_tolerance, kGoalTolerance);
-  require("tracking.switch_radius", o.switch_radius, kSwitchRadius);
-  if (o.push.enabled) {
-    require("tracking.push.time", o.push.time, kPushTime);
-    require("tracking.push.longitudinal", o.push.longitudinal, kPushOffset);
-    require("tracking.push.lateral", o.push.lateral, kPushOffset);
-    require("tracking.push.heading", o.push.heading, kPushHeading);
-  }
+  require_all("tracking.", o, kRealOptions);
+  if (o.push.enabled) require_all("tracking.push.", o.push, kPushOptions);
   const ControllerGains& g = o.gains;
-  require("tracking.gains.along", g.along, kGain);
-  require("tracking.gains.lateral", g.lateral, kGain);
-  require("tracking.gains.heading", g.heading, kGain);
-  require("tracking.gains.cross", g.cross, kGain);
-  require("tracking.gains.yaw", g.yaw, kGain);
-  require("tracking.gains.steer_margin", g.steer_margin, kSteerMargin);
-  require("tracking.gains.steer_feedback", g.steer_feedback, kGain);
-  require("tracking.gains.fade_speed", g.fade_speed, kFade);
-  require("tracking.gains.fade_yaw_rate", g.fade_yaw_rate, kFade);
-  require("tracking.gains.depart_tolerance", g.depart_tolerance, kDepartTolerance);
-  require("tracking.gains.slow_misalignment", g.slow_misalignment, kDepartTolerance);
-  require("tracking.gains.stop_misalignment", g.stop_misalignment, kDepartTolerance);
+  require_all("tracking.gains.", g, kGainOptions);
   if (!(g.stop_misalignment > g.slow_misalignment))
     throw std::invalid_argument("tracking.gains.stop_misalignment: must be above slow_misalignment");
 }

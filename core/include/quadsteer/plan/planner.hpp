@@ -21,6 +21,7 @@
 #include "quadsteer/search/planner_config.hpp"
 #include "quadsteer/search/primitives.hpp"
 #include "quadsteer/search/search_report.hpp"
+#include "quadsteer/tracking/tracker.hpp"
 #include "quadsteer/world/world.hpp"
 
 namespace quadsteer {
@@ -178,5 +179,17 @@ class ScenarioPlanner {
 /// result (budget_exhausted, stopped by time, the phase in `message`). Throws std::invalid_argument as World and
 /// HybridAStar do.
 PlanResult plan_scenario(const Scenario& scenario, bool record_trace = false);
+
+/// A plan and, when it succeeded, the simulated robot's run along its trajectory.
+struct TrackedPlan {
+  PlanResult plan;
+  std::optional<tracking::TrackingResult> run;
+};
+
+/// What `quadsteer track` and the module's track() do: plan_scenario with the trajectory made whatever
+/// trajectory.enabled says (`raw`: not smoothed, the planner's path stopping at every steer step), then
+/// tracking::track of it in the world the plan was checked against (the robot's true footprint, not a second one).
+/// Throws std::invalid_argument for tracking options outside their ranges before anything is planned.
+TrackedPlan track_scenario(Scenario scenario, const tracking::TrackingOptions& options, bool raw = false);
 
 }  // namespace quadsteer

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "quadsteer/common/limits.hpp"
 #include "quadsteer/tracking/controllers.hpp"
 #include "quadsteer/tracking/disturbances.hpp"
 #include "quadsteer/tracking/simulated_robot.hpp"
@@ -40,6 +41,48 @@ struct TrackingOptions {
   double switch_radius = 0.5;                 ///< "near a switch": the reference within this of a switch point [m]
   ControllerGains gains;
   Push push;                                  ///< none unless enabled
+};
+
+/// A real-valued option of `Owner` (the options, their gains, the push): its key, where it is stored, the range
+/// common/limits.hpp accepts. The tables below are what require_accepted checks and io's JSON reader reads and writes.
+template <class Owner>
+struct RealOption {
+  const char* key;
+  double Owner::*member;
+  limits::Range range;
+};
+
+inline constexpr RealOption<TrackingOptions> kRealOptions[] = {
+    {"rate", &TrackingOptions::rate, limits::kTrackingRate},
+    {"sample_period", &TrackingOptions::sample_period, limits::kTrackingSamplePeriod},
+    {"steer_time_constant", &TrackingOptions::steer_time_constant, limits::kSteerTimeConstant},
+    {"wheel_speed_factor", &TrackingOptions::wheel_speed_factor, limits::kWheelLimitFactor},
+    {"wheel_acceleration_factor", &TrackingOptions::wheel_acceleration_factor, limits::kWheelLimitFactor},
+    {"settle_time", &TrackingOptions::settle_time, limits::kSettleTime},
+    {"goal_tolerance", &TrackingOptions::goal_tolerance, limits::kGoalTolerance},
+    {"switch_radius", &TrackingOptions::switch_radius, limits::kSwitchRadius},
+};
+
+inline constexpr RealOption<ControllerGains> kGainOptions[] = {
+    {"along", &ControllerGains::along, limits::kGain},
+    {"lateral", &ControllerGains::lateral, limits::kGain},
+    {"heading", &ControllerGains::heading, limits::kGain},
+    {"cross", &ControllerGains::cross, limits::kGain},
+    {"yaw", &ControllerGains::yaw, limits::kGain},
+    {"steer_margin", &ControllerGains::steer_margin, limits::kSteerMargin},
+    {"steer_feedback", &ControllerGains::steer_feedback, limits::kGain},
+    {"fade_speed", &ControllerGains::fade_speed, limits::kFade},
+    {"fade_yaw_rate", &ControllerGains::fade_yaw_rate, limits::kFade},
+    {"depart_tolerance", &ControllerGains::depart_tolerance, limits::kDepartTolerance},
+    {"slow_misalignment", &ControllerGains::slow_misalignment, limits::kDepartTolerance},
+    {"stop_misalignment", &ControllerGains::stop_misalignment, limits::kDepartTolerance},
+};
+
+inline constexpr RealOption<Push> kPushOptions[] = {
+    {"time", &Push::time, limits::kPushTime},
+    {"longitudinal", &Push::longitudinal, limits::kPushOffset},
+    {"lateral", &Push::lateral, limits::kPushOffset},
+    {"heading", &Push::heading, limits::kPushHeading},
 };
 
 /// Throws std::invalid_argument naming the first option outside common/limits.hpp's tracking ranges.
