@@ -94,7 +94,8 @@ test('at 1024×700 and 1366×768 every control is reachable and uncovered, and t
   await page.setViewportSize({ width: 1024, height: 700 });
   await fresh('#preset=env1-s1');
   await page.setViewportSize({ width: 1920, height: 1080 });
-  await page.waitForFunction(() => window.quadsteerDemo.views.main.vp.width > 1200);
+  // the map's canvas at 1920 px is 960 px wide (the right-hand side in two columns, docs/web.md "Layout"), at 1024 px 484
+  await page.waitForFunction(() => window.quadsteerDemo.views.main.vp.width > 900);
   const grown = await mapFill();
   assert.ok(grown.fill > 0.99, `after the window grew the map fills its canvas again (${grown.fill})`);
 });

@@ -4,6 +4,7 @@ import { animationTarget, buildScene, currentPlan, currentTracking } from './sce
 import { failureMessage, objectiveOf } from './config.js';
 import { CostBreakdown, termWeights } from './cost-breakdown.js';
 import { CurveExplorer } from './curves.js';
+import { DragHint } from './drag-hint.js';
 import { TOOLS, WorldEditor } from './editor.js';
 import { download, pathToCsv, pickFile, trajectoryToCsv } from './files.js';
 import { ParamForms } from './forms.js';
@@ -20,6 +21,7 @@ import { gridOf } from './raster.js';
 import { rasterImage } from './render.js';
 import { robotOf } from './robot-draw.js';
 import { ScenarioState, blankScenario } from './state.js';
+import { TAB_KEYS, TabBar } from './tabs.js';
 import { decodeHash, encodeHash, presetHash } from './url-hash.js';
 import { TrackControl } from './track-control.js';
 import { NOISE_LEVELS, checkSeed, renderTracking } from './tracking.js';
@@ -605,7 +607,7 @@ function refreshTeachingViews() {
 
 function showTab(tab) {
   app.ui.tab = tab;
-  document.querySelectorAll('.tabs button').forEach((b) => { b.classList.toggle('active', b.dataset.tab === tab); b.setAttribute('aria-selected', b.dataset.tab === tab); });
+  tabBar.show(tab);
   document.querySelectorAll('.tab-panel').forEach((p) => p.classList.toggle('active', p.id === `tab-${tab}`));
   document.querySelector('.layout').classList.toggle('teaching', tab !== 'plan');
   refreshTeachingViews();
@@ -677,7 +679,9 @@ $('#btn-play').addEventListener('click', () => player.toggle());
 // dragging, a click on the track and the slider's own keys (arrows, PageUp/PageDown, Home/End) all come as input
 $('#scrubber').addEventListener('input', (e) => player.scrub(Number(e.target.value)));
 $('#speed').addEventListener('change', (e) => (player.speed = Number(e.target.value)));
-document.querySelectorAll('.tabs button').forEach((b) => b.addEventListener('click', () => showTab(b.dataset.tab)));
+// the tab bar (tabs.js: clicks, Left/Right/Home/End) and the first-use hint on the map (drag-hint.js)
+const tabBar = new TabBar($('.tabs'), showTab);
+const dragHint = new DragHint($('#drag-hint'), mainView, state);
 window.addEventListener('hashchange', () => loadFromHash());
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
@@ -686,8 +690,8 @@ const SLIDER_KEYS = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 
 /**
  * Does the focused element use this key itself? Then the page's shortcuts leave it alone: every key of a text
  * field, select or text area; a slider's arrows, PageUp/PageDown and Home/End (the scrubber's move the time);
- * Space on a checkbox; Space and the arrows on a radio button; Space and Enter on a button or a panel's summary;
- * Enter on a link. Other keys (Space on a slider, the tool letters on a button, …) are still shortcuts.
+ * Space on a checkbox; Space and the arrows on a radio button; Left/Right/Home/End on a tab (tabs.js); Space and
+ * Enter on a button or a panel's summary; Enter on a link. Other keys (Space on a slider, the tool letters on a button, …) are still shortcuts.
  */
 function ownsKey(el, e) {
   if (!(el instanceof HTMLElement)) return false;
@@ -700,6 +704,7 @@ function ownsKey(el, e) {
     if (['button', 'submit', 'reset', 'file', 'image', 'color'].includes(el.type)) return space || enter;
     return true; // text, number, …
   }
+  if (el.getAttribute('role') === 'tab' && TAB_KEYS.has(e.key)) return true;
   if (el instanceof HTMLButtonElement || el.localName === 'summary' || el.getAttribute('role') === 'button') return space || enter;
   if (el instanceof HTMLAnchorElement && el.hasAttribute('href')) return enter;
   return false;
@@ -761,3 +766,4 @@ app.player = player;
 app.plots = plots;
 app.views = { main: mainView, base: baseView };
 app.teaching = { intro, breakdown };
+app.dragHint = dragHint;
