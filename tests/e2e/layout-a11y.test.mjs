@@ -23,6 +23,21 @@ after(() => closeSuite({ server, browser }));
 const fresh = (hash, timeout) => freshPage(page, server, hash, timeout);
 /** The player paused (a plan plays as it arrives) and the map drawn as it is now. */
 const drawnNow = async () => { await page.evaluate(() => window.quadsteerDemo.player.pause()); return drawnOn(page); };
+/** The window made width × height, and the map fitted again into its canvas of the new size and drawn. */
+async function resized(width, height) {
+  await page.setViewportSize({ width, height });
+  await page.waitForFunction(() => {
+    const v = window.quadsteerDemo.views.main, r = v.canvas.getBoundingClientRect();
+    return Math.abs(r.width - v.vp.width) < 1 && Math.abs(r.height - v.vp.height) < 1 && v.fitSize === `${v.vp.width}x${v.vp.height}`;
+  });
+  return drawnNow();
+}
+/** A new visit to the page (not a hash change), up to the page's modules having run; no plan waited for. */
+async function revisit() {
+  await page.goto('about:blank');
+  await page.goto(`${server.url}#preset=env1-s1`);
+  await page.waitForFunction(() => window.quadsteerDemo && window.quadsteerDemo.dragHint);
+}
 const meets = (a, b) => Math.min(a.x1, b.x1) > Math.max(a.x0, b.x0) && Math.min(a.y1, b.y1) > Math.max(a.y0, b.y0);
 const SIZES = [[1024, 700], [1366, 768], [1920, 1080]];
 const TABS = ['plan', 'kinematics', 'curves', 'primitives'];
@@ -208,15 +223,21 @@ const IN_VIEW = {
 };
 
 test('the map, the player, the status and the robot card are in the window without scrolling at 1024×700, 1366×768 and 1920×1080', async () => {
+  await page.setViewportSize({ width: SIZES[0][0], height: SIZES[0][1] });
+  await fresh('#preset=env1-s1');
+  // what each teaching tab shows once drawn (the curves and wheel states come from the tools worker), its backing
+  // store sized to its box
+  const DRAWN = { kinematics: '#kin-readout table', curves: '#curve-table tr[data-mode="spin"]', primitives: '#prim-canvas' };
   for (const [width, height] of SIZES) {
-    await page.setViewportSize({ width, height });
-    await fresh('#preset=env1-s1');
-    await drawnNow();
+    await resized(width, height);
     assert.deepEqual(await notInView(IN_VIEW[width]), [], `${width}×${height}`);
     for (const tab of TABS) {
       await page.click(`#tab-button-${tab}`);
       if (tab === 'plan') await drawnNow();
-      else await page.waitForFunction((t) => document.querySelector(`#tab-${t} canvas`).width > 1, tab);
+      else {
+        await page.waitForSelector(DRAWN[tab]);
+        await page.waitForFunction((t) => { const c = document.querySelector(`#tab-${t} canvas`); return c.width === Math.round(Math.round(c.getBoundingClientRect().width) * devicePixelRatio); }, tab);
+      }
       await page.screenshot({ path: path.join(shotDir, `layout-a11y-${width}x${height}-${tab}.png`) });
     }
     // the teaching tabs' canvases in view too
@@ -259,17 +280,17 @@ test('the first-use hint shows on a first visit clear of the robots; its × (by 
   await page.setViewportSize({ width: 1366, height: 768 });
   await page.goto(server.url);
   await page.evaluate(() => localStorage.removeItem('quadsteer:drag-hint-dismissed'));
+  await page.setViewportSize({ width: SIZES[0][0], height: SIZES[0][1] });
+  await fresh('#preset=env1-s1');
   for (const [width, height] of SIZES) {
-    await page.setViewportSize({ width, height });
-    await fresh('#preset=env1-s1');
+    await resized(width, height);
     const s = await placed();
     assert.equal(s.text, 'Drag the start or the goal robot to move it; its round handle turns it. ×');
     assertClear(s, `${width}×${height}`);
     await page.screenshot({ path: path.join(shotDir, `layout-a11y-hint-${width}x${height}.png`) });
   }
   // a robot brought under the hint: it goes to another corner
-  await page.setViewportSize({ width: 1366, height: 768 });
-  await fresh('#preset=env1-s1');
+  await resized(1366, 768);
   let s = await placed();
   const corner = s.corner;
   const spot = await page.evaluate((h) => {
@@ -293,7 +314,7 @@ test('the first-use hint shows on a first visit clear of the robots; its × (by 
   await page.waitForFunction(() => document.querySelector('#drag-hint').hidden);
   assert.equal(await page.evaluate(() => document.activeElement.id), 'map', 'the focus goes back to the map');
   assert.equal(await page.evaluate(() => localStorage.getItem('quadsteer:drag-hint-dismissed')), '1');
-  await fresh('#preset=env1-s1');
+  await revisit();
   assert.equal(await page.isHidden('#drag-hint'), true, 'dismissed: not shown on the next visit');
 
   // a first visit again: the first drag of a robot dismisses it, for good too
@@ -309,7 +330,7 @@ test('the first-use hint shows on a first visit clear of the robots; its × (by 
   await page.mouse.up();
   await page.waitForFunction(() => document.querySelector('#drag-hint').hidden);
   assert.equal(await page.evaluate(() => localStorage.getItem('quadsteer:drag-hint-dismissed')), '1');
-  await fresh('#preset=env1-s1');
+  await revisit();
   assert.equal(await page.isHidden('#drag-hint'), true, 'dragged once: not shown on the next visit');
 });
 

@@ -20,9 +20,13 @@ const meets = (a, b) => Math.min(a.x1, b.x1) > Math.max(a.x0, b.x0) && Math.min(
 const area = (a, b) => Math.max(0, Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0)) * Math.max(0, Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0));
 
 export class DragHint {
-  /** el: the hint (#drag-hint, inside the map's row); view: the main WorldView; state: the ScenarioState. */
-  constructor(el, view, state) {
+  /**
+   * el: the hint (#drag-hint, inside the map's row); view: the main WorldView; state: the ScenarioState;
+   * titled(): whether the map has a title under its legend (side by side), which the hint then stays below.
+   */
+  constructor(el, view, state, titled = () => false) {
     this.el = el;
+    this.titled = titled;
     this.view = view;
     this.state = state;
     this.corner = '';
@@ -63,8 +67,8 @@ export class DragHint {
     const c = this.view.canvas, w = this.el.offsetWidth, h = this.el.offsetHeight;
     const W = c.clientWidth, H = c.clientHeight;
     if (!w || !W) return;
-    // inside the map's fit margins where it can: below the legend at the top, above the scale bar at the bottom
-    const top = 34, bottom = H - h - 40, left = 44, right = W - w - GAP;
+    // below the legend (and the title) at the top, above the scale bar at the bottom
+    const top = this.titled() ? 54 : 34, bottom = H - h - 40, left = 44, right = W - w - GAP;
     const corners = { 'top-right': [right, top], 'bottom-right': [right, bottom], 'top-left': [left, top], 'bottom-left': [left, bottom] };
     const clear = this.keepClear();
     let best = null;

@@ -681,7 +681,7 @@ $('#scrubber').addEventListener('input', (e) => player.scrub(Number(e.target.val
 $('#speed').addEventListener('change', (e) => (player.speed = Number(e.target.value)));
 // the tab bar (tabs.js: clicks, Left/Right/Home/End) and the first-use hint on the map (drag-hint.js)
 const tabBar = new TabBar($('.tabs'), showTab);
-const dragHint = new DragHint($('#drag-hint'), mainView, state);
+const dragHint = new DragHint($('#drag-hint'), mainView, state, () => app.ui.compare === 'side');
 window.addEventListener('hashchange', () => loadFromHash());
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
