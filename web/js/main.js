@@ -691,7 +691,8 @@ const SLIDER_KEYS = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 
  * Does the focused element use this key itself? Then the page's shortcuts leave it alone: every key of a text
  * field, select or text area; a slider's arrows, PageUp/PageDown and Home/End (the scrubber's move the time);
  * Space on a checkbox; Space and the arrows on a radio button; Left/Right/Home/End on a tab (tabs.js); Space and
- * Enter on a button or a panel's summary; Enter on a link. Other keys (Space on a slider, the tool letters on a button, …) are still shortcuts.
+ * Enter on a button or a panel's summary; Enter on a link. Other keys (Space on a slider, the tool letters on a
+ * button, …) are still shortcuts.
  */
 function ownsKey(el, e) {
   if (!(el instanceof HTMLElement)) return false;
