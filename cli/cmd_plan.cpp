@@ -98,6 +98,7 @@ std::string stop_text(const PlanResult& r) {
     case StopCause::gap: return "proved within max_gap";
     case StopCause::expansions: return "expansion budget spent";
     case StopCause::time: return "time limit reached";
+    case StopCause::cancelled: return "cancelled";
   }
   return "";
 }

@@ -76,6 +76,11 @@ if (options.check) {
   serve();
 }
 
+// Cross-origin isolation: the page may then share memory with its workers (SharedArrayBuffer), which is how it
+// stops a running plan without restarting the worker (docs/web.md, "Cancelling a plan"). The page loads nothing
+// from other origins, so requiring CORP of embedded resources costs nothing.
+const ISOLATION = { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' };
+
 function send(res, status, text) {
   res.writeHead(status, { 'Content-Type': 'text/plain; charset=utf-8', 'Content-Length': Buffer.byteLength(text) });
   res.end(text);
@@ -113,6 +118,7 @@ function serve() {
             'Content-Type': MIME[path.extname(file).toLowerCase()] || 'application/octet-stream',
             'Content-Length': st2.size,
             'Cache-Control': 'no-cache',
+            ...ISOLATION,
           });
           if (req.method === 'HEAD') {
             fs.close(fd, () => {});

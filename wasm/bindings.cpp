@@ -794,8 +794,8 @@ class PlannerHandle {
     bool tracking;                   ///< the "tracking" key (tracking options)
     const char* expected;
   };
-  inline static const RequestKeys kPlanKeys{{"trace", "trajectory"}, false, "start, goal, trace or trajectory"};
-  inline static const RequestKeys kTrackKeys{{"raw"}, true, "start, goal, tracking or raw"};
+  inline static const RequestKeys kPlanKeys{{"trace", "trajectory"}, false, "start, goal, trace, trajectory or cancel"};
+  inline static const RequestKeys kTrackKeys{{"raw"}, true, "start, goal, tracking, raw or cancel"};
 
   /// A request as read: the plan request, its flags, the tracking options, and plan()'s warnings (the
   /// scenario's and the overrides', but those of a replaced section, then the request's).
@@ -810,6 +810,7 @@ class PlannerHandle {
     Request out;
     json sections = json::object();
     std::vector<InputIssue> issues, request_warnings;
+    CancelCheck cancel;
     if (!absent(request)) {
       if (request.typeOf().as<std::string>() != "object" || request.isArray())
         throw InputError({{kRequestLabel, "", "must be an object such as {start, goal}, got " + describe(request)}});
@@ -828,6 +829,12 @@ class PlannerHandle {
           } catch (const InputError& e) {
             issues.insert(issues.end(), e.issues().begin(), e.issues().end());
           }
+        } else if (key == "cancel") {
+          if (absent(v)) continue;
+          if (v.typeOf().as<std::string>() != "function")
+            issues.push_back({kRequestLabel, key, "must be a function returning true to stop, got " + describe(v)});
+          else
+            cancel = [v] { return v().as<bool>(); };  // polled as the deadline is (PlanRequest::cancel)
         } else if (flag) {
           if (absent(v)) continue;  // undefined or null: as left out, like start and goal
           if (v.typeOf().as<std::string>() != "boolean") {
@@ -847,6 +854,7 @@ class PlannerHandle {
     }
     if (!issues.empty()) throw InputError(std::move(issues));
     out.plan.record_trace = out.trace;
+    out.plan.cancel = std::move(cancel);
     for (const InputIssue& w : warnings_) {
       if (!(sections.contains("start") && under_section(w.path, "start")) &&
           !(sections.contains("goal") && under_section(w.path, "goal")))

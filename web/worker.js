@@ -11,8 +11,11 @@
 // plans in that world again (world: 'reused' in the answer; 'built' after a new world). Its result is given the
 // shape of plan()'s, which the page draws (waypoint objects, waypointArray). track re-plans a scenario the page has
 // planned, in that world, and drives it with the simulated robot (planner.track): {success, reason, tracking}. The
-// worker answers one request at a time, in order; a long plan is cancelled by terminating the worker
-// (worker-client.js starts a fresh one).
+// worker answers one request at a time, in order. Cancelling: on a cross-origin isolated page the first message is
+// {type: 'cancel-flag', flag} (an Int32Array over a SharedArrayBuffer); every request whose id is at most the
+// flag's value is cancelled — plan and track poll it through the planner's cancel check, and one not yet started
+// is not started — and answers {id, ok: false, cancelled: true, error: {message: 'cancelled'}}. Without the flag
+// a long plan is cancelled by terminating the worker (worker-client.js starts a fresh one).
 'use strict';
 importScripts('wasm/quadsteer.js');
 
@@ -22,6 +25,17 @@ const modulePromise = createQuadsteer({ locateFile: (f) => 'wasm/' + f });
 
 /** The Planner of the last world planned in: {key, planner}. */
 let kept = null;
+
+/** The shared cancel flag (null: none) and the id of the request running now. */
+let cancelFlag = null, runningId = 0;
+const cancelled = (id) => cancelFlag !== null && Atomics.load(cancelFlag, 0) >= id;
+/** The planner's cancel check for the request running now (undefined without the flag: never cancelled). */
+function cancelCheck() {
+  if (cancelFlag === null) return undefined;
+  const id = runningId;
+  return () => cancelled(id);
+}
+class Cancelled extends Error {}
 
 /** An answer with more in the message than the result: {id, ok, result, ms, ...extra}. */
 class Answer {
@@ -102,7 +116,8 @@ function plannerFor(qs, key, text, overrides, rebuild = false) {
 function track(qs, { text, overrides, tracking, raw }) {
   const doc = JSON.parse(text);
   const { planner, world } = plannerFor(qs, worldKey(doc, overrides), text, overrides);
-  const r = planner.track({ start: doc.start, goal: doc.goal, tracking, raw: !!raw });
+  const r = planner.track({ start: doc.start, goal: doc.goal, tracking, raw: !!raw, cancel: cancelCheck() });
+  if (r.reason === 'cancelled') throw new Cancelled();
   return new Answer({ success: r.success, reason: r.reason, tracking: r.tracking || null }, { world });
 }
 
@@ -119,7 +134,11 @@ function plan(qs, { text, overrides, trace }) {
     return report.ok ? null : { invalid: true, errors: report.errors, warnings: report.warnings };
   };
   // as plan(): the trajectory unless the scenario turns it off
-  const request = { trace: !!trace, trajectory: !(doc && doc.trajectory && doc.trajectory.enabled === false) };
+  const request = { trace: !!trace, trajectory: !(doc && doc.trajectory && doc.trajectory.enabled === false), cancel: cancelCheck() };
+  const answer = (result, world) => {
+    if (result.reason === 'cancelled') throw new Cancelled();
+    return new Answer(planShape(qs, result), { world });
+  };
   if (key !== null && kept && kept.key === key) {
     // The same world: only the start or the goal can have changed, and the Planner reads them as the scenario
     // reader does. A request it refuses, or one outside the map (an error in a scenario file, out_of_map for a
@@ -130,16 +149,17 @@ function plan(qs, { text, overrides, trace }) {
     } catch (e) {
       // reported below
     }
-    if (result && result.reason !== 'out_of_map') return new Answer(planShape(qs, result), { world: 'reused' });
+    if (result && result.reason !== 'out_of_map') return answer(result, 'reused');
     const refused = invalid();
     if (refused) return refused;
-    if (result) return new Answer(planShape(qs, result), { world: 'reused' });
+    if (result) return answer(result, 'reused');
   } else {
     const refused = invalid();
     if (refused) return refused;
   }
   const { planner } = plannerFor(qs, key, text, overrides, true);
-  return new Answer(planShape(qs, planner.plan(request)), { world: 'built' });
+  if (cancelled(runningId)) throw new Cancelled(); // cancelled while its world was built
+  return answer(planner.plan(request), 'built');
 }
 
 const OPS = {
@@ -158,6 +178,7 @@ modulePromise.then(
 );
 
 self.onmessage = async (event) => {
+  if (event.data.type === 'cancel-flag') { cancelFlag = event.data.flag; return; }
   const { id, op, args = [] } = event.data;
   let qs;
   try {
@@ -172,13 +193,16 @@ self.onmessage = async (event) => {
     return;
   }
   const t0 = performance.now();
+  runningId = id;
   try {
+    if (cancelled(id)) throw new Cancelled(); // cancelled while it waited
     const answer = fn(qs, ...args);
     const { result, extra } = answer instanceof Answer ? answer : { result: answer, extra: {} };
     const ms = performance.now() - t0;
     const transfer = result && result.waypointArray ? [result.waypointArray.buffer] : [];
     postMessage({ id, ok: true, result, ms, ...extra }, transfer);
   } catch (e) {
-    postMessage({ id, ok: false, error: { message: String((e && e.message) || e) } });
+    if (e instanceof Cancelled) postMessage({ id, ok: false, cancelled: true, error: { message: 'cancelled' } });
+    else postMessage({ id, ok: false, error: { message: String((e && e.message) || e) } });
   }
 };

@@ -198,7 +198,9 @@ export type FailureReason =
   /** `max_expansions` or `time_limit_ms` ran out before any path (also: the time limit ended the set-up). */
   | 'budget_exhausted'
   /** The planner's own check rejected the path it found (a defect); see `message`. */
-  | 'invalid_path';
+  | 'invalid_path'
+  /** The request's `cancel` function returned true: the plan stopped early, with no path. */
+  | 'cancelled';
 
 /** `reason` of a plan: `'none'` on success. */
 export type PlanReason = 'none' | FailureReason;
@@ -214,7 +216,9 @@ export type StopCause =
   /** `max_expansions`. */
   | 'expansions'
   /** `time_limit_ms`. */
-  | 'time';
+  | 'time'
+  /** The request's `cancel` function. */
+  | 'cancelled';
 
 /** Which search produced the returned path. */
 export type PathSource =
@@ -980,6 +984,12 @@ export interface PlanRequest {
    * its `enabled` is false (default false).
    */
   trajectory?: boolean;
+  /**
+   * Asked about every 16 expansions and between chunks of the other long phases; once it returns true the plan
+   * stops and answers `reason: 'cancelled'`. For a worker whose page cannot interrupt it otherwise: poll a flag
+   * in a `SharedArrayBuffer` with `Atomics.load` (docs/js-api.md). It must not throw.
+   */
+  cancel?: () => boolean;
 }
 
 /**
@@ -994,6 +1004,8 @@ export interface TrackRequest {
   tracking?: TrackingOptions | null;
   /** Track the raw path (not smoothed), as `track()`'s `raw` (default false). */
   raw?: boolean;
+  /** As in {@link PlanRequest}. */
+  cancel?: () => boolean;
 }
 
 /** The planner's start, as exported: the mode always given. */

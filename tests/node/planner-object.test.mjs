@@ -358,7 +358,7 @@ test('bad requests throw Errors naming the JSON path; the Planner stays usable',
     [{ goal: { x: 2.5, y: 1.5, theta: () => 0 } }, 'request: goal.theta: must be JSON data, got a function'],
     [{ trace: 'yes' }, 'request: trace: must be true or false, got the string "yes"'],
     [{ trajectory: 1 }, 'request: trajectory: must be true or false, got 1'],
-    [{ gaol: { x: 2.5, y: 1.5 } }, 'request: gaol: unknown key (expected start, goal, trace or trajectory)'],
+    [{ gaol: { x: 2.5, y: 1.5 } }, 'request: gaol: unknown key (expected start, goal, trace, trajectory or cancel)'],
     ['{"goal": {}}', 'request: must be an object such as {start, goal}, got the string "{"goal": {}}"'],
     [[], 'request: must be an object such as {start, goal}, got an array'],
     [{ start: { x: NaN, y: 1, theta: 0 }, goal: { x: 1 }, trace: 0 },
@@ -435,4 +435,34 @@ test('a Planner collected without dispose() is freed by the FinalizationRegistry
   const run = spawnSync(process.execPath, ['--expose-gc', '-e', script], { encoding: 'utf8' });
   assert.equal(run.status, 0, run.stderr);
   assert.deepEqual(JSON.parse(run.stdout), { alive: 5, after: 0 });
+});
+
+test('cancel: a check that fires stops the plan as "cancelled" at once; one that never fires changes nothing', () => {
+  const planner = qs.createPlanner(readText('scenarios/env1-s3.json'));
+  try {
+    const plain = planner.plan({});
+    assert.equal(plain.success, true);
+    let asked = 0;
+    const never = planner.plan({ cancel: () => { asked++; return false; } });
+    assert.equal(never.metrics.expansions, plain.metrics.expansions);
+    assert.equal(never.metrics.cost, plain.metrics.cost);
+    assert.deepEqual(Array.from(never.waypoints.pose), Array.from(plain.waypoints.pose));
+    // asked every 16 expansions of each search, and between chunks of the heuristic's work
+    assert.ok(asked >= plain.metrics.expansions / 16 - 2, `asked ${asked} times in ${plain.metrics.expansions} expansions`);
+    for (const fireAt of [1, 5, Math.floor(asked / 2)]) {
+      let n = 0;
+      const r = planner.plan({ cancel: () => ++n >= fireAt });
+      assert.equal(r.success, false);
+      assert.equal(r.reason, 'cancelled');
+      assert.equal(r.metrics.stopped_by, 'cancelled');
+      assert.equal(n, fireAt, 'not asked again once it fired');
+      assert.equal(r.waypoints.count, 0);
+    }
+    const tracked = planner.track({ cancel: () => true });
+    assert.equal(tracked.reason, 'cancelled');
+    assert.throws(() => planner.plan({ cancel: 1 }), /^Error: request: cancel: must be a function returning true to stop, got 1$/);
+    assert.equal(planner.plan({ cancel: null }).metrics.expansions, plain.metrics.expansions, 'null: as left out');
+  } finally {
+    planner.dispose();
+  }
 });

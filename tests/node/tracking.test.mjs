@@ -204,8 +204,8 @@ test('planner.track(): bad requests throw with the request\'s paths; after dispo
     [{ tracking: { seed: -2, rate: 'fast' } }, /^request: tracking\.seed: .*\nrequest: tracking\.rate: must be a number, got the string "fast"$/],
     [{ tracking: 5 }, 'request: tracking: must be an object, got the number 5'],
     [{ raw: 1 }, 'request: raw: must be true or false, got 1'],
-    [{ trace: true }, 'request: trace: unknown key (expected start, goal, tracking or raw)'],
-    [{ trajectory: true }, 'request: trajectory: unknown key (expected start, goal, tracking or raw)'],
+    [{ trace: true }, 'request: trace: unknown key (expected start, goal, tracking, raw or cancel)'],
+    [{ trajectory: true }, 'request: trajectory: unknown key (expected start, goal, tracking, raw or cancel)'],
     [{ goal: { x: NaN, y: 1, theta: 0 } }, 'request: goal.x: must be a finite number, got NaN'],
     ['x', 'request: must be an object such as {start, goal}, got the string "x"'],
   ];

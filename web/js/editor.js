@@ -93,7 +93,7 @@ export class WorldEditor extends EventTarget {
     } else if (tool === 'start' || tool === 'goal') {
       const before = this.state.snapshot();
       const p = this.state.doc[tool];
-      p.x = round(x); p.y = round(y);
+      [p.x, p.y] = this.onMap(x, y);
       this.gesture = { kind: 'place', name: tool, px, py, before, moved: true };
       this.state.changed('preview');
     } else if (tool === 'brush' || tool === 'erase') {
@@ -130,7 +130,7 @@ export class WorldEditor extends EventTarget {
     if (g.kind === 'pan') { this.view.pan(px - g.px, py - g.py); g.px = px; g.py = py; return; }
     const doc = this.state.doc;
     if (g.kind === 'drag') {
-      doc[g.name].x = round(x + g.dx); doc[g.name].y = round(y + g.dy); g.moved = true;
+      [doc[g.name].x, doc[g.name].y] = this.onMap(x + g.dx, y + g.dy); g.moved = true;
       this.state.changed('preview');
     } else if (g.kind === 'heading' || (g.kind === 'place' && Math.hypot(px - g.px, py - g.py) > 6)) {
       const p = doc[g.name];
@@ -167,6 +167,16 @@ export class WorldEditor extends EventTarget {
       if (x1 - x0 >= res / 2 && y1 - y0 >= res / 2)
         this.state.edit((d) => d.map.obstacles.push({ type: 'rect', x: x0, y: y0, w: round(x1 - x0), h: round(y1 - y0) }), 'obstacle');
     }
+  }
+
+  /**
+   * A dragged or placed pose's position, rounded, and held on the map at its edge: the validator refuses a start or
+   * goal off the map (as the x and y fields do), so a drag past the edge stops there instead of making the whole
+   * scenario invalid.
+   */
+  onMap(x, y) {
+    const m = this.state.doc.map, [ox, oy] = m.origin || [0, 0];
+    return [round(Math.min(ox + m.width, Math.max(ox, x))), round(Math.min(oy + m.height, Math.max(oy, y)))];
   }
 
   /** A rectangle gesture's box clipped to the map ({x0, y0, x1, y1}), or null when none of it is on the map. */

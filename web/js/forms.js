@@ -85,6 +85,7 @@ export class ParamForms {
       box.append(label);
       cb.addEventListener('change', () => {
         const modes = MODES.filter((k) => box.querySelector(`#mode-${k}`).checked);
+        if (!cb.checked && this.offerModeChange(modes, cb, msg)) return;
         this.commit('planner.modes', modes, cb);
       });
     }
@@ -271,6 +272,42 @@ export class ParamForms {
     } else {
       this.state.edit(apply, 'param');
     }
+  }
+
+  /**
+   * Unticking the mode the start (or the goal) is in: instead of the validator's refusal, says so at the modes and
+   * offers one button that unticks it and moves the start to the first mode left (and a goal mode no longer
+   * enabled to any mode), as one undoable edit. True when the offer is made (the box is ticked again meanwhile).
+   */
+  offerModeChange(modes, cb, msg) {
+    const doc = this.state.doc, startMode = (doc.start && doc.start.mode) || 'ackermann';
+    const goalMode = doc.goal && doc.goal.mode;
+    const startOff = !modes.includes(startMode), goalOff = !!goalMode && !modes.includes(goalMode);
+    if (!modes.length || (!startOff && !goalOff)) return false;
+    cb.checked = true;
+    const newStart = startOff ? modes[0] : startMode;
+    const said = [startOff && `the start is in ${startMode}`, goalOff && `the goal asks for ${goalMode}`].filter(Boolean).join(' and ');
+    const changes = [startOff && `start in ${newStart}`, goalOff && 'let the goal be reached in any mode'].filter(Boolean).join(' and ');
+    const button = el('button', 'mode-offer');
+    button.type = 'button';
+    button.textContent = `Untick ${cb.value} and ${changes}`;
+    msg.replaceChildren(document.createTextNode(`${cb.value} cannot be unticked as it is: ${said}. `), button);
+    msg.dataset.offer = cb.value;
+    button.addEventListener('click', () => {
+      delete msg.dataset.offer;
+      msg.replaceChildren();
+      this.commit('planner.modes', modes, cb, {
+        errorPaths: ['planner.modes', 'start.mode', 'goal.mode'],
+        apply: (d) => {
+          if (modes.length === 3 && ['ackermann', 'lateral', 'parallel'].every((m) => modes.includes(m)) && d.planner) delete d.planner.modes;
+          else setPath(d, 'planner.modes', modes);
+          if (startOff) d.start.mode = newStart;
+          if (goalOff) delete d.goal.mode;
+        },
+      });
+    });
+    button.focus();
+    return true;
   }
 
   /** A newer commit (or newer text) of a field: returns its number, which an answer must still match. */

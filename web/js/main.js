@@ -1,6 +1,6 @@
 // Wires the page together: the scenario state, the three workers (multi-modal plan, baseline plan, tools), the
 // map views and editor, the player and plots, the forms, the teaching tabs and dialogs, files and the URL hash.
-import { animationTarget, buildScene, currentPlan, currentTracking } from './scene.js';
+import { animationTarget, buildScene, currentPlan, currentTracking, shownPlan } from './scene.js';
 import { failureMessage, objectiveOf } from './config.js';
 import { CostBreakdown, termWeights } from './cost-breakdown.js';
 import { CurveExplorer } from './curves.js';
@@ -41,7 +41,7 @@ const app = {
   planCount: 0,
   ui: { compare: 'overlay', trace: false, footprints: false, arrows: false, raw: false, animate: 'multi', tab: 'plan',
     track: false, noise: 'default', seed: 1 },
-  perf: { firstPlanDrawnMs: null, replans: [] },
+  perf: { firstPlanDrawnMs: null, replans: [], planLog: [] }, // planLog: {kind, gen, event: 'start' | 'answer', at}
   presets: [],
   currentPreset: '',
   version: null,
@@ -113,8 +113,10 @@ function clearNotice() { if (notice.textContent) notice.textContent = ''; }
 
 // ---- planning -----------------------------------------------------------------------------------------------
 const runners = {
-  multi: new PlanRunner(workers.multi, { onDone: (j, a, o) => planDone('multi', j, a, o), onFail: (j, e) => planFailed('multi', j, e), onBusy: busyChanged }),
-  baseline: new PlanRunner(workers.baseline, { onDone: (j, a, o) => planDone('baseline', j, a, o), onFail: (j, e) => planFailed('baseline', j, e), onBusy: busyChanged }),
+  multi: new PlanRunner(workers.multi, { onDone: (j, a, o) => planDone('multi', j, a, o), onFail: (j, e) => planFailed('multi', j, e), onBusy: busyChanged,
+    onStart: (j) => { logPlan('multi', j, 'start'); multiStarted(j); } }),
+  baseline: new PlanRunner(workers.baseline, { onDone: (j, a, o) => planDone('baseline', j, a, o), onFail: (j, e) => planFailed('baseline', j, e), onBusy: busyChanged,
+    onStart: (j) => logPlan('baseline', j, 'start') }),
 };
 
 // Track: the multi-modal plan shown, driven by the simulated robot in the multi-modal worker once the plan is in
@@ -132,46 +134,80 @@ function trackingChanged() {
   invalidateViews();
 }
 
+/** When each plan started in its worker and answered (for tests and debugging; the newest 40). */
+function logPlan(kind, job, event) {
+  app.perf.planLog.push({ kind, gen: job.gen, event, at: performance.now() });
+  if (app.perf.planLog.length > 40) app.perf.planLog.shift();
+}
+
 let replanTimer = 0, pendingEditAt = 0, baselineTimer = 0;
+// The baseline starts when the multi-modal plan has answered, or once that plan has run this long in its worker
+// (never counting a module load): on two cores the plan the user looks at first has a core to itself.
+const BASELINE_AFTER_MS = 300;
+function multiStarted(job) {
+  if (!app.baselineJob || app.baselineJob.gen !== job.gen) return;
+  clearTimeout(baselineTimer);
+  baselineTimer = setTimeout(submitBaseline, BASELINE_AFTER_MS);
+}
 function submitBaseline() {
   clearTimeout(baselineTimer);
   if (app.baselineJob) runners.baseline.submit(app.baselineJob);
   app.baselineJob = null;
 }
-function scheduleReplan(delay) {
+function scheduleReplan(delay, { unlessSame = false } = {}) {
   if (!pendingEditAt) pendingEditAt = performance.now();
   clearTimeout(replanTimer);
-  replanTimer = setTimeout(replan, delay);
+  replanTimer = setTimeout(() => replan({ unlessSame }), delay);
 }
 
-function replan() {
+/**
+ * Plans the scenario shown with both planners. With `unlessSame` (a committed pose: releasing a dragged robot
+ * commits the pose its last move already asked for) a request the same as the last one — the text and the trace
+ * option — whose answer is in or on its way is not sent again.
+ */
+function replan({ unlessSame = false } = {}) {
   clearTimeout(replanTimer);
+  const text = state.toText();
+  const requestKey = JSON.stringify([text, !!app.ui.trace]);
+  const answered = ['pending', 'done', 'invalid'];
+  if (unlessSame && requestKey === app.lastRequestKey && answered.includes(app.rows.multi.state) && answered.includes(app.rows.baseline.state)) {
+    pendingEditAt = 0;
+    return;
+  }
+  app.lastRequestKey = requestKey;
   const gen = ++app.gen;
   const editAt = pendingEditAt || performance.now();
   pendingEditAt = 0;
   const submittedAt = performance.now();
-  const text = state.toText();
   const world = state.worldKey(); // what the results belong to: they are drawn only while it is the one shown
+  const ground = state.groundKey(); // … or, faded, while a newer request of the same map and robot runs
   const scene = sceneKey(), objective = objectiveOf(state.doc.planner); // for the results kept per objective
   app.rows.multi = { state: 'pending' };
   app.rows.baseline = { state: 'pending' };
-  runners.multi.submit({ gen, world, scene, objective, editAt, submittedAt, op: 'plan', args: [{ text, trace: app.ui.trace }] });
-  // The baseline starts when the multi-modal plan has answered (or after a moment): on two cores the plan the
-  // user looks at first should not share its core with the baseline's.
-  const baseJob = { gen, world, scene, objective, editAt, submittedAt, op: 'plan', args: [{ text: baselineText() }] };
+  $('#btn-replan').hidden = true;
+  runners.multi.submit({ gen, world, ground, scene, objective, editAt, submittedAt, op: 'plan', args: [{ text, trace: app.ui.trace }] });
   clearTimeout(baselineTimer);
-  app.baselineJob = baseJob;
-  baselineTimer = setTimeout(submitBaseline, 300);
+  app.baselineJob = { gen, world, ground, scene, objective, editAt, submittedAt, op: 'plan', args: [{ text: baselineText() }] };
   setStatus('busy', 'planning…');
   updateMetrics();
 }
 
 function planDone(kind, job, { result, ms, world }, { stale } = {}) {
+  logPlan(kind, job, 'answer');
   if (!app.perf[`first-answer-${kind}`]) mark(`first-answer-${kind}`);
   if (kind === 'multi' && app.baselineJob && app.baselineJob.gen === job.gen) submitBaseline();
   // planned for a map, start or goal no longer shown (a preset left, an edit since): not this world's result —
-  // its row stays pending, as the re-plan of what is shown is on its way (the edit scheduled it)
-  if (job.world !== state.worldKey()) return;
+  // its row stays pending, as the re-plan of what is shown is on its way (the edit scheduled it). A path found for a
+  // pose passed while dragging, on the map and robot shown, is the freshest to show faded meanwhile (shownPlan).
+  if (job.world !== state.worldKey()) {
+    if (!result.invalid && result.success && job.ground === state.groundKey()) {
+      app.plans[kind] = { result, job, ms, world, timeline: buildTimeline(result, state.doc) };
+      if (kind === 'multi' || app.ui.animate === 'baseline') followAnimation();
+      updateMetrics();
+      invalidateViews();
+    }
+    return;
+  }
   if (result.invalid) {
     app.plans[kind] = null;
     app.rows[kind] = { state: 'invalid', error: 'invalid scenario' };
@@ -194,7 +230,7 @@ function multiArrived(job, stale) {
   if (r.success) { $('#message').textContent = ''; hideBanner(); }
   else showFailure(r);
   forms.clearMarks();
-  resetAnimation();
+  followAnimation();
   tracker.planArrived(stale); // after the plan is drawn: its tracked run follows in milliseconds
   requestAnimationFrame(() => {
     const now = performance.now();
@@ -211,13 +247,17 @@ function multiArrived(job, stale) {
 }
 
 function planFailed(kind, job, e) {
+  logPlan(kind, job, 'answer');
   if (kind === 'multi' && app.baselineJob && app.baselineJob.gen === job.gen) submitBaseline();
   app.plans[kind] = null;
   const cancelled = e.name === 'CancelledError';
   app.rows[kind] = { state: cancelled ? 'cancelled' : 'error', error: cancelled ? 'cancelled' : e.message };
   if (kind === 'multi') {
-    if (cancelled) { $('#message').textContent = 'Planning cancelled. Edit the scenario or press Re-plan to try again.'; }
-    else { $('#message').textContent = e.message; $('#message').classList.add('bad'); }
+    // the banner of an earlier failure no longer describes what is shown
+    hideBanner();
+    $('#message').classList.toggle('bad', !cancelled);
+    $('#message').textContent = cancelled ? 'Planning cancelled. Press Re-plan to plan again, or edit the scenario.' : e.message;
+    $('#btn-replan').hidden = false;
     resetAnimation();
   }
   updateMetrics();
@@ -256,6 +296,7 @@ function finalStatus() {
   const m = app.plans.multi;
   if (app.rows.multi.state === 'invalid') return setStatus('bad', 'invalid scenario');
   if (app.rows.multi.state === 'cancelled') return setStatus('', 'cancelled');
+  if (app.rows.multi.state === 'pending') return setStatus('busy', 'planning…');
   if (app.rows.multi.state === 'error') return setStatus('bad', 'planner error');
   if (!m) return setStatus('', 'idle');
   if (m.result.success) setStatus('ok', `planned · ${m.result.metrics.time_ms.toFixed(0)} ms`);
@@ -322,7 +363,8 @@ function runsShown(rows) {
 }
 
 function updateMetrics() {
-  const rows = shownRows();  // a result of another world is never shown as this one's (docs/web.md)
+  const rows = shownRows();  // a result of another world is never shown as this one's, only greyed (docs/web.md)
+  $('#metrics').closest('.card')?.classList.toggle('stale', rows.some((r) => r.stale));
   renderMetrics($('#metrics'), rows, `Scenario ${state.doc.name || 'untitled'}`, state.doc.planner);
   renderObjective($('#objective-summary'), rows, state.doc.planner);
   renderCostSplit($('#cost-split'), rows, termWeights(state.doc));
@@ -346,23 +388,45 @@ function updateMetrics() {
 function shownRows() {
   return [['baseline', 'Hybrid A*'], ['multi', 'Multi-modal']].map(([key, label]) => {
     const row = app.rows[key];
-    return { key, label, ...(row.state === 'done' && !currentPlan(app, key) ? { state: 'pending' } : row) };
+    if (row.state === 'done' && currentPlan(app, key)) return { key, label, ...row };
+    // while the re-plan runs: the path shown faded has its numbers shown greyed (stale), not "planning…"
+    const shown = shownPlan(app, key);
+    if (shown && shown.stale) return { key, label, state: 'done', result: shown.result, stale: true };
+    return { key, label, ...(row.state === 'done' ? { state: 'pending' } : row) };
   });
 }
 
 
 // ---- animation ----------------------------------------------------------------------------------------------
-let animatedWorld = null; // the world of the plan the player and plots show (null: none)
-function resetAnimation() {
+let animated = null; // the result the player and plots show (null: none), and whether it was a stale one
+let animatedStale = false;
+function resetAnimation({ keepTime = false } = {}) {
   const target = animationTarget(app);
-  animatedWorld = target ? state.worldKey() : null;
-  const wasPlaying = player.playing;
+  animated = target ? target.result : null;
+  animatedStale = !!(target && target.stale);
+  const wasPlaying = player.playing, t = player.t;
   player.pause();
   setAnimationSpan(target);
   plots.setTimeline(target ? target.timeline : null);
   plots.setTracking(currentTracking(app) ? currentTracking(app).timeline : null);
-  player.seek(0);
+  $('#plots').classList.toggle('stale', animatedStale);
+  player.seek(keepTime && target ? Math.min(t, player.duration) : 0);
   if (target && (wasPlaying || app.autoplay !== false)) player.play();
+}
+
+/**
+ * The animation after a change of what is shown: another result restarts it — but while re-planning (the one
+ * before was a stale path, as while dragging) the time runs on, so that the robot does not jump back each time a
+ * path arrives; the same result, drawn faded now or not, keeps playing as it is.
+ */
+function followAnimation() {
+  const target = animationTarget(app);
+  const result = target ? target.result : null;
+  if (result === animated) {
+    if (!!(target && target.stale) !== animatedStale) { animatedStale = !!(target && target.stale); $('#plots').classList.toggle('stale', animatedStale); invalidateViews(); }
+    return;
+  }
+  resetAnimation({ keepTime: animatedStale || !!(target && target.stale) });
 }
 
 /**
@@ -402,8 +466,8 @@ state.addEventListener('change', (e) => {
   (app.changeLog ||= []).push(`${kind}@${Math.round(performance.now())}`); // for tests and debugging
   if (app.changeLog.length > 50) app.changeLog.shift();
   invalidateViews();
-  // the plan animated belongs to the world before the edit: no robot, Now card or plots of it on this one
-  if (animatedWorld !== null && animatedWorld !== state.worldKey()) resetAnimation();
+  // the plan animated may not be shown any more (another map), or only faded until the re-plan answers
+  followAnimation();
   if (kind === 'preview-paint') return;
   updateMetrics(); // the numbers of the world before the edit are not this one's: every table drops them at once
   clearNotice(); // what was said about an import or a link no longer applies to the scenario as it is now
@@ -416,7 +480,7 @@ state.addEventListener('change', (e) => {
   if (mapKey !== lastMapKey || kind === 'load') { lastMapKey = mapKey; mainView.fitMap(); }
   if (kind !== 'load') { app.currentPreset = ''; $('#preset').value = ''; }
   scheduleHash();
-  scheduleReplan(kind === 'load' ? 0 : kind === 'preview' ? 40 : 150);
+  scheduleReplan(kind === 'load' ? 0 : kind === 'preview' ? 40 : 150, { unlessSame: kind === 'pose' });
   refreshTeachingViews();
 });
 
@@ -659,6 +723,7 @@ $('#btn-link').addEventListener('click', async () => {
 $('#btn-csv').addEventListener('click', downloadCsv);
 $('#btn-trajectory-csv').addEventListener('click', downloadTrajectoryCsv);
 $('#btn-png').addEventListener('click', downloadPng);
+$('#btn-replan').addEventListener('click', () => replan());
 $('#btn-cancel').addEventListener('click', () => {
   if (app.baselineJob) { app.baselineJob = null; app.rows.baseline = { state: 'cancelled', error: 'cancelled' }; }
   clearTimeout(baselineTimer);

@@ -19,6 +19,23 @@ export function currentPlan(app, kind) {
 }
 
 /**
+ * The plan of a kind to draw and tabulate: the current one (currentPlan), or else — while the re-plan of the scene
+ * shown runs — the newest result made on the same map and robot (only the start, the goal or the planner settings
+ * differ, as while dragging), marked `stale`: drawn faded, its numbers greyed, until the new one arrives. A failed
+ * plan, an invalid scenario, a cancel or another map or robot shows no old path (docs/web.md, "While re-planning").
+ */
+export function shownPlan(app, kind) {
+  const p = currentPlan(app, kind);
+  if (p) return p;
+  const last = app.plans[kind];
+  // pending: its re-plan runs; done (with a result of another world): an edit's re-plan is about to be sent
+  const waiting = ['pending', 'done'].includes(app.rows[kind].state);
+  if (!last || !last.result.success || !waiting || last.job.ground !== app.state.groundKey()) return null;
+  if (!last.staleView) last.staleView = { ...last, stale: true };
+  return last.staleView;
+}
+
+/**
  * The tracked run shown: Track on, and the run of the multi-modal plan shown (app.tracking: {state, job, run,
  * timeline}; its job names the plan's generation), else null.
  */
@@ -28,17 +45,18 @@ export function currentTracking(app) {
   return app.ui.track && t && t.state === 'done' && plan && t.job.gen === plan.job.gen ? t : null;
 }
 
-/** The plan being animated: {kind, result, timeline} or null. */
+/** The plan being animated: {kind, result, timeline, stale} or null (stale: shownPlan's). */
 export function animationTarget(app) {
   const pick = (kind) => {
-    const p = currentPlan(app, kind);
-    return p && p.result.success && p.timeline ? { kind, result: p.result, timeline: p.timeline } : null;
+    const p = shownPlan(app, kind);
+    return p && p.result.success && p.timeline ? { kind, result: p.result, timeline: p.timeline, stale: !!p.stale } : null;
   };
   return app.ui.animate === 'baseline' ? pick('baseline') || pick('multi') : pick('multi') || null;
 }
 
 function summary(label, plan) {
   if (!plan) return `${label}: …`;
+  if (plan.stale) label += ' (previous plan, re-planning…)';
   const r = plan.result;
   if (!r.success) return `${label}: ${r.reason.replace(/_/g, ' ')}`;
   const m = r.metrics;
@@ -48,8 +66,11 @@ function summary(label, plan) {
 function robotAt(plan, t, arrows) {
   if (!plan || !plan.result.success || !plan.timeline) return null;
   const s = plan.timeline.sampleAt(Math.min(t || 0, plan.timeline.duration));
-  return { pose: s, wheels: s.wheels, arrows: arrows ? 0.35 : 0 };
+  return { pose: s, wheels: s.wheels, arrows: arrows ? 0.35 : 0, ...(plan.stale ? { alpha: STALE_ALPHA } : {}) };
 }
+
+/** How faint a stale plan's path and robot are drawn (shownPlan). */
+export const STALE_ALPHA = 0.4;
 
 /**
  * The paths a plan draws: its trajectory as driven (the samples' polyline, with a marker where each segment
@@ -58,10 +79,11 @@ function robotAt(plan, t, arrows) {
  */
 function planPaths(plan, planner, { raw, footprints, style = {} }) {
   const r = plan.result, tr = r.trajectory;
+  if (plan.stale) style = { ...style, alpha: STALE_ALPHA, stale: true };
   const out = [];
   if (tr && tr.samples && tr.samples.length > 1) {
     out.push({ points: tr.samples, markers: style.markers === false ? false : trajectoryMarkers(tr), footprints, ...style, planner, source: 'trajectory', role: 'path' });
-    if (raw) out.push({ points: r.waypoints, ...RAW_PATH_STYLE, planner, source: 'waypoints', role: 'raw' });
+    if (raw) out.push({ points: r.waypoints, ...RAW_PATH_STYLE, ...(plan.stale ? { alpha: STALE_ALPHA, stale: true } : {}), planner, source: 'waypoints', role: 'raw' });
   } else {
     out.push({ points: r.waypoints, footprints, ...style, planner, source: 'waypoints', role: 'path' });
   }
@@ -70,7 +92,7 @@ function planPaths(plan, planner, { raw, footprints, style = {} }) {
 
 export function buildScene(app, which, raster) {
   const doc = app.state.doc;
-  const multi = currentPlan(app, 'multi'), base = currentPlan(app, 'baseline');
+  const multi = shownPlan(app, 'multi'), base = shownPlan(app, 'baseline');
   const ok = (p) => p && p.result.success;
   const compare = app.ui.compare;
   const footprints = app.ui.footprints ? 1 : 0;
@@ -97,7 +119,7 @@ export function buildScene(app, which, raster) {
   }
   // the raw paths on top of every trajectory, so that they show where smoothing moved the path
   scene.paths.sort((a, b) => (a.role === 'raw') - (b.role === 'raw'));
-  if (app.ui.trace && multi && multi.result.trace) scene.trace = multi.result.trace;
+  if (app.ui.trace && multi && !multi.stale && multi.result.trace) scene.trace = multi.result.trace;
   if (compare === 'side') {
     scene.title = summary('Multi-modal', multi);
     scene.robot = robotAt(multi, app.t, app.ui.arrows);

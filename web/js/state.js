@@ -73,6 +73,7 @@ export class ScenarioState extends EventTarget {
     this.doc = d;
     this.rasterVersion = (this.rasterVersion || 0) + 1;
     this.worldCache = null;
+    this.groundCache = null;
   }
 
   get grid() { return gridOf(this.doc.map); }
@@ -139,6 +140,7 @@ export class ScenarioState extends EventTarget {
 
   changed(kind) {
     this.worldCache = null; // every edit (live previews included) goes through here: the world key is computed anew
+    this.groundCache = null;
     this.dispatchEvent(new CustomEvent('change', { detail: { kind } }));
   }
 
@@ -148,6 +150,18 @@ export class ScenarioState extends EventTarget {
    * other settings (robot, weights, planner) change the path but not where it may be drawn. Cached until the next
    * change, as the scene asks for it every frame.
    */
+  /**
+   * The map and the robot: what a plan must share with the scenario shown for its path to be drawn, faded, while
+   * the re-plan of a moved start or goal (or a planner setting) runs (scene.js shownPlan).
+   */
+  groundKey() {
+    if (!this.groundCache) {
+      const { map, robot } = this.toDoc();
+      this.groundCache = JSON.stringify({ map, robot: robot ?? null });
+    }
+    return this.groundCache;
+  }
+
   worldKey() {
     if (this.worldCache === null) {
       const { map, start, goal } = this.toDoc();

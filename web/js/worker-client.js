@@ -1,8 +1,17 @@
 // Promises over web/worker.js (protocol in docs/web.md#worker-protocol): request ids, one pending map per
-// worker, and cancellation by terminating the worker and starting a fresh one.
+// worker, and cancellation. A cross-origin isolated page (scripts/serve.mjs sends the headers) shares a flag with
+// the worker (SharedArrayBuffer) that the planner polls as it polls its deadline: cancelling sets it and the
+// running plan answers within milliseconds, in the same worker. Elsewhere the worker is terminated and a fresh one
+// started (reloading the module).
 
 export class CancelledError extends Error {
   constructor() { super('cancelled'); this.name = 'CancelledError'; }
+}
+
+/** An Int32Array over shared memory when the page may share memory with workers, else null. */
+function sharedFlag() {
+  if (!globalThis.crossOriginIsolated || typeof SharedArrayBuffer !== 'function') return null;
+  return new Int32Array(new SharedArrayBuffer(4));
 }
 
 export class PlannerWorker {
@@ -13,12 +22,20 @@ export class PlannerWorker {
     this.nextId = 1;
     this.pending = new Map();
     this.worker = null;
+    this.starts = 0; // how many workers were started (a restart after a cancel without the shared flag counts)
+    // Requests with an id up to the flag's value are cancelled: one number, never reset, so a cancel can never
+    // reach a request sent after it.
+    this.cancelFlag = sharedFlag();
     if (!lazy) this.start();
   }
+
+  /** Whether cancel() stops a running plan in place (the shared flag) rather than by restarting the worker. */
+  get stopsInPlace() { return !!this.cancelFlag; }
 
   ensure() { if (!this.worker) this.start(); return this.ready; }
 
   start() {
+    this.starts++;
     this.worker = new Worker(this.url, { name: `quadsteer-${this.name}` });
     this.ready = new Promise((resolve, reject) => {
       this.resolveReady = resolve;
@@ -32,6 +49,7 @@ export class PlannerWorker {
       this.rejectReady(err);
       this.failAll(err);
     };
+    if (this.cancelFlag) this.worker.postMessage({ type: 'cancel-flag', flag: this.cancelFlag });
   }
 
   receive(msg) {
@@ -45,7 +63,7 @@ export class PlannerWorker {
     if (!p) return;
     this.pending.delete(msg.id);
     if (msg.ok) p.resolve({ result: msg.result, ms: msg.ms, world: msg.world });
-    else p.reject(new Error(msg.error.message));
+    else p.reject(msg.cancelled ? new CancelledError() : new Error(msg.error.message));
   }
 
   failAll(err) {
@@ -69,9 +87,17 @@ export class PlannerWorker {
   /** The result only. */
   async call(op, ...args) { return (await this.request(op, ...args)).result; }
 
-  /** Stops whatever runs now: every pending request rejects with CancelledError; a fresh worker starts. */
+  /**
+   * Stops whatever runs or waits now: every pending request rejects with CancelledError. With the shared flag the
+   * worker and its kept world stay (the plans answer "cancelled" at their next check); otherwise a fresh worker
+   * starts.
+   */
   cancel() {
     if (!this.worker) return;
+    if (this.cancelFlag) {
+      Atomics.store(this.cancelFlag, 0, this.nextId - 1);
+      return;
+    }
     this.worker.terminate();
     this.failAll(new CancelledError());
     this.start();

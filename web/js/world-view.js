@@ -94,7 +94,7 @@ export class WorldView {
     if (s.trace && s.trace.length) drawTrace(ctx, vp, s.trace);
     drawObstacles(ctx, vp, s.doc.map, s.raster);
     const robot = robotOf(s.doc);
-    const paths = (s.paths || []).map((p) => ({ planner: p.planner, source: p.source, role: p.role, ...drawPath(ctx, vp, p.points, { ...p, robot }) }));
+    const paths = (s.paths || []).map((p) => ({ planner: p.planner, source: p.source, role: p.role, stale: !!p.stale, ...drawPath(ctx, vp, p.points, { ...p, robot }) }));
     // what was drawn of the paths, start, goal and goal region (tests read it)
     this.drawn = { ...drawPoses(ctx, vp, s.doc, s.highlight), paths, axisLabels };
     drawLegend(ctx, vp, s.legend || [], s.baseline, s.raw ? RAW_PATH_STYLE : null, s.tracked ? TRACKED_PATH_STYLE : null);
@@ -115,8 +115,11 @@ export class WorldView {
     if (s.robot) {
       this.vp.worldTransform(ctx);
       const r = s.robot;
+      ctx.save();
+      if (r.alpha !== undefined) ctx.globalAlpha = r.alpha; // a stale plan's robot, as faint as its path
       drawRobot(ctx, r.pose, robotOf(s.doc), { color: r.color || MODE_COLORS[r.pose.mode], fill: 0.35, wheels: r.wheels,
         px: this.vp.px(1), lineWidth: 2, arrows: r.arrows || 0 });
+      ctx.restore();
     }
     if (s.tracked) {
       // the tracked robot: translucent over the planned one, so that both show where they differ

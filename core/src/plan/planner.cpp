@@ -20,6 +20,7 @@ std::string_view reason_name(FailureReason reason) {
     case FailureReason::no_path: return "no_path";
     case FailureReason::budget_exhausted: return "budget_exhausted";
     case FailureReason::invalid_path: return "invalid_path";
+    case FailureReason::cancelled: return "cancelled";
   }
   return "unknown";
 }
@@ -165,6 +166,19 @@ void require_accepted(const PlanRequest& request) {
 }  // namespace
 
 PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point started) const {
+  try {
+    return plan_uncancelled(request, started);
+  } catch (const PlanCancelled&) {
+    PlanResult result;
+    result.search.modes = config_.modes;
+    result.search.stopped_by = StopCause::cancelled;
+    result.reason = FailureReason::cancelled;
+    result.time_ms = milliseconds_since(started);
+    return result;
+  }
+}
+
+PlanResult HybridAStar::plan_uncancelled(const PlanRequest& request, Clock::time_point started) const {
   require_accepted(request);
   if (!contains(config_.modes, request.start_mode))
     throw std::invalid_argument("start.mode: '" + std::string(mode_name(request.start_mode)) + "' is not enabled");
@@ -176,7 +190,7 @@ PlanResult HybridAStar::plan(const PlanRequest& request, Clock::time_point start
     result.time_ms = milliseconds_since(started);
     return result;
   };
-  const Deadline deadline = Deadline::after(started, config_.time_limit_ms);
+  const Deadline deadline = Deadline::after(started, config_.time_limit_ms).with_cancel(request.cancel);
   if (deadline.passed()) return out_of_time(config_, TimeLimitReached("setting up the plan"), started);
   if (const auto failure = endpoint_failure(world_.footprint(), request)) {
     result.reason = *failure;
@@ -399,6 +413,7 @@ PlanResult ScenarioPlanner::plan(const PlanRequest& request, Clock::time_point s
   };
   if (grown_planner_) {
     PlanResult result = grown_planner_->plan(request, started);
+    if (result.reason == FailureReason::cancelled) return result;
     if (result.success) {
       result.clearance = clearance_;
       return with_trajectory(std::move(result), *grown_world_);

@@ -443,7 +443,10 @@ class Search {
     if ((expansions_ & 1023) == 0) escalate_weight();
     if (expansions_ >= config_.max_expansions) return StopCause::expansions;
     if (improvement_deadline_ && expansions_ >= *improvement_deadline_) return StopCause::improvement;
-    if ((++budget_checks_ & 15) == 0 && std::chrono::steady_clock::now() > setup_.deadline) return StopCause::time;
+    if ((++budget_checks_ & 15) == 0) {
+      if (setup_.request.cancel && setup_.request.cancel()) throw PlanCancelled();
+      if (std::chrono::steady_clock::now() > setup_.deadline) return StopCause::time;
+    }
     return std::nullopt;
   }
 

@@ -9,6 +9,7 @@ std::string_view stop_name(StopCause cause) {
     case StopCause::gap: return "gap";
     case StopCause::expansions: return "expansions";
     case StopCause::time: return "time";
+    case StopCause::cancelled: return "cancelled";
   }
   return "unknown";
 }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,6 +24,18 @@ class TimeLimitReached : public std::runtime_error {
   explicit TimeLimitReached(const std::string& phase) : std::runtime_error(phase) {}
 };
 
+/// Thrown by Deadline::enforce (and the search's budget check) once the plan's cancel check answers true. The
+/// planner catches it and returns FailureReason::cancelled; it never escapes HybridAStar::plan or plan_scenario.
+class PlanCancelled : public std::runtime_error {
+ public:
+  PlanCancelled() : std::runtime_error("cancelled") {}
+};
+
+/// Asked between bounded chunks of a plan's work (as the deadline is): true stops the plan. It lets a caller that
+/// cannot share memory with the plan (the browser's worker, polling a flag the page sets) stop it without killing
+/// the thread; it must be cheap and must not throw.
+using CancelCheck = std::function<bool()>;
+
 class Deadline {
  public:
   /// No limit.
@@ -34,14 +47,22 @@ class Deadline {
     return Deadline(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(capped)));
   }
 
+  /// This deadline, also ended by `cancel` (PlanCancelled from enforce); an empty check changes nothing.
+  Deadline with_cancel(CancelCheck cancel) const {
+    Deadline out = *this;
+    out.cancel_ = std::move(cancel);
+    return out;
+  }
+
   bool bounded() const { return bounded_; }
   Clock::time_point at() const { return at_; }
 
   /// Whether the time is up (reads the clock only when bounded).
   bool passed() const { return bounded_ && Clock::now() >= at_; }
 
-  /// Throws TimeLimitReached(phase) when the time is up.
+  /// Throws PlanCancelled when the cancel check says so, TimeLimitReached(phase) when the time is up.
   void enforce(const char* phase) const {
+    if (cancel_ && cancel_()) throw PlanCancelled();
     if (passed()) throw TimeLimitReached(phase);
   }
 
@@ -50,6 +71,7 @@ class Deadline {
 
   bool bounded_ = false;
   Clock::time_point at_{};
+  CancelCheck cancel_;
 };
 
 /// `out` = `count` copies of `value`, written a chunk at a time with `deadline` checked between chunks. On this

@@ -38,6 +38,7 @@ enum class FailureReason {
   no_path,           ///< every reachable node was searched (below the incumbent bound, if any)
   budget_exhausted,  ///< max_expansions or time_limit_ms ran out before any path was found
   invalid_path,      ///< the path found failed the planner's own check (a defect: see PlanResult::message)
+  cancelled,         ///< the request's cancel check stopped the plan (PlanRequest::cancel): no path
 };
 
 std::string_view reason_name(FailureReason reason);
@@ -120,6 +121,7 @@ class HybridAStar {
   /// enabled, or a request outside common/limits.hpp's ranges (non-finite or beyond ±1e9 m, headings beyond ±1e6 rad).
   PlanResult plan(const PlanRequest& request) const;
   /// Plans within config().time_limit_ms from `started`: the time since then (set-up before the call) counts.
+  /// A request whose cancel check answers true returns FailureReason::cancelled within one check interval.
   PlanResult plan(const PlanRequest& request, Clock::time_point started) const;
 
   const PlannerConfig& config() const { return config_; }
@@ -130,6 +132,8 @@ class HybridAStar {
  private:
   /// `config`, or std::invalid_argument when it is unusable (checked before the members below are built).
   static const PlannerConfig& valid(const World& world, const PlannerConfig& config);
+  /// plan() but for cancellation, which it leaves to plan() as PlanCancelled.
+  PlanResult plan_uncancelled(const PlanRequest& request, Clock::time_point started) const;
   /// Refines result.path in place (refine/refinement.hpp) for the objective, keeping it when the time runs out first.
   void refine(PlanResult& result, const PlanRequest& request, const Deadline& deadline) const;
   void refine(PlanResult& result, const PlanRequest& request, const Deadline& deadline, Objective objective) const;

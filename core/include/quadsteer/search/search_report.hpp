@@ -17,6 +17,7 @@ enum class StopCause {
   gap,          ///< the path was proved within planner.max_gap of the best possible
   expansions,   ///< planner.max_expansions
   time,         ///< planner.time_limit_ms (the only cause that depends on the machine's speed)
+  cancelled,    ///< the request's cancel check (PlanRequest::cancel)
 };
 
 std::string_view stop_name(StopCause cause);
