@@ -1,7 +1,8 @@
 // quadsteer bench-external: a public benchmark set (TPCAP, Bench-MR, BARN, MovingAI), every case imported and
-// planned by the Ackermann-only baseline and the multi-modal planner within a time budget, every path checked
-// independently of the planner, and the set summarised (docs/benchmarks.md). With --scale-sweep (BARN): the
-// smallest scene scale at which each planner still finds a path, world by world.
+// planned by the Ackermann-only baseline and the multi-modal planner within an expansion budget (the clock only as a
+// generous safety net, named in the output wherever it stopped a plan), every path checked independently of the
+// planner, and the set summarised (docs/benchmarks.md). With --scale-sweep (BARN): the smallest scene scale at which
+// each planner still finds a path, world by world.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -35,6 +36,8 @@ struct Attempt {
   std::string reason;  ///< the planner's reason, or "check failed" when the independent check refused the path
   std::string check;   ///< what the independent check found wrong
   std::string stopped_by;
+  /// The wall-clock limit ended a search, the refinement or the set-up: the result depends on the machine's speed.
+  bool time_limited = false;
   double time_ms = 0.0, length = 0.0, cost = 0.0;
   int expansions = 0, switches = 0;
   PlanResult result;
@@ -56,8 +59,19 @@ struct SetRun {
   std::vector<CaseRun> cases;
 };
 
+/// The default wall-clock limit per plan: a safety net, not the budget. The expansion budget (planner.max_expansions,
+/// 200 000 per search) ends every plan of these sets within about 3 s here (docs/benchmarks.md, "Budgets"), so this
+/// binds only on a machine some 35 times slower; a plan it stops is named in the output.
+constexpr double kDefaultTimeLimitMs = 120000.0;
+
+/// Whether the clock, rather than an expansion budget or the search itself, ended any part of the plan.
+bool stopped_by_time(const PlanResult& r) {
+  return r.search.stopped_by == StopCause::time || (r.single_mode && r.single_mode->stopped_by == StopCause::time) ||
+         r.refinement.stopped_by_time;
+}
+
 struct BenchSettings {
-  std::optional<double> time_limit_ms;
+  double time_limit_ms = kDefaultTimeLimitMs;
   std::optional<int> max_expansions;
   const Args* args = nullptr;  // --modes, --heuristic, --mode-selection
 };
@@ -71,6 +85,7 @@ Attempt attempt(const Scenario& s, const World& world) {
   a.expansions = r.expansions;
   a.reason = std::string(reason_name(r.reason));
   a.stopped_by = std::string(stop_name(r.stopped_by()));
+  a.time_limited = stopped_by_time(r);
   if (!r.success) return a;
   a.check = tools::independent_check(s, r.path);
   if (!a.check.empty()) {
@@ -91,16 +106,21 @@ io::ImportedScenario prepared(io::BenchmarkSet set, const io::BenchmarkCase& c, 
   if (c.index) o.index = c.index;
   io::ImportedScenario imported = checked_import(set, c.file, o, false);
   Scenario& s = imported.scenario;
-  if (settings.time_limit_ms) s.planner.time_limit_ms = *settings.time_limit_ms;
+  s.planner.time_limit_ms = settings.time_limit_ms;
   if (settings.max_expansions) s.planner.max_expansions = *settings.max_expansions;
   apply_overrides(s, *settings.args, c.file);
   return imported;
 }
 
+/// A failure's reason, and for budget_exhausted which budget ran out: "budget_exhausted: expansions" (the same on
+/// every machine) or "budget_exhausted: time" (not; also when the clock stopped only one of the plan's searches).
+std::string failure_text(const Attempt& a) {
+  if (a.reason != reason_name(FailureReason::budget_exhausted)) return a.reason;
+  return a.reason + ": " + (a.time_limited ? std::string(stop_name(StopCause::time)) : a.stopped_by);
+}
+
 std::string attempt_text(const Attempt& a) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%s %.1f ms", a.success ? "ok" : a.reason.c_str(), a.time_ms);
-  return buf;
+  return (a.success ? std::string("ok") : failure_text(a)) + formatted(" %.1f ms", a.time_ms);
 }
 
 CaseRun run_case(io::BenchmarkSet set, const io::BenchmarkCase& c, const io::ImportedScenario& imported,
@@ -190,8 +210,38 @@ std::string robot_and_scale(const SetRun& set) {
 std::string failures_text(const std::vector<CaseRun>& cases, Attempt CaseRun::*which) {
   std::string out;
   for (const CaseRun& c : cases)
-    if (c.infeasible.empty() && !(c.*which).success) out += (out.empty() ? "" : ", ") + c.label + " (" + (c.*which).reason + ")";
+    if (c.infeasible.empty() && !(c.*which).success)
+      out += (out.empty() ? "" : ", ") + c.label + " (" + failure_text(c.*which) + ")";
   return out.empty() ? "none" : out;
+}
+
+/// Every plan the wall-clock limit stopped, "tpcap Case4 (Hybrid A*)", or "none".
+std::string time_limited_text(const std::vector<SetRun>& sets) {
+  std::string out;
+  for (const SetRun& set : sets)
+    for (const CaseRun& c : set.cases)
+      for (const auto& [a, planner] : {std::pair{&c.baseline, "Hybrid A*"}, std::pair{&c.multimodal, "multi-modal"}})
+        if (a->time_limited)
+          out += (out.empty() ? "" : ", ") + std::string(io::benchmark_set_name(set.set)) + " " + c.label + " (" + planner + ")";
+  return out.empty() ? "none" : out;
+}
+
+/// The expansion budget per search the cases were planned with: --max-expansions, or the scenarios' own when they
+/// agree (nullopt when they do not).
+std::optional<int> expansion_budget(const std::vector<SetRun>& sets, const BenchSettings& settings) {
+  if (settings.max_expansions) return settings.max_expansions;
+  std::optional<int> budget;
+  for (const SetRun& set : sets)
+    for (const CaseRun& c : set.cases) {
+      if (budget && *budget != c.scenario.planner.max_expansions) return std::nullopt;
+      budget = c.scenario.planner.max_expansions;
+    }
+  return budget;
+}
+
+std::string expansion_budget_text(const std::vector<SetRun>& sets, const BenchSettings& settings) {
+  const std::optional<int> budget = expansion_budget(sets, settings);
+  return budget ? std::to_string(*budget) : "the scenarios' planner.max_expansions";
 }
 
 void print_markdown(const std::vector<SetRun>& sets, bool per_case, const BenchSettings& settings) {
@@ -215,9 +265,12 @@ void print_markdown(const std::vector<SetRun>& sets, bool per_case, const BenchS
                s.both ? formatted("%.3f", s.max_cost_ratio) : "–", formatted("%.1f", s.multimodal.median_switches),
                std::to_string(s.regressions.size())});
   }
-  std::cout << "\nTimes: plan() wall time per case (one run, world built beforehand), within a budget of "
-            << (settings.time_limit_ms ? formatted("%.0f", *settings.time_limit_ms) + " ms" : std::string("the scenarios' time limit"))
-            << " per plan; a plan stopped by that budget depends on this machine's speed (\"time\" in the case table). "
+  std::cout << "\nBudget: " << expansion_budget_text(sets, settings) << " expansions per search, and "
+            << formatted("%.0f", settings.time_limit_ms)
+            << " ms of wall-clock time per plan. Stopped by the time limit (results that depend on this machine's speed, "
+               "\"time\" in the case table): "
+            << time_limited_text(sets)
+            << ".\nTimes: plan() wall time per case (one run, world built beforehand), the only figures that depend on the machine. "
                "Solved: of the feasible cases, those whose start and goal footprints are free where the importer puts them "
                "(times over those too). Cost ratio and switches over the cases both planners solved. Every path passed the independent check "
                "(exact obstacle shapes); one that did not counts as \"check failed\".\n";
@@ -237,7 +290,7 @@ void print_markdown(const std::vector<SetRun>& sets, bool per_case, const BenchS
     for (const CaseRun& c : set.cases) {
       std::vector<std::string> row{c.label};
       for (const Attempt* a : {&c.baseline, &c.multimodal}) {
-        row.push_back(a->success ? "ok" : a->reason);
+        row.push_back(a->success ? "ok" : failure_text(*a));
         row.push_back(formatted("%.1f", a->time_ms));
         row.push_back(a->success ? formatted("%.2f", a->length) : "–");
         row.push_back(a->success ? formatted("%.2f", a->cost) : "–");
@@ -254,7 +307,8 @@ void print_markdown(const std::vector<SetRun>& sets, bool per_case, const BenchS
 json attempt_json(const Attempt& a) {
   return {{"success", a.success},   {"reason", a.reason},         {"check", a.check},
           {"time_ms", a.time_ms},   {"length", a.length},         {"cost", a.cost},
-          {"switches", a.switches}, {"expansions", a.expansions}, {"stopped_by", a.stopped_by}};
+          {"switches", a.switches}, {"expansions", a.expansions}, {"stopped_by", a.stopped_by},
+          {"time_limited", a.time_limited}};
 }
 
 json planner_summary_json(const PlannerSummary& p) {
@@ -263,11 +317,15 @@ json planner_summary_json(const PlannerSummary& p) {
 }
 
 void print_json(const std::vector<SetRun>& sets, const BenchSettings& settings) {
-  json out = {{"time_limit_ms", settings.time_limit_ms ? json(*settings.time_limit_ms) : json(nullptr)},
+  json out = {{"time_limit_ms", settings.time_limit_ms},
+              {"max_expansions", expansion_budget(sets, settings) ? json(*expansion_budget(sets, settings)) : json(nullptr)},
               {"sets", json::array()}};
   for (const SetRun& set : sets) {
     const SetSummary s = summarise(set);
-    json cases = json::array();
+    json cases = json::array(), time_limited = json::array();
+    for (const CaseRun& c : set.cases)
+      for (const auto& [a, planner] : {std::pair{&c.baseline, "baseline"}, std::pair{&c.multimodal, "multimodal"}})
+        if (a->time_limited) time_limited.push_back({{"case", c.label}, {"planner", planner}});
     for (const CaseRun& c : set.cases)
       cases.push_back({{"case", c.label}, {"file", c.file}, {"scenario", c.name}, {"robot", c.robot},
                        {"infeasible", c.infeasible.empty() ? json(nullptr) : json(c.infeasible)},
@@ -281,7 +339,8 @@ void print_json(const std::vector<SetRun>& sets, const BenchSettings& settings) 
                            {"both_solved", s.both},
                            {"median_cost_ratio", s.median_cost_ratio},
                            {"max_cost_ratio", s.max_cost_ratio},
-                           {"multimodal_fails_where_baseline_succeeds", s.regressions}});
+                           {"multimodal_fails_where_baseline_succeeds", s.regressions},
+                           {"time_limited", time_limited}});
   }
   std::cout << out.dump(2) << "\n";
   std::cout.flush();
@@ -289,14 +348,15 @@ void print_json(const std::vector<SetRun>& sets, const BenchSettings& settings) 
 
 // ---- Figures ---------------------------------------------------------------------------------------------------
 
-/// The set's hardest cases, drawn: every case a planner failed, then the slowest multi-modal plans, `count` in all.
+/// The set's hardest cases, drawn: every case a planner failed, then the multi-modal plans that expanded the most
+/// nodes (not the slowest: the choice is the same on every machine), `count` in all.
 void write_figures(const SetRun& set, const std::string& dir, int count) {
   std::vector<const CaseRun*> order;
   for (const CaseRun& c : set.cases)
     if (c.infeasible.empty()) order.push_back(&c);
   auto hardness = [](const CaseRun* c) {
     const int failures = !c->baseline.success + !c->multimodal.success;
-    return std::make_pair(failures, c->multimodal.time_ms);
+    return std::make_pair(failures, c->multimodal.expansions);
   };
   std::stable_sort(order.begin(), order.end(), [&](auto* a, auto* b) { return hardness(a) > hardness(b); });
   fs::create_directories(dir);
@@ -337,12 +397,12 @@ SweepRow sweep_world(const io::BenchmarkCase& c, const BenchSettings& settings, 
     if (baseline_alive) {
       const Attempt a = attempt(baseline_scenario(s), world);
       if (a.success) row.baseline = scale;
-      else baseline_alive = false, row.baseline_failure = formatted("%.2f", scale) + ": " + a.reason;
+      else baseline_alive = false, row.baseline_failure = formatted("%.2f", scale) + ": " + failure_text(a);
     }
     if (multimodal_alive) {
       const Attempt a = attempt(s, world);
       if (a.success) row.multimodal = scale;
-      else multimodal_alive = false, row.multimodal_failure = formatted("%.2f", scale) + ": " + a.reason;
+      else multimodal_alive = false, row.multimodal_failure = formatted("%.2f", scale) + ": " + failure_text(a);
     }
     std::fprintf(stderr, "%s scale %.2f: baseline %s, multi-modal %s\n", c.label.c_str(), scale,
                  baseline_alive ? "ok" : "stopped", multimodal_alive ? "ok" : "stopped");
@@ -450,8 +510,8 @@ int run_bench_external(const Args& args) {
   const std::string& name = args.positional.at(0);
   BenchSettings settings;
   settings.args = &args;
-  settings.time_limit_ms = args.number("time-limit-ms").value_or(2000.0);
-  if (!(*settings.time_limit_ms >= 1 && *settings.time_limit_ms <= 1e7))
+  settings.time_limit_ms = args.number("time-limit-ms").value_or(kDefaultTimeLimitMs);
+  if (!(settings.time_limit_ms >= 1 && settings.time_limit_ms <= 1e7))
     throw UsageError("--time-limit-ms: must be from 1 to 10000000");
   settings.max_expansions = args.integer("max-expansions");
   if (settings.max_expansions && (*settings.max_expansions < 1 || *settings.max_expansions > 10000000))
@@ -504,13 +564,15 @@ int run_bench_external(const Args& args) {
 Command bench_external_command() {
   return {{"bench-external",
            "quadsteer bench-external tpcap|benchmr|barn|movingai|all [--dir D] [--robot R] [--scale S] "
-           "[--modes LIST] [--time-limit-ms T] [--queries N] [--cases] [--json] [--figures DIR] | "
+           "[--modes LIST] [--max-expansions N] [--time-limit-ms T] [--queries N] [--cases] [--json] [--figures DIR] | "
            "barn --scale-sweep [--from A --step B --to C] [--svg F]",
            "Run a public benchmark set (docs/benchmarks.md): every case imported as `quadsteer import` does,\n"
-           "planned by the Ackermann-only baseline and the multi-modal planner within --time-limit-ms, every\n"
-           "path checked independently of the planner. Prints success, median and max planning time, median\n"
-           "length, the multi-modal/baseline cost ratio and switches per set (Markdown, or JSON), with a\n"
-           "progress line per case on stderr. --scale-sweep (barn): per world, the smallest scene scale at\n"
+           "planned by the Ackermann-only baseline and the multi-modal planner on an expansion budget\n"
+           "(--max-expansions per search; the clock, --time-limit-ms, is only a generous safety net, and every\n"
+           "plan it stops is named), every path checked independently of the planner: every figure but the\n"
+           "times is the same on any machine. Prints success, median and max planning time, median length,\n"
+           "the multi-modal/baseline cost ratio and switches per set (Markdown, or JSON), with a progress\n"
+           "line per case on stderr. --scale-sweep (barn): per world, the smallest scene scale at\n"
            "which each planner still finds a path. Exit 0 when the bench ran, 2 on bad input.",
            {{"dir", "D", "the set's folder (default benchmarks/external/SET)"},
             {"robot", "benchmark|quadsteer", "as for `quadsteer import` (default: each set's)"},
@@ -519,12 +581,12 @@ Command bench_external_command() {
             {"modes", "LIST", "the multi-modal planner's modes, e.g. ackermann,lateral,parallel,spin"},
             {"heuristic", "NAME", "planner.heuristic for both planners"},
             {"mode-selection", "all|heuristic", "planner.mode_selection"},
-            {"time-limit-ms", "T", "budget per plan (default 2000)"},
             {"max-expansions", "N", "planner.max_expansions for both planners (default: the scenario's, 200000)"},
+            {"time-limit-ms", "T", "wall-clock limit per plan (default 120000); a plan it stops is named in the output"},
             {"queries", "N", "MovingAI: the first N queries of every .scen file (default 20)"},
             {"cases", "", "also print a table of every case"},
             {"json", "", "print JSON instead of Markdown"},
-            {"figures", "DIR", "draw each set's hardest cases (failures first, then the slowest) as SVG in DIR"},
+            {"figures", "DIR", "draw each set's hardest cases (failures first, then the most expansions) as SVG in DIR"},
             {"figure-count", "N", "how many figures per set (default 3)"},
             {"scale-sweep", "", "barn only: the smallest scale each planner solves, per world"},
             {"from", "A", "scale sweep: the first scale (default 1.2)"},

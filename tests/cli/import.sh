@@ -55,19 +55,37 @@ grep -q 'g.map: line 6: has 2 characters, the header says width 3' err.txt || fa
 
 # --- bench-external: one folder with two TPCAP cases -------------------------------------------------------------
 mkdir -p two && cp "$DATA/tpcap/Case4.csv" "$DATA/tpcap/Case12.csv" two/
+# On the default budget (200 000 expansions per search, the clock only as a safety net) the result is the same on
+# every machine: Case4's baseline spends its expansions.
 expect_exit 0 "$Q" bench-external tpcap --dir two --cases --figures figs
-grep -q '^| tpcap | benchmark, scale 1 | 2 | 2 | [0-2]/2 |' out.txt || fail "set row: $(cat out.txt)"
+grep -q '^| tpcap | benchmark, scale 1 | 2 | 2 | 1/2 |' out.txt || fail "set row: $(cat out.txt)"
+grep -qx 'Budget: 200000 expansions per search, and 120000 ms of wall-clock time per plan. Stopped by the time limit (results that depend on this machine'"'"'s speed, "time" in the case table): none.' out.txt \
+  || fail "budget line: $(grep Budget out.txt)"
+grep -qx 'tpcap failures: Hybrid A\*: Case4 (budget_exhausted: expansions); multi-modal: none' out.txt || fail "failures: $(grep failures out.txt)"
+grep -q '^| Case4 | budget_exhausted: expansions | [0-9.]* | – | – | 200000 | expansions | ok |' out.txt || fail "Case4 row: $(grep Case4 out.txt)"
 grep -q '^| Case4 |' out.txt && grep -q '^| Case12 |' out.txt || fail "case rows: $(cat out.txt)"
 grep -q '^\[1/2\] tpcap Case4: baseline .*, multi-modal ok ' err.txt || fail "progress: $(cat err.txt)"
 grep -q '^\[2/2\] tpcap Case12: ' err.txt || fail "progress: $(cat err.txt)"
 [[ -s figs/tpcap-Case4.svg && -s figs/tpcap-Case12.svg ]] || fail "figures: $(ls figs)"
 grep -q '<svg' figs/tpcap-Case12.svg || fail "figure is not SVG"
-expect_exit 0 "$Q" bench-external tpcap --dir two --json
+expect_exit 0 "$Q" bench-external tpcap --dir two --json --max-expansions 20000
 cp out.txt result.json
-js "j.time_limit_ms === 2000" "j.sets.length === 1 && j.sets[0].cases.length === 2" \
+js "j.time_limit_ms === 120000" "j.max_expansions === 20000" "j.sets.length === 1 && j.sets[0].cases.length === 2" \
+   "j.sets[0].cases[0].baseline.reason === 'budget_exhausted' && j.sets[0].cases[0].baseline.stopped_by === 'expansions'" \
+   "j.sets[0].cases[0].baseline.expansions === 20000" \
+   "j.sets[0].time_limited.length === 0 && j.sets[0].cases.every(c => !c.baseline.time_limited && !c.multimodal.time_limited)" \
    "j.sets[0].cases.every(c => c.multimodal.success && c.multimodal.check === '')" \
    "j.sets[0].multimodal.successes === 2" \
    "j.sets[0].cases.every(c => !c.baseline.success || c.multimodal.cost <= c.baseline.cost + 1e-9)"
+# A plan the clock stops is named, and its failure says which budget ran out (1 ms: Case4's baseline needs seconds).
+expect_exit 0 "$Q" bench-external tpcap --dir two --time-limit-ms 1 --max-expansions 20000
+grep -q '^Budget: 20000 expansions per search, and 1 ms of wall-clock time per plan. Stopped by the time limit (results that depend on this machine'"'"'s speed, "time" in the case table): tpcap Case4 (Hybrid A\*)' out.txt \
+  || fail "time-limited plans: $(grep Budget out.txt)"
+grep -q '^tpcap failures: Hybrid A\*: Case4 (budget_exhausted: time)' out.txt || fail "time failure: $(grep failures out.txt)"
+expect_exit 0 "$Q" bench-external tpcap --dir two --json --time-limit-ms 1 --max-expansions 20000
+cp out.txt result.json
+js "j.time_limit_ms === 1" "j.sets[0].time_limited[0].case === 'Case4' && j.sets[0].time_limited[0].planner === 'baseline'" \
+   "j.sets[0].cases[0].baseline.time_limited === true"
 expect_exit 2 "$Q" bench-external tpcap --dir two --time-limit-ms 0
 expect_exit 2 "$Q" bench-external all --dir two
 expect_exit 2 "$Q" bench-external tpcap --dir grid
