@@ -1,10 +1,12 @@
 // The set-up scripts as a newcomer meets them: scripts/serve.mjs answers --help and refuses unknown options without
 // starting a server, and `npm start` (scripts/start.sh) with its port taken stops at once, before any build, naming
-// PORT=… in its message.
+// PORT=… in its message. The docs' tables of results are the scripts' output, rerun on a few cases (objective-table,
+// tracking-table, benchmark-tables).
 import assert from 'node:assert/strict';
 import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import net from 'node:net';
+import os from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
 
@@ -90,6 +92,31 @@ test('the tracking tables of docs/tracking.md and the README are scripts/trackin
   for (const row of rows) assert.ok(docs[0].includes(row), `tracking.md lacks: ${row}`);
   // The README carries the first table (errors of the smoothed trajectory).
   for (const row of rows.slice(0, files.length)) assert.ok(docs[1].includes(row), `README lacks: ${row}`);
+});
+
+test('docs/benchmarks.md\'s TPCAP failures and maze-32-32-4 queries are what bench-external prints, rerun on its expansion budget', () => {
+  // A cheap part of `node scripts/benchmark-tables.mjs all`: TPCAP's five baseline failures (two of them end at the
+  // expansion budget, so the check fails if a clock decides them) and the first 12 maze-32-32-4 queries (infeasible
+  // ones, a baseline no_path the multi-modal planner solves). About 10 s of CPU time.
+  const script = path.join(root, 'scripts', 'benchmark-tables.mjs');
+  const data = path.join(root, 'benchmarks', 'external');
+  const work = fs.mkdtempSync(path.join(os.tmpdir(), 'benchmark-tables-'));
+  try {
+    const tpcap = path.join(work, 'tpcap'), maze = path.join(work, 'maze');
+    fs.mkdirSync(tpcap);
+    fs.mkdirSync(maze);
+    for (const n of [1, 4, 7, 13, 20]) fs.copyFileSync(path.join(data, 'tpcap', `Case${n}.csv`), path.join(tpcap, `Case${n}.csv`));
+    for (const f of ['maze-32-32-4-random-1.scen', 'maze-32-32-4.map']) fs.copyFileSync(path.join(data, 'movingai', f), path.join(maze, f));
+    const check = (...args) => spawnSync(process.execPath, [script, '--bin', cli, ...args], { encoding: 'utf8', timeout: 180000 });
+    const t = check('tpcap', '--dir', tpcap);
+    assert.equal(t.status, 0, t.stderr);
+    assert.match(t.stdout, /: 7 lines of `quadsteer bench-external tpcap --dir .*` match docs\/benchmarks\.md$/m);  // 5 cases, failures, budget
+    const m = check('movingai', '--dir', maze, '--queries', '12');
+    assert.equal(m.status, 0, m.stderr);
+    assert.match(m.stdout, /: 15 lines of /);  // 12 cases, failures, infeasible, budget
+  } finally {
+    fs.rmSync(work, { recursive: true, force: true });
+  }
 });
 
 test('bench-wasm.mjs runs as many plans as --repeat asks, and says when it rounds up', () => {
