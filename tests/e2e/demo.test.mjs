@@ -157,7 +157,7 @@ test('a goal inside an obstacle gives a clear message; undo brings the plan back
   assert.equal(message.reason, 'goal_in_collision');
   assert.match(message.text, /goal pose collides with an obstacle/);
   assert.equal(await page.$eval('#banner', (b) => b.hidden), false);
-  assert.match(await page.$eval('#metrics tr[data-planner="multi"]', (tr) => tr.textContent), /goal_in_collision/);
+  assert.match(await page.$eval('#metrics tr[data-planner="multi"]', (tr) => tr.textContent), /goal blocked/);
   await shot(page, '04-goal-in-collision');
   await page.click('.tools button[data-tool="move"]');
   await page.focus('#map');

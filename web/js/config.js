@@ -26,15 +26,15 @@ export const ROBOT_FIELDS = [
   { key: 'max_steer_rate_deg', label: 'Max steer rate φ̇max', unit: '°/s', def: 360, gt: 0 },
   { key: 'v_ref', label: 'Reference speed v_ref', unit: 'm/s', def: 1.0, gt: 0 },
   { key: 'dt', label: 'Step time Δt', unit: 's', def: 0.2, gt: 0 },
-  { key: 't_switch', label: 'Mode switch time', unit: 's', def: 0.5, ge: 0 },
-  { key: 'a_max', label: 'Max acceleration', unit: 'm/s²', def: 2.0, gt: 0 },
+  { key: 't_switch', label: 'Mode switch time', unit: 's', def: 0.5, ge: 0, le: 60 },
+  { key: 'a_max', label: 'Max acceleration', unit: 'm/s²', def: 2.0, ge: 0.01, le: 50 },
 ];
 
 export const WEIGHT_FIELDS = [
-  { key: 'reverse_penalty', label: 'C_reverse', unit: '/step', def: 2.0, ge: 0, tip: 'per Δs step driven in Ackermann reverse' },
-  { key: 'steer_penalty', label: 'C_steer', unit: '/rad', def: 1.0, ge: 0, tip: '× |φ| per Δs step (ackermann, lateral)' },
-  { key: 'steer_change_penalty', label: 'C_steer-change', unit: '/rad', def: 1.0, ge: 0, tip: '× |Δφ| per change of input' },
-  { key: 'direction_change_penalty', label: 'C_direction-change', unit: '', def: 1.0, ge: 0, tip: 'per change of driving direction (cusp)' },
+  { key: 'reverse_penalty', label: 'C_reverse', unit: '/step', def: 2.0, ge: 0, le: 1e4, tip: 'per Δs step driven in Ackermann reverse' },
+  { key: 'steer_penalty', label: 'C_steer', unit: '/rad', def: 1.0, ge: 0, le: 1e4, tip: '× |φ| per Δs step (ackermann, lateral)' },
+  { key: 'steer_change_penalty', label: 'C_steer-change', unit: '/rad', def: 1.0, ge: 0, le: 1e4, tip: '× |Δφ| per change of input' },
+  { key: 'direction_change_penalty', label: 'C_direction-change', unit: '', def: 1.0, ge: 0, le: 1e4, tip: 'per change of driving direction (cusp)' },
 ];
 
 const INT_MAX = 2147483647;
@@ -116,47 +116,108 @@ export const GOAL_TOLERANCE_FIELDS = [
   { key: 'theta_deg', label: 'Heading tolerance', unit: '°', def: 0, ge: 0, le: 180, tip: 'and within ± this of the goal heading (0: exactly)' },
 ];
 
-/** The messages shown for each planner failure reason (docs/planner.md#failure); see failureMessage(). */
+/**
+ * Every code a plan's result can carry, in a few words (docs/result-format.md: `reason`, `stopped_by`,
+ * `produced_by`; packages/quadsteer/index.d.ts FailureReason, StopCause, PathSource): for the tables, the status
+ * line and the map's title, where a sentence (failureMessage) does not fit. Users never see the codes themselves.
+ */
+const REASON_LABELS = {
+  // reason (FailureReason, and 'none' on success)
+  none: 'path found',
+  start_in_collision: 'start blocked',
+  goal_in_collision: 'goal blocked',
+  out_of_map: 'outside the map',
+  no_path: 'no path exists',
+  budget_exhausted: 'no path within the budget',
+  invalid_path: 'path failed its check',
+  // stopped_by (StopCause; its 'none' is stopWords' to say: it depends on converged)
+  improvement: 'improvement budget',
+  gap: 'proof of the gap',
+  expansions: 'expansion budget',
+  time: 'time limit',
+  // produced_by (PathSource)
+  search: 'multi-modal search',
+  single_mode: 'single-mode search',
+};
+
+/**
+ * A result's code in words: reasonLabel('goal_in_collision') → 'goal blocked'. Covers every reason, stop cause
+ * and path source the module returns; an unknown code (a newer module) is shown with spaces, never as snake_case.
+ */
+export function reasonLabel(code) {
+  return REASON_LABELS[code] || String(code ?? '').replace(/_/g, ' ');
+}
+
+/**
+ * The sentences for each planner failure reason (docs/planner.md#failure); see failureMessage(), which adds what
+ * can be done about it (which modes to enable, when some are off).
+ */
 export const FAILURE_MESSAGES = {
-  start_in_collision: 'The start pose collides with an obstacle: move the start or erase the obstacle under the robot.',
-  goal_in_collision: 'The goal pose collides with an obstacle: move the goal or erase the obstacle under it.',
-  out_of_map: 'The robot’s footprint at the start or the goal leaves the map: move it away from the border.',
-  no_path: 'No path exists: every reachable pose was searched. Open a gap, or enable more modes.',
-  budget_exhausted: 'No path found within the search budget: max expansions (for each search) or the time limit (for the whole plan, all its searches together) ran out first. Raise them under Planner, or enable more modes.',
+  start_in_collision: 'The start pose collides with an obstacle: move the start or erase the obstacle under the robot. Nothing was searched.',
+  goal_in_collision: 'The goal pose collides with an obstacle: move the goal or erase the obstacle under it. Nothing was searched.',
+  out_of_map: 'The robot’s footprint at the start or the goal leaves the map: move it away from the border. Nothing was searched.',
+  no_path: 'No path exists: every reachable pose was searched. Open a gap.',
+  budget_exhausted: 'No path found within the search budget: max expansions (for each search) or the time limit (for the whole plan, all its searches together) ran out first. Raise them under Planner.',
   invalid_path: 'The planner rejected the path it found (its own check failed: a defect of the planner, not of your scenario). Export the scenario and report it.',
 };
 
+/** The failures found before any search ran (the result has no `searches`, 0 expansions). */
+export const REFUSED_BEFORE_SEARCH = ['start_in_collision', 'goal_in_collision', 'out_of_map'];
+
+/**
+ * Did any search run for this result? Not when the start or the goal was refused first (no `searches`), nor when
+ * the searches expanded nothing (no_path at 0 expansions: the obstacles close every way from the start to the goal,
+ * which the 2-D heuristic sees before the first expansion).
+ */
+export function searched(result) {
+  return !!(result && result.searches && !REFUSED_BEFORE_SEARCH.includes(result.reason) && result.metrics && result.metrics.expansions > 0);
+}
+
 /** Words for a search's stopped_by (docs/result-format.md#metrics); none: it ran out of nodes worth expanding. */
 export function stopWords(stoppedBy, converged) {
-  switch (stoppedBy) {
-    case 'improvement': return 'improvement budget';
-    case 'gap': return 'proof of the gap';
-    case 'expansions': return 'expansion budget';
-    case 'time': return 'time limit';
-    case 'none': return converged ? 'no cheaper path left' : 'search complete';
-    default: return String(stoppedBy || '');
-  }
+  if (stoppedBy === 'none') return converged ? 'no cheaper path left' : 'search complete';
+  return reasonLabel(stoppedBy);
 }
 
 /** 12345 → "12,345" (toLocaleString would load ICU's data on first use: 100 ms). */
 export function thousands(v) { return String(v).replace(/\B(?=(\d{3})+(?!\d))/g, ','); }
 
+/** "a", "a or b", "a, b or c". */
+const orList = (items) => (items.length < 2 ? items.join('') : `${items.slice(0, -1).join(', ')} or ${items.at(-1)}`);
+
+/**
+ * What enabling modes could do for a failed plan: " Or enable a mode that is off: spin." — only when some mode is
+ * off, naming those; nothing for the Hybrid A* baseline (its result's modes are fewer than the planner section's:
+ * it drives Ackermann alone by definition).
+ */
+function modeAdvice(result, planner) {
+  const enabled = planner.modes || DEFAULT_MODES;
+  const used = result.modes || enabled;
+  if (used.length < enabled.length && used.every((m) => enabled.includes(m))) return '';
+  const off = MODES.filter((m) => !used.includes(m));
+  return off.length ? ` Or enable ${off.length === 1 ? 'the mode that is off' : 'a mode that is off'}: ${orList(off)}.` : '';
+}
+
 /**
  * The message for a failed plan: FAILURE_MESSAGES, made precise where the result says more — which budget ran
- * out (per search) for budget_exhausted, the planner's own words for invalid_path. planner: the scenario's
- * planner section (for the budgets in force).
+ * out (per search) for budget_exhausted, the planner's own words for invalid_path, a no_path found before any
+ * expansion — and, for no_path and budget_exhausted, which modes that are off might help. planner: the scenario's
+ * planner section (for the budgets and modes in force).
  */
 export function failureMessage(result, planner = {}) {
   const reason = result.reason;
   if (reason === 'invalid_path') return FAILURE_MESSAGES.invalid_path + (result.message ? ` The check says: ${result.message}` : '');
-  if (reason !== 'budget_exhausted') return FAILURE_MESSAGES[reason] || reason;
+  const advice = reason === 'no_path' || reason === 'budget_exhausted' ? modeAdvice(result, planner) : '';
+  if (reason === 'no_path' && !searched(result))
+    return 'No path exists: the obstacles close every way from the start to the goal, which the planner saw before searching any pose. Open a gap.' + advice;
+  if (reason !== 'budget_exhausted') return FAILURE_MESSAGES[reason] ? FAILURE_MESSAGES[reason] + advice : `No path: ${reasonLabel(reason)}.`;
   const maxExp = planner.max_expansions ?? 200000, limit = planner.time_limit_ms ?? 5000;
   const name = ([key, s]) => (key === 'main' && !(s.modes && s.modes.length === 1) ? 'the multi-modal search' : `the ${(s.modes || ['start mode'])[0]}-only search`);
   if (result.metrics && result.metrics.stopped_by === 'time')
-    return `No path found within the time limit: the plan’s ${thousands(limit)} ms (Time limit under Planner, shared by its searches) ran out first. Raise it, or enable more modes.`;
+    return `No path found within the time limit: the plan’s ${thousands(limit)} ms (Time limit under Planner, shared by its searches) ran out first. Raise it.` + advice;
   const spent = Object.entries(result.searches || {}).filter(([, s]) => s.stopped_by === 'expansions').map(name);
   return `No path found within the expansion budget: each search may expand ${thousands(maxExp)} nodes (Max expansions under Planner)` +
-    (spent.length ? `; ${spent.join(' and ')} ${spent.length > 1 ? 'both reached it' : 'reached it'}` : '') + '. Raise it, or enable more modes.';
+    (spent.length ? `; ${spent.join(' and ')} ${spent.length > 1 ? 'both reached it' : 'reached it'}` : '') + '. Raise it.' + advice;
 }
 
 /** Local check of one field value; returns an error message or ''. */

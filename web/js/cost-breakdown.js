@@ -7,7 +7,7 @@
 // (planner.objective "time") the sentence leads with the driving times as planned (metrics.drive_time), then says
 // what the paths cost; under each objective the card can also say which path wins (objectiveLine, for the
 // results main.js keeps per objective for the scene shown).
-import { OBJECTIVES, stopWords } from './config.js';
+import { OBJECTIVES, reasonLabel, searched, stopWords } from './config.js';
 import { COST_TERMS, escapeHtml, roundedTerms } from './metrics.js';
 import { Modal } from './modal.js';
 import { costWeights, num, robotSymbols } from './paper-symbols.js';
@@ -47,10 +47,10 @@ function reasonWords(result) {
     case 'start_in_collision': return 'the start pose collides with an obstacle';
     case 'goal_in_collision': return 'the goal pose collides with an obstacle';
     case 'out_of_map': return 'the footprint leaves the map at the start or the goal';
-    case 'no_path': return 'every pose it can reach was searched';
+    case 'no_path': return searched(result) ? 'every pose it can reach was searched' : 'the obstacles close every way from the start to the goal, before any pose was searched';
     case 'budget_exhausted': return `its ${result.metrics && result.metrics.stopped_by === 'time' ? 'time limit' : 'expansion budget'} ran out first`;
     case 'invalid_path': return 'the planner rejected the path it found';
-    default: return String(result.reason);
+    default: return reasonLabel(result.reason);
   }
 }
 

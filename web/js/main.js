@@ -1,7 +1,7 @@
 // Wires the page together: the scenario state, the three workers (multi-modal plan, baseline plan, tools), the
 // map views and editor, the player and plots, the forms, the teaching tabs and dialogs, files and the URL hash.
 import { animationTarget, buildScene, currentPlan, currentTracking } from './scene.js';
-import { failureMessage, objectiveOf } from './config.js';
+import { failureMessage, objectiveOf, reasonLabel } from './config.js';
 import { CostBreakdown, termWeights } from './cost-breakdown.js';
 import { CurveExplorer } from './curves.js';
 import { TOOLS, WorldEditor } from './editor.js';
@@ -259,7 +259,7 @@ function finalStatus() {
   if (app.rows.multi.state === 'error') return setStatus('bad', 'planner error');
   if (!m) return setStatus('', 'idle');
   if (m.result.success) setStatus('ok', `planned · ${m.result.metrics.time_ms.toFixed(0)} ms`);
-  else setStatus('bad', m.result.reason.replace(/_/g, ' '));
+  else setStatus('bad', reasonLabel(m.result.reason));
 }
 
 function setStatus(kind, text) {

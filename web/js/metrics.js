@@ -7,7 +7,7 @@
 // (planner.objective: cost or driving time), which is the results' own (metrics.objective): its column underlined,
 // the planner that wins under it marked; the search's figures are in the objective's units.
 // docs/result-format.md#metrics.
-import { OBJECTIVES, failureMessage, objectiveOf, stopWords, thousands } from './config.js';
+import { OBJECTIVES, failureMessage, objectiveOf, reasonLabel, searched, stopWords, thousands } from './config.js';
 
 /** Milliseconds: one decimal below 100 ms, whole above (keeps the column narrow), thousands separated. */
 const ms = (v) => (v < 100 ? v.toFixed(1) : thousands(v.toFixed(0)));
@@ -104,7 +104,7 @@ export function renderMetrics(table, rows, caption = '', planner = {}) {
     else if (!r.result) cells = `<td colspan="${COLUMNS.length}" class="muted">—</td>`;
     else if (!r.result.success) {
       const m = r.result.metrics;
-      cells = `<td colspan="4" class="fail" title="${escapeHtml(failureMessage(r.result, planner))}">${r.result.reason}</td>` +
+      cells = `<td colspan="4" class="fail" data-reason="${r.result.reason}" title="${escapeHtml(failureMessage(r.result, planner))}">${escapeHtml(reasonLabel(r.result.reason))}</td>` +
         `<td data-key="expansions">${column('expansions')[2](m.expansions)}</td><td data-key="time_ms">${column('time_ms')[2](m.time_ms)}</td>`;
     } else {
       const m = r.result.metrics;
@@ -175,7 +175,21 @@ export function renderObjective(table, rows, planner = {}) {
 function noNumbers(r) {
   if (r.state === 'pending') return 'planning…';
   if (r.state !== 'done' || !r.result) return r.error || '—';
-  return `no path: ${r.result.reason}`;
+  return reasonLabel(r.result.reason);
+}
+
+/**
+ * Why no search ran for a failed result (searched() is false): the start or the goal was refused first, or the
+ * obstacles close every way to the goal (no_path at 0 expansions).
+ */
+export function notSearchedWords(result) {
+  switch (result.reason) {
+    case 'start_in_collision': return 'No search ran: the start pose collides with an obstacle.';
+    case 'goal_in_collision': return 'No search ran: the goal pose collides with an obstacle.';
+    case 'out_of_map': return 'No search ran: the footprint leaves the map at the start or the goal.';
+    case 'no_path': return 'No search ran: the obstacles close every way from the start to the goal.';
+    default: return `No search ran: ${reasonLabel(result.reason)}.`;
+  }
 }
 
 /**
@@ -256,26 +270,42 @@ export function renderSearch(table, rows, note, planner = {}) {
   const { objective } = rowsObjective(rows, planner);
   const time = objective === 'time';
   const v = (x) => objectiveValue(x, objective);
+  const unsearched = (r) => r.state === 'done' && r.result && !r.result.success && !searched(r.result);
   const head = `<thead><tr><th>Search</th>${rows.map((r) => {
     const obj = r.state === 'done' && r.result && r.result.metrics ? r.result.metrics.objective || objective : objective;
-    const tip = r.state === 'done' && r.result ? Object.entries(r.result.searches || {}).map(([k, s]) => searchLine(k, s, obj)).join('\n') : '';
+    const tip = r.state === 'done' && r.result ? (unsearched(r) ? notSearchedWords(r.result)
+      : Object.entries(r.result.searches || {}).map(([k, s]) => searchLine(k, s, obj)).join('\n')) : '';
     return `<th colspan="2" data-planner="${r.key}" title="${escapeHtml(tip)}"><span class="row-swatch ${r.key}"></span>${r.label}</th>`;
   }).join('')}</tr></thead>`;
   const done = (r) => r.state === 'done' && r.result;
+  // a plan refused before searching has no first path, final, refinement, proof or end to show: one cell says so
+  const notRun = (r, span) => `<td colspan="2"${span > 1 ? ` rowspan="${span}"` : ''} class="words not-searched" data-planner="${r.key}" ` +
+    `data-key="not_searched" data-reason="${r.result.reason}">${escapeHtml(notSearchedWords(r.result))}</td>`;
   const cell = (r, key, value, html, cls = '') => `<td data-planner="${r.key}" data-key="${key}" data-value="${value}"${cls ? ` class="${cls}"` : ''}>${html}</td>`;
+  const cols = `<colgroup><col style="width:20%">${rows.map(() => '<col style="width:16%"><col style="width:24%">').join('')}</colgroup>`;
+  if (rows.every(unsearched)) {
+    // nothing was searched: no "First path", "Ended by" … rows, only what happened instead
+    table.innerHTML = cols + head + `<tbody><tr><th scope="row" title="what the planner did">Search</th>${rows.map((r) => notRun(r, 1)).join('')}</tr></tbody>`;
+    table.dataset.objective = objective;
+    if (note) { note.hidden = true; note.innerHTML = ''; }
+    return;
+  }
   const first = rows.map((r) => {
+    if (unsearched(r)) return notRun(r, 5);
     const f = done(r) && r.result.success && r.result.metrics.first_solution;
     if (!f) return `<td colspan="2" data-planner="${r.key}" class="muted">${escapeHtml(done(r) ? 'none' : noNumbers(r))}</td>`;
     return cell(r, 'first_cost', f.cost, v(f.cost)) + cell(r, 'first_expansions', f.expansions, `<span class="muted">at</span> ${thousands(f.expansions)}`);
   }).join('');
   const key = objectiveKey(objective);
   const final = rows.map((r) => {
+    if (unsearched(r)) return '';
     if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
     const m = r.result.metrics;
     return (r.result.success ? cell(r, key, m[key], `<span class="muted">→</span> ${v(m[key])}`) : `<td data-planner="${r.key}" class="muted">—</td>`) +
       cell(r, 'expansions', m.expansions, `<span class="muted">after</span> ${thousands(m.expansions)}`);
   }).join('');
   const refined = rows.map((r) => {
+    if (unsearched(r)) return '';
     if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
     if (!r.result.success) return `<td colspan="2" data-planner="${r.key}" class="muted">—</td>`;
     const f = r.result.refinement;
@@ -284,6 +314,7 @@ export function renderSearch(table, rows, note, planner = {}) {
       `data-value="${f ? (time ? f.drive_time_before : f.cost_before) : ''}">${escapeHtml(refinedWords(f, objective))}</td>`;
   }).join('');
   const proved = rows.map((r) => {
+    if (unsearched(r)) return '';
     if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
     if (!r.result.success) return `<td colspan="2" data-planner="${r.key}" class="muted">—</td>`;
     const m = r.result.metrics;
@@ -292,11 +323,11 @@ export function renderSearch(table, rows, note, planner = {}) {
       `title="${bound}, within the search’s grid of cells and headings">${provedWords(m.gap, objective)}</td>`;
   }).join('');
   const ended = rows.map((r) => {
+    if (unsearched(r)) return '';
     if (!done(r)) return `<td colspan="2" data-planner="${r.key}"></td>`;
     const m = r.result.metrics;
     return `<td colspan="2" class="words" data-planner="${r.key}" data-key="stopped_by" data-value="${m.stopped_by}" data-produced-by="${m.produced_by || ''}">${stopWords(m.stopped_by, m.converged)}</td>`;
   }).join('');
-  const cols = `<colgroup><col style="width:20%">${rows.map(() => '<col style="width:16%"><col style="width:24%">').join('')}</colgroup>`;
   const what = time ? 'its driving time as planned [s]' : 'its cost';
   const better = time ? 'faster' : 'cheaper';
   table.innerHTML = cols + head + `<tbody><tr><th scope="row" title="the plan’s first path: ${what}, and the expansions (all searches) when it was found">First path</th>${first}</tr>` +

@@ -3,7 +3,7 @@
 // tree, the legend, a title, and the animated robot at the player's time — of the plans made for the world shown
 // (currentPlan), never of another. With Track on, the main map also shows the multi-modal plan's tracked run: its
 // path, faint, and its robot, translucent, at the same time t (currentTracking).
-import { BASELINE_COLOR } from './config.js';
+import { BASELINE_COLOR, reasonLabel } from './config.js';
 import { RAW_PATH_STYLE } from './render.js';
 import { TRACKED_PATH_STYLE, TRACK_COLOR } from './tracking.js';
 import { trajectoryMarkers } from './trajectory-timeline.js';
@@ -40,7 +40,7 @@ export function animationTarget(app) {
 function summary(label, plan) {
   if (!plan) return `${label}: …`;
   const r = plan.result;
-  if (!r.success) return `${label}: ${r.reason.replace(/_/g, ' ')}`;
+  if (!r.success) return `${label}: ${reasonLabel(r.reason)}`;
   const m = r.metrics;
   return `${label} · ${m.length.toFixed(2)} m · cost ${m.cost.toFixed(2)} · ${m.switches} switch${m.switches === 1 ? '' : 'es'}`;
 }
