@@ -205,7 +205,7 @@ function compare(base, multi, doc) {
 }
 
 /** The modes a solved path is in, from the start's mode on, in order: "ackermann → parallel". */
-function modeSequence(result, doc) {
+export function modeSequence(result, doc) {
   const start = (doc.start && doc.start.mode) || 'ackermann'; // the scenario format's default
   return [start, ...(result.segments || []).map((s) => s.mode)].filter((m, i, all) => i === 0 || m !== all[i - 1]).join(' → ');
 }
@@ -294,6 +294,68 @@ export function objectiveLine(objective, run) {
     : `cost ${shown(cost(only))}, ${seconds(drive(only))} as planned`}).`);
 }
 
+// ---- lighting a term's or a segment's pieces on the path -------------------------------------------------------
+
+/** The event the map listens to (path-highlight.js): detail null clears, else {kind, segments, points}. */
+export const HIGHLIGHT_EVENT = 'quadsteer:highlight';
+
+/**
+ * Where a term of g(n) is paid on a solved result's path: {kind, segments: [indices], points: [{x, y, label}]}.
+ * length: every segment; switch: a point at each mode switch (two waypoints of one pose and different modes,
+ * docs/result-format.md#waypoints); direction_change: a point at each cusp; reverse, steer, steer_change: the
+ * segments whose term is not 0 (reverse: Ackermann reverse; steer: steering in ackermann or lateral).
+ */
+export function termHighlight(result, kind, term) {
+  const segs = result.segments || [], wps = result.waypoints || [];
+  const points = [];
+  if (term === 'switch' || term === 'direction_change') {
+    for (let i = 1; i < wps.length; i++) {
+      const a = wps[i - 1], b = wps[i];
+      if (term === 'switch' && a.mode !== b.mode) points.push({ x: b.x, y: b.y, label: `${a.mode} → ${b.mode}` });
+      if (term === 'direction_change' && a.mode === b.mode && a.direction !== b.direction) points.push({ x: b.x, y: b.y, label: 'cusp' });
+    }
+    return { kind, segments: [], points };
+  }
+  const segments = segs.map((seg, i) => (term === 'length' || (seg.cost_terms && seg.cost_terms[term] > 0) ? i : -1)).filter((i) => i >= 0);
+  return { kind, segments, points };
+}
+
+/** One segment of a solved result's path. */
+export const segmentHighlight = (kind, index) => ({ kind, segments: [index], points: [] });
+
+/**
+ * Hovering or focusing an element of `root` that names a term (data-term) or a segment (data-segment) lights its
+ * pieces on that planner's path (the nearest data-planner; a term row of both planners: the multi-modal one when it
+ * has a path); leaving it, or blur, clears. resultOf(kind) → the solved result of that planner, or null.
+ */
+export function wireHighlights(root, resultOf) {
+  let shown = 'null'; // nothing lit
+  const send = (detail) => {
+    const key = JSON.stringify(detail);
+    if (key === shown) return;
+    shown = key;
+    document.dispatchEvent(new CustomEvent(HIGHLIGHT_EVENT, { detail }));
+  };
+  const detailOf = (target) => {
+    const el = target instanceof Element && (target.closest('[data-segment]') || target.closest('[data-term]'));
+    if (!el || !root.contains(el)) return null;
+    const owner = el.closest('[data-planner]');
+    let kind = owner && root.contains(owner) ? owner.dataset.planner : '';
+    if (!kind) kind = resultOf('multi') ? 'multi' : 'baseline';
+    const result = resultOf(kind);
+    if (!result) return null;
+    if (el.dataset.segment !== undefined) return segmentHighlight(kind, Number(el.dataset.segment));
+    return termHighlight(result, kind, el.dataset.term);
+  };
+  const enter = (e) => send(detailOf(e.target));
+  const leave = (e) => { if (!detailOf(e.relatedTarget)) send(null); };
+  root.addEventListener('mouseover', enter);
+  root.addEventListener('focusin', enter);
+  root.addEventListener('mouseout', leave);
+  root.addEventListener('focusout', leave);
+  return { clear: () => send(null) };
+}
+
 // ---- the tables ---------------------------------------------------------------------------------------------
 
 /** How a segment moves, in words. */
@@ -340,7 +402,7 @@ function segmentTable(r, doc) {
   const body = r.result.segments.map((seg, i) => {
     const terms = COST_TERMS.map((t, j) => cell(`data-term="${t.key}" data-value="${seg.cost_terms[t.key] || 0}" title="${seg.cost_terms[t.key] || 0}"`,
       shown(S.rows[i][j]), S.rows[i][j] === 0 ? 'zero' : '')).join('');
-    return `<tr data-segment="${i}" data-mode="${seg.mode}"><td>${i + 1}</td><td class="seg" title="${seg.length} m">${pill(seg.mode)} ${segmentWords(seg)}</td>` +
+    return `<tr data-segment="${i}" data-mode="${seg.mode}" tabindex="0" title="segment ${i + 1}: hover or focus to light it on the map"><td>${i + 1}</td><td class="seg" title="${seg.length} m">${pill(seg.mode)} ${segmentWords(seg)}</td>` +
       `${terms}${cell(`data-key="cost" data-value="${seg.cost}" title="${seg.cost}"`, shown(S.rowTargets[i]))}</tr>`;
   }).join('');
   const m = r.result.metrics;
@@ -361,7 +423,7 @@ function termTable(base, multi, doc) {
     if (!p) return cell(`data-planner="${kind}" data-term="${key}"`, '—', 'muted');
     const extra = count(key, p.metrics);
     const exact = p.metrics.cost_terms[key] || 0;
-    return cell(`data-planner="${kind}" data-term="${key}" data-value="${exact}" title="${exact}"`,
+    return cell(`data-planner="${kind}" data-term="${key}" data-value="${exact}" title="${exact}" tabindex="0"`,
       `${shown(p.terms[i])}${extra ? ` <span class="muted">(${extra})</span>` : ''}`);
   };
   const diff = (a, b, attrs) => {
@@ -391,6 +453,26 @@ export class CostBreakdown {
     this.rows = null;
     this.doc = null;
     this.modal = new Modal(dialog, opener, () => this.renderDialog());
+    // a term or a segment of the tables lights its pieces on the path; closing the dialog clears
+    this.highlights = [];
+    const inDialog = this.lightFrom(dialog.querySelector('.dialog-body'));
+    dialog.addEventListener('close', () => inDialog.clear());
+  }
+
+  /**
+   * The terms and segments named in `root` (the dialog's tables, the card's cost split) light their pieces of the
+   * path shown; a new result clears what they lit (its rows are drawn anew, with no mouseout).
+   */
+  lightFrom(root) {
+    const wired = wireHighlights(root, (kind) => this.solvedResult(kind));
+    this.highlights.push(wired);
+    return wired;
+  }
+
+  /** The solved result of a planner shown ('multi', 'baseline'), or null. */
+  solvedResult(kind) {
+    const r = this.rows && this.rows.find((row) => row.key === kind);
+    return r && solved(r) ? r.result : null;
   }
 
   /**
@@ -399,6 +481,7 @@ export class CostBreakdown {
    * the objective in force is being planned, or null (none for this scene).
    */
   update(rows, doc, runs = {}) {
+    if (this.rows && rows.some((r, i) => !this.rows[i] || r.result !== this.rows[i].result)) this.highlights.forEach((h) => h.clear()); // another path
     this.rows = rows;
     this.doc = doc;
     const why = this.explanation();

@@ -23,6 +23,7 @@ import { ScenarioState, blankScenario } from './state.js';
 import { decodeHash, encodeHash, presetHash } from './url-hash.js';
 import { TrackControl } from './track-control.js';
 import { NOISE_LEVELS, checkSeed, renderTracking } from './tracking.js';
+import { WhatIf } from './what-if.js';
 import { WheelView } from './wheel-view.js';
 import { WorldView } from './world-view.js';
 import { PlannerWorker } from './worker-client.js';
@@ -277,6 +278,13 @@ function busyChanged() {
 }
 
 const breakdown = new CostBreakdown($('#why-won'), $('#btn-why'), $('#why-dialog'), $('#why-each'));
+// "Why this path won": the what-if sliders (they edit the scenario: the usual re-plan, undo, forms), and the cost
+// split's terms light their pieces on the path as the dialog's rows do (cost-breakdown.js lightFrom)
+const whatIf = new WhatIf($('#what-if'), state, () => {
+  const m = app.plans.multi, b = app.plans.baseline;
+  return !!(m && b && m.job.gen === b.job.gen && m.job.args[0].text === state.toText());
+});
+breakdown.lightFrom($('#cost-split'));
 
 /**
  * The scene a plan is for, all but its objective: the world (map, start, goal), the robot, the planner's other
@@ -327,6 +335,7 @@ function updateMetrics() {
   renderObjective($('#objective-summary'), rows, state.doc.planner);
   renderCostSplit($('#cost-split'), rows, termWeights(state.doc));
   breakdown.update(rows, state.doc, runsShown(rows));
+  whatIf.update(rows);
   renderSearch($('#search-summary'), rows, $('#produced-by'), state.doc.planner);
   renderTrajectory($('#trajectory-summary'), rows);
   renderTracking($('#tracking-summary'), tracker.view());
@@ -760,4 +769,4 @@ app.replan = replan;
 app.player = player;
 app.plots = plots;
 app.views = { main: mainView, base: baseView };
-app.teaching = { intro, breakdown };
+app.teaching = { intro, breakdown, whatIf };
