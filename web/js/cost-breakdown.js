@@ -531,7 +531,7 @@ export class CostBreakdown {
       `<h3>Segment by segment <span class="muted">— a segment is one mode and one direction; a switch belongs to the segment it begins</span></h3>` +
       `<div class="segment-tables">${segmentTable(base, this.doc)}${segmentTable(multi, this.doc)}</div>` +
       '<p class="hint">g(n) = g_prev + Δs + C_reverse·𝟙[d = −1] + C_steer·|φ| + C_steer-change·|Δφ| + C_direction-change·𝟙[d ≠ d_prev] + ' +
-      'C_switch·𝟙[m ≠ m_prev], summed over the path (paper, “Cost and Heuristic Functions”). Hover a number for its exact value.</p>';
+      'C_switch·𝟙[m ≠ m_prev], summed over the path (paper, “Cost and Heuristic Functions”). Hover a number for its exact value; hover or focus (Tab) a planner’s term or a segment to light it on the map.</p>';
     body.scrollTop = scroll;
   }
 }
