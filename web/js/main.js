@@ -1,7 +1,7 @@
 // Wires the page together: the scenario state, the three workers (multi-modal plan, baseline plan, tools), the
 // map views and editor, the player and plots, the forms, the teaching tabs and dialogs, files and the URL hash.
 import { animationTarget, buildScene, currentPlan, currentTracking, shownPlan } from './scene.js';
-import { failureMessage, objectiveOf } from './config.js';
+import { failureMessage, objectiveOf, reasonLabel } from './config.js';
 import { CostBreakdown, termWeights } from './cost-breakdown.js';
 import { CurveExplorer } from './curves.js';
 import { TOOLS, WorldEditor } from './editor.js';
@@ -23,6 +23,7 @@ import { ScenarioState, blankScenario } from './state.js';
 import { decodeHash, encodeHash, presetHash } from './url-hash.js';
 import { TrackControl } from './track-control.js';
 import { NOISE_LEVELS, checkSeed, renderTracking } from './tracking.js';
+import { WhatIf } from './what-if.js';
 import { WheelView } from './wheel-view.js';
 import { WorldView } from './world-view.js';
 import { PlannerWorker } from './worker-client.js';
@@ -300,7 +301,7 @@ function finalStatus() {
   if (app.rows.multi.state === 'error') return setStatus('bad', 'planner error');
   if (!m) return setStatus('', 'idle');
   if (m.result.success) setStatus('ok', `planned · ${m.result.metrics.time_ms.toFixed(0)} ms`);
-  else setStatus('bad', m.result.reason.replace(/_/g, ' '));
+  else setStatus('bad', reasonLabel(m.result.reason));
 }
 
 function setStatus(kind, text) {
@@ -318,6 +319,13 @@ function busyChanged() {
 }
 
 const breakdown = new CostBreakdown($('#why-won'), $('#btn-why'), $('#why-dialog'), $('#why-each'));
+// "Why this path won": the what-if sliders (they edit the scenario: the usual re-plan, undo, forms), and the cost
+// split's terms light their pieces on the path as the dialog's rows do (cost-breakdown.js lightFrom)
+const whatIf = new WhatIf($('#what-if'), state, () => {
+  const m = app.plans.multi, b = app.plans.baseline;
+  return !!(m && b && m.job.gen === b.job.gen && m.job.args[0].text === state.toText());
+});
+breakdown.lightFrom($('#cost-split'));
 
 /**
  * The scene a plan is for, all but its objective: the world (map, start, goal), the robot, the planner's other
@@ -369,6 +377,7 @@ function updateMetrics() {
   renderObjective($('#objective-summary'), rows, state.doc.planner);
   renderCostSplit($('#cost-split'), rows, termWeights(state.doc));
   breakdown.update(rows, state.doc, runsShown(rows));
+  whatIf.update(rows);
   renderSearch($('#search-summary'), rows, $('#produced-by'), state.doc.planner);
   renderTrajectory($('#trajectory-summary'), rows);
   renderTracking($('#tracking-summary'), tracker.view());
@@ -825,4 +834,4 @@ app.replan = replan;
 app.player = player;
 app.plots = plots;
 app.views = { main: mainView, base: baseView };
-app.teaching = { intro, breakdown };
+app.teaching = { intro, breakdown, whatIf };
