@@ -130,6 +130,7 @@ const REASON_LABELS = {
   no_path: 'no path exists',
   budget_exhausted: 'no path within the budget',
   invalid_path: 'path failed its check',
+  cancelled: 'stopped by cancel', // also a StopCause: the request's cancel check (the page's Cancel, a superseded plan)
   // stopped_by (StopCause; its 'none' is stopWords' to say: it depends on converged)
   improvement: 'improvement budget',
   gap: 'proof of the gap',
@@ -159,6 +160,7 @@ export const FAILURE_MESSAGES = {
   no_path: 'No path exists: every reachable pose was searched. Open a gap.',
   budget_exhausted: 'No path found within the search budget: max expansions (for each search) or the time limit (for the whole plan, all its searches together) ran out first. Raise them under Planner.',
   invalid_path: 'The planner rejected the path it found (its own check failed: a defect of the planner, not of your scenario). Export the scenario and report it.',
+  cancelled: 'Planning was cancelled before it found a path. Press Re-plan to plan again.',
 };
 
 /** The failures found before any search ran (the result has no `searches`, 0 expansions). */
