@@ -93,12 +93,13 @@ test('the page is cross-origin isolated, so a superseded plan can be stopped in 
 });
 
 for (const { name, file } of INDEX) {
-  test(`${name}: a path is drawn in at least 95 % of the frames of a 2 s drag of the goal, and no worker restarts`, async () => {
+  test(`${name}: a path is drawn in at least 95 % of the frames of a 2 s drag of the goal, and no worker restarts`, async (t) => {
     const first = await choosePreset(name);
     assert.equal(first.success, true, `${name} plans: ${first.reason}`);
     const drag = dragWithPaths(file, 0.4);
     assert.ok(drag, `${name}: a direction to drag the goal 0.4 m along which paths exist`);
     const { frames, withPath, starts } = await dragGoalCountingFrames(drag.from, drag.to);
+    t.diagnostic(`${name}: a path in ${withPath} of ${frames} frames`);
     assert.ok(frames >= 10, `${name}: ${frames} frames in a 2 s drag`);
     assert.ok(withPath / frames >= 0.95, `${name}: a path in ${withPath} of ${frames} frames (${(100 * withPath / frames).toFixed(1)} %)`);
     assert.equal(starts, 0, `${name}: the multi-modal worker was restarted ${starts} times during the drag`);
