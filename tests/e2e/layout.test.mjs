@@ -73,6 +73,9 @@ test('the Curves tab draws reverse pieces dashed, forward pieces solid', async (
   await fresh('#preset=env1-s1');
   await page.click('[data-tab="curves"]');
   await page.waitForSelector('#curve-table tr[data-mode="spin"]');
+  // the explorer starts with two headings; "Same heading" gives the poses A and B below
+  await page.click('#curve-align');
+  await page.waitForFunction(() => /L-S-R-/.test(document.querySelector('#curve-table tr[data-mode="lateral"]').textContent));
   const only = async (mode) => {
     for (const m of ['ackermann', 'lateral', 'parallel', 'spin']) {
       const sel = `#curve-table input[data-mode="${m}"]`;

@@ -2,7 +2,7 @@
 // the paper's symbols and the values of the robot shown ("Multi-Modal Reeds-Shepp Curves": κ⁽¹⁾ = 2·tan φmax / L,
 // κ⁽²⁾ = 2·tan φmax / W, κ⁽³⁾(t) = φ̇(t)/v(t); docs/curves.md for the conventions).
 import { DEG, MODE_COLORS } from './config.js';
-import { costWeights, num, robotSymbols } from './paper-symbols.js';
+import { costWeights, notation, num, robotSymbols } from './paper-symbols.js';
 
 const swatch = (mode) => `<span class="swatch" style="background:${MODE_COLORS[mode]}"></span>`;
 
@@ -38,5 +38,5 @@ function curvatures(q, weights) {
 /** Writes the key for the scenario `doc` (its robot and cost weights) into `el`. */
 export function renderCurveKey(el, doc) {
   el.innerHTML = `<h3>Key to the words</h3>${letters()}<h3>Curvature per mode <span class="muted">(this robot)</span></h3>` +
-    curvatures(robotSymbols(doc), costWeights(doc));
+    curvatures(robotSymbols(doc), costWeights(doc)) + notation('kappa') + notation('kappa3');
 }

@@ -18,7 +18,10 @@ export class CurveExplorer {
     this.vp = new Viewport(this.canvas);
     this.table = root.querySelector('#curve-table');
     this.key = root.querySelector('#curve-key');
-    this.poses = { from: { x: 1.2, y: 1.2, theta: 0 }, to: { x: 4.6, y: 2.6, theta: 0 } };
+    // two different headings from the start (a left turn of 90°), so that the modes differ at once: parallel and spin
+    // have no curve between them; "Same heading" lines them up
+    this.poses = { from: { x: 1.2, y: 1.2, theta: 0 }, to: { x: 4.6, y: 2.6, theta: Math.PI / 2 } };
+    this.posesEl = root.querySelector('#curve-poses');
     this.hidden = new Set();
     this.result = null;
     this.error = '';
@@ -115,8 +118,9 @@ export class CurveExplorer {
       }
       ctx.setLineDash([]);
     }
-    // what the last draw showed (for the tests): each run of one direction in CSS px, and its dash pattern
-    this.canvas.drawn = { runs: drawn, scale: vp.scale };
+    // what the last draw showed (for the tests): each run of one direction in CSS px, its dash pattern, the poses
+    this.canvas.drawn = { runs: drawn, scale: vp.scale, poses: { from: { ...this.poses.from }, to: { ...this.poses.to } } };
+    this.renderPoses();
     for (const [name, color] of [['from', '#0f766e'], ['to', '#b45309']]) {
       const p = this.poses[name];
       drawRobot(ctx, p, robot, { color, fill: 0.15, px: vp.px(1), lineWidth: 2, dashed: name === 'to' });
@@ -134,6 +138,18 @@ export class CurveExplorer {
     const lines = ctx.measureText(hint.join(' ')).width + 20 <= vp.width ? [hint.join(' ')] : hint;
     lines.forEach((t, i) => ctx.fillText(t, 10, 8 + 16 * i));
     if (this.error) { ctx.fillStyle = '#b91c1c'; ctx.fillText(this.error, 10, 8 + 16 * lines.length + 2); }
+  }
+
+  /** The two poses in numbers (position and heading), under the buttons. */
+  renderPoses() {
+    if (!this.posesEl) return;
+    const deg = (t) => `${(Math.atan2(Math.sin(t), Math.cos(t)) * 180 / Math.PI).toFixed(1)}°`;
+    const pose = (name, label) => {
+      const p = this.poses[name];
+      return `<span class="pose-${name}" data-pose="${name}" data-theta="${p.theta}">${label} (${p.x.toFixed(2)}, ${p.y.toFixed(2)}) m, θ = ${deg(p.theta)}</span>`;
+    };
+    const html = `${pose('from', 'From')} → ${pose('to', 'to')}`;
+    if (this.posesEl.innerHTML !== html) this.posesEl.innerHTML = html;
   }
 
   renderTable() {

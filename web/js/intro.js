@@ -5,7 +5,7 @@
 import { BASELINE_COLOR, DEG, MODE_COLORS } from './config.js';
 import { escapeHtml } from './metrics.js';
 import { Modal } from './modal.js';
-import { costWeights, num, robotSymbols } from './paper-symbols.js';
+import { costWeights, notation, num, robotSymbols } from './paper-symbols.js';
 import { WHEEL_SYMBOLS } from './robot-labels.js';
 import { WheelView } from './wheel-view.js';
 
@@ -30,7 +30,8 @@ function overview(q, w) {
     C_switch = v_ref·t_switch + v_ref²/a_max = ${num(q.vRef)}·${num(q.tSwitch)} + ${num(q.vRef)}²/${num(q.aMax)} =
     ${num(q.cSwitch)} (${num(q.cSwitchStart)} at the start, where the robot only speeds up): it stops, turns its wheels and
     sets off again. Steering costs C_steer·|φ| (C_steer = ${num(w.steer)}) per step Δs = v_ref·Δt = ${num(q.ds)} m,
-    reversing C_reverse = ${num(w.reverse)} per step.</p>
+    reversing C_reverse = ${num(w.reverse)} per step: C_reverse·𝟙[d = −1].</p>
+    ${notation('state')}${notation('indicator')}
     <p class="angle-convention"><b>Wheel angles.</b> φᵢ is measured from the body’s front (+x, 0°) counter-clockwise, in
     (−180°, 180°]: 90° points to the robot’s left, −90° to its right. A wheel rolling backwards at an angle α moves as
     one rolling forwards at α ± 180°, so the trajectory may show either.</p>`;
@@ -62,12 +63,15 @@ function modeText(mode, q, w) {
 const MODE_TITLES = { ackermann: 'Ackermann <span class="sub">m = 1</span>', lateral: 'Lateral <span class="sub">m = 2</span>',
   parallel: 'Parallel <span class="sub">m = 3</span>', spin: 'Spin <span class="sub">extension</span>' };
 
+/** The notation a mode's paragraph introduces, explained under it. */
+const MODE_NOTES = { ackermann: 'kappa', parallel: 'kappa3' };
+
 function body(q, w, inputs) {
   const modes = Object.keys(inputs).map((mode) => `<section class="intro-mode" data-mode="${mode}">
       <h3><span class="swatch" style="background:${MODE_COLORS[mode]}"></span>${MODE_TITLES[mode]}</h3>
       <canvas class="intro-robot" data-mode="${mode}" aria-label="The robot in ${mode} mode, each wheel at its angle"></canvas>
       <p class="intro-caption" data-mode="${mode}">Drawn ${escapeHtml(inputs[mode].words)}.</p>
-      <p>${modeText(mode, q, w)}</p></section>`).join('');
+      <p>${modeText(mode, q, w)}</p>${MODE_NOTES[mode] ? notation(MODE_NOTES[mode]) : ''}</section>`).join('');
   return `<div class="intro-top"><div>${overview(q, w)}</div>
       <figure><canvas class="intro-robot" data-mode="" aria-label="The robot with its wheels numbered and L and W dimensioned"></canvas>
       <figcaption>The robot of this scenario, front to the right, wheels straight.</figcaption></figure></div>

@@ -1,7 +1,8 @@
 // The kinematics playground (paper Fig. 1 and the wheel equations): pick a mode, drag the steering input, and see
 // the four wheels turn to their own angles as the planner computes them (WASM wheelStates, through the worker),
 // the instantaneous centre of rotation, each wheel's speed arrow and the body motion that results (paper eq. 2).
-import { DEG, MODE_COLORS } from './config.js';
+import { DEG, MODE_COLORS, MODES } from './config.js';
+import { NOTATION, num, robotSymbols } from './paper-symbols.js';
 import { arrow, drawRobot, robotOf, wheelOffsets } from './robot-draw.js';
 import { wheelName } from './robot-labels.js';
 import { Viewport, paintPlainGrid } from './viewport.js';
@@ -25,6 +26,60 @@ const EQUATIONS = {
   parallel: 'φᵢ = φ (the travel direction) and vᵢ = v for every wheel: pure translation, the heading never changes',
   spin: 'φ₁ = φ₄ = −atan(L/W),  φ₂ = φ₃ = atan(L/W);  v₂ = v₄ = −v₁ = −v₃ = v: every wheel tangent to the circle through the four; turns in place',
 };
+
+/**
+ * The turning radius at steering input φ: with the front wheels alone steering (a car; its rear axle's midpoint
+ * turns on R = L / tan φ) and with 4WIS counter-steer, the paper's ackermann mode (the body centre turns on
+ * R = L / (2·tan φ): the rear wheels steer as far the other way, so the radius halves). Infinity when φ = 0.
+ */
+export function turningRadii(L, phi) {
+  const t = Math.tan(Math.abs(phi));
+  return t < 1e-12 ? { front: Infinity, fourWis: Infinity } : { front: L / t, fourWis: L / (2 * t) };
+}
+
+const metres = (v) => (Number.isFinite(v) ? `${v.toFixed(3)} m` : '∞ (straight)');
+const radiusCell = (key, v) => `<td class="value" data-key="${key}" data-value="${Number.isFinite(v) ? v : 'Infinity'}">${metres(v)}</td>`;
+
+/** When each mode is worth its switch, with this robot's numbers. */
+function usesHtml(q, current) {
+  const text = {
+    ackermann: `driving on: long runs and bends, forward at speed. Its tightest turn is R = L / (2·tan φmax) = ${num(1 / q.kappa1)} m,
+      half a front-steered car’s ${num(2 / q.kappa1)} m. The planner’s usual mode, and the baseline’s only one.`,
+    lateral: `sideways moves without turning the body: into a slot beside the robot, through a door in the side wall, along a
+      corridor the robot stands across. It turns on R = W / (2·tan φmax) = ${num(1 / q.kappa2)} m (the track W as its wheelbase).`,
+    parallel: `translating in any direction with the heading fixed: diagonally out of a tight slot, small sideways corrections,
+      docking square to a wall. From rest it goes straight in any direction; rolling, its course bends at most κ⁽³⁾ = ${num(q.kappa3)} 1/m.`,
+    spin: `turning on the spot where there is no room to steer: a dead end, a closet, a goal facing the other way. The centre
+      stays put; the wheels roll ${num(q.spinArcPerRad)} m per radian turned, which is what it costs.`,
+  };
+  return `<h3>When each mode is useful</h3><ul class="mode-uses">${MODES.map((m) => `<li data-mode="${m}"${m === current ? ' class="current"' : ''}>
+    <span class="swatch" style="background:${MODE_COLORS[m]}"></span><b>${m}</b>: ${text[m]}</li>`).join('')}</ul>`;
+}
+
+/** The comparison with front-wheel-only steering, at the slider's φ and at φmax. */
+function compareHtml(mode, q, phi) {
+  const deg = `${num(Math.abs(phi) / DEG, 1)}°`, maxDeg = `${num(q.phiMax / DEG, 2)}°`;
+  const now = turningRadii(q.L, phi), tight = turningRadii(q.L, q.phiMax);
+  const head = '<h3>Against front-wheel-only steering</h3>';
+  if (mode === 'ackermann') {
+    return `${head}<table class="kv kin-radii"><thead><tr><th>turning radius</th><th>at φ = ${deg}</th><th>at φmax = ${maxDeg}</th></tr></thead><tbody>
+      <tr><th>front wheels only: R = L / tan φ</th>${radiusCell('r_front', now.front)}${radiusCell('r_front_max', tight.front)}</tr>
+      <tr><th>4WIS counter-steer: R = L / (2·tan φ)</th>${radiusCell('r_4wis', now.fourWis)}${radiusCell('r_4wis_max', tight.fourWis)}</tr>
+      </tbody></table><p class="hint">With L = ${num(q.L)} m. A car’s rear wheels do not steer, so its rear axle’s midpoint turns on
+      L / tan φ; here the rear wheels steer as far the other way and the body centre turns on half that. On the picture the grey
+      dotted arc is the car’s path and the hollow dot its centre of rotation (named at the bottom when it is off the picture).</p>`;
+  }
+  if (mode === 'lateral') {
+    const lat = turningRadii(q.W, phi);
+    return `${head}<p class="kin-note">A front-steered robot cannot drive sideways at all. Lateral turns on R = W / (2·tan φ) =
+      <span class="value" data-key="r_lateral" data-value="${Number.isFinite(lat.fourWis) ? lat.fourWis : 'Infinity'}">${metres(lat.fourWis)}</span>
+      at φ = ${deg} (W = ${num(q.W)} m acts as the wheelbase).</p>`;
+  }
+  if (mode === 'parallel') return `${head}<p class="kin-note">A front-steered robot must turn to go this way: at φmax = ${maxDeg} its rear axle
+    turns on R = L / tan φmax = ${metres(tight.front)}. In parallel the heading never changes.</p>`;
+  return `${head}<p class="kin-note">A front-steered robot cannot turn on the spot: its tightest turn is R = L / tan φmax =
+    ${metres(tight.front)} (4WIS ackermann: ${metres(tight.fourWis)}). Spin turns with R = 0.</p>`;
+}
 
 export class KinematicsPlayground {
   /** wheelStates(mode, v, phi) → Promise<4 × {angle, speed}>; getDoc() → the scenario document (robot). */
@@ -111,9 +166,24 @@ export class KinematicsPlayground {
     if (this.again) { this.again = false; this.update(); }
   }
 
+  /** The robot's L and W, the sliders' values, the comparison with front-wheel-only steering and each mode's use. */
+  renderInfo() {
+    const q = robotSymbols(this.getDoc());
+    const set = (sel, html) => { const el = this.root.querySelector(sel); if (el && el.innerHTML !== html) el.innerHTML = html; };
+    this.root.querySelector('#kin-phi-value').textContent = this.mode === 'spin' ? '—' : `${(this.phi / DEG).toFixed(1)}°`;
+    this.root.querySelector('#kin-v-value').textContent = `${this.v.toFixed(2)} m/s`;
+    set('#kin-robot', `This robot: wheelbase <b>L = <span class="value" data-key="L" data-value="${q.L}">${num(q.L)}</span> m</b>, track
+      <b>W = <span class="value" data-key="W" data-value="${q.W}">${num(q.W)}</span> m</b>, φmax = ${num(q.phiMax / DEG, 2)}°; now
+      ${this.mode === 'spin' ? 'spinning' : `φ = <span class="value" data-key="phi" data-value="${this.phi}">${(this.phi / DEG).toFixed(1)}°</span>`},
+      v = <span class="value" data-key="v" data-value="${this.v}">${this.v.toFixed(2)}</span> m/s.`);
+    set('#kin-compare', compareHtml(this.mode, q, this.phi));
+    set('#kin-uses', usesHtml(q, this.mode) + `<p class="notation" data-symbol="kappa3">${NOTATION.kappa3}</p>`);
+  }
+
   draw() {
     const vp = this.vp, ctx = this.ctx;
     vp.resize();
+    this.renderInfo();
     const robot = robotOf(this.getDoc());
     const span = Math.max(robot.length, robot.width) * 3.2;
     vp.fit(-span / 2, -span / 2 * 0.75, span / 2, span / 2 * 0.75, 10);
@@ -160,6 +230,26 @@ export class KinematicsPlayground {
       ctx.fillStyle = '#111';
       ctx.fill();
     }
+    // front-wheel-only steering at the same φ: the car's rear-axle midpoint on R = L / tan φ about a centre on the rear axle line
+    let frontIcr = null;
+    if (this.mode === 'ackermann' && Math.abs(Math.tan(this.phi)) > 1e-9) {
+      const L = robot.wheelbase, R = L / Math.tan(this.phi); // signed: left turns have the centre on the left (+y)
+      frontIcr = [-L / 2, R];
+      const sweep = (1.5 * this.v) / R; // the car's heading change over the same 1.5 s
+      ctx.beginPath();
+      ctx.arc(frontIcr[0], frontIcr[1], Math.abs(R), -Math.sign(R) * Math.PI / 2, -Math.sign(R) * Math.PI / 2 + sweep, sweep < 0);
+      ctx.strokeStyle = '#6b7280';
+      ctx.lineWidth = vp.px(1.5);
+      ctx.setLineDash([vp.px(3), vp.px(4)]);
+      ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.beginPath();
+      ctx.arc(frontIcr[0], frontIcr[1], vp.px(5), 0, 2 * Math.PI);
+      ctx.strokeStyle = '#4b5563';
+      ctx.lineWidth = vp.px(1.5);
+      ctx.stroke();
+    }
+    this.canvas.drawn = { mode: this.mode, phi: this.phi, icr, frontIcr };
     drawRobot(ctx, { x: 0, y: 0, theta: 0 }, robot, { color, fill: 0.2, wheels: this.wheels, px: vp.px(1), lineWidth: 2,
       arrows: robot.length * 0.5, arrowColor: '#e07b00' });
     // centre velocity
@@ -178,6 +268,13 @@ export class KinematicsPlayground {
       const [sx, sy] = vp.toScreen(icr[0], icr[1]);
       if (sx > 0 && sx < vp.width && sy > 0 && sy < vp.height) { ctx.textAlign = 'left'; ctx.fillStyle = '#111'; ctx.fillText('ICR', sx + 8, sy - 8); }
       else { ctx.textAlign = 'left'; ctx.fillStyle = '#6b7280'; ctx.fillText(`ICR off-screen at (${icr[0].toFixed(2)}, ${icr[1].toFixed(2)}) m`, 10, vp.height - 14); }
+    }
+    if (frontIcr) {
+      const [sx, sy] = vp.toScreen(frontIcr[0], frontIcr[1]);
+      ctx.textAlign = 'left';
+      ctx.fillStyle = '#4b5563';
+      if (sx > 0 && sx < vp.width && sy > 0 && sy < vp.height) ctx.fillText('front-wheel-only ICR', sx + 8, sy + 12);
+      else ctx.fillText(`front-wheel-only ICR off-screen at (${frontIcr[0].toFixed(2)}, ${frontIcr[1].toFixed(2)}) m`, 10, vp.height - 32);
     }
     this.renderReadout(tw, icr);
   }

@@ -22,6 +22,7 @@ import { robotOf } from './robot-draw.js';
 import { ScenarioState, blankScenario } from './state.js';
 import { decodeHash, encodeHash, presetHash } from './url-hash.js';
 import { TrackControl } from './track-control.js';
+import { Tour } from './tour.js';
 import { NOISE_LEVELS, checkSeed, renderTracking } from './tracking.js';
 import { WheelView } from './wheel-view.js';
 import { WorldView } from './world-view.js';
@@ -596,6 +597,10 @@ const kin = new KinematicsPlayground($('#tab-kinematics'), (mode, v, phi) => wor
 const curves = new CurveExplorer($('#tab-curves'), (from, to) => workers.tools.call('curve', 'all', from, to, robotScenarioText()), () => state.doc);
 const prims = new PrimitivesView($('#tab-primitives'), () => state.doc);
 const intro = new Intro($('#intro-dialog'), $('#btn-intro'), (mode, v, phi) => workers.tools.call('wheelStates', mode, v, phi, robotScenarioText()), () => state.doc);
+
+// ---- guided tour (tour.js): the top bar's Tour button; the tour loads its presets through app.loadPreset
+app.loadPreset = loadPreset;
+app.tour = new Tour(app, $('#btn-tour'));
 
 function refreshTeachingViews() {
   if (app.ui.tab === 'kinematics') kin.setMode(kin.mode);

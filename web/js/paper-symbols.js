@@ -33,3 +33,18 @@ export function costWeights(doc) {
 
 /** A value for reading: at most `digits` decimals, trailing zeros dropped (2, 0.75, 1.698). */
 export function num(v, digits = 3) { return String(Number(v.toFixed(digits))); }
+
+/**
+ * The paper's notation in words, for where it appears on the page (each as a `.notation` note with its
+ * `data-symbol`): the indicator 𝟙[·] of the cost g(n), the search state (x, y, θ, m), the curvature bound κ⁽ᵐ⁾ of a
+ * mode and parallel's κ⁽³⁾.
+ */
+export const NOTATION = {
+  indicator: '𝟙[·] is 1 when the condition in the brackets holds and 0 when it does not: 𝟙[d = −1] charges C_reverse only on a step driven in reverse (d = −1; d = +1 is forward), 𝟙[d ≠ d_prev] charges C_direction-change only where the direction flips (a cusp), 𝟙[m ≠ m_prev] charges C_switch only where the mode changes.',
+  state: '(x, y, θ, m) is one node of the search: the body centre’s position x, y [m], its heading θ, and the motion mode m it moves in (m = 1 ackermann, 2 lateral, 3 parallel; spin is this planner’s fourth). Two nodes at one pose in different modes are different nodes, joined by a switch.',
+  kappa: 'κ⁽ᵐ⁾ is the sharpest curvature (1 / the turning radius) the centre’s path can have in mode m; the superscript names the mode: κ⁽¹⁾ ackermann, κ⁽²⁾ lateral, κ⁽³⁾ parallel.',
+  kappa3: 'κ⁽³⁾ is parallel mode’s curvature: all four wheels point one way, so the course bends only as fast as the wheels can steer, φ̇ [rad/s], against the speed v [m/s]: κ⁽³⁾(t) = φ̇(t)/v(t), at most φ̇max / v_ref.',
+};
+
+/** A notation note: `<p class="notation" data-symbol="KEY">…</p>` (or a span, inline). */
+export const notation = (key, tag = 'p') => `<${tag} class="notation" data-symbol="${key}">${NOTATION[key]}</${tag}>`;

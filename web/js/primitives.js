@@ -6,7 +6,12 @@
 //              at most φ̇max·Δt per step (so deeper levels fan out less)
 //   spin:      ±spin_step_deg in place
 // Deeper levels repeat the expansion from each end pose (intra-modal only), to show how the tree grows.
+// Each step costs what the planner charges it (core/src/kinematics/cost.cpp, docs/planner.md#cost), with the
+// scenario's weights: Δs + C_reverse·𝟙[ackermann, d = −1] + C_steer·|φ| (ackermann, lateral) + C_steer-change·|Δφ| +
+// C_direction-change·𝟙[d ≠ d_prev] (the last two after a step of the same mode; parallel's Δφ the wrapped change of
+// its direction); a spin step costs its wheels' arc |Δθ|·√(L²+W²)/2.
 import { DEG, MODE_COLORS, MODES } from './config.js';
+import { costWeights, notation, num, robotSymbols } from './paper-symbols.js';
 import { drawRobot, robotOf } from './robot-draw.js';
 import { Viewport, fitCanvasToCss } from './viewport.js';
 
@@ -60,16 +65,37 @@ export function primitives(mode, p, doc, prev = null) {
   return out;
 }
 
-/** The tree of `depth` levels: [{level, points, d}]. */
+const wrapAngle = (a) => Math.atan2(Math.sin(a), Math.cos(a));
+
+/**
+ * What the planner charges for step `s` of `mode` (a primitive: {d, input}) after `prev` (the step of the same mode
+ * that reached its node; null at rest: the start, or right after a switch), term by term: {length, reverse, steer,
+ * steer_change, direction_change, cost}.
+ */
+export function stepCost(mode, s, prev, doc) {
+  const q = robotSymbols(doc), w = costWeights(doc);
+  const t = { length: mode === 'spin' ? Math.abs(s.input) * q.spinArcPerRad : q.ds, reverse: 0, steer: 0, steer_change: 0, direction_change: 0 };
+  if (mode === 'ackermann' && s.d < 0) t.reverse = w.reverse;
+  if (mode === 'ackermann' || mode === 'lateral') t.steer = w.steer * Math.abs(s.input);
+  if (prev && mode !== 'spin') {
+    t.steer_change = w.steer_change * (mode === 'parallel' ? Math.abs(wrapAngle(s.input - prev.input)) : Math.abs(s.input - prev.input));
+    if (prev.d !== s.d) t.direction_change = w.direction_change;
+  }
+  t.cost = t.length + t.reverse + t.steer + t.steer_change + t.direction_change;
+  return t;
+}
+
+/** The tree of `depth` levels: [{level, points, d, input, cost, g}] (cost: the step's, g: from the root). */
 export function primitiveTree(mode, doc, depth) {
   const edges = [];
-  let frontier = [{ pose: { x: 0, y: 0, theta: 0 }, prev: null }];
+  let frontier = [{ pose: { x: 0, y: 0, theta: 0 }, prev: null, step: null, g: 0 }];
   for (let level = 1; level <= depth; level++) {
     const next = [];
-    for (const { pose, prev } of frontier) {
+    for (const { pose, prev, step, g } of frontier) {
       for (const s of primitives(mode, pose, doc, prev)) {
-        edges.push({ level, points: s.points, d: s.d, to: s.to });
-        next.push({ pose: s.to, prev: mode === 'parallel' ? s.input : null });
+        const cost = stepCost(mode, s, step, doc).cost;
+        edges.push({ level, points: s.points, d: s.d, to: s.to, input: s.input, cost, g: g + cost });
+        next.push({ pose: s.to, prev: mode === 'parallel' ? s.input : null, step: s, g: g + cost });
       }
     }
     frontier = next;
@@ -175,12 +201,75 @@ export class PrimitivesView {
       ctx.fillStyle = '#6b7280';
       // a spin step turns in place: it is measured by its rotation, not by a distance driven
       const step = mode === 'spin' ? `Δθ = ±${+(+pl.spin_step_deg).toFixed(2)}°, turning in place` : `Δs = ${ds.toFixed(2)} m`;
-      const caption = `${edges.length} edges in ${depth} level${depth > 1 ? 's' : ''} · ${step}`;
-      ctx.fillText(caption, box.x + 10, box.y + 24);
-      drawn.push({ mode, title, caption });
+      const first = edges.filter((e) => e.level === 1).map((e) => e.cost);
+      const lo = Math.min(...first), hi = Math.max(...first);
+      const costs = lo === hi ? `cost ${lo.toFixed(2)} each` : `cost ${lo.toFixed(2)}–${hi.toFixed(2)}`;
+      const caption = `${edges.length} edges in ${depth} level${depth > 1 ? 's' : ''} · ${step} · ${costs}`;
+      // on two lines where one does not fit the panel
+      if (ctx.measureText(caption).width <= box.w - 20) ctx.fillText(caption, box.x + 10, box.y + 24);
+      else { ctx.fillText(caption.slice(0, caption.lastIndexOf(' · ')), box.x + 10, box.y + 24); ctx.fillText(costs, box.x + 10, box.y + 38); }
+      drawn.push({ mode, title, caption, costs: { min: lo, max: hi } });
       ctx.strokeStyle = '#e3e6ec';
       ctx.strokeRect(box.x + 0.5, box.y + 0.5, box.w - 1, box.h - 1);
     });
     this.canvas.drawn = { panels: drawn }; // what the last draw wrote (for the tests)
+    this.renderCosts(doc, depth);
   }
+
+  /** Each mode's one-step costs (from rest) in a table, and with more levels the cheapest and dearest node reached. */
+  renderCosts(doc, depth) {
+    const el = this.root.querySelector('#prim-costs');
+    if (!el) return;
+    const html = costTablesHtml(doc, depth);
+    if (el.innerHTML !== html) el.innerHTML = html;
+  }
+}
+
+const cell = (key, v) => `<td data-cost="${key}" data-value="${v}">${v.toFixed(3)}</td>`;
+
+/** The cost tables of the Motion primitives tab, with the scenario's weights. */
+export function costTablesHtml(doc, depth) {
+  const q = robotSymbols(doc), w = costWeights(doc);
+  const origin = { x: 0, y: 0, theta: 0 };
+  const deg = (a) => `${num(a / DEG, 2)}°`;
+  const tables = MODES.map((mode) => {
+    const steps = primitives(mode, origin, doc, null);
+    let head, rows;
+    if (mode === 'ackermann' || mode === 'lateral') {
+      const inputs = [...new Set(steps.map((s) => s.input))];
+      head = '<tr><th>φ</th><th>forward (d = +1)</th><th>reverse (d = −1)</th></tr>';
+      rows = inputs.map((phi) => {
+        const fwd = steps.find((s) => s.input === phi && s.d > 0), rev = steps.find((s) => s.input === phi && s.d < 0);
+        return `<tr data-phi="${phi}"><th>${deg(phi)}</th>${cell(`${mode}:+1:${phi}`, stepCost(mode, fwd, null, doc).cost)}${cell(`${mode}:-1:${phi}`, stepCost(mode, rev, null, doc).cost)}</tr>`;
+      }).join('');
+    } else if (mode === 'parallel') {
+      head = '<tr><th>direction ψ</th><th colspan="2">cost</th></tr>';
+      const c = stepCost(mode, steps[0], null, doc).cost;
+      rows = `<tr><th>any of ${steps.length}, from rest</th><td colspan="2" data-cost="parallel:rest" data-value="${c}">${c.toFixed(3)}</td></tr>`;
+      const turn = robotSymbols(doc).phiDotMax * q.dt;
+      const after = steps.filter((s) => Math.abs(wrapAngle(s.input)) <= turn + 1e-9 && s.input !== 0);
+      if (after.length) {
+        const s1 = after.reduce((a, b) => (Math.abs(wrapAngle(b.input)) < Math.abs(wrapAngle(a.input)) ? b : a));
+        const c1 = stepCost(mode, s1, steps[0], doc).cost;
+        rows += `<tr><th>rolling, turned ${deg(Math.abs(wrapAngle(s1.input)))}</th><td colspan="2" data-cost="parallel:turn" data-value="${c1}">${c1.toFixed(3)}</td></tr>`;
+      }
+    } else {
+      head = '<tr><th>Δθ</th><th colspan="2">cost</th></tr>';
+      rows = steps.map((s) => `<tr><th>${s.input > 0 ? '+' : '−'}${deg(Math.abs(s.input))}</th><td colspan="2" data-cost="spin:${s.d}" data-value="${stepCost(mode, s, null, doc).cost}">${stepCost(mode, s, null, doc).cost.toFixed(3)}</td></tr>`).join('');
+    }
+    let deeper = '';
+    if (depth > 1) {
+      const leaves = primitiveTree(mode, doc, depth).filter((e) => e.level === depth).map((e) => e.g);
+      const lo = Math.min(...leaves), hi = Math.max(...leaves);
+      deeper = `<p class="hint" data-mode="${mode}" data-g-min="${lo}" data-g-max="${hi}">After ${depth} steps g runs from ${lo.toFixed(3)} to ${hi.toFixed(3)}.</p>`;
+    }
+    return `<section class="prim-cost" data-mode="${mode}"><h4><span class="swatch" style="background:${MODE_COLORS[mode]}"></span>${mode}</h4>
+      <table class="kv"><thead>${head}</thead><tbody>${rows}</tbody></table>${deeper}</section>`;
+  }).join('');
+  return `<h3>What one step costs <span class="muted">(the planner’s g(n), this scenario’s weights)</span></h3>
+    <p class="eq">Δs + C_reverse·𝟙[d = −1] + C_steer·|φ| + C_steer-change·|Δφ| + C_direction-change·𝟙[d ≠ d_prev]</p>
+    <p class="hint">Δs = v_ref·Δt = ${num(q.ds)} m, C_reverse = ${num(w.reverse)} (ackermann only), C_steer = ${num(w.steer)} per radian of φ
+      (ackermann, lateral), C_steer-change = ${num(w.steer_change)} per radian of change and C_direction-change = ${num(w.direction_change)} from the
+      second step on (the first after a stop pays neither); a spin step costs its wheels’ arc, |Δθ|·√(L²+W²)/2 = ${num(q.spinArcPerRad)} m per radian.</p>
+    ${notation('indicator')}<div class="prim-cost-grid">${tables}</div>`;
 }
