@@ -196,7 +196,8 @@ export class PrimitivesView {
       ctx.textBaseline = 'top';
       const n1 = edges.filter((e) => e.level === 1).length;
       const title = `${mode}: ${n1} successors per node`;
-      ctx.fillText(title, box.x + 10, box.y + 8);
+      // a narrow panel: the title short, the caption on as many lines as its parts need
+      ctx.fillText(ctx.measureText(title).width <= box.w - 20 ? title : `${mode}: ${n1} successors`, box.x + 10, box.y + 8);
       ctx.font = '11px system-ui, sans-serif';
       ctx.fillStyle = '#6b7280';
       // a spin step turns in place: it is measured by its rotation, not by a distance driven
@@ -205,9 +206,12 @@ export class PrimitivesView {
       const lo = Math.min(...first), hi = Math.max(...first);
       const costs = lo === hi ? `cost ${lo.toFixed(2)} each` : `cost ${lo.toFixed(2)}–${hi.toFixed(2)}`;
       const caption = `${edges.length} edges in ${depth} level${depth > 1 ? 's' : ''} · ${step} · ${costs}`;
-      // on two lines where one does not fit the panel
-      if (ctx.measureText(caption).width <= box.w - 20) ctx.fillText(caption, box.x + 10, box.y + 24);
-      else { ctx.fillText(caption.slice(0, caption.lastIndexOf(' · ')), box.x + 10, box.y + 24); ctx.fillText(costs, box.x + 10, box.y + 38); }
+      const lines = [];
+      for (const part of caption.split(' · ')) {
+        const joined = lines.length ? `${lines[lines.length - 1]} · ${part}` : part;
+        if (lines.length && ctx.measureText(joined).width <= box.w - 20) lines[lines.length - 1] = joined; else lines.push(part);
+      }
+      lines.forEach((line, k) => ctx.fillText(line, box.x + 10, box.y + 24 + 13 * k));
       drawn.push({ mode, title, caption, costs: { min: lo, max: hi } });
       ctx.strokeStyle = '#e3e6ec';
       ctx.strokeRect(box.x + 0.5, box.y + 0.5, box.w - 1, box.h - 1);

@@ -169,7 +169,8 @@ const STEPS = [
       if (!plan || !modesOf(plan).includes('lateral')) return { done: false, hint: 'Planning…' };
       if (!sw) return { done: true, result: 'This plan has no mode switch: the robot keeps one mode all the way.' };
       if (app.ui.animate === 'baseline') return { done: false, hint: 'The robot drives the baseline: choose Robot: multi-modal.' };
-      if (!seen.before || app.player.t < sw.t1) return { done: false, hint: `The switch is at ${f2(sw.t0)} s; the time is ${f2(app.player.t)} s.` };
+      // (a hint that stays the same while the time runs: the status is a live region)
+      if (!seen.before || app.player.t < sw.t1) return { done: false, hint: `The switch is at ${f2(sw.t0)} s: play, or drag the scrubber, past ${f2(sw.t1)} s.` };
       const a = plan.timeline.sampleAt(sw.t0).wheels, b = plan.timeline.sampleAt(sw.t1).wheels;
       const turn = Math.max(...a.map((w, i) => Math.abs(wrap(b[i].angle - w.angle)))) * 180 / Math.PI;
       const seg = plan.timeline.segments ? plan.timeline.segments[sw.segment] : null;
@@ -308,7 +309,7 @@ export class Tour {
       noticeText: q('.tour-notice span'), reload: q('.tour-reload'), status: q('.tour-status'), note: q('.tour-note'), back: q('.tour-back'), next: q('.tour-next') };
     q('.tour-close').addEventListener('click', () => this.close());
     this.el.back.addEventListener('click', () => this.go(this.index - 1));
-    this.el.next.addEventListener('click', () => (this.index === this.steps.length - 1 ? this.close() : this.go(this.index + 1)));
+    this.el.next.addEventListener('click', () => (this.index === this.steps.length - 1 ? this.finish() : this.go(this.index + 1)));
     this.el.reload.addEventListener('click', () => this.enter(true));
     panel.addEventListener('keydown', (e) => {
       if (e.key === 'Escape') { e.preventDefault(); e.stopPropagation(); this.close(); }
@@ -325,6 +326,13 @@ export class Tour {
     clearInterval(this.timer);
     this.timer = setInterval(() => this.tick(), 120);
     this.panel.querySelector('.tour-next').focus();
+  }
+
+  /** The last step's Finish: closes the tour; opened again, it starts over. */
+  finish() {
+    this.close();
+    this.index = 0;
+    this.status = STEPS.map(() => ({ done: false, result: '' }));
   }
 
   close() {
