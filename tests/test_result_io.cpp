@@ -295,6 +295,29 @@ TEST(ResultJson, TraceIsWrittenWhenPresent) {
   EXPECT_EQ(t[0]["theta"].get<double>(), 0.5);
 }
 
+TEST(ResultJson, GeneratedNodesAndConnectionsAreWrittenWithTheTrace) {
+  PlanResult r = sample_result();
+  r.trace = {{{1, 2, 0.5}, Mode::ackermann, -1}};
+  r.trace_generated = {{{1, 2, 0.5}, Mode::ackermann, -1, 0, 1}, {{1.2, 2, 0.5}, Mode::lateral, 0, -1, -1}};
+  r.trace_connections = {{0, Mode::lateral, "L+S+", 7.25, {{1, 2, 0.5}, {1.1, 2, 0.5}}}};
+  const json j = io::plan_result_to_json(r, sample_scenario());
+  const json& g = j["trace_generated"];
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_EQ(g[0], (json{{"x", 1.0}, {"y", 2.0}, {"theta", 0.5}, {"mode", "ackermann"}, {"by", -1}, {"expanded", 0}, {"left", 1}}));
+  EXPECT_EQ(g[1]["mode"], "lateral");
+  EXPECT_EQ(g[1]["left"], -1);
+  const json& c = j["trace_connections"];
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0]["expansion"], 0);
+  EXPECT_EQ(c[0]["mode"], "lateral");
+  EXPECT_EQ(c[0]["word"], "L+S+");
+  EXPECT_EQ(c[0]["cost"].get<double>(), 7.25);
+  EXPECT_EQ(c[0]["points"][1], (json{{"x", 1.1}, {"y", 2.0}, {"theta", 0.5}}));
+  r.trace.clear();  // without a trace, none of the three
+  const json none = io::plan_result_to_json(r, sample_scenario());
+  EXPECT_FALSE(none.contains("trace_generated") || none.contains("trace_connections"));
+}
+
 // ---- CSV -------------------------------------------------------------------------------------------
 
 TEST(PathCsv, HeaderThenOneRowPerWaypoint) {

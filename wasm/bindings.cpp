@@ -642,6 +642,40 @@ val trace_val(const std::vector<TraceNode>& trace) {
 
 val pose_val(const Pose& p) { return numbers_val({{"theta", p.theta}, {"x", p.x}, {"y", p.y}}); }
 
+val trace_generated_val(const std::vector<TraceGenerated>& generated) {
+  const std::size_t n = generated.size();
+  std::vector<double> pose(3 * n);
+  std::vector<std::uint8_t> mode(n);
+  std::vector<std::int32_t> by(n), expanded(n), left(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    put_pose(pose, i, generated[i].pose);
+    mode[i] = mode_index(generated[i].mode);
+    by[i] = generated[i].by;
+    expanded[i] = generated[i].expanded;
+    left[i] = generated[i].left;
+  }
+  return columns_val({count_column(n), column("pose", pose), column("mode", mode), column("by", by),
+                      column("expanded", expanded), column("left", left)});
+}
+
+/// plan()'s `trace_connections` as it is (a few short curves: plain objects, keys sorted).
+val trace_connections_val(const std::vector<TraceConnection>& connections) {
+  val out = val::array();
+  for (std::size_t i = 0; i < connections.size(); ++i) {
+    const TraceConnection& c = connections[i];
+    val points = val::array();
+    for (std::size_t k = 0; k < c.points.size(); ++k) points.set(k, pose_val(c.points[k]));
+    val o = val::object();
+    o.set("cost", number(c.cost));
+    o.set("expansion", c.expansion);
+    o.set("mode", name_val(c.mode));
+    o.set("points", points);
+    o.set("word", c.word);
+    out.set(i, o);
+  }
+  return out;
+}
+
 val trajectory_segment_val(const trajectory::TrajectorySegment& seg) {
   const trajectory::DriveSegment& d = seg.drive;
   val o = val::object();
@@ -907,7 +941,11 @@ class PlannerHandle {
     }
     o.set("segments", segments_val(r.path));
     o.set("success", r.success);
-    if (!r.trace.empty()) o.set("trace", trace_val(r.trace));
+    if (!r.trace.empty()) {
+      o.set("trace", trace_val(r.trace));
+      o.set("trace_connections", trace_connections_val(r.trace_connections));
+      o.set("trace_generated", trace_generated_val(r.trace_generated));
+    }
     if (r.trajectory) o.set("trajectory", trajectory_val(*r.trajectory));
     o.set("waypoints", waypoints_val(r.path.waypoints));
     o.set("warnings", issues_val(warnings));

@@ -72,6 +72,14 @@ function planShape(qs, r) {
         trace[i] = { mode: modes[mode[i]], parent: parent[i], theta: pose[3 * i + 2], x: pose[3 * i], y: pose[3 * i + 1] };
       }
       out.trace = trace;
+    } else if (key === 'trace_generated') {
+      const { count, pose, mode, by, expanded, left } = value;
+      const generated = new Array(count);
+      for (let i = 0; i < count; i++) {
+        generated[i] = { by: by[i], expanded: expanded[i], left: left[i], mode: modes[mode[i]], theta: pose[3 * i + 2],
+          x: pose[3 * i], y: pose[3 * i + 1] };
+      }
+      out.trace_generated = generated;
     } else if (key === 'trajectory') {
       const x = value.samples;
       const samples = new Array(x.count);

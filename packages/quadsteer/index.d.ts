@@ -628,13 +628,52 @@ export interface TraceNode {
   parent: number;
 }
 
-/** The `trace` key of `planWithTrace()`'s result. */
+/**
+ * A node the main search added to its open list. Step k is the search after k expansions: the closed set is
+ * `trace[0 … k−1]`, and this node is open at step k when `by < k` and (`left` is −1 or `left > k`).
+ */
+export interface TraceGeneratedNode {
+  /** Position [m]. */
+  x: number;
+  /** Position [m]. */
+  y: number;
+  /** Heading [rad]. */
+  theta: number;
+  /** The node's mode. */
+  mode: Mode;
+  /** The trace index of the expansion that generated it; −1 for the start node. */
+  by: number;
+  /** Its own trace index once expanded; −1 when it never was (within the trace). */
+  expanded: number;
+  /** The first step at which it is no longer open (expanded, or replaced or dropped unexpanded); −1: open at the end. */
+  left: number;
+}
+
+/** A terminal connection that gave the main search a new cheapest path. */
+export interface TraceConnection {
+  /** The trace index of the expansion whose node connected. */
+  expansion: number;
+  /** The connecting curve's mode (the node's own when it lies in the goal region). */
+  mode: Mode;
+  /** The curve's word (`"L+S+R-"`, `"S"`, `"spin"`); `""` when the node lies in the goal region. */
+  word: string;
+  /** The path's search cost: the node's g plus the connection's. */
+  cost: number;
+  /** The curve sampled along its pieces, from the node; empty when the node lies in the goal region. */
+  points: PoseObject[];
+}
+
+/** The `trace` keys of `planWithTrace()`'s result. */
 export interface TraceKey {
   /**
    * The main search's expanded nodes in expansion order, at most `planner.trace_limit`. Absent when none was
    * recorded (`trace_limit: 0`, or a plan that failed before any search).
    */
   trace?: TraceNode[];
+  /** With `trace`: every node the main search added to its open list while the trace recorded, in order. */
+  trace_generated?: TraceGeneratedNode[];
+  /** With `trace`: the terminal connections that improved the main search's path, in order. */
+  trace_connections?: TraceConnection[];
 }
 
 /** What `planWithTrace()` returns. */
@@ -1097,6 +1136,22 @@ export interface TraceColumns {
   parent: Int32Array;
 }
 
+/** `trace_generated` as columns of typed arrays (copies). */
+export interface TraceGeneratedColumns {
+  /** Number of nodes. */
+  count: number;
+  /** `[x0, y0, θ0, x1, …]` [m, rad]. */
+  pose: Float64Array;
+  /** Each node's mode as an index into `modeNames`. */
+  mode: Uint8Array;
+  /** The trace index of the expansion that generated each node; −1 for the start node. */
+  by: Int32Array;
+  /** Each node's own trace index once expanded; −1 when it never was. */
+  expanded: Int32Array;
+  /** The first step at which each node is no longer open; −1 when it still was at the end. */
+  left: Int32Array;
+}
+
 /** The trajectory's samples as columns of typed arrays (copies); wheel arrays stride 4 (FL, FR, RL, RR). */
 export interface TrajectorySampleColumns {
   /** Number of samples. */
@@ -1145,6 +1200,10 @@ export interface PlannerResultColumns {
   waypoints: WaypointColumns;
   /** `planWithTrace()`'s trace as columns: only with `{trace: true}` and at least one recorded node. */
   trace?: TraceColumns;
+  /** With `trace`: `planWithTrace()`'s `trace_generated` as columns. */
+  trace_generated?: TraceGeneratedColumns;
+  /** With `trace`: `planWithTrace()`'s `trace_connections`, as they are (plain objects). */
+  trace_connections?: TraceConnection[];
 }
 
 /**

@@ -55,6 +55,8 @@ for (const file of scenarioFiles) {
     const wasm = qs.planWithTrace(readText(file), undefined, { file });
     assert.ok(Array.isArray(wasm.trace) && wasm.trace.length > 0, 'trace recorded');
     assert.equal(wasm.trace.length, native.trace.length, 'trace length');
+    assert.ok(wasm.trace_generated.length > wasm.trace.length, 'generated nodes recorded beside the expanded ones');
+    assert.ok(wasm.trace_connections.length > 0, 'the terminal connections recorded');
     assertSameResult(wasm, native);
   });
 }

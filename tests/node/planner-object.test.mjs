@@ -45,6 +45,15 @@ function traceObjects(t) {
   return out;
 }
 
+function generatedObjects(t) {
+  const out = [];
+  for (let i = 0; i < t.count; i++) {
+    out.push({ by: t.by[i], expanded: t.expanded[i], left: t.left[i], mode: qs.modeNames[t.mode[i]],
+      theta: t.pose[3 * i + 2], x: t.pose[3 * i], y: t.pose[3 * i + 1] });
+  }
+  return out;
+}
+
 /** The Planner result as plan() returns it (same keys in the same order). */
 function planShape(r) {
   const out = {};
@@ -52,6 +61,7 @@ function planShape(r) {
     if (key === 'warnings') continue;
     if (key === 'waypoints') out.waypoints = waypointObjects(value);
     else if (key === 'trace') out.trace = traceObjects(value);
+    else if (key === 'trace_generated') out.trace_generated = generatedObjects(value);
     else if (key === 'trajectory') out.trajectory = { ...value, samples: sampleObjects(value.samples) };
     else out[key] = value;
   }
@@ -134,6 +144,7 @@ test('trace: true gives planWithTrace()\'s trace, as typed arrays', () => {
     const r = planner.plan({ trace: true, trajectory: true });
     assert.ok(r.trace.count > 0 && r.trace.count <= 3000);
     assert.ok(r.trace.parent instanceof Int32Array && r.trace.pose instanceof Float64Array);
+    assert.ok(r.trace_generated.count >= r.trace.count && r.trace_generated.left instanceof Int32Array);
     assertSameResult(r, qs.planWithTrace(text, { trace_limit: 3000 }, { file }), `${file} traced`);
     assert.equal(planner.plan().trace, undefined, 'no trace unless asked');
     planner.dispose();

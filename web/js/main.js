@@ -15,6 +15,7 @@ import { nowCard, nowLine } from './now-readout.js';
 import { PlanRunner } from './planning.js';
 import { WheelPlots } from './plots.js';
 import { PrimitivesView } from './primitives.js';
+import { SearchSteps } from './search-steps.js';
 import { Player, buildTimeline } from './animation.js';
 import { gridOf } from './raster.js';
 import { rasterImage } from './render.js';
@@ -98,7 +99,13 @@ const forms = new ParamForms($('#sidebar'), state, validate);
 const player = new Player(onFrame);
 const wheelView = new WheelView($('#wheel-view'));
 
-function invalidateViews() { mainView.invalidateScene(); baseView.invalidateScene(); }
+// the search step by step (search-steps.js): follows the multi-modal plan shown while the search tree is on (kept,
+// undrawn, while a re-plan of it runs: the panel does not come and go under a drag)
+app.searchSteps = new SearchSteps($('#search-steps'), () => {
+  const p = shownPlan(app, 'multi');
+  return app.ui.trace && p ? p.result : null;
+}, () => mainView.invalidateScene());
+function invalidateViews() { app.searchSteps.sync(); mainView.invalidateScene(); baseView.invalidateScene(); }
 
 // What the page says about what came in from outside — an imported file, a link — stands at the top of the
 // Comparison card, apart from the plan's own message (which each plan rewrites), until the next import or the

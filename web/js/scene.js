@@ -120,6 +120,7 @@ export function buildScene(app, which, raster) {
   // the raw paths on top of every trajectory, so that they show where smoothing moved the path
   scene.paths.sort((a, b) => (a.role === 'raw') - (b.role === 'raw'));
   if (app.ui.trace && multi && !multi.stale && multi.result.trace) scene.trace = multi.result.trace;
+  if (scene.trace && app.searchSteps) scene.steps = app.searchSteps.sceneSteps(); // the search step by step
   if (compare === 'side') {
     scene.title = summary('Multi-modal', multi);
     scene.robot = robotAt(multi, app.t, app.ui.arrows);

@@ -2,6 +2,7 @@
 // only when something in it changes, and per frame the tool overlay and the animated robot on top.
 import { RAW_PATH_STYLE, drawBackground, drawGrid, drawLegend, drawObstacles, drawPath, drawPoses, drawScaleBar, drawTitle, drawTrace } from './render.js';
 import { drawRobot, robotOf } from './robot-draw.js';
+import { drawSearchSteps } from './search-steps.js';
 import { MODE_COLORS } from './config.js';
 import { TRACKED_PATH_STYLE } from './tracking.js';
 import { Viewport } from './viewport.js';
@@ -9,7 +10,7 @@ import { Viewport } from './viewport.js';
 const pick = ({ t, x, y, theta }) => ({ t, x, y, theta });
 
 export class WorldView {
-  /** getScene() → {doc, raster, trace, paths: [{points, color, dash, dashAll, width, alpha, markers, footprints, planner, source, role}], legend, baseline, raw, title, titleColor, robot: {pose, wheels, color}, tracked: {pose, wheels, color}} */
+  /** getScene() → {doc, raster, trace, steps (search-steps.js), paths: [{points, color, dash, dashAll, width, alpha, markers, footprints, planner, source, role}], legend, baseline, raw, title, titleColor, robot: {pose, wheels, color}, tracked: {pose, wheels, color}} */
   constructor(canvas, getScene) {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
@@ -91,12 +92,14 @@ export class WorldView {
     ctx.clearRect(0, 0, L.width, L.height);
     drawBackground(ctx, vp, s.doc.map);
     const axisLabels = drawGrid(ctx, vp, s.doc.map);
-    if (s.trace && s.trace.length) drawTrace(ctx, vp, s.trace);
+    // the search step by step when its player shows (it draws the tree up to its step), else the whole tree
+    const steps = s.steps ? drawSearchSteps(ctx, vp, s.steps) : null;
+    if (!steps && s.trace && s.trace.length) drawTrace(ctx, vp, s.trace);
     drawObstacles(ctx, vp, s.doc.map, s.raster);
     const robot = robotOf(s.doc);
     const paths = (s.paths || []).map((p) => ({ planner: p.planner, source: p.source, role: p.role, stale: !!p.stale, ...drawPath(ctx, vp, p.points, { ...p, robot }) }));
     // what was drawn of the paths, start, goal and goal region (tests read it)
-    this.drawn = { ...drawPoses(ctx, vp, s.doc, s.highlight), paths, axisLabels };
+    this.drawn = { ...drawPoses(ctx, vp, s.doc, s.highlight), paths, axisLabels, searchSteps: steps };
     drawLegend(ctx, vp, s.legend || [], s.baseline, s.raw ? RAW_PATH_STYLE : null, s.tracked ? TRACKED_PATH_STYLE : null);
     if (s.title) drawTitle(ctx, vp, s.title, s.titleColor, 28); // below the legend
     this.drawn.scaleBar = drawScaleBar(ctx, vp, axisLabels.x);

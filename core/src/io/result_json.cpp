@@ -110,6 +110,25 @@ json trace_json(const std::vector<TraceNode>& trace) {
 
 json pose_json(const Pose& p) { return {{"x", p.x}, {"y", p.y}, {"theta", p.theta}}; }
 
+json trace_generated_json(const std::vector<TraceGenerated>& generated) {
+  json out = json::array();
+  for (const TraceGenerated& n : generated)
+    out.push_back({{"x", n.pose.x}, {"y", n.pose.y}, {"theta", n.pose.theta}, {"mode", name_of(n.mode)},
+                   {"by", n.by}, {"expanded", n.expanded}, {"left", n.left}});
+  return out;
+}
+
+json trace_connections_json(const std::vector<TraceConnection>& connections) {
+  json out = json::array();
+  for (const TraceConnection& c : connections) {
+    json points = json::array();
+    for (const Pose& p : c.points) points.push_back(pose_json(p));
+    out.push_back({{"expansion", c.expansion}, {"mode", name_of(c.mode)}, {"word", c.word}, {"cost", c.cost},
+                   {"points", std::move(points)}});
+  }
+  return out;
+}
+
 json trajectory_segment_json(const trajectory::TrajectorySegment& seg) {
   const trajectory::DriveSegment& d = seg.drive;
   return {{"mode", name_of(d.mode)},
@@ -212,7 +231,11 @@ nlohmann::json plan_result_to_json(const PlanResult& result, const Scenario& sce
   j["segments"] = segments_json(result.path);
   j["waypoints"] = waypoints_json(result.path);
   if (result.trajectory) j["trajectory"] = trajectory_json(*result.trajectory);
-  if (!result.trace.empty()) j["trace"] = trace_json(result.trace);
+  if (!result.trace.empty()) {
+    j["trace"] = trace_json(result.trace);
+    j["trace_generated"] = trace_generated_json(result.trace_generated);
+    j["trace_connections"] = trace_connections_json(result.trace_connections);
+  }
   return j;
 }
 

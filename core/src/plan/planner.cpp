@@ -234,6 +234,8 @@ PlanResult HybridAStar::plan_uncancelled(const PlanRequest& request, Clock::time
   }
   result.search = main.report;
   result.trace = std::move(main.trace);
+  result.trace_generated = std::move(main.trace_generated);
+  result.trace_connections = std::move(main.trace_connections);
   result.expansions = main.report.expansions + (single ? single->report.expansions : 0);
 
   // The cheaper of the two paths (the faster, under the time objective), compared as the result reports them: the

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <unordered_map>
 
 #include "quadsteer/curves/modal_curve.hpp"
 #include "quadsteer/search/cell_table.hpp"
@@ -184,6 +185,8 @@ class Search {
     if (report_.found) out.elements = path_elements(best_);
     if (report_.found && keeps_fastest_) out.fastest_elements = path_elements(fastest_);
     out.trace = std::move(trace_);
+    out.trace_generated = std::move(generated_);
+    out.trace_connections = std::move(connections_);
     return out;
   }
 
@@ -227,6 +230,7 @@ class Search {
     if (!std::isfinite(bound)) return false;  // no path from here, in any measure
     if (bound >= prune_above() - kImprovementEpsilon) return refuse(node);
     const double h = heuristic_weight_ * heuristic_.order(node.pose, node.mode, at_start, to_goal);
+    if (setup_.record_trace) record_generated(node);
     cells_.at(node.key).best_g = node.g;
     nodes_.push_back(std::move(node));
     const int index = static_cast<int>(nodes_.size()) - 1;
@@ -238,6 +242,52 @@ class Search {
     }
     if (tracks_time_) keep_clock(index, clock, in_seconds_ ? bound : kInf);
     return true;
+  }
+
+  // --- the trace (only when recorded) --------------------------------------------------------------
+  /// Records a node about to be added, when the expansion generating it is in the trace (the start always is, unless
+  /// trace_limit is 0). A node reaching an open cell more cheaply replaces the one there: that one leaves the open
+  /// list at the step this one joins it.
+  void record_generated(const Node& node) {
+    const int by = node.parent >= 0 ? nodes_[node.parent].trace_index : -1;
+    int& in_cell = generated_in_cell_.try_emplace(node.key, -1).first->second;  // push() only adds to an open cell
+    if (in_cell >= 0 && generated_[in_cell].left < 0) generated_[in_cell].left = expansions_;  // = by + 1
+    generated_of_node_.resize(nodes_.size() + 1, -1);
+    in_cell = -1;
+    if (node.parent >= 0 ? by < 0 : config_.trace_limit <= 0) return;
+    in_cell = static_cast<int>(generated_.size());
+    generated_of_node_.back() = in_cell;
+    generated_.push_back({node.pose, node.mode, by, -1, -1});
+  }
+
+  /// A recorded node taken off the open list: expanded (as expansion number expansions_, so gone from that step on)
+  /// or dropped unexpanded after expansions_ expansions (so still listed at that step).
+  void record_left(int n, bool expanded) {
+    if (generated_of_node_[n] < 0) return;
+    TraceGenerated& g = generated_[generated_of_node_[n]];
+    if (g.left >= 0) return;  // replaced in its cell before
+    g.expanded = nodes_[n].trace_index;
+    g.left = expanded ? expansions_ : expansions_ + 1;
+  }
+
+  /// Records a new cheapest path found by connecting node n, when its expansion is in the trace.
+  void record_connection(int n, const ModalCurve& curve, double cost) {
+    const Node& node = nodes_[n];
+    if (node.trace_index < 0) return;
+    TraceConnection c;
+    c.expansion = node.trace_index;
+    c.mode = curve.exists ? curve.mode : node.mode;
+    c.cost = cost;
+    if (curve.exists) {
+      c.word = curve.word;
+      c.points.push_back(curve.start);
+      for (const MotionPiece& piece : curve.pieces) {
+        constexpr double kSpacing = 0.1;  // [m] of the piece's length between points
+        const int count = piece.translates ? saturating_int(std::ceil(piece.length() / kSpacing), 1) : 1;
+        for (int i = 1; i <= count; ++i) c.points.push_back(piece.pose_at(piece.length() * i / count));
+      }
+    }
+    connections_.push_back(std::move(c));
   }
 
   /// Enters the clock of the node just added, with its time bound (computed here unless given), and that bound in
@@ -264,6 +314,7 @@ class Search {
 
   /// An open node taken off the list unexpanded, by the cost (stale or pruned): as refuse().
   void drop(int n) {
+    if (setup_.record_trace) record_left(n, false);
     if (!keeps_fastest_) return;
     clocks_[n].state = NodeClock::dropped;
     time_floor_ = std::min(time_floor_, clocks_[n].bound);
@@ -292,6 +343,7 @@ class Search {
       n.trace_index = static_cast<int>(trace_.size());
       trace_.push_back({n.pose, n.mode, n.parent >= 0 ? nodes_[n.parent].trace_index : -1});
     }
+    if (setup_.record_trace) record_left(top.node, true);
     last_h_ = top.h;
     popped_ = top.node;
     popped_bound_ = keeps_fastest_ ? clocks_[top.node].bound : top.bound;
@@ -672,6 +724,7 @@ class Search {
   }
 
   void improve(int n, ModalCurve curve, double cost) {
+    if (setup_.record_trace) record_connection(n, curve, cost);
     if (!report_.found) {
       report_.found = true;
       report_.first_expansions = expansions_;
@@ -745,6 +798,10 @@ class Search {
   std::vector<Connection> candidates_;
   std::vector<ModalCurve> curves_of_mode_;
   std::vector<TraceNode> trace_;
+  std::vector<TraceGenerated> generated_;
+  std::vector<TraceConnection> connections_;
+  std::vector<int> generated_of_node_;                       ///< node → its index in generated_ (−1: not recorded)
+  std::unordered_map<std::uint64_t, int> generated_in_cell_;  ///< cell → the open node recorded there (−1: none)
   Incumbent best_;
   Incumbent fastest_;  ///< while the search keeps the fastest path: its cost is the driving time [s]
   double first_seconds_ = kInf;  ///< the driving time of the first path found

@@ -74,6 +74,8 @@ struct PlanResult {
   RefinementReport refinement;
   double time_ms = 0.0;              ///< wall time of the whole plan() call: set-up, searches and the path [ms]
   std::vector<TraceNode> trace;      ///< the main search's expanded nodes in order (only when requested)
+  std::vector<TraceGenerated> trace_generated;    ///< with the trace: the nodes it added to its open list, in order
+  std::vector<TraceConnection> trace_connections;  ///< with the trace: each terminal connection that improved its path
   /// The path as a drivable trajectory: plan_scenario computes it for a successful plan unless the scenario's
   /// trajectory.enabled is false; HybridAStar::plan leaves it empty (call trajectory::make_trajectory).
   std::optional<trajectory::Trajectory> trajectory;

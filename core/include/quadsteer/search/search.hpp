@@ -62,6 +62,8 @@ struct SearchOutcome {
   /// report.found; empty otherwise.
   std::vector<PathElement> fastest_elements;
   std::vector<TraceNode> trace;
+  std::vector<TraceGenerated> trace_generated;    ///< with the trace: the nodes added to the open list, in order
+  std::vector<TraceConnection> trace_connections;  ///< with the trace: each new cheapest path's connection
 };
 
 /// One search on its own.

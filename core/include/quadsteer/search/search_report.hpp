@@ -2,6 +2,7 @@
 // facade (plan/planner.hpp) returns one for each of its searches.
 #pragma once
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -27,6 +28,26 @@ struct TraceNode {
   Pose pose;
   Mode mode = Mode::ackermann;
   int parent = -1;
+};
+
+/// A node the search added to its open list, for teaching views (docs/result-format.md, "trace_generated"). Step k
+/// is the search after k expansions: the closed set is trace[0 … k−1], and this node is open at step k when
+/// by < k and (left == −1 or left > k).
+struct TraceGenerated {
+  Pose pose;
+  Mode mode = Mode::ackermann;
+  int by = -1;        ///< the trace index of the expansion that generated it; −1 for the start node
+  int expanded = -1;  ///< its own trace index once expanded; −1 when it never was (within the trace)
+  int left = -1;      ///< the first step at which it is no longer open; −1 when it still was at the end
+};
+
+/// A terminal connection that gave the search a new cheapest path (docs/planner.md, "Terminal connection").
+struct TraceConnection {
+  int expansion = -1;        ///< the trace index of the expansion whose node connected
+  Mode mode = Mode::ackermann;  ///< the connecting curve's mode (the node's own when it lies in the goal region)
+  std::string word;          ///< the curve's word ("L+S+R-", "S", "spin"); empty when the node lies in the goal region
+  double cost = 0.0;         ///< the path's search cost: the node's g plus the connection's
+  std::vector<Pose> points;  ///< the curve sampled along its pieces; empty when the node lies in the goal region
 };
 
 /// What one search did. A plan runs one search, or two with the single-mode search (PlanResult::single_mode).
