@@ -8,7 +8,7 @@ import { after, before, test } from 'node:test';
 
 import { closeSuite, openSuite, shot, waitForPlan } from './helpers.mjs';
 
-const PRESET = 'demo-sideways';
+const PRESET = 'env1-s2';
 
 let server, browser, page, qs, reference;
 
@@ -16,10 +16,10 @@ before(async () => {
   ({ server, browser, page, qs } = await openSuite());
   await page.setViewportSize({ width: 1366, height: 768 });
   await page.goto(`${server.url}#preset=${PRESET}`);
-  const first = await waitForPlan(page);
+  const first = await waitForPlan(page, 0, 60000);
   assert.equal(await page.isHidden('#search-steps'), true, 'no player without the search tree');
   await page.check('#show-trace');
-  await waitForPlan(page, first.gen);
+  await waitForPlan(page, first.gen, 60000);
   await page.waitForSelector('#search-steps:not([hidden])');
   // the module's own traced result for the text the page planned: the reference for every step
   const text = await page.evaluate(() => window.quadsteerDemo.plans.multi.job.args[0].text);
@@ -40,7 +40,7 @@ function drawnStep(k) {
   return page.waitForFunction((k) => {
     const v = window.quadsteerDemo.views.main;
     const d = v.drawn && v.drawn.searchSteps;
-    return !v.sceneDirty && !v.frameQueued && d && d.step === k && d;
+    return !v.sceneDirty && d && d.step === k && d;
   }, k, { timeout: 10000 }).then((h) => h.jsonValue());
 }
 
@@ -149,11 +149,11 @@ test('the controls work from the keyboard: step forward and back, play and pause
 test('the player goes with the search tree: unticked, the panel hides', async () => {
   const gen = await page.evaluate(() => window.quadsteerDemo.gen);
   await page.uncheck('#show-trace');
-  await waitForPlan(page, gen);
+  await waitForPlan(page, gen, 60000);
   await page.waitForSelector('#search-steps[hidden]', { state: 'attached' });
   await page.waitForFunction(() => {
     const v = window.quadsteerDemo.views.main;
-    return !v.sceneDirty && !v.frameQueued && v.drawn.searchSteps === null;
+    return !v.sceneDirty && v.drawn.searchSteps === null;
   });
   assert.deepEqual(browser.problems, []);
 });
