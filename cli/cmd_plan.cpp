@@ -212,7 +212,7 @@ Command plan_command() {
             {"csv", "FILE", "write the waypoints as CSV"},
             {"trajectory-csv", "FILE", "write the trajectory's samples as CSV (docs/result-format.md)"},
             {"no-trajectory", "", "skip the trajectory back-end (no \"trajectory\" in the result)"},
-            {"trace", "", "record the expanded nodes into the result JSON's \"trace\""},
+            {"trace", "", "record the search trace into the result JSON (\"trace\", \"trace_generated\", \"trace_connections\")"},
             {"baseline", "", "plan the Ackermann-only baseline (paper's Hybrid A*) instead of the multi-modal planner"}},
            1,
            1},

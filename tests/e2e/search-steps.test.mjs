@@ -146,6 +146,21 @@ test('the controls work from the keyboard: step forward and back, play and pause
   await drawnStep(reference.trace.length);
 });
 
+test('play stops at each step where a terminal connection succeeds', async () => {
+  await page.selectOption('.ss-speed', '1000');
+  await setSlider(0);
+  await drawnStep(0);
+  for (const c of reference.trace_connections) {
+    await page.click('.ss-play');
+    await page.waitForFunction(() => document.querySelector('.ss-play').getAttribute('aria-pressed') === 'false', null, { timeout: 20000 });
+    const d = await drawnStep(c.expansion + 1);
+    assert.equal(d.connection.expansion, c.expansion);
+    assert.match(await page.textContent('.ss-connection'), new RegExp(`^Now, at expansion ${c.expansion + 1}, the ${c.mode} curve`));
+  }
+  await page.click('.ss-play');  // on to the end
+  await drawnStep(reference.trace.length);
+});
+
 test('the player goes with the search tree: unticked, the panel hides', async () => {
   const gen = await page.evaluate(() => window.quadsteerDemo.gen);
   await page.uncheck('#show-trace');

@@ -131,7 +131,8 @@ export function drawSearchSteps(ctx, vp, { trace, generated, connections, k }) {
 }
 
 /**
- * The panel's controls: step back and forward, play and pause at a speed, a slider over the expansions. It shows
+ * The panel's controls: step back and forward, play and pause at a speed (play stops at each step where a terminal
+ * connection succeeds), a slider over the expansions. It shows
  * while the multi-modal plan shown carries a trace (the search tree on); a new plan puts it at its last step (the
  * whole tree, as the search tree shows it without the player).
  */
@@ -211,12 +212,24 @@ export class SearchSteps {
       this.carry += ((now - last) / 1000) * this.speed;
       last = now;
       const n = Math.floor(this.carry);
-      if (n > 0) { this.carry -= n; this.seek(this.k + n); }
+      if (n > 0) {
+        this.carry -= n;
+        // a successful terminal connection on the way: stop at its step, so that its moment is seen
+        const at = this.nextConnectionStep();
+        if (at !== null && at <= this.k + n) { this.seek(at); this.pause(); return; }
+        this.seek(this.k + n);
+      }
       if (this.k >= this.total) { this.pause(); return; }
       this.frame = requestAnimationFrame(tick);
     };
     this.frame = requestAnimationFrame(tick);
     this.render();
+  }
+
+  /** The first step after the current one at which a terminal connection succeeds, or null. */
+  nextConnectionStep() {
+    for (const c of this.result.trace_connections || []) if (c.expansion + 1 > this.k) return c.expansion + 1;
+    return null;
   }
 
   pause() {
