@@ -642,6 +642,40 @@ val trace_val(const std::vector<TraceNode>& trace) {
 
 val pose_val(const Pose& p) { return numbers_val({{"theta", p.theta}, {"x", p.x}, {"y", p.y}}); }
 
+val trace_generated_val(const std::vector<TraceGenerated>& generated) {
+  const std::size_t n = generated.size();
+  std::vector<double> pose(3 * n);
+  std::vector<std::uint8_t> mode(n);
+  std::vector<std::int32_t> by(n), expanded(n), left(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    put_pose(pose, i, generated[i].pose);
+    mode[i] = mode_index(generated[i].mode);
+    by[i] = generated[i].by;
+    expanded[i] = generated[i].expanded;
+    left[i] = generated[i].left;
+  }
+  return columns_val({count_column(n), column("pose", pose), column("mode", mode), column("by", by),
+                      column("expanded", expanded), column("left", left)});
+}
+
+/// plan()'s `trace_connections` as it is (a few short curves: plain objects, keys sorted).
+val trace_connections_val(const std::vector<TraceConnection>& connections) {
+  val out = val::array();
+  for (std::size_t i = 0; i < connections.size(); ++i) {
+    const TraceConnection& c = connections[i];
+    val points = val::array();
+    for (std::size_t k = 0; k < c.points.size(); ++k) points.set(k, pose_val(c.points[k]));
+    val o = val::object();
+    o.set("cost", number(c.cost));
+    o.set("expansion", c.expansion);
+    o.set("mode", name_val(c.mode));
+    o.set("points", points);
+    o.set("word", c.word);
+    out.set(i, o);
+  }
+  return out;
+}
+
 val trajectory_segment_val(const trajectory::TrajectorySegment& seg) {
   const trajectory::DriveSegment& d = seg.drive;
   val o = val::object();
@@ -794,8 +828,8 @@ class PlannerHandle {
     bool tracking;                   ///< the "tracking" key (tracking options)
     const char* expected;
   };
-  inline static const RequestKeys kPlanKeys{{"trace", "trajectory"}, false, "start, goal, trace or trajectory"};
-  inline static const RequestKeys kTrackKeys{{"raw"}, true, "start, goal, tracking or raw"};
+  inline static const RequestKeys kPlanKeys{{"trace", "trajectory"}, false, "start, goal, trace, trajectory or cancel"};
+  inline static const RequestKeys kTrackKeys{{"raw"}, true, "start, goal, tracking, raw or cancel"};
 
   /// A request as read: the plan request, its flags, the tracking options, and plan()'s warnings (the
   /// scenario's and the overrides', but those of a replaced section, then the request's).
@@ -810,6 +844,7 @@ class PlannerHandle {
     Request out;
     json sections = json::object();
     std::vector<InputIssue> issues, request_warnings;
+    CancelCheck cancel;
     if (!absent(request)) {
       if (request.typeOf().as<std::string>() != "object" || request.isArray())
         throw InputError({{kRequestLabel, "", "must be an object such as {start, goal}, got " + describe(request)}});
@@ -828,6 +863,12 @@ class PlannerHandle {
           } catch (const InputError& e) {
             issues.insert(issues.end(), e.issues().begin(), e.issues().end());
           }
+        } else if (key == "cancel") {
+          if (absent(v)) continue;
+          if (v.typeOf().as<std::string>() != "function")
+            issues.push_back({kRequestLabel, key, "must be a function returning true to stop, got " + describe(v)});
+          else
+            cancel = [v] { return v().as<bool>(); };  // polled as the deadline is (PlanRequest::cancel)
         } else if (flag) {
           if (absent(v)) continue;  // undefined or null: as left out, like start and goal
           if (v.typeOf().as<std::string>() != "boolean") {
@@ -847,6 +888,7 @@ class PlannerHandle {
     }
     if (!issues.empty()) throw InputError(std::move(issues));
     out.plan.record_trace = out.trace;
+    out.plan.cancel = std::move(cancel);
     for (const InputIssue& w : warnings_) {
       if (!(sections.contains("start") && under_section(w.path, "start")) &&
           !(sections.contains("goal") && under_section(w.path, "goal")))
@@ -899,7 +941,11 @@ class PlannerHandle {
     }
     o.set("segments", segments_val(r.path));
     o.set("success", r.success);
-    if (!r.trace.empty()) o.set("trace", trace_val(r.trace));
+    if (!r.trace.empty()) {
+      o.set("trace", trace_val(r.trace));
+      o.set("trace_connections", trace_connections_val(r.trace_connections));
+      o.set("trace_generated", trace_generated_val(r.trace_generated));
+    }
     if (r.trajectory) o.set("trajectory", trajectory_val(*r.trajectory));
     o.set("waypoints", waypoints_val(r.path.waypoints));
     o.set("warnings", issues_val(warnings));

@@ -38,6 +38,7 @@ enum class FailureReason {
   no_path,           ///< every reachable node was searched (below the incumbent bound, if any)
   budget_exhausted,  ///< max_expansions or time_limit_ms ran out before any path was found
   invalid_path,      ///< the path found failed the planner's own check (a defect: see PlanResult::message)
+  cancelled,         ///< the request's cancel check stopped the plan (PlanRequest::cancel): no path
 };
 
 std::string_view reason_name(FailureReason reason);
@@ -73,6 +74,8 @@ struct PlanResult {
   RefinementReport refinement;
   double time_ms = 0.0;              ///< wall time of the whole plan() call: set-up, searches and the path [ms]
   std::vector<TraceNode> trace;      ///< the main search's expanded nodes in order (only when requested)
+  std::vector<TraceGenerated> trace_generated;    ///< with the trace: the nodes it added to its open list, in order
+  std::vector<TraceConnection> trace_connections;  ///< with the trace: each terminal connection that improved its path
   /// The path as a drivable trajectory: plan_scenario computes it for a successful plan unless the scenario's
   /// trajectory.enabled is false; HybridAStar::plan leaves it empty (call trajectory::make_trajectory).
   std::optional<trajectory::Trajectory> trajectory;
@@ -120,6 +123,7 @@ class HybridAStar {
   /// enabled, or a request outside common/limits.hpp's ranges (non-finite or beyond ±1e9 m, headings beyond ±1e6 rad).
   PlanResult plan(const PlanRequest& request) const;
   /// Plans within config().time_limit_ms from `started`: the time since then (set-up before the call) counts.
+  /// A request whose cancel check answers true returns FailureReason::cancelled within one check interval.
   PlanResult plan(const PlanRequest& request, Clock::time_point started) const;
 
   const PlannerConfig& config() const { return config_; }
@@ -130,6 +134,8 @@ class HybridAStar {
  private:
   /// `config`, or std::invalid_argument when it is unusable (checked before the members below are built).
   static const PlannerConfig& valid(const World& world, const PlannerConfig& config);
+  /// plan() but for cancellation, which it leaves to plan() as PlanCancelled.
+  PlanResult plan_uncancelled(const PlanRequest& request, Clock::time_point started) const;
   /// Refines result.path in place (refine/refinement.hpp) for the objective, keeping it when the time runs out first.
   void refine(PlanResult& result, const PlanRequest& request, const Deadline& deadline) const;
   void refine(PlanResult& result, const PlanRequest& request, const Deadline& deadline, Objective objective) const;
