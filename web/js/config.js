@@ -4,6 +4,12 @@
 export const MODES = ['ackermann', 'lateral', 'parallel', 'spin'];
 export const MODE_COLORS = { ackermann: '#1f77b4', lateral: '#d62728', parallel: '#2ca02c', spin: '#9467bd' };
 export const BASELINE_COLOR = '#7f7f7f';
+/**
+ * Each mode's cue on the map besides its colour (mode-cues.js draws them, on the path and in the legend): ackermann a
+ * plain line, lateral ticks across the path (it moves sideways), parallel two rails (a line with a white core: it
+ * translates, the heading held), spin a ring where the robot turns in place.
+ */
+export const MODE_CUES = { ackermann: 'plain', lateral: 'ticks', parallel: 'rails', spin: 'ring' };
 export const DEFAULT_MODES = ['ackermann', 'lateral', 'parallel'];
 export const WHEEL_NAMES = ['FL', 'FR', 'RL', 'RR'];
 export const DEG = Math.PI / 180;

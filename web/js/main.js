@@ -12,6 +12,8 @@ import { KinematicsPlayground } from './kinematics.js';
 import { escapeHtml, renderCostSplit, renderMetrics, renderObjective, renderSearch, renderTrajectory } from './metrics.js';
 import { modalOpen } from './modal.js';
 import { nowCard, nowLine } from './now-readout.js';
+import { HIGHLIGHT_EVENT } from './path-highlight.js';
+import { PathProbe } from './path-probe.js';
 import { PlanRunner } from './planning.js';
 import { WheelPlots } from './plots.js';
 import { PrimitivesView } from './primitives.js';
@@ -92,6 +94,10 @@ mainView.overlays.push((ctx, vp) => editor.drawOverlay(ctx, vp));
 const baseEditor = new WorldEditor(baseView, state);
 baseView.overlays.push((ctx, vp) => baseEditor.drawOverlay(ctx, vp));
 const editors = [editor, baseEditor];
+// the path readout under the pointer (and at the robot, from the keyboard), and the path pieces a table row lights
+// (path-highlight.js: the 'quadsteer:highlight' event; detail null clears)
+app.probes = [new PathProbe(mainView, editor, 'multi'), new PathProbe(baseView, baseEditor, 'baseline')];
+document.addEventListener(HIGHLIGHT_EVENT, (e) => { app.highlight = e.detail || null; invalidateViews(); });
 const plots = new WheelPlots($('#plots'), (t) => player.seek(t));
 const forms = new ParamForms($('#sidebar'), state, validate);
 const player = new Player(onFrame);

@@ -1,6 +1,8 @@
-// Draws the world: metric grid with axis labels, obstacles (exact shapes and raster cells), paths coloured by
-// mode, the search tree, start/goal markers, the scale bar and the legend. Pure drawing: state comes in.
-import { BASELINE_COLOR, MODE_COLORS } from './config.js';
+// Draws the world: metric grid, obstacles (exact shapes and raster cells), paths coloured by mode (each mode with its
+// own cue besides its colour, mode-cues.js), the search tree, start/goal markers. Pure drawing: state comes in. The
+// axis labels, legend, title and scale bar stand around the map in the canvas's margins (map-chrome.js).
+import { MODE_COLORS, MODE_CUES } from './config.js';
+import { drawRunCues, railWidths } from './mode-cues.js';
 import { gridOf } from './raster.js';
 import { arrow, drawRobot, headingHandle, robotOf } from './robot-draw.js';
 import { anyHeading, goalRegion } from './state.js';
@@ -19,7 +21,7 @@ export function drawBackground(ctx, vp, map) {
   ctx.fillRect(ox, oy, map.width, map.height);
 }
 
-/** Draws the grid and the axis labels; returns the labels' boxes in screen px ({x: [...], y: [...]}, each {x0, y0, x1, y1}). */
+/** Draws the grid lines over the map (the axis labels are map-chrome.js drawAxisLabels). */
 export function drawGrid(ctx, vp, map) {
   const [ox, oy] = map.origin || [0, 0];
   const step = niceStep(48 / vp.scale), major = step * 5;
@@ -37,32 +39,6 @@ export function drawGrid(ctx, vp, map) {
     ctx.stroke();
   }
   ctx.restore();
-  // axis labels in metres along the bottom and left edges of the map
-  vp.screenTransform(ctx);
-  ctx.font = FONT;
-  ctx.fillStyle = '#6b7280';
-  const lab = niceStep(70 / vp.scale);
-  const digits = lab < 1 ? 1 : 0;
-  ctx.textAlign = 'center';
-  ctx.textBaseline = 'top';
-  const [, bottom] = vp.toScreen(0, oy);
-  const labels = { x: [], y: [] };
-  for (let x = Math.ceil(ox / lab) * lab; x <= ox + map.width + 1e-9; x += lab) {
-    const [sx] = vp.toScreen(x, 0);
-    const text = x.toFixed(digits), w = ctx.measureText(text).width, ty = Math.min(bottom + 3, vp.height - 14);
-    ctx.fillText(text, sx, ty);
-    labels.x.push({ text, x0: sx - w / 2, y0: ty, x1: sx + w / 2, y1: ty + 12 });
-  }
-  ctx.textAlign = 'right';
-  ctx.textBaseline = 'middle';
-  const [left] = vp.toScreen(ox, 0);
-  for (let y = Math.ceil(oy / lab) * lab; y <= oy + map.height + 1e-9; y += lab) {
-    const [, sy] = vp.toScreen(0, y);
-    const text = y.toFixed(digits), w = ctx.measureText(text).width, tx = Math.max(left - 4, 22);
-    ctx.fillText(text, tx, sy);
-    labels.y.push({ text, x0: tx - w, y0: sy - 6, x1: tx, y1: sy + 6 });
-  }
-  return labels;
 }
 
 const overlap = (a, b) => Math.max(0, Math.min(a.x1, b.x1) - Math.max(a.x0, b.x0)) * Math.max(0, Math.min(a.y1, b.y1) - Math.max(a.y0, b.y0));
@@ -161,7 +137,8 @@ export function waypointMarkers(waypoints) {
  * direction as polylines (reverse dashed), switch markers (white circles) and cusp markers (diamonds). opts: color
  * (one colour for all, e.g. the baseline), width, dash (forward runs), dashAll (every run: the raw path), markers
  * (an array of {kind, x, y, color}, false for none, or left out: the waypoints' own), footprints (every
- * `footprints` metres), robot. Returns what it drew: {points, markers}.
+ * `footprints` metres), robot, cues (false: no mode cues). Returns what it drew: {points, markers, cues: per mode the glyphs drawn
+ * (lateral ticks, spin rings) or the runs drawn with rails (parallel)}.
  */
 export function drawPath(ctx, vp, points, opts = {}) {
   if (!points || points.length < 2) return { points: 0, markers: 0 };
@@ -181,6 +158,9 @@ export function drawPath(ctx, vp, points, opts = {}) {
     }
   }
   const px = (d) => d.map((v) => vp.px(v));
+  // each mode's cue besides its colour, on a path drawn in the modes' colours (not the baseline's grey, the raw path)
+  const cued = !opts.color && !opts.dashAll && opts.cues !== false;
+  const runs = [];
   let i = 0;
   while (i < points.length - 1) {
     const a = points[i];
@@ -190,12 +170,32 @@ export function drawPath(ctx, vp, points, opts = {}) {
     ctx.moveTo(a.x, a.y);
     for (let k = i + 1; k <= j; k++) ctx.lineTo(points[k].x, points[k].y);
     ctx.strokeStyle = opts.color || MODE_COLORS[a.mode] || '#000';
-    ctx.lineWidth = vp.px(width);
+    const rails = cued && MODE_CUES[a.mode] === 'rails', [outer, core] = railWidths(width);
+    ctx.lineWidth = vp.px(rails ? outer : width);
     ctx.setLineDash(opts.dashAll ? px(opts.dashAll) : a.direction < 0 ? px([7, 5]) : opts.dash ? px(opts.dash) : []);
     ctx.stroke();
+    if (rails) {
+      // parallel: two rails, the line's white core (dashed with it in reverse)
+      ctx.strokeStyle = '#fff';
+      ctx.lineWidth = vp.px(core);
+      ctx.stroke();
+    }
+    if (cued) runs.push([a.mode, i, a.mode === points[j].mode ? j : j - 1, rails]);
     i = j;
   }
   ctx.setLineDash([]);
+  const cues = {};
+  if (cued) {
+    vp.screenTransform(ctx);
+    for (const [mode, from, to, rails] of runs) {
+      if (rails) { cues[mode] = (cues[mode] || 0) + 1; continue; } // a run with rails
+      const pts = [];
+      for (let k = from; k <= to; k++) pts.push(vp.toScreen(points[k].x, points[k].y));
+      const n = drawRunCues(ctx, mode, pts, MODE_COLORS[mode]);
+      if (n) cues[mode] = (cues[mode] || 0) + n;
+    }
+    vp.worldTransform(ctx);
+  }
   const markers = opts.markers === false ? [] : Array.isArray(opts.markers) ? opts.markers : waypointMarkers(points);
   for (const m of markers) {
     const r = vp.px(5);
@@ -209,7 +209,7 @@ export function drawPath(ctx, vp, points, opts = {}) {
     ctx.stroke();
   }
   ctx.restore();
-  return { points: points.length, markers: markers.length };
+  return { points: points.length, markers: markers.length, cues };
 }
 
 export const START_COLOR = '#0f766e';
@@ -313,9 +313,11 @@ export function goalLabel(goal) {
 
 /**
  * Start (solid) and goal (dashed) footprints with heading arrows and labels, and the goal region under the goal;
- * a goal with any heading is a heading-free ring. Returns {goal: what drawGoalRegion drew, goalMarker, labels}.
+ * a goal with any heading is a heading-free ring. `bounds` (screen px): where the labels must stand (the map's
+ * drawing area, clear of the margins that hold the legend, title, scale bar and axis labels); `avoid`: boxes the
+ * labels must not cover either (the axis labels). Returns {goal: what drawGoalRegion drew, goalMarker, labels}.
  */
-export function drawPoses(ctx, vp, doc, highlight = null) {
+export function drawPoses(ctx, vp, doc, highlight = null, bounds = null, avoid = []) {
   const robot = robotOf(doc);
   const drawn = {};
   if (doc.goal) {
@@ -337,7 +339,7 @@ export function drawPoses(ctx, vp, doc, highlight = null) {
     arrow(ctx, p.x, p.y, hx, hy, vp.px(1), color, 2.2, 9);
     headingHandle(ctx, hx, hy, highlight === name + '-heading' ? 7 : 4.5, vp.px(1), color);
   }
-  drawn.labels = drawPoseLabels(ctx, vp, items.filter(([, p]) => p), robot);
+  drawn.labels = drawPoseLabels(ctx, vp, items.filter(([, p]) => p), robot, bounds, avoid);
   return drawn;
 }
 
@@ -345,10 +347,11 @@ const LABEL_H = 16;
 
 /**
  * The start and goal labels, each on a light background with a rim of its colour (readable over obstacles), placed
- * beside its pose where it covers neither pose, heading arrow nor the other label: above, else right, left, below
- * or a corner — the place that covers least. Returns the boxes drawn: [{name, text, x0, y0, x1, y1}] in screen px.
+ * beside its pose where it covers neither pose, heading arrow nor the other label and stays inside `bounds` (the
+ * drawing area; the canvas when none): above, else right, left, below or a corner — the place that covers least. Returns the boxes drawn: [{name, text, x0, y0, x1, y1}] in screen px.
  */
-function drawPoseLabels(ctx, vp, items, robot) {
+function drawPoseLabels(ctx, vp, items, robot, bounds, avoid) {
+  const inside = bounds || { x0: 0, y0: 0, x1: vp.width, y1: vp.height };
   vp.screenTransform(ctx);
   ctx.font = '600 11px system-ui, sans-serif';
   const reach = (Math.max(robot.length, robot.width) / 2) * vp.scale;
@@ -363,7 +366,7 @@ function drawPoseLabels(ctx, vp, items, robot) {
       out.push({ x0: Math.min(sx, hx) - 8, y0: Math.min(sy, hy) - 8, x1: Math.max(sx, hx) + 8, y1: Math.max(sy, hy) + 8 });
     }
     return out;
-  });
+  }).concat(avoid);
   const placed = [];
   for (const [name, p, color] of items) {
     const [sx, sy] = vp.toScreen(p.x, p.y);
@@ -376,7 +379,7 @@ function drawPoseLabels(ctx, vp, items, robot) {
       at(sx + d + w / 2, sy - d - h / 2), at(sx - d - w / 2, sy - d - h / 2), at(sx + d + w / 2, sy + d + h / 2), at(sx - d - w / 2, sy + d + h / 2)];
     const area = w * h;
     const cost = (b) => placed.reduce((c, q) => c + 10 * overlap(b, q), 0) + keepClear.reduce((c, q) => c + overlap(b, q), 0) +
-      2 * (area - overlap(b, { x0: 0, y0: 0, x1: vp.width, y1: vp.height }));
+      4 * (area - overlap(b, inside));
     let best = candidates[0], bestCost = cost(best);
     for (const b of candidates.slice(1)) { const c = cost(b); if (c < bestCost - 1e-6) { best = b; bestCost = c; } }
     ctx.beginPath();
@@ -395,78 +398,4 @@ function drawPoseLabels(ctx, vp, items, robot) {
     placed.push({ name, text, ...best });
   }
   return placed;
-}
-
-/**
- * The scale bar at the bottom right, lifted above the x-axis labels where it would cover them (`avoid`: boxes in
- * screen px). Returns its box {x0, y0, x1, y1}.
- */
-export function drawScaleBar(ctx, vp, avoid = []) {
-  vp.screenTransform(ctx);
-  const metres = niceStep(110 / vp.scale), len = metres * vp.scale;
-  const x = vp.width - len - 18;
-  let y = vp.height - 22;
-  const box = () => ({ x0: x - 8, y0: y - 17, x1: x + len + 8, y1: y + 11 });
-  for (const a of avoid) if (overlap(box(), a) > 0) y = Math.min(y, a.y0 - 13);
-  const b = box();
-  ctx.fillStyle = 'rgba(255,255,255,0.85)';
-  ctx.fillRect(b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0);
-  ctx.strokeStyle = '#111';
-  ctx.lineWidth = 2;
-  ctx.beginPath();
-  ctx.moveTo(x, y - 4); ctx.lineTo(x, y); ctx.lineTo(x + len, y); ctx.lineTo(x + len, y - 4);
-  ctx.stroke();
-  ctx.font = FONT;
-  ctx.fillStyle = '#111';
-  ctx.textAlign = 'center';
-  ctx.textBaseline = 'bottom';
-  ctx.fillText(metres >= 1 ? `${metres} m` : `${Math.round(metres * 100)} cm`, x + len / 2, y - 4);
-  return b;
-}
-
-/** Mode colours, the baseline, reverse and (given its style) the raw path; at the top left of the canvas. */
-export function drawLegend(ctx, vp, modes, withBaseline, raw = null, tracked = null) {
-  vp.screenTransform(ctx);
-  ctx.font = FONT;
-  const items = modes.map((m) => [m, MODE_COLORS[m], [], 3]);
-  if (withBaseline) items.push(['baseline (Hybrid A*)', BASELINE_COLOR, [6, 4], 3]);
-  items.push(['reverse', '#555', [7, 5], 3]);
-  if (raw) items.push(['raw path (planner)', raw.color, raw.dashAll, raw.width]);
-  if (tracked) items.push(['tracked robot', tracked.color, [], 3]);
-  let x = 10;
-  const y = 12;
-  const widths = items.map(([t]) => ctx.measureText(t).width + 34);
-  const total = widths.reduce((a, b) => a + b, 0) + 10;
-  ctx.fillStyle = 'rgba(255,255,255,0.88)';
-  ctx.fillRect(6, 4, total, 20);
-  items.forEach(([text, color, dash, width], i) => {
-    ctx.strokeStyle = color;
-    ctx.lineWidth = width;
-    ctx.setLineDash(dash);
-    ctx.beginPath();
-    ctx.moveTo(x + 2, y + 2);
-    ctx.lineTo(x + 22, y + 2);
-    ctx.stroke();
-    ctx.setLineDash([]);
-    ctx.fillStyle = '#222';
-    ctx.textAlign = 'left';
-    ctx.textBaseline = 'middle';
-    ctx.fillText(text, x + 26, y + 2);
-    x += widths[i];
-  });
-}
-
-export function drawTitle(ctx, vp, text, color = '#111', top = 4) {
-  vp.screenTransform(ctx);
-  ctx.font = '600 12px system-ui, sans-serif';
-  ctx.textAlign = 'right';
-  ctx.textBaseline = 'top';
-  // a narrow map (side by side in a small window): smaller, and cut with an ellipsis rather than off the canvas
-  if (ctx.measureText(text).width > vp.width - 20) ctx.font = '600 11px system-ui, sans-serif';
-  while (text.length > 4 && ctx.measureText(text).width > vp.width - 20) text = text.slice(0, -2).trimEnd() + '…';
-  const w = ctx.measureText(text).width;
-  ctx.fillStyle = 'rgba(255,255,255,0.88)';
-  ctx.fillRect(vp.width - w - 16, top, w + 12, 20);
-  ctx.fillStyle = color;
-  ctx.fillText(text, vp.width - 10, top + 4);
 }

@@ -4,6 +4,7 @@
 // (currentPlan), never of another. With Track on, the main map also shows the multi-modal plan's tracked run: its
 // path, faint, and its robot, translucent, at the same time t (currentTracking).
 import { BASELINE_COLOR } from './config.js';
+import { pointSegments } from './path-cost.js';
 import { RAW_PATH_STYLE } from './render.js';
 import { TRACKED_PATH_STYLE, TRACK_COLOR } from './tracking.js';
 import { trajectoryMarkers } from './trajectory-timeline.js';
@@ -56,16 +57,34 @@ function robotAt(plan, t, arrows) {
  * switches mode or reverses) — or its waypoints when it has no trajectory — and, with `raw`, the planner's
  * waypoints beside it. `style` (colour, dash, width) applies to the main path; `planner` names it for the tests.
  */
-function planPaths(plan, planner, { raw, footprints, style = {} }) {
-  const r = plan.result, tr = r.trajectory;
+function planPaths(plan, planner, { raw, footprints, style = {} }, shown) {
+  const r = plan.result, tr = r.trajectory, doc = plannedDoc(plan, shown);
   const out = [];
+  // result and segmentOf (each point's index into result.segments): for the path readout and the highlight
   if (tr && tr.samples && tr.samples.length > 1) {
-    out.push({ points: tr.samples, markers: style.markers === false ? false : trajectoryMarkers(tr), footprints, ...style, planner, source: 'trajectory', role: 'path' });
+    out.push({ points: tr.samples, markers: style.markers === false ? false : trajectoryMarkers(tr), footprints, ...style, planner, source: 'trajectory', role: 'path',
+      result: r, doc, segmentOf: pointSegments(r, 'trajectory', doc) });
     if (raw) out.push({ points: r.waypoints, ...RAW_PATH_STYLE, planner, source: 'waypoints', role: 'raw' });
   } else {
-    out.push({ points: r.waypoints, footprints, ...style, planner, source: 'waypoints', role: 'path' });
+    out.push({ points: r.waypoints, footprints, ...style, planner, source: 'waypoints', role: 'path', result: r, doc, segmentOf: pointSegments(r, 'waypoints', doc) });
   }
   return out;
+}
+
+const planned = new WeakMap();
+/** The scenario a plan was made for (its request's text: the cost weights its costs are in), else the one shown. */
+function plannedDoc(plan, shown) {
+  if (planned.has(plan.result)) return planned.get(plan.result);
+  let doc = shown;
+  try { doc = JSON.parse(plan.job.args[0].text); } catch { /* a plan without its request's text: the scenario shown */ }
+  planned.set(plan.result, doc);
+  return doc;
+}
+
+/** The highlight a map shows (app.highlight, path-highlight.js): only of a plan drawn on it. */
+function highlightFor(app, paths) {
+  const h = app.highlight;
+  return h && paths.some((p) => p.planner === h.kind && p.role === 'path') ? h : null;
 }
 
 export function buildScene(app, which, raster) {
@@ -77,18 +96,19 @@ export function buildScene(app, which, raster) {
   const raw = !!app.ui.raw;
   const scene = { doc, raster, paths: [], legend: app.state.modes, baseline: false, raw: false };
   if (which === 'base') {
-    if (ok(base)) scene.paths.push(...planPaths(base, 'baseline', { raw, footprints }));
+    if (ok(base)) scene.paths.push(...planPaths(base, 'baseline', { raw, footprints }, doc));
     scene.legend = ['ackermann'];
     scene.title = summary('Hybrid A* (baseline)', base);
     scene.robot = robotAt(base, app.t, app.ui.arrows);
     scene.raw = scene.paths.some((p) => p.role === 'raw');
+    scene.pathHighlight = highlightFor(app, scene.paths);
     return scene;
   }
   if (compare === 'overlay' && ok(base)) {
-    scene.paths.push(...planPaths(base, 'baseline', { raw, style: { color: BASELINE_COLOR, dash: [6, 4], width: 2.5, markers: false } }));
+    scene.paths.push(...planPaths(base, 'baseline', { raw, style: { color: BASELINE_COLOR, dash: [6, 4], width: 2.5, markers: false } }, doc));
     scene.baseline = true;
   }
-  if (ok(multi)) scene.paths.push(...planPaths(multi, 'multi', { raw, footprints }));
+  if (ok(multi)) scene.paths.push(...planPaths(multi, 'multi', { raw, footprints }, doc));
   const tracking = currentTracking(app);
   if (tracking) {
     scene.paths.push({ points: tracking.timeline.samples, ...TRACKED_PATH_STYLE, planner: 'multi', source: 'tracking', role: 'tracked' });
@@ -106,5 +126,6 @@ export function buildScene(app, which, raster) {
     scene.robot = robotAt(target, app.t, app.ui.arrows);
   }
   scene.raw = scene.paths.some((p) => p.role === 'raw');
+  scene.pathHighlight = highlightFor(app, scene.paths);
   return scene;
 }

@@ -23,12 +23,17 @@ export class Viewport {
     return true;
   }
 
-  /** Shows the box [x0, x1] × [y0, y1] whole, centred, with a margin in CSS px. */
+  /**
+   * Shows the box [x0, x1] × [y0, y1] whole, centred in the canvas less a margin in CSS px: a number for every side,
+   * or {top, right, bottom, left}.
+   */
   fit(x0, y0, x1, y1, margin = 28) {
+    const m = typeof margin === 'number' ? { top: margin, right: margin, bottom: margin, left: margin } : margin;
     const w = Math.max(x1 - x0, 1e-6), h = Math.max(y1 - y0, 1e-6);
-    this.scale = Math.max(1e-3, Math.min((this.width - 2 * margin) / w, (this.height - 2 * margin) / h));
-    this.ox = (this.width - w * this.scale) / 2 - x0 * this.scale;
-    this.oy = (this.height + h * this.scale) / 2 + y0 * this.scale;
+    const W = this.width - m.left - m.right, H = this.height - m.top - m.bottom;
+    this.scale = Math.max(1e-3, Math.min(W / w, H / h));
+    this.ox = m.left + (W - w * this.scale) / 2 - x0 * this.scale;
+    this.oy = m.top + (H + h * this.scale) / 2 + y0 * this.scale;
   }
 
   toScreen(x, y) { return [this.ox + x * this.scale, this.oy - y * this.scale]; }
