@@ -26,8 +26,8 @@ const inside = (b, w, h) => b.x0 >= -0.01 && b.y0 >= -0.01 && b.x1 <= w + 0.01 &
 const drawnAt = (which = 'main') => page.waitForFunction((which) => {
   const v = window.quadsteerDemo.views[which];
   const r = v.canvas.getBoundingClientRect();
-  return v.drawn && !v.sceneDirty && !v.frameQueued && v.drawn.canvas && Math.abs(v.drawn.canvas.width - Math.round(r.width)) < 1 &&
-    Math.abs(v.drawn.canvas.height - Math.round(r.height)) < 1 && v.drawn;
+  return v.drawn && !v.sceneDirty && !v.frameQueued && Math.abs(v.vp.width - Math.round(r.width)) < 1 && Math.abs(v.vp.height - Math.round(r.height)) < 1 &&
+    { ...v.drawn, canvas: { width: v.vp.width, height: v.vp.height } };
 }, which).then((h) => h.jsonValue());
 
 /**
@@ -178,13 +178,16 @@ test('each mode has a cue besides its colour, on the path and in the legend: lat
     for (const s of smp.filter((_, i) => i % 5 === 2)) {
       const [x, y] = v.vp.toScreen(s.x, s.y);
       if (x < v.area.x0 + 5 || y < v.area.y0 + 5) continue;
-      const d = ctx.getImageData(Math.round(x * dpr), Math.round(y * dpr), 1, 1).data;
+      // the brightest pixel within a pixel of the centre (the core is antialiased)
+      const d = ctx.getImageData(Math.round(x * dpr) - 1, Math.round(y * dpr) - 1, 3, 3).data;
+      let best = 0;
+      for (let k = 0; k < d.length; k += 4) best = Math.max(best, Math.min(d[k], d[k + 1], d[k + 2]));
       n++;
-      if (d[0] > 225 && d[1] > 225 && d[2] > 225) white++;
+      if (best > 215) white++;
     }
     return { white, n };
   });
-  assert.ok(px.n >= 10 && px.white / px.n > 0.4, `the parallel line's core is white (${px.white} of ${px.n} samples)`);
+  assert.ok(px.n >= 10 && px.white / px.n > 0.6, `the parallel line's core is white (${px.white} of ${px.n} samples)`);
 });
 
 test('hovering the path shows the nearest sample’s mode, wheel angles, s and cost so far; start and goal still drag', async () => {

@@ -60,7 +60,7 @@ export function drawRunCues(ctx, mode, pts, color) {
 }
 
 /** The width of a mode's line on the path, and of its white core (rails), for a path `width` px wide. */
-export function railWidths(width) { return [width + 1.5, Math.max(1.2, width * 0.45)]; }
+export function railWidths(width) { return [width + 2, Math.max(1.6, width * 0.55)]; }
 
 /** The legend's sample of a mode: a line from (x0, y) to (x1, y) with the mode's cue on it. */
 export function drawCueSample(ctx, mode, x0, x1, y, color, width = 3) {
