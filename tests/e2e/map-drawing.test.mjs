@@ -77,13 +77,18 @@ test('title, legend and scale bar cover no obstacle, pose or label, and stand in
       const labels = [...d.labels.map((l) => ({ ...l, what: `${l.name} label` })), ...d.axisLabels.x.map((l) => ({ ...l, what: `x label ${l.text}` })),
         ...d.axisLabels.y.map((l) => ({ ...l, what: `y label ${l.text}` }))];
       const where = `${preset} at ${width}×${height}`;
-      assert.ok(d.legend && d.scaleBar, `${where}: the legend and the scale bar are drawn`);
       for (const [name, b] of bandBoxes(d)) {
         assert.ok(inside(b, W, H), `${where}: the ${name} ${JSON.stringify(b)} is inside the ${W}×${H} canvas`);
         for (const c of [...content, ...labels]) assert.ok(!meets(b, c), `${where}: the ${name} ${JSON.stringify(b)} covers the ${c.what} ${JSON.stringify(c)}`);
+        const map = await page.evaluate(() => {
+          const { views, state } = window.quadsteerDemo, vp = views.main.vp, m = state.doc.map, [ox, oy] = m.origin || [0, 0];
+          const [x0, y0] = vp.toScreen(ox, oy + m.height), [x1, y1] = vp.toScreen(ox + m.width, oy);
+          return { x0, y0, x1, y1 };
+        });
+        assert.ok(!meets(b, map), `${where}: the ${name} ${JSON.stringify(b)} is off the map ${JSON.stringify(map)}`);
         assert.ok(!meets(b, d.area), `${where}: the ${name} is outside the map's drawing area`);
-        assert.ok(!meets(b, d.map), `${where}: the ${name} is off the map`);
       }
+      assert.ok(d.legend && d.scaleBar, `${where}: the legend and the scale bar are drawn`);
       assert.ok(!meets(d.legend, d.scaleBar), `${where}: legend and scale bar apart`);
       // the pose labels stand in the drawing area, clear of the axis labels
       for (const l of d.labels) {
@@ -116,12 +121,11 @@ test('zoomed in, the axis labels have the decimals to be distinct, each at its v
       const texts = ls.map((l) => l.text);
       assert.equal(new Set(texts).size, texts.length, `zoom ${i}, step ${d.axisLabels.step}: the ${axis} labels are distinct: ${texts.join(', ')}`);
       for (const l of ls) {
-        assert.ok(Math.abs(Number(l.text) - l.value) < d.axisLabels.step / 100, `the label ${l.text} reads its value ${l.value}`);
+        // where it stands (the x label's centre, the y label's middle) is the value it reads
+        const at = axis === 'x' ? ((l.x0 + l.x1) / 2 - vp.ox) / vp.scale : (vp.oy - (l.y0 + l.y1) / 2) / vp.scale;
+        assert.ok(Math.abs(Number(l.text) - at) < 0.5 / vp.scale + 1e-9, `zoom ${i}: the ${axis} label ${l.text} stands at ${at}`);
         assert.ok(inside(l, d.canvas.width, d.canvas.height), `zoom ${i}: the ${axis} label ${l.text} ${JSON.stringify(l)} is whole on the canvas`);
-        assert.ok(l.y0 >= d.band.y1, `the ${axis} label ${l.text} is below the band`);
-        // where it stands: the x label's centre at its x, the y label's middle at its y
-        const at = axis === 'x' ? (vp.ox + l.value * vp.scale) - (l.x0 + l.x1) / 2 : (vp.oy - l.value * vp.scale) - (l.y0 + l.y1) / 2;
-        assert.ok(Math.abs(at) < 0.5, `the ${axis} label ${l.text} stands at its value (${at.toFixed(2)} px off)`);
+        if (d.band) assert.ok(l.y0 >= d.band.y1, `the ${axis} label ${l.text} is below the band`);
       }
       for (const [name, b] of bandBoxes(d)) for (const l of ls) assert.ok(!meets(b, l), `the ${name} covers the label ${l.text}`);
     }
