@@ -226,12 +226,25 @@ test('Cancel stops the plan in place, says to press Re-plan, which is there and 
   await waitForPlan(page, 0, SLOW_PLAN_MS);
   await choosePreset('demo-spin');
   const starts = await page.evaluate(() => window.quadsteerDemo.workers.multi.starts);
-  await replanAfter(page, () => page.evaluate(() => window.quadsteerDemo.state.edit((d) => { d.planner = { ...(d.planner || {}), max_expansions: 2 }; }, 'param')));
-  assert.equal(await page.isVisible('#banner'), true, 'a failure banner stands');
-  await page.evaluate(() => window.quadsteerDemo.state.undo());
-  await page.waitForSelector('#btn-cancel:not([hidden])', { timeout: 10000 });
-  await page.click('#btn-cancel');
-  await page.waitForFunction(() => window.quadsteerDemo.rows.multi.state === 'cancelled', null, { timeout: 10000 });
+  // Cancel must meet the multi-modal plan running: the click and the check that it still runs happen in one turn
+  // of the page's event loop. A plan that answered first (a fast machine; its answer already on its way) is
+  // tried again, each time after a failure whose banner stands.
+  let outcome = '';
+  for (let attempt = 0; attempt < 6 && outcome !== 'cancelled'; attempt++) {
+    await replanAfter(page, () => page.evaluate(() => window.quadsteerDemo.state.edit((d) => { d.planner = { ...(d.planner || {}), max_expansions: 2 }; }, 'param')));
+    assert.equal(await page.isVisible('#banner'), true, 'a failure banner stands');
+    await page.evaluate(() => window.quadsteerDemo.state.undo()); // demo-spin's own plan: a second or so
+    await page.waitForSelector('#btn-cancel:not([hidden])', { timeout: 10000 });
+    const clicked = await page.evaluate(() => {
+      if (window.quadsteerDemo.rows.multi.state !== 'pending') return false;
+      document.querySelector('#btn-cancel').click();
+      return true;
+    });
+    await page.waitForFunction(() => window.quadsteerDemo.rows.multi.state !== 'pending', null, { timeout: SLOW_PLAN_MS });
+    outcome = clicked ? await page.evaluate(() => window.quadsteerDemo.rows.multi.state) : 'answered first';
+    if (outcome !== 'cancelled') await waitForPlan(page, 0, SLOW_PLAN_MS).catch(() => {});
+  }
+  assert.equal(outcome, 'cancelled', 'a Cancel met the running plan');
   const after = await page.evaluate(() => ({ message: document.querySelector('#message').textContent, banner: !document.querySelector('#banner').hidden,
     replan: !document.querySelector('#btn-replan').hidden, starts: window.quadsteerDemo.workers.multi.starts, status: document.querySelector('#plan-status').textContent }));
   await shot(page, '62-cancelled-replan');
