@@ -224,17 +224,19 @@ test('Cancel stops the plan in place, says to press Re-plan, which is there and 
   assert.equal(await page.isVisible('#banner'), true, 'the failure has its banner');
   await page.evaluate(() => window.quadsteerDemo.state.undo());
   await waitForPlan(page, 0, SLOW_PLAN_MS);
-  await choosePreset('demo-spin');
+  // demo-sideways with Ackermann alone: no path, searched for seconds (its whole budget) — a plan Cancel surely meets
+  await choosePreset('demo-sideways');
   const starts = await page.evaluate(() => window.quadsteerDemo.workers.multi.starts);
-  // Cancel must meet the multi-modal plan running: the click and the check that it still runs happen in one turn
-  // of the page's event loop. A plan that answered first (a fast machine; its answer already on its way) is
-  // tried again, each time after a failure whose banner stands.
+  // The click and the check that the multi-modal plan still runs happen in one turn of the page's event loop; a
+  // plan whose answer was already on its way is tried again, each time after a failure whose banner stands.
   let outcome = '';
-  for (let attempt = 0; attempt < 6 && outcome !== 'cancelled'; attempt++) {
-    await replanAfter(page, () => page.evaluate(() => window.quadsteerDemo.state.edit((d) => { d.planner = { ...(d.planner || {}), max_expansions: 2 }; }, 'param')));
+  for (let attempt = 0; attempt < 4 && outcome !== 'cancelled'; attempt++) {
+    await replanAfter(page, () => page.evaluate(() => window.quadsteerDemo.state.edit((d) => {
+      d.planner = { ...(d.planner || {}), modes: ['ackermann'], max_expansions: 2 };
+    }, 'param')));
     assert.equal(await page.isVisible('#banner'), true, 'a failure banner stands');
-    await page.evaluate(() => window.quadsteerDemo.state.undo()); // demo-spin's own plan: a second or so
-    await page.waitForSelector('#btn-cancel:not([hidden])', { timeout: 10000 });
+    await page.evaluate(() => window.quadsteerDemo.state.edit((d) => { delete d.planner.max_expansions; }, 'param'));
+    await page.waitForSelector('#btn-cancel:not([hidden])', { timeout: SLOW_PLAN_MS });
     const clicked = await page.evaluate(() => {
       if (window.quadsteerDemo.rows.multi.state !== 'pending') return false;
       document.querySelector('#btn-cancel').click();
@@ -242,7 +244,6 @@ test('Cancel stops the plan in place, says to press Re-plan, which is there and 
     });
     await page.waitForFunction(() => window.quadsteerDemo.rows.multi.state !== 'pending', null, { timeout: SLOW_PLAN_MS });
     outcome = clicked ? await page.evaluate(() => window.quadsteerDemo.rows.multi.state) : 'answered first';
-    if (outcome !== 'cancelled') await waitForPlan(page, 0, SLOW_PLAN_MS).catch(() => {});
   }
   assert.equal(outcome, 'cancelled', 'a Cancel met the running plan');
   const after = await page.evaluate(() => ({ message: document.querySelector('#message').textContent, banner: !document.querySelector('#banner').hidden,
@@ -254,9 +255,14 @@ test('Cancel stops the plan in place, says to press Re-plan, which is there and 
   assert.equal(after.starts, starts, 'the worker was not restarted');
   const g = await gen();
   await page.click('#btn-replan');
-  const plan = await waitForPlan(page, g, SLOW_PLAN_MS);
-  assert.equal(plan.success, true);
-  assert.equal(await page.isVisible('#btn-replan'), false, 'Re-plan goes with the new plan');
+  await page.waitForFunction((g) => window.quadsteerDemo.gen > g, g);
+  const replanned = await page.evaluate(() => ({ row: window.quadsteerDemo.rows.multi.state, text: window.quadsteerDemo.state.toText(),
+    sent: window.quadsteerDemo.perf.planLog.length }));
+  assert.equal(await page.isVisible('#btn-replan'), false, 'Re-plan goes once it plans again');
+  assert.equal(replanned.row, 'pending', 'the scenario shown is planned again');
+  // and it is the scenario shown that was sent
+  await page.waitForFunction(() => window.quadsteerDemo.rows.multi.state !== 'pending', null, { timeout: SLOW_PLAN_MS });
+  assert.equal(await page.evaluate(() => window.quadsteerDemo.plans.multi && window.quadsteerDemo.plans.multi.job.args[0].text), replanned.text);
 });
 
 test('unticking the start\'s mode offers to start in another mode, as one undoable edit', async () => {
