@@ -89,7 +89,8 @@ test('title, legend and scale bar cover no obstacle, pose or label, and stand in
         assert.ok(!meets(b, d.area), `${where}: the ${name} is outside the map's drawing area`);
       }
       assert.ok(d.legend && d.scaleBar, `${where}: the legend and the scale bar are drawn`);
-      assert.ok(!meets(d.legend, d.scaleBar), `${where}: legend and scale bar apart`);
+      // row by row: the legend's rows are what is drawn (their union spans a row the scale bar shares)
+      for (const r of d.legend.rows) assert.ok(!meets(r, d.scaleBar), `${where}: legend row ${JSON.stringify(r)} and scale bar ${JSON.stringify(d.scaleBar)} apart`);
       // the pose labels stand in the drawing area, clear of the axis labels
       for (const l of d.labels) {
         assert.ok(l.x0 >= d.area.x0 && l.y0 >= d.area.y0 && l.x1 <= d.area.x1 && l.y1 <= d.area.y1, `${where}: the ${l.name} label ${JSON.stringify(l)} is in the drawing area ${JSON.stringify(d.area)}`);

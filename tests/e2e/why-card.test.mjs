@@ -309,6 +309,7 @@ test('a drag is one undo step, and the sentence speaks of the value where it end
   const plan = await fresh('#preset=demo-corridor');
   await bothPlanned(plan.gen - 1);
   const undo0 = await page.evaluate(() => window.quadsteerDemo.state.undoStack.length);
+  await page.locator('#what-if-steer_penalty').scrollIntoViewIfNeeded(); // the card may stand below the fold
   const box = await page.locator('#what-if-steer_penalty').boundingBox();
   const g0 = await gen();
   await page.mouse.move(box.x + box.width * 0.5, box.y + box.height / 2);

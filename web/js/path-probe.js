@@ -66,15 +66,17 @@ export class PathProbe {
 
   /** The path this view shows of its planner, as drawn. */
   path(scene) {
-    return scene && (scene.paths || []).find((p) => p.planner === this.planner && p.role === 'path' && p.result && p.points.length > 1);
+    // not a faded one (scene.js shownPlan): its numbers are of a pose left behind while re-planning
+    return scene && (scene.paths || []).find((p) => p.planner === this.planner && p.role === 'path' && !p.stale && p.result && p.points.length > 1);
   }
 
   /** What to show now: {index, source: 'pointer' | 'keyboard'} on the path, or null. */
   target(scene, path) {
     const ed = this.editor, vp = this.view.vp;
+    if (ed.gesture) return null; // a drag, a stroke: the readout would stand in the way
     if (this.pointer) {
       const [px, py] = this.pointer, a = this.view.area;
-      if (ed.tool !== 'move' || ed.gesture || ed.hitPose(px, py)) return null;
+      if (ed.tool !== 'move' || ed.hitPose(px, py)) return null;
       if (a && (px < a.x0 || px > a.x1 || py < a.y0 || py > a.y1)) return null;
       const k = nearestPoint(vp, path.points, px, py);
       return k >= 0 ? { index: k, source: 'pointer' } : null;
