@@ -8,11 +8,16 @@ import { test } from 'node:test';
 import { pointReadout, pointSegments, waypointCosts } from '../../web/js/path-cost.js';
 import { loadModule, root } from '../e2e/helpers.mjs';
 
-const dir = path.join(root, 'web', 'scenarios');
-const presets = fs.readdirSync(dir).filter((f) => f.endsWith('.json') && f !== 'index.json');
+// The presets' sources (web/scenarios/ is generated later, by the page build): the module's file system sees the
+// repository, so demo-rosmap's map.image resolves as in the CLI.
+const dir = path.join(root, 'scenarios');
+const presets = fs.readdirSync(dir).filter((f) => f.endsWith('.json'));
 
 test('the cost so far at each segment end is the sum of the segments’ costs, and at the end the path’s cost', async () => {
   const qs = await loadModule();
+  qs.FS.mkdirTree(root);
+  qs.FS.mount(qs.FS.filesystems.NODEFS, { root }, root);
+  qs.FS.chdir(root);
   let checked = 0;
   for (const f of presets) {
     const doc = JSON.parse(fs.readFileSync(path.join(dir, f), 'utf8'));
@@ -21,7 +26,7 @@ test('the cost so far at each segment end is the sum of the segments’ costs, a
     base.start.mode = 'ackermann';
     if (base.goal.mode) base.goal.mode = 'ackermann';
     for (const [which, d] of [['multi', doc], ['baseline', base]]) {
-      const r = qs.plan(JSON.stringify(d));
+      const r = qs.plan(JSON.stringify(d), undefined, { file: `scenarios/${f}` });
       if (!r.success) continue;
       const { costs, segments, bySegment } = waypointCosts(r, d);
       // every segment has waypoints, in order; each charged what it costs
