@@ -256,9 +256,16 @@ test('from the keyboard, the focused map shows the readout where the robot is, a
   await page.evaluate(() => { window.quadsteerDemo.player.pause?.(); document.querySelector('#map').focus(); });
   await page.keyboard.press('Home');
   const first = await page.waitForFunction(() => { const r = window.quadsteerDemo.views.main.readout; return r && r.source === 'keyboard' && r; }).then((h) => h.jsonValue());
-  await page.keyboard.press('Shift+ArrowRight');
-  await page.keyboard.press('Shift+ArrowRight');
-  const later = await page.waitForFunction((i) => { const r = window.quadsteerDemo.views.main.readout; return r && r.index > i && r; }, first.index).then((h) => h.jsonValue());
+  // 1 s forward per press; pressed again while the readout has not moved on (an answer arriving meanwhile, the
+  // baseline's, may restart the animation at 0 on a loaded machine)
+  let later = null;
+  for (let tries = 0; tries < 8 && !later; tries++) {
+    await page.keyboard.press('Shift+ArrowRight');
+    await page.keyboard.press('Shift+ArrowRight');
+    later = await page.waitForFunction((i) => { const r = window.quadsteerDemo.views.main.readout; return r && r.index > i && r; }, first.index, { timeout: 5000 })
+      .then((h) => h.jsonValue(), () => null);
+  }
+  assert.ok(later, 'the readout follows the robot forward');
   const t = await page.evaluate(() => window.quadsteerDemo.player.t);
   const smp = await page.evaluate((i) => window.quadsteerDemo.plans.multi.result.trajectory.samples[i], later.index);
   assert.ok(smp.t <= t + 1e-9, `the sample read (t = ${smp.t}) is where the robot has reached (t = ${t})`);
