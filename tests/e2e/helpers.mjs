@@ -123,6 +123,22 @@ export function footprintMeetsBox({ x, y, theta }, robot, box) {
   return true;
 }
 
+/**
+ * Waits until both planners have answered one request after `afterGen` and the page shows those answers; returns
+ * that generation. `whyShown`: the Why card has its answer too; `ofStateShown`: the request was the scenario shown.
+ */
+export async function waitForBothPlans(page, afterGen, { whyShown = false, ofStateShown = false, timeout = 60000 } = {}) {
+  const h = await page.waitForFunction(([g, whyShown, ofStateShown]) => {
+    const app = window.quadsteerDemo, { multi, baseline } = app.plans;
+    return multi && baseline && multi.job.gen > g && baseline.job.gen === multi.job.gen && !app.baselineJob &&
+      app.rows.multi.state === 'done' && app.rows.baseline.state === 'done' &&
+      app.rows.multi.result === multi.result && app.rows.baseline.result === baseline.result &&
+      (!whyShown || document.querySelector('#why-won').dataset.kind !== 'pending') &&
+      (!ofStateShown || multi.job.args[0].text === app.state.toText()) && multi.job.gen;
+  }, [afterGen, whyShown, ofStateShown], { timeout });
+  return h.jsonValue();
+}
+
 /** Does something that edits the scenario and waits for the re-planned result (of both planners). */
 export async function replanAfter(page, action) {
   const before = await page.evaluate(() => window.quadsteerDemo.gen);

@@ -10,7 +10,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
-import { closeSuite, loadFresh, openSuite, plannedTexts, shotDir } from './helpers.mjs';
+import { closeSuite, loadFresh, openSuite, plannedTexts, waitForBothPlans, shotDir } from './helpers.mjs';
 
 let server, browser, page, qs;
 
@@ -23,20 +23,9 @@ after(() => closeSuite({ server, browser }));
 const fresh = (hash, timeout) => loadFresh(page, server.url, hash, timeout);
 const gen = () => page.evaluate(() => window.quadsteerDemo.gen);
 
-/**
- * Waits until both planners have answered one request of a generation after `afterGen` (the same generation for
- * both: a new plan of each, never one planner's old answer) and the card shows them; returns that generation.
- */
-async function bothPlanned(afterGen) {
-  const h = await page.waitForFunction((g) => {
-    const app = window.quadsteerDemo, { multi, baseline } = app.plans;
-    return multi && baseline && multi.job.gen > g && baseline.job.gen === multi.job.gen && !app.baselineJob &&
-      app.rows.multi.state === 'done' && app.rows.baseline.state === 'done' &&
-      app.rows.multi.result === multi.result && app.rows.baseline.result === baseline.result &&
-      document.querySelector('#why-won').dataset.kind !== 'pending' && multi.job.gen;
-  }, afterGen, { timeout: 60000 });
-  return h.jsonValue();
-}
+/** Both planners' answers to one request after `afterGen` (a new plan of each, never one planner's old answer),
+ *  shown in the card (helpers.mjs waitForBothPlans); returns that generation. */
+const bothPlanned = (afterGen) => waitForBothPlans(page, afterGen, { whyShown: true });
 
 /** Does `action` (which changes the objective or the scene) and waits for both planners' new plans. */
 async function replanned(action) {

@@ -110,26 +110,22 @@ for (const { name, file } of INDEX) {
   });
 }
 
+// An edit re-plans 150 ms later, so in the same turn of the page's event loop as the edit the scene shown is
+// surely the one while re-planning: what it draws is read there, before any answer can come.
 test('while re-planning the last path is drawn faded and its numbers greyed, and the new plan replaces both', async () => {
-  await choosePreset('env1-s3'); // a plan of about a second: there is time to look
+  await choosePreset('env1-s3');
   const g = await gen();
-  await page.evaluate(() => {
-    const s = window.quadsteerDemo.state;
-    s.edit((d) => { d.goal.x = Math.round((d.goal.x - 0.1) * 1e4) / 1e4; }, 'pose');
-  });
-  await page.waitForFunction((g) => window.quadsteerDemo.gen > g, g);
   const during = await page.evaluate(() => {
     const app = window.quadsteerDemo;
-    return { row: app.rows.multi.state, paths: app.views.main.drawn.paths.filter((p) => p.planner === 'multi').map((p) => ({ role: p.role, stale: p.stale })),
+    app.state.edit((d) => { d.goal.x = Math.round((d.goal.x - 0.1) * 1e4) / 1e4; }, 'pose');
+    return { paths: app.views.main.getScene().paths.filter((p) => p.planner === 'multi').map((p) => ({ role: p.role, stale: !!p.stale })),
       card: document.querySelector('#metrics').closest('.card').classList.contains('stale'),
       planningText: document.querySelector('#metrics').textContent.includes('planning') };
   });
+  assert.ok(during.paths.some((p) => p.role === 'path' && p.stale), `the old path is drawn, stale: ${JSON.stringify(during.paths)}`);
+  assert.equal(during.card, true, 'the numbers are greyed');
+  assert.equal(during.planningText, false, 'the table keeps its numbers rather than saying planning…');
   await shot(page, '61-replanning-stale-path');
-  if (during.row === 'pending') {
-    assert.ok(during.paths.some((p) => p.role === 'path' && p.stale), `the old path is drawn, stale: ${JSON.stringify(during.paths)}`);
-    assert.equal(during.card, true, 'the numbers are greyed');
-    assert.equal(during.planningText, false, 'the table keeps its numbers rather than saying planning…');
-  }
   await waitForPlan(page, g, SLOW_PLAN_MS);
   const doneState = await page.evaluate(() => ({
     paths: window.quadsteerDemo.views.main.drawn.paths.filter((p) => p.planner === 'multi').map((p) => p.stale),
@@ -138,15 +134,21 @@ test('while re-planning the last path is drawn faded and its numbers greyed, and
   assert.equal(doneState.card, false);
 });
 
-test('a path of another map is never drawn faded: a new preset shows no old path while it plans', async () => {
+test('a path of another map is never drawn faded: an obstacle drawn shows no old path while it plans', async () => {
   await choosePreset('env2-s2');
   const g = await gen();
-  await page.selectOption('#preset', 'env1-s1');
-  await page.waitForFunction((g) => window.quadsteerDemo.gen > g, g);
-  const paths = await page.evaluate(() => window.quadsteerDemo.views.main.drawn.paths.length);
-  const row = await page.evaluate(() => window.quadsteerDemo.rows.multi.state);
-  if (row === 'pending') assert.equal(paths, 0, 'env2-s2\'s path is not drawn on env1-s1');
+  const during = await page.evaluate(() => {
+    const app = window.quadsteerDemo;
+    const before = app.views.main.getScene().paths.filter((p) => p.planner === 'multi').length;
+    app.state.edit((d) => d.map.obstacles.push({ type: 'rect', x: 0.2, y: 0.2, w: 0.3, h: 0.3 }), 'obstacle');
+    return { before, after: app.views.main.getScene().paths.filter((p) => p.planner === 'multi').length, card: document.querySelector('#metrics').closest('.card').classList.contains('stale') };
+  });
+  assert.ok(during.before > 0, 'env2-s2 had its path');
+  assert.equal(during.after, 0, 'the path planned without the obstacle is not drawn on the map with it');
+  assert.equal(during.card, false, 'nor its numbers');
   await waitForPlan(page, g, SLOW_PLAN_MS);
+  await page.evaluate(() => window.quadsteerDemo.state.undo());
+  await waitForPlan(page, 0, SLOW_PLAN_MS);
 });
 
 test('releasing a dragged goal does not plan the same pose again, nor restart the animation', async () => {

@@ -10,7 +10,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
-import { closeSuite, loadFresh, openSuite, plannedTexts, root, shotDir } from './helpers.mjs';
+import { closeSuite, loadFresh, openSuite, plannedTexts, waitForBothPlans, root, shotDir } from './helpers.mjs';
 
 let server, browser, page, qs;
 
@@ -36,17 +36,8 @@ const CODES = [...new Set([...fs.readFileSync(path.join(root, 'packages', 'quads
 /** The paper's symbols the page writes with an underscore (v_ref, C_switch, g_prev, …): not codes. */
 const SYMBOLS = new Set(['v_ref', 'v_max', 't_switch', 'a_max', 'C_reverse', 'C_steer', 'C_switch', 'C_direction', 'd_prev', 'm_prev', 'g_prev']);
 
-/** Waits for both planners' answers to one request after `afterGen`, shown in the card; returns that generation. */
-async function bothPlanned(afterGen) {
-  const h = await page.waitForFunction((g) => {
-    const app = window.quadsteerDemo, { multi, baseline } = app.plans;
-    return multi && baseline && multi.job.gen > g && baseline.job.gen === multi.job.gen && !app.baselineJob &&
-      app.rows.multi.state === 'done' && app.rows.baseline.state === 'done' &&
-      app.rows.multi.result === multi.result && app.rows.baseline.result === baseline.result &&
-      multi.job.args[0].text === app.state.toText() && multi.job.gen;
-  }, afterGen, { timeout: 60000 });
-  return h.jsonValue();
-}
+/** Both planners' answers to one request after `afterGen`, shown (helpers.mjs waitForBothPlans). */
+const bothPlanned = (afterGen) => waitForBothPlans(page, afterGen, { ofStateShown: true });
 
 async function replanned(action) {
   const g0 = await gen();

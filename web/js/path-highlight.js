@@ -19,6 +19,18 @@ const GLOW = '#facc15';
  * that does not move, a switch in place or a spin, as a glowing dot), then each point as a ring with its label.
  * Returns what it drew, {kind, segments, pieces: [{segment, points}], rings: [{x, y, label}] (screen px)}, or null.
  */
+/** A ring of radius r at screen (x, y) in `color`, on a white halo so that it reads on any background. */
+export function haloRing(ctx, x, y, r, width, color) {
+  ctx.beginPath();
+  ctx.arc(x, y, r, 0, 2 * Math.PI);
+  ctx.lineWidth = width + 2;
+  ctx.strokeStyle = 'rgba(255,255,255,0.9)';
+  ctx.stroke();
+  ctx.lineWidth = width;
+  ctx.strokeStyle = color;
+  ctx.stroke();
+}
+
 export function drawPathHighlight(ctx, vp, paths, detail) {
   if (!detail) return null;
   const lit = new Set(detail.segments || []);
@@ -56,14 +68,7 @@ export function drawPathHighlight(ctx, vp, paths, detail) {
   ctx.font = '600 11px system-ui, sans-serif';
   for (const p of detail.points || []) {
     const [x, y] = vp.toScreen(p.x, p.y);
-    ctx.beginPath();
-    ctx.arc(x, y, 8, 0, 2 * Math.PI);
-    ctx.lineWidth = 5;
-    ctx.strokeStyle = 'rgba(255,255,255,0.9)';
-    ctx.stroke();
-    ctx.lineWidth = 2.5;
-    ctx.strokeStyle = '#111827';
-    ctx.stroke();
+    haloRing(ctx, x, y, 8, 2.5, '#111827');
     if (p.label) {
       const w = ctx.measureText(p.label).width + 8;
       ctx.fillStyle = 'rgba(255,255,255,0.94)';

@@ -5,6 +5,7 @@
 // editor's gestures (editor.js) are untouched. `view.readout` says what is shown, for the tests.
 import { DEG, MODE_COLORS, WHEEL_NAMES } from './config.js';
 import { pointReadout } from './path-cost.js';
+import { haloRing } from './path-highlight.js';
 
 export const PROBE_PX = 8;
 
@@ -104,15 +105,7 @@ export class PathProbe {
     const lines = readoutLines(v);
     vp.screenTransform(ctx);
     ctx.save();
-    // the point: a ring in the mode's colour
-    ctx.beginPath();
-    ctx.arc(sx, sy, 6, 0, 2 * Math.PI);
-    ctx.lineWidth = 4;
-    ctx.strokeStyle = '#fff';
-    ctx.stroke();
-    ctx.lineWidth = 2;
-    ctx.strokeStyle = MODE_COLORS[v.mode] || '#111';
-    ctx.stroke();
+    haloRing(ctx, sx, sy, 6, 2, MODE_COLORS[v.mode] || '#111'); // the point, in the mode's colour
     // the box: beside the point, turned to the side with room, inside the map's drawing area
     ctx.font = '11.5px system-ui, -apple-system, "Segoe UI", sans-serif';
     const w = Math.max(...lines.map((l) => ctx.measureText(l).width)) + 16, h = lines.length * 16 + 10;
