@@ -265,7 +265,11 @@ test('from the keyboard, the focused map shows the readout where the robot is, a
     later = await page.waitForFunction((i) => { const r = window.quadsteerDemo.views.main.readout; return r && r.index > i && r; }, first.index, { timeout: 5000 })
       .then((h) => h.jsonValue(), () => null);
   }
-  assert.ok(later, 'the readout follows the robot forward');
+  if (!later) {
+    const seen = await page.evaluate(() => ({ focus: document.activeElement && (document.activeElement.id || document.activeElement.className),
+      t: window.quadsteerDemo.t, readout: window.quadsteerDemo.views.main.readout, perf: window.quadsteerDemo.perf.planLog.slice(-4) }));
+    assert.fail(`the readout did not follow the robot forward from sample ${first.index}: ${JSON.stringify(seen)}`);
+  }
   const t = await page.evaluate(() => window.quadsteerDemo.player.t);
   const smp = await page.evaluate((i) => window.quadsteerDemo.plans.multi.result.trajectory.samples[i], later.index);
   assert.ok(smp.t <= t + 1e-9, `the sample read (t = ${smp.t}) is where the robot has reached (t = ${t})`);
