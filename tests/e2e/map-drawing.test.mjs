@@ -253,9 +253,14 @@ test('from the keyboard, the focused map shows the readout where the robot is, a
   await drawnAt();
   await page.mouse.move(1, 1);
   await page.keyboard.press('Shift'); // a key first: the focus that follows shows as keyboard focus
-  await page.evaluate(() => { window.quadsteerDemo.player.pause?.(); document.querySelector('#map').focus(); });
+  await page.evaluate(() => { window.quadsteerDemo.player.pause(); document.querySelector('#map').focus(); });
   await page.keyboard.press('Home');
-  const first = await page.waitForFunction(() => { const r = window.quadsteerDemo.views.main.readout; return r && r.source === 'keyboard' && r; }).then((h) => h.jsonValue());
+  // Home puts the robot, and so the readout, at the path's first sample (a readout drawn before, at the time the
+  // animation had reached, is not the one to start from: it can be the path's last sample)
+  const first = await page.waitForFunction(() => {
+    const d = window.quadsteerDemo, r = d.views.main.readout;
+    return d.player.t === 0 && r && r.source === 'keyboard' && r.index === 0 && r;
+  }).then((h) => h.jsonValue());
   // 1 s forward per press; pressed again while the readout has not moved on (an answer arriving meanwhile, the
   // baseline's, may restart the animation at 0 on a loaded machine)
   let later = null;
