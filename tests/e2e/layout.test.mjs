@@ -140,38 +140,60 @@ test('the Curves tab draws reverse pieces dashed, forward pieces solid', async (
   await page.click('[data-tab="plan"]');
 });
 
+/**
+ * The comparison card's tables as laid out now: cells whose numbers stand closer than 6 px to their neighbour's,
+ * text running out of its cell, and how far the card overflows (px; ≤ 0 when everything fits).
+ */
+const comparisonLayout = () => page.evaluate(() => {
+  const text = (el) => { const r = document.createRange(); r.selectNodeContents(el); return r.getBoundingClientRect(); };
+  const close = [], spilled = [];
+  for (const tr of document.querySelectorAll('.results table.metrics tr')) {
+    const cells = [...tr.children].filter((c) => c.textContent.trim());
+    cells.forEach((c, i) => {
+      const t = text(c), r = c.getBoundingClientRect();
+      if (t.left < r.left - 0.5 || t.right > r.right + 0.5) spilled.push(`${c.textContent.trim()} (${tr.closest('table').id})`);
+      if (i > 0) {
+        const gap = t.left - text(cells[i - 1]).right;
+        if (gap < 6) close.push(`${cells[i - 1].textContent.trim()}|${c.textContent.trim()}: ${gap.toFixed(1)} px (${tr.closest('table').id})`);
+      }
+    });
+  }
+  const card = document.querySelector('.results .card');
+  const big = [...document.querySelectorAll('#metrics td[data-key="expansions"], #metrics td[data-key="time_ms"]')]
+    .map((td) => ({ value: Number(td.dataset.value ?? NaN), text: td.textContent.trim() }));
+  return { close, spilled, big, overflow: card.scrollWidth - card.clientWidth };
+});
+
 test('the comparison tables keep adjacent numbers apart and write thousands with separators', async () => {
-  for (const [width, height] of [[1366, 768], [1024, 700]]) {
+  for (const [width, height] of [[1366, 768], [1024, 700], [1920, 1080]]) {
     await page.setViewportSize({ width, height });
     // demo-sideways: the baseline searches 10⁴–10⁵ nodes for seconds, next to the multi-modal plan's numbers
     await fresh('#preset=demo-sideways', 120000);
-    const report = await page.evaluate(() => {
-      const text = (el) => { const r = document.createRange(); r.selectNodeContents(el); return r.getBoundingClientRect(); };
-      const close = [], spilled = [];
-      for (const tr of document.querySelectorAll('.results table.metrics tr')) {
-        const cells = [...tr.children].filter((c) => c.textContent.trim());
-        cells.forEach((c, i) => {
-          const t = text(c), r = c.getBoundingClientRect();
-          if (t.left < r.left - 0.5 || t.right > r.right + 0.5) spilled.push(`${c.textContent.trim()} (${tr.closest('table').id})`);
-          if (i > 0) {
-            const gap = t.left - text(cells[i - 1]).right;
-            if (gap < 6) close.push(`${cells[i - 1].textContent.trim()}|${c.textContent.trim()}: ${gap.toFixed(1)} px (${tr.closest('table').id})`);
-          }
-        });
-      }
-      const card = document.querySelector('.results .card');
-      const big = [...document.querySelectorAll('#metrics td[data-key="expansions"], #metrics td[data-key="time_ms"]')]
-        .map((td) => ({ value: Number(td.dataset.value ?? NaN), text: td.textContent.trim() }));
-      return { close, spilled, big, overflow: card.scrollWidth - card.clientWidth };
-    });
+    const report = await comparisonLayout();
     assert.deepEqual(report.close, [], `${width}×${height}: adjacent cells closer than 6 px`);
     assert.deepEqual(report.spilled, [], `${width}×${height}: text running out of its cell`);
-    assert.ok(report.overflow <= 0, `the tables fit their card (${report.overflow} px over)`);
+    assert.ok(report.overflow <= 0, `${width}×${height}: the tables fit their card (${report.overflow} px over)`);
     const shown = report.big.map((b) => b.text);
     assert.ok(shown.some((t) => /^\d{1,3}(,\d{3})+$/.test(t)), `thousands separated: ${shown.join(' ')}`);
     for (const t of shown) assert.match(t, /^\d{1,3}(,\d{3})*(\.\d)?$/, `a number written with separators: ${t}`);
-    const card = await page.$('.results .card');
-    await card.screenshot({ path: path.join(shotDir, `layout-comparison-${width}x${height}.png`) });
+    await (await page.$('#metrics')).screenshot({ path: path.join(shotDir, `layout-comparison-${width}x${height}.png`) });
+    // the widest numbers a plan on this page gives, whatever the machine's speed: seven-digit expansions (several
+    // searches of 200 000 or more), a plan of two minutes under a raised time limit, a cost below 1000 m, a dozen
+    // switches and reversals — Table III rendered with them still fits the card (it once overflowed by 4 px when a
+    // loaded machine took 13 s for demo-sideways' baseline)
+    await page.evaluate(async () => {
+      const { renderMetrics } = await import('./js/metrics.js');
+      const r = window.quadsteerDemo.plans.multi.result;
+      const widest = { ...r, metrics: { ...r.metrics, length: 99.99, cost: 999.99, switches: 12, reversals: 12, expansions: 1234567, time_ms: 123456 } };
+      renderMetrics(document.querySelector('#metrics'), [{ key: 'baseline', label: 'Hybrid A*', state: 'done', result: widest },
+        { key: 'multi', label: 'Multi-modal', state: 'done', result: widest }]);
+    });
+    const widest = await comparisonLayout();
+    assert.deepEqual(widest.big.map((b) => b.text), ['1,234,567', '123,456', '1,234,567', '123,456'], 'the widest numbers are shown');
+    assert.deepEqual(widest.close, [], `${width}×${height}, widest numbers: adjacent cells closer than 6 px`);
+    assert.deepEqual(widest.spilled, [], `${width}×${height}, widest numbers: text running out of its cell`);
+    assert.ok(widest.overflow <= 0, `${width}×${height}, widest numbers: the tables fit their card (${widest.overflow} px over)`);
+    await (await page.$('#metrics')).screenshot({ path: path.join(shotDir, `layout-comparison-widest-${width}x${height}.png`) });
   }
 });
 
