@@ -48,7 +48,10 @@ function worldKey(doc, overrides) {
   return JSON.stringify(world) + '\n' + JSON.stringify(overrides === undefined ? null : overrides);
 }
 
-/** A Planner result in the shape of plan()'s (docs/js-api.md): the page reads waypoint objects, samples, nodes. */
+/**
+ * A Planner result in the shape of plan()'s (docs/js-api.md): the page reads waypoint and sample objects. The search's
+ * nodes, tens of thousands with the search tree on, stay columns (web/js/search-nodes.js).
+ */
 function planShape(qs, r) {
   const modes = qs.modeNames, phases = qs.phaseNames;
   const out = {};
@@ -65,21 +68,8 @@ function planShape(qs, r) {
           wheels, x: pose[3 * i], y: pose[3 * i + 1] };
       }
       out.waypoints = waypoints;
-    } else if (key === 'trace') {
-      const { count, pose, mode, parent } = value;
-      const trace = new Array(count);
-      for (let i = 0; i < count; i++) {
-        trace[i] = { mode: modes[mode[i]], parent: parent[i], theta: pose[3 * i + 2], x: pose[3 * i], y: pose[3 * i + 1] };
-      }
-      out.trace = trace;
-    } else if (key === 'trace_generated') {
-      const { count, pose, mode, by, expanded, left } = value;
-      const generated = new Array(count);
-      for (let i = 0; i < count; i++) {
-        generated[i] = { by: by[i], expanded: expanded[i], left: left[i], mode: modes[mode[i]], theta: pose[3 * i + 2],
-          x: pose[3 * i], y: pose[3 * i + 1] };
-      }
-      out.trace_generated = generated;
+    } else if (key === 'trace' || key === 'trace_generated') {
+      out[key] = { ...value, modes }; // moved to the page as they are: columns (web/js/search-nodes.js)
     } else if (key === 'trajectory') {
       const x = value.samples;
       const samples = new Array(x.count);
@@ -100,6 +90,17 @@ function planShape(qs, r) {
   out.waypointArray = r.waypoints.pose;  // plan()'s: the poses, stride 3 (a copy of its own: transferable)
   out.warnings = r.warnings;
   return out;
+}
+
+/** The buffers an answer moves to the page instead of copying: the waypoint poses and the search's node columns. */
+function transferable(result) {
+  const buffers = new Set();
+  if (result && result.waypointArray) buffers.add(result.waypointArray.buffer);
+  for (const nodes of [result && result.trace, result && result.trace_generated]) {
+    if (!nodes) continue;
+    for (const column of Object.values(nodes)) if (ArrayBuffer.isView(column)) buffers.add(column.buffer);
+  }
+  return [...buffers];
 }
 
 /**
@@ -207,7 +208,7 @@ self.onmessage = async (event) => {
     const answer = fn(qs, ...args);
     const { result, extra } = answer instanceof Answer ? answer : { result: answer, extra: {} };
     const ms = performance.now() - t0;
-    const transfer = result && result.waypointArray ? [result.waypointArray.buffer] : [];
+    const transfer = transferable(result);
     postMessage({ id, ok: true, result, ms, ...extra }, transfer);
   } catch (e) {
     if (e instanceof Cancelled) postMessage({ id, ok: false, cancelled: true, error: { message: 'cancelled' } });

@@ -193,7 +193,7 @@ test('compare side by side, the search tree, and the teaching tabs draw', async 
   const before = await waitForPlan(page);
   await page.check('#show-trace');
   await waitForPlan(page, before.gen);
-  assert.ok(await page.evaluate(() => (window.quadsteerDemo.plans.multi.result.trace || []).length > 0));
+  assert.ok(await page.evaluate(() => (window.quadsteerDemo.plans.multi.result.trace || { count: 0 }).count > 0));
   await page.selectOption('#compare', 'side');
   await page.waitForTimeout(400);
   await shot(page, '05-side-by-side-with-search-tree');

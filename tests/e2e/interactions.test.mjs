@@ -105,7 +105,7 @@ test('results planned for another world are never drawn: env2-s3 → demo-sidewa
   await page.selectOption('#preset', 'env2-s3');
   const old = await waitForPlan(page, g0, SLOW_PLAN_MS);
   assert.equal(old.success, true, old.reason);
-  assert.ok(await page.evaluate(() => window.quadsteerDemo.plans.multi.result.trace.length > 0), 'env2-s3 has its search tree');
+  assert.ok(await page.evaluate(() => window.quadsteerDemo.plans.multi.result.trace.count > 0), 'env2-s3 has its search tree');
   // from now on, every scene a map builds is written down: what it draws and for which scenario
   await page.evaluate(() => {
     const app = window.quadsteerDemo;
@@ -117,7 +117,7 @@ test('results planned for another world are never drawn: env2-s3 → demo-sidewa
         if (s && s.doc) {
           app.sceneLog.push({ view: name, scenario: s.doc.name, start: [s.doc.start.x, s.doc.start.y],
             paths: s.paths.map((p) => ({ planner: p.planner, role: p.role, first: [p.points[0].x, p.points[0].y] })),
-            trace: s.trace && s.trace.length ? [s.trace[0].x, s.trace[0].y] : null,
+            trace: s.trace && s.trace.count ? [s.trace.pose[0], s.trace.pose[1]] : null,
             robot: s.robot ? [s.robot.pose.x, s.robot.pose.y] : null });
         }
         return s;

@@ -31,10 +31,13 @@ function resultText(r) {
 }
 
 /** What the page holds for each planner, and whether its worker built a world for it or reused the kept one. */
-const shown = () => page.evaluate(() => {
+const shown = () => page.evaluate(async () => {
   const app = window.quadsteerDemo;
+  const { nodeObjects } = await import('./js/search-nodes.js');
   const one = (p) => {
     const r = structuredClone(p.result);
+    // the search's nodes are columns on the page (web/js/search-nodes.js): as planWithTrace() writes them
+    for (const key of ['trace', 'trace_generated']) if (r[key]) r[key] = nodeObjects(r[key]);
     delete r.metrics.time_ms;
     if (r.refinement) delete r.refinement.time_ms;
     if (r.trajectory) delete r.trajectory.metrics.time_ms;

@@ -47,10 +47,16 @@ function drawnStep(k) {
 const setSlider = (k) => page.$eval('.ss-slider', (s, k) => { s.value = String(k); s.dispatchEvent(new Event('input')); }, k);
 
 test('the page shows the module\'s trace, and the player starts at the last step: the whole tree', async () => {
-  const shown = await page.evaluate(() => {
+  // the page holds the nodes as the columns the worker moved to it (web/js/search-nodes.js): read as objects, the
+  // module's own planWithTrace() arrays
+  const shown = await page.evaluate(async () => {
+    const { nodeObjects } = await import('./js/search-nodes.js');
     const r = window.quadsteerDemo.plans.multi.result;
-    return { trace: r.trace, generated: r.trace_generated, connections: r.trace_connections };
+    return { trace: nodeObjects(r.trace), generated: nodeObjects(r.trace_generated), connections: r.trace_connections,
+      columns: [r.trace, r.trace_generated].map((c) => Object.keys(c).filter((k) => ArrayBuffer.isView(c[k])).map((k) => `${k}:${c[k].constructor.name}`).sort()) };
   });
+  assert.deepEqual(shown.columns, [['mode:Uint8Array', 'parent:Int32Array', 'pose:Float64Array'],
+    ['by:Int32Array', 'expanded:Int32Array', 'left:Int32Array', 'mode:Uint8Array', 'pose:Float64Array']], 'typed columns, not objects');
   assert.deepEqual(shown.trace, reference.trace);
   assert.deepEqual(shown.generated, reference.trace_generated);
   assert.deepEqual(shown.connections, reference.trace_connections);

@@ -4,6 +4,7 @@
 import { MODE_COLORS, MODE_CUES } from './config.js';
 import { drawRunCues, railWidths } from './mode-cues.js';
 import { gridOf } from './raster.js';
+import { modeIndex, nodeCount } from './search-nodes.js';
 import { arrow, drawRobot, headingHandle, robotOf } from './robot-draw.js';
 import { anyHeading, goalRegion } from './state.js';
 import { niceStep } from './viewport.js';
@@ -98,20 +99,22 @@ export function drawTrace(ctx, vp, trace) {
   vp.worldTransform(ctx);
   ctx.lineWidth = vp.px(1);
   ctx.globalAlpha = 0.45;
+  const r = vp.px(1.6), n = nodeCount(trace), { pose, parent } = trace;
   for (const mode of Object.keys(MODE_COLORS)) {
+    const m = modeIndex(trace, mode);
+    if (m < 0) continue;
     ctx.strokeStyle = MODE_COLORS[mode];
     ctx.fillStyle = MODE_COLORS[mode];
     ctx.beginPath();
-    const r = vp.px(1.6);
-    for (const n of trace) {
-      if (n.mode !== mode) continue;
-      if (n.parent >= 0) {
-        const p = trace[n.parent];
-        ctx.moveTo(p.x, p.y);
-        ctx.lineTo(n.x, n.y);
+    for (let i = 0; i < n; i++) {
+      if (trace.mode[i] !== m) continue;
+      const x = pose[3 * i], y = pose[3 * i + 1], p = parent[i];
+      if (p >= 0) {
+        ctx.moveTo(pose[3 * p], pose[3 * p + 1]);
+        ctx.lineTo(x, y);
       }
-      ctx.moveTo(n.x + r, n.y);
-      ctx.arc(n.x, n.y, r, 0, 2 * Math.PI);
+      ctx.moveTo(x + r, y);
+      ctx.arc(x, y, r, 0, 2 * Math.PI);
     }
     ctx.stroke();
   }

@@ -4,18 +4,22 @@
 // expansion `by`, gone from step `left`), the node of expansion k highlighted with the children it generated, and
 // from the step whose node connected to the goal on, that terminal connection's curve (result.trace_connections).
 import { MODE_COLORS } from './config.js';
+import { modeIndex, nodeCount } from './search-nodes.js';
 
 /** Expansions a second the player can step at. */
 export const STEP_SPEEDS = [10, 50, 250, 1000];
 const DEFAULT_SPEED = 250;
 
-/** Whether generated node g is in the open list at step k (docs/result-format.md, "trace_generated"). */
-export const isOpenAt = (g, k) => g.by < k && (g.left < 0 || g.left > k);
+/**
+ * Whether generated node i (of the columns, web/js/search-nodes.js) is in the open list at step k
+ * (docs/result-format.md, "trace_generated").
+ */
+export const isOpenAt = (generated, i, k) => generated.by[i] < k && (generated.left[i] < 0 || generated.left[i] > k);
 
 /** The indices of the generated nodes open at step k. */
 export function openAt(generated, k) {
   const out = [];
-  for (let i = 0; i < generated.length; i++) if (isOpenAt(generated[i], k)) out.push(i);
+  for (let i = 0, n = nodeCount(generated); i < n; i++) if (isOpenAt(generated, i, k)) out.push(i);
   return out;
 }
 
@@ -56,15 +60,18 @@ export function drawSearchSteps(ctx, vp, { trace, generated, connections, k }) {
   let closed = 0;
   ctx.lineWidth = vp.px(1);
   ctx.globalAlpha = 0.5;
+  const tp = trace.pose, gp = generated.pose;
   for (const mode of Object.keys(MODE_COLORS)) {
+    const m = modeIndex(trace, mode);
+    if (m < 0) continue;
     ctx.strokeStyle = MODE_COLORS[mode];
     ctx.beginPath();
     for (let i = 0; i < k; i++) {
-      const n = trace[i];
-      if (n.mode !== mode) continue;
-      if (n.parent >= 0) { ctx.moveTo(trace[n.parent].x, trace[n.parent].y); ctx.lineTo(n.x, n.y); }
-      ctx.moveTo(n.x + r, n.y);
-      ctx.arc(n.x, n.y, r, 0, 2 * Math.PI);
+      if (trace.mode[i] !== m) continue;
+      const x = tp[3 * i], y = tp[3 * i + 1], p = trace.parent[i];
+      if (p >= 0) { ctx.moveTo(tp[3 * p], tp[3 * p + 1]); ctx.lineTo(x, y); }
+      ctx.moveTo(x + r, y);
+      ctx.arc(x, y, r, 0, 2 * Math.PI);
       closed++;
     }
     ctx.stroke();
@@ -75,13 +82,15 @@ export function drawSearchSteps(ctx, vp, { trace, generated, connections, k }) {
   ctx.lineWidth = vp.px(1.2);
   const ring = vp.px(2.6);
   for (const mode of Object.keys(MODE_COLORS)) {
+    const m = modeIndex(generated, mode);
+    if (m < 0) continue;
     ctx.strokeStyle = MODE_COLORS[mode];
     ctx.beginPath();
     for (const i of open) {
-      const g = generated[i];
-      if (g.mode !== mode) continue;
-      ctx.moveTo(g.x + ring, g.y);
-      ctx.arc(g.x, g.y, ring, 0, 2 * Math.PI);
+      if (generated.mode[i] !== m) continue;
+      const x = gp[3 * i], y = gp[3 * i + 1];
+      ctx.moveTo(x + ring, y);
+      ctx.arc(x, y, ring, 0, 2 * Math.PI);
     }
     ctx.stroke();
   }
@@ -89,15 +98,15 @@ export function drawSearchSteps(ctx, vp, { trace, generated, connections, k }) {
   // the node of expansion k and the children it generated
   let current = null, children = 0;
   if (k > 0) {
-    const n = trace[k - 1];
-    current = { x: n.x, y: n.y, theta: n.theta, mode: n.mode };
+    const n = { x: tp[3 * (k - 1)], y: tp[3 * (k - 1) + 1], theta: tp[3 * (k - 1) + 2], mode: trace.modes[trace.mode[k - 1]] };
+    current = n;
     ctx.strokeStyle = '#111827';
     ctx.lineWidth = vp.px(1.5);
     ctx.beginPath();
-    for (const g of generated) {
-      if (g.by !== k - 1) continue;
+    for (let i = 0, count = nodeCount(generated); i < count; i++) {
+      if (generated.by[i] !== k - 1) continue;
       ctx.moveTo(n.x, n.y);
-      ctx.lineTo(g.x, g.y);
+      ctx.lineTo(gp[3 * i], gp[3 * i + 1]);
       children++;
     }
     ctx.stroke();
@@ -168,12 +177,12 @@ export class SearchSteps {
     });
   }
 
-  get total() { return this.result ? this.result.trace.length : 0; }
+  get total() { return this.result ? nodeCount(this.result.trace) : 0; }
 
   /** Follows the plan shown: shows or hides the panel, and puts a new trace at its last step. */
   sync() {
     const r = this.getResult();
-    const traced = r && r.trace && r.trace.length && r.trace_generated ? r : null;
+    const traced = r && nodeCount(r.trace) && r.trace_generated ? r : null;
     if (traced !== this.result) {
       this.pause();
       this.result = traced;

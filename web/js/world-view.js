@@ -140,7 +140,7 @@ export class WorldView {
     drawGrid(ctx, vp, s.doc.map);
     // the search step by step when its player shows (it draws the tree up to its step), else the whole tree
     const steps = s.steps ? drawSearchSteps(ctx, vp, s.steps) : null;
-    if (!steps && s.trace && s.trace.length) drawTrace(ctx, vp, s.trace);
+    if (!steps && s.trace && s.trace.count) drawTrace(ctx, vp, s.trace);
     drawObstacles(ctx, vp, s.doc.map, s.raster);
     const robot = robotOf(s.doc);
     const paths = (s.paths || []).map((p) => ({ planner: p.planner, source: p.source, role: p.role, stale: !!p.stale, ...drawPath(ctx, vp, p.points, { ...p, robot }) }));
