@@ -394,6 +394,27 @@ test('a wheelbase longer than the body is warned about at its field, and the whe
   await page.click('.panel summary:has-text("Robot")');
 });
 
+test('the Now card writes a value that rounds to zero without a sign: never "-0" or "-0.0"', async () => {
+  await page.setViewportSize({ width: 1366, height: 768 });
+  const signedZero = /(^|[^\d.])-0(\.0+)?(?![\d.])/;
+  for (const preset of ['env1-s1', 'env2-s1', 'demo-sideways']) {
+    await fresh(`#preset=${preset}`, 120000);
+    const D = await page.evaluate(() => window.quadsteerDemo.player.duration);
+    const seen = [];
+    for (let i = 0; i <= 24; i++) {
+      const at = Math.round((D * i) / 24 * 100) / 100;
+      await page.evaluate((at) => window.quadsteerDemo.player.scrub(at), at);
+      const text = await page.waitForFunction((at) => {
+        const el = document.querySelector('#wheel-readout');
+        return el && el.textContent.includes(`t = ${at.toFixed(2)} s`) && el.textContent;
+      }, at).then((h) => h.jsonValue());
+      const cells = text.split(/\s+/).filter((w) => signedZero.test(w));
+      if (cells.length) seen.push(`t = ${at}: ${cells.join(' ')}`);
+    }
+    assert.deepEqual(seen, [], `${preset}: signed zeros in the Now card`);
+  }
+});
+
 test('the Now card never cuts off a speed arrow or a wheel label', async () => {
   await page.setViewportSize({ width: 1366, height: 768 });
   await fresh('#preset=env1-s1');

@@ -214,7 +214,7 @@ test('hovering the path shows the nearest sample’s mode, wheel angles, s and c
     const app = window.quadsteerDemo, r = app.plans.multi.result, smp = r.trajectory.samples[shown.index];
     const [sx, sy] = app.views.main.vp.toScreen(smp.x, smp.y);
     const before = r.segments.slice(0, shown.values.segment).reduce((a, s) => a + s.cost, 0);
-    return { mode: smp.mode, s: smp.s, wheels: smp.wheels.map((w) => ((w.angle * 180) / Math.PI).toFixed(1)), sx, sy, before,
+    return { mode: smp.mode, s: smp.s, wheels: smp.wheels.map((w) => ((w.angle * 180) / Math.PI).toFixed(1).replace(/^-(0\.0)$/, '$1')), sx, sy, before,
       segCost: r.segments[shown.values.segment].cost, segMode: r.segments[shown.values.segment].mode, samples: r.trajectory.samples.length };
   }, shown);
   assert.equal(shown.source, 'pointer');

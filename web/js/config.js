@@ -190,6 +190,15 @@ export function stopWords(stoppedBy, converged) {
 /** 12345 → "12,345" (toLocaleString would load ICU's data on first use: 100 ms). */
 export function thousands(v) { return String(v).replace(/\B(?=(\d{3})+(?!\d))/g, ','); }
 
+/**
+ * v with `digits` decimals, never "-0" or "-0.0": a value that rounds to zero is shown without a sign (a wheel that
+ * stopped steering at −0.0004 rad/s reads "0", not "-0").
+ */
+export function fixed(v, digits) {
+  const t = v.toFixed(digits);
+  return /^-0(\.0*)?$/.test(t) ? t.slice(1) : t;
+}
+
 /** "a", "a or b", "a, b or c". */
 const orList = (items) => (items.length < 2 ? items.join('') : `${items.slice(0, -1).join(', ')} or ${items.at(-1)}`);
 

@@ -1,7 +1,7 @@
 // The kinematics playground (paper Fig. 1 and the wheel equations): pick a mode, drag the steering input, and see
 // the four wheels turn to their own angles as the planner computes them (WASM wheelStates, through the worker),
 // the instantaneous centre of rotation, each wheel's speed arrow and the body motion that results (paper eq. 2).
-import { DEG, MODE_COLORS, MODES } from './config.js';
+import { DEG, MODE_COLORS, MODES, fixed } from './config.js';
 import { NOTATION, num, robotSymbols } from './paper-symbols.js';
 import { arrow, drawRobot, robotOf, wheelOffsets } from './robot-draw.js';
 import { wheelName } from './robot-labels.js';
@@ -37,7 +37,7 @@ export function turningRadii(L, phi) {
   return t < 1e-12 ? { front: Infinity, fourWis: Infinity } : { front: L / t, fourWis: L / (2 * t) };
 }
 
-const metres = (v) => (Number.isFinite(v) ? `${v.toFixed(3)} m` : '∞ (straight)');
+const metres = (v) => (Number.isFinite(v) ? `${fixed(v, 3)} m` : '∞ (straight)');
 const radiusCell = (key, v) => `<td class="value" data-key="${key}" data-value="${Number.isFinite(v) ? v : 'Infinity'}">${metres(v)}</td>`;
 
 /** When each mode is worth its switch, with this robot's numbers. */
@@ -148,7 +148,7 @@ export class KinematicsPlayground {
     }
     const lim = this.phiRange() * DEG;
     this.phi = Math.max(-lim, Math.min(lim, phi));
-    this.slider.value = (this.phi / DEG).toFixed(1);
+    this.slider.value = fixed(this.phi / DEG, 1);
     this.update();
   }
 
@@ -170,12 +170,12 @@ export class KinematicsPlayground {
   renderInfo() {
     const q = robotSymbols(this.getDoc());
     const set = (sel, html) => { const el = this.root.querySelector(sel); if (el && el.innerHTML !== html) el.innerHTML = html; };
-    this.root.querySelector('#kin-phi-value').textContent = this.mode === 'spin' ? '—' : `${(this.phi / DEG).toFixed(1)}°`;
-    this.root.querySelector('#kin-v-value').textContent = `${this.v.toFixed(2)} m/s`;
+    this.root.querySelector('#kin-phi-value').textContent = this.mode === 'spin' ? '—' : `${fixed(this.phi / DEG, 1)}°`;
+    this.root.querySelector('#kin-v-value').textContent = `${fixed(this.v, 2)} m/s`;
     set('#kin-robot', `This robot: wheelbase <b>L = <span class="value" data-key="L" data-value="${q.L}">${num(q.L)}</span> m</b>, track
       <b>W = <span class="value" data-key="W" data-value="${q.W}">${num(q.W)}</span> m</b>, φmax = ${num(q.phiMax / DEG, 2)}°; now
-      ${this.mode === 'spin' ? 'spinning' : `φ = <span class="value" data-key="phi" data-value="${this.phi}">${(this.phi / DEG).toFixed(1)}°</span>`},
-      v = <span class="value" data-key="v" data-value="${this.v}">${this.v.toFixed(2)}</span> m/s.`);
+      ${this.mode === 'spin' ? 'spinning' : `φ = <span class="value" data-key="phi" data-value="${this.phi}">${fixed(this.phi / DEG, 1)}°</span>`},
+      v = <span class="value" data-key="v" data-value="${this.v}">${fixed(this.v, 2)}</span> m/s.`);
     set('#kin-compare', compareHtml(this.mode, q, this.phi));
     set('#kin-uses', usesHtml(q, this.mode) + `<p class="notation" data-symbol="kappa3">${NOTATION.kappa3}</p>`);
   }
@@ -267,27 +267,27 @@ export class KinematicsPlayground {
     if (icr) {
       const [sx, sy] = vp.toScreen(icr[0], icr[1]);
       if (sx > 0 && sx < vp.width && sy > 0 && sy < vp.height) { ctx.textAlign = 'left'; ctx.fillStyle = '#111'; ctx.fillText('ICR', sx + 8, sy - 8); }
-      else { ctx.textAlign = 'left'; ctx.fillStyle = '#6b7280'; ctx.fillText(`ICR off-screen at (${icr[0].toFixed(2)}, ${icr[1].toFixed(2)}) m`, 10, vp.height - 14); }
+      else { ctx.textAlign = 'left'; ctx.fillStyle = '#6b7280'; ctx.fillText(`ICR off-screen at (${fixed(icr[0], 2)}, ${fixed(icr[1], 2)}) m`, 10, vp.height - 14); }
     }
     if (frontIcr) {
       const [sx, sy] = vp.toScreen(frontIcr[0], frontIcr[1]);
       ctx.textAlign = 'left';
       ctx.fillStyle = '#4b5563';
       if (sx > 0 && sx < vp.width && sy > 0 && sy < vp.height) ctx.fillText('front-wheel-only ICR', sx + 8, sy + 12);
-      else ctx.fillText(`front-wheel-only ICR off-screen at (${frontIcr[0].toFixed(2)}, ${frontIcr[1].toFixed(2)}) m`, 10, vp.height - 32);
+      else ctx.fillText(`front-wheel-only ICR off-screen at (${fixed(frontIcr[0], 2)}, ${fixed(frontIcr[1], 2)}) m`, 10, vp.height - 32);
     }
     this.renderReadout(tw, icr);
   }
 
   renderReadout(tw, icr) {
-    const rows = this.wheels.map((w, i) => `<tr><th>${wheelName(i)}</th><td data-wheel="${i}" data-angle="${w.angle}">${(w.angle / DEG).toFixed(2)}°</td><td>${w.speed.toFixed(3)}</td></tr>`).join('');
+    const rows = this.wheels.map((w, i) => `<tr><th>${wheelName(i)}</th><td data-wheel="${i}" data-angle="${w.angle}">${fixed(w.angle / DEG, 2)}°</td><td>${fixed(w.speed, 3)}</td></tr>`).join('');
     const R = icr ? Math.hypot(icr[0], icr[1]) : Infinity;
     this.readout.innerHTML = `<table class="kv"><thead><tr><th>wheel</th><th>angle φᵢ</th><th>speed vᵢ [m/s]</th></tr></thead><tbody>${rows}</tbody></table>
       <table class="kv"><tbody>
-      <tr><th>input φ</th><td>${(this.phi / DEG).toFixed(1)}°</td></tr><tr><th>v</th><td>${this.v.toFixed(2)} m/s</td></tr>
-      <tr><th>ẋ (body)</th><td>${tw.vx.toFixed(3)} m/s</td></tr><tr><th>ẏ (body)</th><td>${tw.vy.toFixed(3)} m/s</td></tr>
-      <tr><th>θ̇</th><td>${(tw.omega / DEG).toFixed(1)} °/s</td></tr>
-      <tr><th>ICR</th><td>${icr ? `(${icr[0].toFixed(3)}, ${icr[1].toFixed(3)}) m` : 'at infinity'}</td></tr>
-      <tr><th>radius</th><td>${Number.isFinite(R) ? R.toFixed(3) + ' m' : '∞'}</td></tr></tbody></table>`;
+      <tr><th>input φ</th><td>${fixed(this.phi / DEG, 1)}°</td></tr><tr><th>v</th><td>${fixed(this.v, 2)} m/s</td></tr>
+      <tr><th>ẋ (body)</th><td>${fixed(tw.vx, 3)} m/s</td></tr><tr><th>ẏ (body)</th><td>${fixed(tw.vy, 3)} m/s</td></tr>
+      <tr><th>θ̇</th><td>${fixed(tw.omega / DEG, 1)} °/s</td></tr>
+      <tr><th>ICR</th><td>${icr ? `(${fixed(icr[0], 3)}, ${fixed(icr[1], 3)}) m` : 'at infinity'}</td></tr>
+      <tr><th>radius</th><td>${Number.isFinite(R) ? fixed(R, 3) + ' m' : '∞'}</td></tr></tbody></table>`;
   }
 }

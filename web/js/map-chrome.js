@@ -4,7 +4,7 @@
 // and inside the strips, so none of these ever covers what the map shows; the map is fitted below the band
 // (world-view.js fitMap). The title and the legend wrap onto more rows rather than being cut; axis labels get as
 // many decimals as their step needs. Everything in CSS px (screen coordinates).
-import { BASELINE_COLOR, MODE_COLORS } from './config.js';
+import { BASELINE_COLOR, MODE_COLORS, fixed } from './config.js';
 import { drawCueSample } from './mode-cues.js';
 import { niceStep } from './viewport.js';
 
@@ -108,7 +108,7 @@ export function axisLayout(ctx, vp, map, top) {
   const [ox, oy] = map.origin || [0, 0];
   const step = niceStep(70 / vp.scale), digits = stepDigits(step);
   ctx.font = FONT;
-  const fmt = (v) => { const t = v.toFixed(digits); return /^-0(\.0*)?$/.test(t) ? t.slice(1) : t; };
+  const fmt = (v) => fixed(v, digits);
   const range = (a, b) => { const out = []; for (let k = Math.ceil(a / step - 1e-9); k * step <= b + 1e-9; k++) out.push(k * step); return out; };
   // the y labels first: their width is the left strip's
   const [mapLeft, mapTop] = vp.toScreen(ox, oy + map.height), [, mapBottom] = vp.toScreen(ox, oy);

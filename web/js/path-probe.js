@@ -3,7 +3,7 @@
 // the cost so far (path-cost.js). With the map focused from the keyboard it shows the point where the robot is now,
 // and follows it as ←/→ scrub; a live region says the same in words. The readout only reads the pointer: the
 // editor's gestures (editor.js) are untouched. `view.readout` says what is shown, for the tests.
-import { DEG, MODE_COLORS, WHEEL_NAMES } from './config.js';
+import { DEG, MODE_COLORS, WHEEL_NAMES, fixed } from './config.js';
 import { pointReadout } from './path-cost.js';
 import { haloRing } from './path-highlight.js';
 
@@ -35,8 +35,8 @@ export function readoutLines(v) {
   const dir = v.mode === 'spin' ? '' : v.direction < 0 ? ', reverse' : '';
   return [
     `${v.mode}${dir} · segment ${v.segment + 1} of ${v.segments}`,
-    v.wheels.map((a, i) => `${WHEEL_NAMES[i]} ${(a / DEG).toFixed(1)}°`).join('  '),
-    `s = ${v.s.toFixed(2)} m · cost so far ${v.cost.toFixed(2)}`,
+    v.wheels.map((a, i) => `${WHEEL_NAMES[i]} ${fixed(a / DEG, 1)}°`).join('  '),
+    `s = ${fixed(v.s, 2)} m · cost so far ${fixed(v.cost, 2)}`,
   ];
 }
 

@@ -1,7 +1,7 @@
 // The robot of the animation, enlarged and in its own frame (front to the right): each wheel at its steering
 // angle with its speed arrow, named as the paper numbers it (φ₁ FL … φ₄ RR) with its angle in degrees, the
 // wheelbase L and the track W dimensioned, the body coloured by mode, and what it is doing at rest.
-import { DEG, MODE_COLORS } from './config.js';
+import { DEG, MODE_COLORS, fixed } from './config.js';
 import { drawRobot, robotOf, wheelOffsets, wheelSize } from './robot-draw.js';
 import { LABEL_FONT, drawDimensions, drawWheelLabels, wheelName } from './robot-labels.js';
 import { Viewport } from './viewport.js';
@@ -43,7 +43,7 @@ export class WheelView {
     const ex = Math.max(robot.length / 2, robot.wheelbase / 2 + Math.max(wl / 2, reach));
     const ey = Math.max(robot.width / 2, robot.track / 2 + Math.max(wl / 2, reach));
     ctx.font = LABEL_FONT;
-    const labels = sample.wheels.map((w, i) => `${wheelName(i)} ${(w.angle / DEG).toFixed(1)}°`);
+    const labels = sample.wheels.map((w, i) => `${wheelName(i)} ${fixed(w.angle / DEG, 1)}°`);
     const labelW = Math.max(ctx.measureText('φ₄ RR -180.0°').width, ...labels.map((t) => ctx.measureText(t).width)) + 4;
     const bottom = 16; // the line under the robot at rest
     vp.scale = Math.max(1e-3, Math.min((vp.width - 2 * labelW - DIM_LEFT - 8) / (2 * ex), (vp.height - DIM_TOP - bottom - 8) / (2 * ey)));
