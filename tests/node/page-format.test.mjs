@@ -1,10 +1,13 @@
-// The page's number formatting (web/js/config.js): fixed() writes what toFixed() does, but never a signed zero —
-// "-0" or "-0.0" for a value that rounds to zero (a wheel's steering rate of −0.0004 °/s read "-0" in the Now card).
+// The page's number formatting: fixed() (web/js/config.js) writes what toFixed() does, but never a signed zero —
+// "-0" or "-0.0" for a value that rounds to zero (a wheel's steering rate of −0.0004 °/s read "-0" in the Now card);
+// the CSV downloads (web/js/files.js) are the CLI's --csv and --trajectory-csv, byte for byte.
 import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
 import path from 'node:path';
 import { test } from 'node:test';
 
-import { root } from './helpers.mjs';
+import { cli, qs, readText, root, tmpDir } from './helpers.mjs';
 
 const { fixed } = await import(path.join(root, 'web', 'js', 'config.js'));
 
@@ -25,4 +28,23 @@ test('fixed() drops the sign of a value that rounds to zero, and only then', () 
     assert.ok(Number(f) === Number(t), `${v} to ${d} decimals: ${f} against ${t}`);
     assert.equal(f, Number(t) === 0 ? t.replace(/^-/, '') : t, `${v} to ${d} decimals`);
   }
+});
+
+test('the page writes the path and trajectory CSVs byte for byte as the CLI does (no "-0" either)', async () => {
+  const { pathToCsv, trajectoryToCsv, formatNumber } = await import(path.join(root, 'web', 'js', 'files.js'));
+  assert.equal(formatNumber(-0), '0', 'a negative zero as the CLI writes it');
+  let negativeZeros = 0;
+  for (const file of ['scenarios/env1-s1.json', 'scenarios/demo-sideways.json', 'scenarios/demo-spin.json']) {
+    const out = path.join(tmpDir, path.basename(file, '.json'));
+    const run = spawnSync(cli, ['plan', file, '--csv', `${out}.csv`, '--trajectory-csv', `${out}-trajectory.csv`], { cwd: root, encoding: 'utf8' });
+    assert.equal(run.status, 0, `${file}: ${run.stderr}`);
+    const r = qs.plan(readText(file));
+    assert.ok(r.success, file);
+    const pathText = pathToCsv(r.waypoints), trajectoryText = trajectoryToCsv(r.trajectory);
+    assert.equal(pathText, fs.readFileSync(`${out}.csv`, 'utf8'), `${file}: the path CSV`);
+    assert.equal(trajectoryText, fs.readFileSync(`${out}-trajectory.csv`, 'utf8'), `${file}: the trajectory CSV`);
+    for (const w of r.waypoints) for (const v of [w.x, w.y, w.theta, w.steer, ...w.wheels.flatMap((k) => [k.angle, k.speed])]) if (Object.is(v, -0)) negativeZeros++;
+    for (const s of r.trajectory.samples) for (const v of [s.v, s.a, s.vx, s.vy, s.omega, s.theta]) if (Object.is(v, -0)) negativeZeros++;
+  }
+  assert.ok(negativeZeros > 0, 'the plans carry negative zeros, so the rule is exercised');
 });

@@ -2,10 +2,12 @@
 // of the CLI's --csv and --trajectory-csv, docs/result-format.md, numbers written like the CLI), and the map view
 // as PNG.
 
-/** A double as C's %g with the least precision of 15, 16, 17 that reads back exactly (as io::path_to_csv). */
+/**
+ * A double as C's %g with the least precision of 15, 16, 17 that reads back exactly, and −0 as "0" (as
+ * io::exact_number: a cell "-0" reads as a sign where there is none).
+ */
 export function formatNumber(x) {
-  if (Object.is(x, -0)) return '-0';
-  if (x === 0) return '0';
+  if (x === 0) return '0'; // −0 too
   for (const p of [15, 16, 17]) {
     const s = formatG(x, p);
     if (p === 17 || Number(s) === x) return s;
