@@ -415,6 +415,37 @@ test('the Now card writes a value that rounds to zero without a sign: never "-0"
   }
 });
 
+test('the Now card draws the robot enlarged at every window size: its wheel labels move to rows when the card is narrow', async () => {
+  const overlap = (a, b) => Math.min(a.x1, b.x1) > Math.max(a.x0, b.x0) && Math.min(a.y1, b.y1) > Math.max(a.y0, b.y0);
+  const layouts = {};
+  for (const [width, height] of [[1024, 700], [1366, 768], [1920, 1080]]) {
+    await page.setViewportSize({ width, height });
+    await fresh('#preset=env1-s1');
+    await page.evaluate(() => { const p = window.quadsteerDemo.player; p.scrub(1.0); });
+    const d = await page.waitForFunction(() => {
+      const d = document.querySelector('#wheel-view').drawn;
+      return d && Math.abs(d.t - 1.0) < 1e-9 && d.width === Math.round(document.querySelector('#wheel-view').getBoundingClientRect().width) && d;
+    }).then((h) => h.jsonValue());
+    const mapScale = await page.evaluate(() => window.quadsteerDemo.views.main.vp.scale);
+    const long = d.robot.length * d.scale;
+    layouts[width] = d.labelLayout;
+    // enlarged: at least 60 px long, and at least twice as large as on the map
+    assert.ok(long >= 60, `${width}×${height}: the robot is ${long.toFixed(1)} px long in a ${d.width} px card (${d.labelLayout})`);
+    assert.ok(d.scale >= 2 * mapScale, `${width}×${height}: ${d.scale.toFixed(1)} px/m against the map's ${mapScale.toFixed(1)}`);
+    // the body round the wheels' centre
+    const [ox, oy] = [d.wheels.reduce((a, w) => a + w.x, 0) / 4, d.wheels.reduce((a, w) => a + w.y, 0) / 4];
+    const body = { x0: ox - (d.robot.length / 2) * d.scale, x1: ox + (d.robot.length / 2) * d.scale, y0: oy - (d.robot.width / 2) * d.scale, y1: oy + (d.robot.width / 2) * d.scale };
+    for (const l of d.labels) {
+      assert.ok(l.x0 >= 0 && l.x1 <= d.width && l.y0 >= 0 && l.y1 <= d.height, `${width}: the label ${l.text} is inside`);
+      assert.ok(!overlap(l, body), `${width}: the label ${l.text} is off the robot's body`);
+      for (const m of d.labels) if (m !== l) assert.ok(!overlap(l, m), `${width}: ${l.text} and ${m.text} apart`);
+      for (const m of d.dimensions) assert.ok(!overlap(l, m), `${width}: ${l.text} and ${m.text} apart`);
+    }
+    await page.locator('#wheel-view').screenshot({ path: path.join(shotDir, `layout-now-${width}x${height}.png`) });
+  }
+  assert.equal(layouts[1024], 'rows', 'the narrow card at 1024 px puts the labels in rows');
+});
+
 test('the Now card never cuts off a speed arrow or a wheel label', async () => {
   await page.setViewportSize({ width: 1366, height: 768 });
   await fresh('#preset=env1-s1');

@@ -19,21 +19,31 @@ export const LABEL_FONT = '11px system-ui, sans-serif';
 /**
  * Each wheel's text beside it, outside a box of half-width `halfX` metres round the centre: front wheels on the
  * right, rear ones on the left (`leftGap` px further out, room for a dimension line), above the left wheels and
- * below the right ones. Returns [{text, x0, x1, y0, y1}] in wheel order.
+ * below the right ones. With `rows` (a card too narrow for text on both sides) the texts stand in a row above the
+ * box of half-height `halfY` metres (the left wheels': rear, front) and one below it (the right wheels'), split at
+ * the centre, each on a white ground (the L dimension's extension lines run up through the top row).
+ * Returns [{text, x0, x1, y0, y1}] in wheel order.
  */
-export function drawWheelLabels(ctx, vp, robot, texts, halfX, { leftGap = 0, color = '#374151' } = {}) {
+export function drawWheelLabels(ctx, vp, robot, texts, halfX, { leftGap = 0, color = '#374151', rows = false, halfY = 0 } = {}) {
   ctx.font = LABEL_FONT;
   ctx.textBaseline = 'middle';
-  ctx.fillStyle = color;
-  const [cx] = vp.toScreen(0, 0);
+  const [cx, cy] = vp.toScreen(0, 0);
   return wheelOffsets(robot).map(([wx, wy], i) => {
     const [, sy] = vp.toScreen(wx, wy);
-    const front = wx > 0;
-    const x = front ? cx + halfX * vp.scale + 2 : cx - halfX * vp.scale - 2 - leftGap;
-    const y = sy + (wy > 0 ? -9 : 9);
+    const front = wx > 0, w = ctx.measureText(texts[i]).width;
+    let x, y;
+    if (rows) {
+      x = front ? cx + 3 : cx - 3;
+      y = wy > 0 ? cy - halfY * vp.scale - 8 : cy + halfY * vp.scale + 8;
+      ctx.fillStyle = '#fff';
+      ctx.fillRect(front ? x - 1 : x - w - 1, y - 7, w + 2, 14);
+    } else {
+      x = front ? cx + halfX * vp.scale + 2 : cx - halfX * vp.scale - 2 - leftGap;
+      y = sy + (wy > 0 ? -9 : 9);
+    }
+    ctx.fillStyle = color;
     ctx.textAlign = front ? 'left' : 'right';
     ctx.fillText(texts[i], x, y);
-    const w = ctx.measureText(texts[i]).width;
     return { text: texts[i], x0: front ? x : x - w, x1: front ? x + w : x, y0: y - 6, y1: y + 6 };
   });
 }

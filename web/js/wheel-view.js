@@ -8,6 +8,7 @@ import { Viewport } from './viewport.js';
 
 const DIM_TOP = 20; // the band above the robot for the L dimension [CSS px]
 const DIM_LEFT = 18; // the band left of it for the W dimension, between the robot and the rear wheels' labels
+const ROW = 16; // a row of wheel labels above or below the robot, in a narrow card [CSS px]
 
 export class WheelView {
   constructor(canvas) {
@@ -46,7 +47,13 @@ export class WheelView {
     const labels = sample.wheels.map((w, i) => `${wheelName(i)} ${fixed(w.angle / DEG, 1)}°`);
     const labelW = Math.max(ctx.measureText('φ₄ RR -180.0°').width, ...labels.map((t) => ctx.measureText(t).width)) + 4;
     const bottom = 16; // the line under the robot at rest
-    vp.scale = Math.max(1e-3, Math.min((vp.width - 2 * labelW - DIM_LEFT - 8) / (2 * ex), (vp.height - DIM_TOP - bottom - 8) / (2 * ey)));
+    // the labels beside the robot, or — in a card too narrow for that, where rows draw it larger — in a row above it
+    // and one below (at 1024 px wide text on both sides left the robot 19 px long)
+    const beside = Math.min((vp.width - 2 * labelW - DIM_LEFT - 8) / (2 * ex), (vp.height - DIM_TOP - bottom - 8) / (2 * ey));
+    const rowsFit = 2 * labelW + 6 <= vp.width - DIM_LEFT;
+    const stacked = rowsFit ? Math.min((vp.width - DIM_LEFT - 8) / (2 * ex), (vp.height - DIM_TOP - 2 * ROW - bottom - 8) / (2 * ey)) : 0;
+    const rows = stacked > beside;
+    vp.scale = Math.max(1e-3, rows ? stacked : beside);
     vp.ox = (vp.width + DIM_LEFT) / 2;
     vp.oy = DIM_TOP + (vp.height - DIM_TOP - bottom) / 2;
     vp.worldTransform(ctx);
@@ -66,7 +73,8 @@ export class WheelView {
       drawn.arrows.push({ x0: sx, y0: sy, x1: tx, y1: ty });
     });
     // the angle beside its wheel, outside the arrows' reach: front wheels on the right, rear ones on the left
-    drawn.labels = drawWheelLabels(ctx, vp, robot, labels, ex, { leftGap: DIM_LEFT });
+    drawn.labels = drawWheelLabels(ctx, vp, robot, labels, ex, { leftGap: DIM_LEFT, rows, halfY: ey });
+    drawn.labelLayout = rows ? 'rows' : 'beside';
     if (sample.dwell) {
       // at rest: say so, and how far through the dwell (the wheels turn at their max rate, then wait for t_switch)
       ctx.textAlign = 'center';
