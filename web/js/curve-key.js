@@ -2,9 +2,11 @@
 // the paper's symbols and the values of the robot shown ("Multi-Modal Reeds-Shepp Curves": κ⁽¹⁾ = 2·tan φmax / L,
 // κ⁽²⁾ = 2·tan φmax / W, κ⁽³⁾(t) = φ̇(t)/v(t); docs/curves.md for the conventions).
 import { DEG, MODE_COLORS } from './config.js';
+import { cueSampleHtml, paintCueSamples } from './mode-cues.js';
 import { costWeights, notation, num, robotSymbols } from './paper-symbols.js';
 
-const swatch = (mode) => `<span class="swatch" style="background:${MODE_COLORS[mode]}"></span>`;
+/** Each mode's sample of its line and cue, as the curves and their labels show it. */
+const swatch = (mode) => cueSampleHtml(mode);
 
 /** A value the tests and a reader can both find: its exact number in data-value, three decimals shown. */
 const value = (key, v, unit) => `<span class="value" data-key="${key}" data-value="${v}">${v.toFixed(3)}</span> ${unit}`;
@@ -39,4 +41,5 @@ function curvatures(q, weights) {
 export function renderCurveKey(el, doc) {
   el.innerHTML = `<h3>Key to the words</h3>${letters()}<h3>Curvature per mode <span class="muted">(this robot)</span></h3>` +
     curvatures(robotSymbols(doc), costWeights(doc)) + notation('kappa') + notation('kappa3');
+  paintCueSamples(el, MODE_COLORS);
 }

@@ -78,3 +78,27 @@ export function drawCueSample(ctx, mode, x0, x1, y, color, width = 3) {
   if (cue === 'rails') { ctx.strokeStyle = '#fff'; ctx.lineWidth = core; ctx.stroke(); }
   if (cue === 'ticks') for (const f of [0.2, 0.5, 0.8]) drawCueGlyph(ctx, mode, x0 + (x1 - x0) * f, y, 1, 0, color);
 }
+
+/** The size [CSS px] of a cue sample in a table or list (cueSampleHtml). */
+const SAMPLE_W = 26, SAMPLE_H = 18;
+
+/**
+ * A mode's cue sample for a table row or a list (the legend's sample, drawn by paintCueSamples): a small canvas,
+ * hidden from screen readers (the row names the mode in words), with its cue in data-cue.
+ */
+export function cueSampleHtml(mode) {
+  return `<canvas class="cue-sample" data-mode="${mode}" data-cue="${MODE_CUES[mode] || 'plain'}" width="${SAMPLE_W}" height="${SAMPLE_H}" aria-hidden="true"></canvas>`;
+}
+
+/** Draws every cue sample under `root` (cueSampleHtml's canvases) in its mode's colour, sharp on HiDPI screens. */
+export function paintCueSamples(root, colors) {
+  const dpr = window.devicePixelRatio || 1;
+  for (const c of root.querySelectorAll('canvas.cue-sample')) {
+    c.width = Math.round(SAMPLE_W * dpr);
+    c.height = Math.round(SAMPLE_H * dpr);
+    const ctx = c.getContext('2d');
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, SAMPLE_W, SAMPLE_H);
+    drawCueSample(ctx, c.dataset.mode, 4, SAMPLE_W - 4, SAMPLE_H / 2, colors[c.dataset.mode]);
+  }
+}
