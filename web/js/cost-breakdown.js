@@ -10,7 +10,7 @@
 import { OBJECTIVES, reasonLabel, searched, stopWords } from './config.js';
 import { COST_TERMS, escapeHtml, roundedTerms } from './metrics.js';
 import { Modal } from './modal.js';
-import { costWeights, num, robotSymbols } from './paper-symbols.js';
+import { INDICATORS, TERM_SYMBOLS, costWeights, indicatorWords, notation, num, robotSymbols } from './paper-symbols.js';
 import { apportion, apportionRows, roundTable } from './table-rounding.js';
 
 const Q = 100; // shown to hundredths
@@ -79,7 +79,9 @@ function trade(diffs, M, B, doc) {
   const saves = diffs.filter((d) => d.units > 0).sort((a, b) => b.units - a.units);
   const pays = diffs.filter((d) => d.units < 0).sort((a, b) => a.units - b.units);
   const paid = pays.map((d) => (d.term.key === 'switch' ? switchWords(-d.units, M, B, q) : `${shown(-d.units)} more on ${d.term.noun}`));
-  const saved = saves.map((d, i) => `${shown(d.units)} of ${d.term.noun}${i === 0 ? ` (${d.term.formula})` : ''}`);
+  // the biggest saving with its term of g(n); an indicator in it said in words (the sentence stands in the card too)
+  const formula = (t) => (INDICATORS[t.key] ? `${t.formula}, where ${indicatorWords(t.key, true)}` : t.formula);
+  const saved = saves.map((d, i) => `${shown(d.units)} of ${d.term.noun}${i === 0 ? ` (${formula(d.term)})` : ''}`);
   if (paid.length && saved.length) return `it spends ${list(paid)}, and saves ${list(saved)}`;
   if (saved.length) return `it saves ${list(saved)}`;
   return paid.length ? `it spends ${list(paid)}` : 'term by term the same';
@@ -398,7 +400,7 @@ function segmentTable(r, doc) {
   }
   const S = shownSegments(r.result), weights = termWeights(doc);
   const head = `<thead><tr><th>#</th><th class="left">Segment</th>${COST_TERMS.map((t) =>
-    `<th data-term="${t.key}" title="${escapeHtml(`${t.formula}: ${weights[t.key]}`)}" style="border-bottom-color:${t.color}">${t.head}</th>`).join('')}<th>= Cost</th></tr></thead>`;
+    `<th data-term="${t.key}" title="${escapeHtml(`${t.formula}: ${weights[t.key]}${TERM_SYMBOLS[t.key] ? `; ${TERM_SYMBOLS[t.key]}` : ''}`)}" style="border-bottom-color:${t.color}">${t.head}</th>`).join('')}<th>= Cost</th></tr></thead>`;
   const body = r.result.segments.map((seg, i) => {
     const terms = COST_TERMS.map((t, j) => cell(`data-term="${t.key}" data-value="${seg.cost_terms[t.key] || 0}" title="${seg.cost_terms[t.key] || 0}"`,
       shown(S.rows[i][j]), S.rows[i][j] === 0 ? 'zero' : '')).join('');
@@ -432,7 +434,9 @@ function termTable(base, multi, doc) {
     return cell(`${attrs} data-units="${d}"`, d === 0 ? '0.00' : `${d > 0 ? '+' : '−'}${shown(Math.abs(d))}`, d < 0 ? 'saves' : d > 0 ? 'pays' : 'zero');
   };
   const rows = COST_TERMS.map((t, i) => `<tr data-term="${t.key}"><th scope="row"><span class="term-swatch" style="background:${t.color}"></span>${t.name}</th>` +
-    `<td class="formula"><span class="sym">${t.formula}</span><span class="weight">${escapeHtml(weights[t.key])}</span></td>` +
+    // the formula's symbols in words, in its own cell (TERM_SYMBOLS: 𝟙[·], φ, Δφ)
+    `<td class="formula"><span class="sym">${t.formula}</span>${TERM_SYMBOLS[t.key] ? `<span class="sym-note" data-term="${t.key}">${escapeHtml(TERM_SYMBOLS[t.key])}</span>` : ''}` +
+    `<span class="weight">${escapeHtml(weights[t.key])}</span></td>` +
     `${value('baseline', i, t.key)}${value('multi', i, t.key)}${diff(P.multi && P.multi.terms[i], P.baseline && P.baseline.terms[i], `data-term="${t.key}"`)}</tr>`).join('');
   const total = (kind) => (P[kind] ? cell(`data-planner="${kind}" data-key="cost" data-value="${P[kind].metrics.cost}" title="${P[kind].metrics.cost}"`, shown(P[kind].cost)) : cell(`data-planner="${kind}" data-key="cost"`, '—', 'muted'));
   return `<table class="breakdown terms-table"><thead><tr><th>Term</th><th class="left">In g(n), and its weight here</th>` +
@@ -531,7 +535,9 @@ export class CostBreakdown {
       `<h3>Segment by segment <span class="muted">— a segment is one mode and one direction; a switch belongs to the segment it begins</span></h3>` +
       `<div class="segment-tables">${segmentTable(base, this.doc)}${segmentTable(multi, this.doc)}</div>` +
       '<p class="hint">g(n) = g_prev + Δs + C_reverse·𝟙[d = −1] + C_steer·|φ| + C_steer-change·|Δφ| + C_direction-change·𝟙[d ≠ d_prev] + ' +
-      'C_switch·𝟙[m ≠ m_prev], summed over the path (paper, “Cost and Heuristic Functions”). Hover a number for its exact value; hover or focus (Tab) a planner’s term or a segment to light it on the map.</p>';
+      'C_switch·𝟙[m ≠ m_prev], summed over the path (paper, “Cost and Heuristic Functions”); g_prev is the cost up to the step before. ' +
+      'Hover a number for its exact value; hover or focus (Tab) a planner’s term or a segment to light it on the map.</p>' +
+      notation('indicator'); // 𝟙[·] explained beside the formula, as in the intro
     body.scrollTop = scroll;
   }
 }

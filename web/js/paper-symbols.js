@@ -46,5 +46,34 @@ export const NOTATION = {
   kappa3: 'κ⁽³⁾ is parallel mode’s curvature: all four wheels point one way, so the course bends only as fast as the wheels can steer, φ̇ [rad/s], against the speed v [m/s]: κ⁽³⁾(t) = φ̇(t)/v(t), at most φ̇max / v_ref.',
 };
 
+/**
+ * Each indicator of g(n) on its own, in the words of NOTATION.indicator: when it is 1 (it is 0 otherwise). For where
+ * a formula with one of them stands without the whole note beside it (the Why dialog's rows and tooltips, its
+ * sentence).
+ */
+export const INDICATORS = {
+  reverse: { expr: '𝟙[d = −1]', when: 'on a step driven in reverse', detail: 'd = −1; d = +1 is forward' },
+  direction_change: { expr: '𝟙[d ≠ d_prev]', when: 'where the direction d flips from the step before', detail: 'a cusp' },
+  switch: { expr: '𝟙[m ≠ m_prev]', when: 'where the mode m changes from the step before', detail: 'a mode switch' },
+};
+
+/** "𝟙[d = −1] is 1 on a step driven in reverse (d = −1; d = +1 is forward), 0 otherwise"; short: without the brackets. */
+export const indicatorWords = (key, short = false) => {
+  const i = INDICATORS[key];
+  return `${i.expr} is 1 ${i.when}${short ? '' : ` (${i.detail})`}, 0 otherwise`;
+};
+
+/**
+ * The symbols of each term of g(n) (metrics.js COST_TERMS) in plain words, one sentence per term: the indicators
+ * (INDICATORS), the step's steering angle φ and its change Δφ (the length's Δs its weight's words say).
+ */
+export const TERM_SYMBOLS = {
+  reverse: indicatorWords('reverse'),
+  steer: 'φ is the step’s steering angle (how far the wheels turn, in radians)',
+  steer_change: 'Δφ is how far φ changed from the step before',
+  direction_change: indicatorWords('direction_change'),
+  switch: indicatorWords('switch'),
+};
+
 /** A notation note: `<p class="notation" data-symbol="KEY">…</p>` (or a span, inline). */
 export const notation = (key, tag = 'p') => `<${tag} class="notation" data-symbol="${key}">${NOTATION[key]}</${tag}>`;
