@@ -29,6 +29,19 @@ const GAPS = [8, 18, 32, 50];
 const FAR = [70, 95, 125, 160];
 const AROUND = [[1, 0], [-1, 0], [0, -1], [0, 1], [0.7, -0.7], [-0.7, -0.7], [0.7, 0.7], [-0.7, 0.7]];
 
+/** Does the segment a–b pass through box r? (sampled every 2 px: leaders are short) */
+function crosses([ax, ay], [bx, by], r) {
+  const n = Math.max(1, Math.ceil(Math.hypot(bx - ax, by - ay) / 2));
+  for (let i = 0; i <= n; i++) {
+    const x = ax + ((bx - ax) * i) / n, y = ay + ((by - ay) * i) / n;
+    if (x > r.x0 && x < r.x1 && y > r.y0 && y < r.y1) return true;
+  }
+  return false;
+}
+
+/** The point of box b nearest to (x, y): where a label's leader meets it. */
+export const nearestOnBox = (b, [x, y]) => [Math.max(b.x0, Math.min(x, b.x1)), Math.max(b.y0, Math.min(y, b.y1))];
+
 /** A box of w × h whose side nearest to (x, y) is `gap` px from it in the direction (nx, ny). */
 function boxBeside(x, y, nx, ny, gap, w, h) {
   const cx = x + nx * (gap + Math.abs(nx) * w / 2), cy = y + ny * (gap + Math.abs(ny) * h / 2);
@@ -40,7 +53,8 @@ function boxBeside(x, y, nx, ny, gap, w, h) {
  * no length, e.g. spin: placed around it, at least `clear` px away)}], in order; blocked: boxes no label may meet
  * (the poses, the hint); inks: screen points of every curve drawn (a label covers as few as it can); bounds {width,
  * height}. Returns per item {mode, box, anchor: [x, y] (the curve's point it names), free: true when it meets no
- * blocked box, no other label and stays inside the canvas}.
+ * blocked box, no other label and stays inside the canvas}; a leader from the anchor to the box is kept out of the
+ * other labels where a place allows.
  */
 export function placeLabels(items, blocked, inks, bounds) {
   const placed = [];
@@ -67,7 +81,9 @@ export function placeLabels(items, blocked, inks, bounds) {
     }
     let best = null;
     for (const c of candidates) {
-      const score = (hard(c.box) ? 1e6 : 0) + 8 * inked(c.box) + c.rank;
+      // a leader through another label would seem to name it
+      const leader = nearestOnBox(c.box, c.anchor), through = placed.some((p) => crosses(c.anchor, leader, p.box) || crosses(p.anchor, nearestOnBox(p.box, p.anchor), c.box));
+      const score = (hard(c.box) ? 1e6 : 0) + (through ? 400 : 0) + 8 * inked(c.box) + c.rank;
       if (!best || score < best.score) best = { ...c, score };
     }
     if (!best) continue;

@@ -4,7 +4,7 @@
 // the names); beside them the key to the words and each mode's curvature for the robot shown (curve-key.js).
 import { MODE_COLORS, MODE_CUES, MODES } from './config.js';
 import { renderCurveKey } from './curve-key.js';
-import { placeLabels, pointAlong } from './curve-labels.js';
+import { nearestOnBox, placeLabels, pointAlong } from './curve-labels.js';
 import { escapeHtml } from './metrics.js';
 import { cueSampleHtml, drawCueSample, drawRunCues, paintCueSamples, railWidths } from './mode-cues.js';
 import { arrow, drawRobot, headingHandle, robotOf } from './robot-draw.js';
@@ -193,20 +193,21 @@ export class CurveExplorer {
       return item;
     });
     const placed = placeLabels(items, blocked, inks, { width: this.vp.width, height: this.vp.height });
+    // the leaders first, from the curve (spin: its ring) to the box's nearest point, then the boxes over them
+    for (const l of placed) {
+      const [nx, ny] = nearestOnBox(l.box, l.anchor);
+      const d = Math.hypot(nx - l.anchor[0], ny - l.anchor[1]), start = MODE_CUES[l.mode] === 'ring' ? 8 : 3;
+      if (d <= start + 2) continue;
+      ctx.beginPath();
+      ctx.moveTo(l.anchor[0] + ((nx - l.anchor[0]) * start) / d, l.anchor[1] + ((ny - l.anchor[1]) * start) / d);
+      ctx.lineTo(nx, ny);
+      ctx.strokeStyle = MODE_COLORS[l.mode];
+      ctx.lineWidth = 1;
+      ctx.setLineDash([]);
+      ctx.stroke();
+    }
     for (const l of placed) {
       const color = MODE_COLORS[l.mode], b = l.box;
-      // the leader: from the curve (spin: its ring) to the box's nearest point
-      const nx = Math.max(b.x0, Math.min(l.anchor[0], b.x1)), ny = Math.max(b.y0, Math.min(l.anchor[1], b.y1));
-      const d = Math.hypot(nx - l.anchor[0], ny - l.anchor[1]), start = MODE_CUES[l.mode] === 'ring' ? 8 : 3;
-      if (d > start + 2) {
-        ctx.beginPath();
-        ctx.moveTo(l.anchor[0] + ((nx - l.anchor[0]) * start) / d, l.anchor[1] + ((ny - l.anchor[1]) * start) / d);
-        ctx.lineTo(nx, ny);
-        ctx.strokeStyle = color;
-        ctx.lineWidth = 1;
-        ctx.setLineDash([]);
-        ctx.stroke();
-      }
       ctx.fillStyle = 'rgba(255, 255, 255, 0.94)';
       ctx.fillRect(b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0);
       ctx.strokeStyle = color;
