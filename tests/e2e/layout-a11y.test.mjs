@@ -4,13 +4,16 @@
 // on its background (computed from the styles); at 1366×768 the paper's presets show the robot at least 30 px long;
 // the map, the player, the status and the robot card are in the window without scrolling at 1024×700, 1366×768
 // and 1920×1080; the first-use hint on the map shows on a first visit, covers neither robot, is dismissed by its
-// keyboard-reachable × or by the first drag, and stays dismissed. Every wait is on a condition, never a fixed time.
+// keyboard-reachable × or by the first drag, and stays dismissed; on every preset at those three sizes it covers
+// none of the map's title, legend, scale bar, axis labels, start and goal robots, their labels and paths. Every wait
+// is on a condition, never a fixed time.
 import assert from 'node:assert/strict';
+import fs from 'node:fs';
 import path from 'node:path';
 import { after, before, test } from 'node:test';
 
-import { closeSuite, mapPoint, openSuite, shotDir, waitForPlan } from './helpers.mjs';
-import { drawnNow as drawnOn, freshPage } from './layout-helpers.mjs';
+import { closeSuite, mapPoint, openSuite, root, shotDir, waitForPlan } from './helpers.mjs';
+import { covered, drawnNow as drawnOn, freshPage, mapKeepClear } from './layout-helpers.mjs';
 
 let server, browser, page;
 
@@ -332,6 +335,28 @@ test('the first-use hint shows on a first visit clear of the robots; its × (by 
   assert.equal(await page.evaluate(() => localStorage.getItem('quadsteer:drag-hint-dismissed')), '1');
   await revisit();
   assert.equal(await page.isHidden('#drag-hint'), true, 'dragged once: not shown on the next visit');
+});
+
+test('on every preset at 1024×700, 1366×768 and 1920×1080 the hint covers none of the band, the axis labels, the robots, their labels and the paths', async () => {
+  const presets = JSON.parse(fs.readFileSync(path.join(root, 'web', 'scenarios', 'index.json'), 'utf8')).presets.map((p) => p.name);
+  assert.ok(presets.length >= 10, `the presets: ${presets.join(', ')}`);
+  await page.setViewportSize({ width: SIZES[0][0], height: SIZES[0][1] });
+  await page.goto(server.url);
+  await page.evaluate(() => localStorage.removeItem('quadsteer:drag-hint-dismissed'));
+  for (const preset of presets) {
+    await page.setViewportSize({ width: SIZES[0][0], height: SIZES[0][1] });
+    await fresh(`#preset=${preset}`);
+    for (const [width, height] of SIZES) {
+      await resized(width, height);
+      const s = await placed(), where = `${preset} at ${width}×${height}`;
+      assert.ok(s.shown, `${where}: the hint shows`);
+      assert.ok(s.hint.x0 >= s.canvas.x0 && s.hint.y0 >= s.canvas.y0 && s.hint.x1 <= s.canvas.x1 && s.hint.y1 <= s.canvas.y1,
+        `${where}: the hint ${JSON.stringify(s.hint)} is on the map's canvas ${JSON.stringify(s.canvas)}`);
+      assert.deepEqual(covered(s.hint, await mapKeepClear(page)), [], `${where}: the hint ${JSON.stringify(s.hint)} (${s.corner}) covers nothing of these`);
+      const clip = await page.$eval('.map-row', (el) => el.getBoundingClientRect().toJSON());
+      await page.screenshot({ path: path.join(shotDir, `layout-a11y-hint-${preset}-${width}x${height}.png`), clip });
+    }
+  }
 });
 
 test('no console errors, page errors or unhandled rejections', () => {

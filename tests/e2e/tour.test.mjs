@@ -10,6 +10,7 @@ import path from 'node:path';
 import { after, before, test } from 'node:test';
 
 import { closeSuite, loadFresh, openSuite, plannedTexts, shotDir } from './helpers.mjs';
+import { covered, drawnNow, mapKeepClear } from './layout-helpers.mjs';
 
 let server, browser, page, qs;
 
@@ -278,7 +279,7 @@ test('a scripted user completes each step; the wrong thing does not complete it;
   await waitPanel(() => document.querySelector('#tour-panel').hidden);
 });
 
-test('every step’s panel stays in the window and clear of what it outlines at 1024×700, 1366×768 and 1920×1080', async () => {
+test('every step’s panel stays in the window, clear of what it outlines, of the Now card and of the map’s robots and paths at 1024×700, 1366×768 and 1920×1080', async () => {
   for (const [width, height] of [[1024, 700], [1366, 768], [1920, 1080]]) {
     await page.setViewportSize({ width, height });
     await fresh('#preset=env1-s1');
@@ -293,9 +294,19 @@ test('every step’s panel stays in the window and clear of what it outlines at 
         const a = window.quadsteerDemo;
         return a.plans.multi && a.plans.multi.job.gen === a.gen && a.rows.multi.state === 'done';
       }, null, { timeout: 90000 });
+      // the player paused (a plan plays as it arrives: the switch step would be done before it is looked at), the
+      // map drawn for the plan shown, then two looks of the tour (it places itself again after a new drawing)
+      await page.evaluate(() => window.quadsteerDemo.player.pause());
+      await drawnNow(page);
       await tourLooked();
       const box = await page.evaluate(() => { const r = document.querySelector('#tour-panel').getBoundingClientRect(); return { x0: r.left, y0: r.top, x1: r.right, y1: r.bottom }; });
       assert.ok(box.x0 >= 0 && box.y0 >= 0 && box.x1 <= width && box.y1 <= height, `${width}×${height} step ${i + 1}: the panel ${JSON.stringify(box)} is in the window`);
+      // the Now card (the part of it in the window, if the results column has not scrolled it away), the map's start, goal and driven robot, their labels and the
+      // paths: none under the panel (the band and the axis labels it covers only if it must)
+      const now = await page.$eval('.now-card', (el) => { const r = el.getBoundingClientRect(); return { what: 'Now card', x0: r.left, y0: Math.max(0, r.top), x1: r.right, y1: Math.min(innerHeight, r.bottom) }; });
+      const keep = await mapKeepClear(page, { driven: true });
+      keep.boxes = keep.boxes.filter((b) => / (robot|label)$/.test(b.what) && !b.what.startsWith('axis'));
+      assert.deepEqual(covered(box, keep, [now]), [], `${width}×${height} step ${i + 1}: the panel ${JSON.stringify(box)} covers nothing of these`);
       const marks = await outlined();
       assert.ok(marks.length > 0, `step ${i + 1} outlines what it asks for`);
       for (const mk of marks) {

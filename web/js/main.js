@@ -773,7 +773,7 @@ $('#scrubber').addEventListener('input', (e) => player.scrub(Number(e.target.val
 $('#speed').addEventListener('change', (e) => (player.speed = Number(e.target.value)));
 // the tab bar (tabs.js: clicks, Left/Right/Home/End) and the first-use hint on the map (drag-hint.js)
 const tabBar = new TabBar($('.tabs'), showTab);
-const dragHint = new DragHint($('#drag-hint'), mainView, state, () => app.ui.compare === 'side');
+const dragHint = new DragHint($('#drag-hint'), mainView, state);
 window.addEventListener('hashchange', () => loadFromHash());
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4];

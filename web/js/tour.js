@@ -4,15 +4,22 @@
 // the tab, the "Why this path won" dialog — until the user has done it; then it says what happened, in numbers
 // computed from the plans shown. A non-modal panel (role="dialog", aria-modal false): the page stays usable
 // behind it, Escape or × closes it, Back and Next move between the steps.
+import { coverCost, mapBoxes, placeBox } from './clear-place.js';
 import { DEFAULT_MODES, failureMessage } from './config.js';
 import { COST_TERMS, roundedTerms } from './metrics.js';
 import { NOTATION, robotSymbols } from './paper-symbols.js';
+import { robotOf } from './robot-draw.js';
 import { currentPlan } from './scene.js';
 
 /** The presets of the tour: a side-parking slot where Ackermann alone needs a reversal, and a closet to turn in. */
 export const TOUR_PRESETS = { parking: 'env2-s1', closet: 'demo-spin' };
 
 const f2 = (v) => v.toFixed(2);
+/**
+ * The weight (per px²) of what the panel must never cover (the outlined controls, the Now card, the map's robots
+ * and paths): 1 px² of it weighs more than all the rest the panel could cover (its area at weight ≤ 30).
+ */
+const HARD = 1e7;
 const plural = (n, one, many = `${one}s`) => `${n} ${n === 1 ? one : many}`;
 const wrap = (a) => Math.atan2(Math.sin(a), Math.cos(a));
 
@@ -416,6 +423,8 @@ export class Tour {
     }
     this.show(on, hint, ctx);
     if (this.panel.offsetHeight !== this.placedHeight) this.place(); // its text grew or shrank: still in the window
+    // the map drawn anew (a plan arrived, the view moved): placed again if it now covers a robot or a path
+    else if (app.views && app.views.main && app.views.main.drawn !== this.placedDrawn) this.place(true);
   }
 
   render() {
@@ -472,17 +481,55 @@ export class Tour {
     this.place();
   }
 
-  /** Puts the panel in the first corner of the window where it covers none of the outlined controls. */
-  place() {
+  /**
+   * What the panel must leave clear, in window px (clear-place.js): the outlined controls and the *Now* card
+   * (weight HARD), the map's start and goal robots, their labels and the paths with the robot driving them (HARD);
+   * and, if it must, rather the rest of the map than its legend, scale bar and axis labels, the first-use hint or
+   * the player.
+   */
+  keepClear() {
+    const out = [];
+    const add = (el, pad, weight, what) => {
+      if (!el || !el.checkVisibility()) return;
+      const r = el.getBoundingClientRect();
+      if (r.width && r.height) out.push({ x0: r.left - pad, y0: r.top - pad, x1: r.right + pad, y1: r.bottom + pad, weight, what });
+    };
+    for (const el of this.targets) add(el, 6, HARD, 'target');
+    add(document.querySelector('.now-card'), 4, HARD, 'now');
+    add(document.querySelector('#drag-hint'), 4, 30, 'hint');
+    add(document.querySelector('.playbar'), 0, 3, 'player');
+    const view = this.app.views && this.app.views.main;
+    if (view && view.drawn && view.canvas.checkVisibility()) {
+      const c = view.canvas.getBoundingClientRect(), vp = view.vp, robot = robotOf(this.app.state.doc);
+      add(view.canvas, 0, 1, 'map');
+      const reach = (Math.hypot(robot.length, robot.width) / 2) / vp.px(1);
+      for (const b of mapBoxes(view, this.app.state.doc, { gap: 6, reach: reach + 10, pathPad: reach, chrome: 30, robots: HARD, path: HARD })) {
+        // the part on the canvas, in window px
+        const x0 = Math.max(0, b.x0), y0 = Math.max(0, b.y0), x1 = Math.min(c.width, b.x1), y1 = Math.min(c.height, b.y1);
+        if (x1 > x0 && y1 > y0) out.push({ x0: c.left + x0, y0: c.top + y0, x1: c.left + x1, y1: c.top + y1, weight: b.weight, what: b.what });
+      }
+      this.placedDrawn = view.drawn;
+    }
+    return out;
+  }
+
+  /**
+   * Puts the panel where it covers none of what keepClear names: the first window corner (bottom right, bottom left,
+   * top right, top left, below the top bar) that covers none of it, else the clear place nearest the window's edge,
+   * else the place that covers least. `keep`: it stays where it is if that covers nothing it must not.
+   */
+  place(keep = false) {
     if (!this.isOpen) return;
     const p = this.panel, w = p.offsetWidth, h = p.offsetHeight, W = document.documentElement.clientWidth, H = window.innerHeight, m = 12;
     this.placedHeight = h;
     const top = Math.min(H - h - m, (document.querySelector('.topbar')?.getBoundingClientRect().bottom ?? 0) + m);
-    const corners = [[W - w - m, H - h - m], [m, H - h - m], [W - w - m, top], [m, top]];
-    const rects = this.targets.map((el) => el.getBoundingClientRect());
-    const covers = ([x, y]) => rects.some((r) => r.right > x && r.left < x + w && r.bottom > y && r.top < y + h);
-    const [x, y] = corners.find((c) => !covers(c)) || corners[0];
-    p.style.left = `${Math.max(0, x)}px`;
-    p.style.top = `${Math.max(0, y)}px`;
+    const boxes = this.keepClear();
+    const x = parseFloat(p.style.left), y = parseFloat(p.style.top);
+    if (keep && coverCost({ x0: x, y0: y, x1: x + w, y1: y + h }, boxes.filter((b) => b.weight >= HARD)) < HARD) return;
+    const best = placeBox(w, h, { x0: m, y0: Math.max(0, top), x1: W - m, y1: H - m }, boxes,
+      { corners: ['bottom-right', 'bottom-left', 'top-right', 'top-left'], step: 16 });
+    p.dataset.place = best.name;
+    p.style.left = `${Math.max(0, Math.round(best.x))}px`;
+    p.style.top = `${Math.max(0, Math.round(best.y))}px`;
   }
 }
