@@ -51,15 +51,20 @@ export class DragHint {
    */
   place() {
     if (this.el.hidden) return;
-    const c = this.view.canvas, w = this.el.offsetWidth, h = this.el.offsetHeight, d = this.view.drawn;
-    if (!w || !c.clientWidth || !d) return;
+    const c = this.view.canvas, d = this.view.drawn;
+    if (!c.clientWidth || !d) return;
+    const a = d.area, bounds = { x0: a.x0 + GAP, y0: a.y0 + GAP, x1: a.x1 - GAP, y1: a.y1 - GAP };
+    // never wider than the drawing area (side by side the map is half the row), nor than app.css says
+    const maxWidth = `min(300px, calc(50% - 24px), ${Math.max(120, Math.floor(bounds.x1 - bounds.x0))}px)`;
+    if (this.maxWidth !== maxWidth) { this.maxWidth = maxWidth; this.el.style.maxWidth = maxWidth; }
+    const w = this.el.offsetWidth, h = this.el.offsetHeight;
+    if (!w) return;
     // placed again only when the map was drawn anew (the view, the poses, the paths or the canvas's size changed)
     if (this.placedFor && this.placedFor.d === d && this.placedFor.w === w && this.placedFor.h === h) return;
     this.placedFor = { d, w, h };
     const vp = this.view.vp, robot = robotOf(this.state.doc);
     const reach = (Math.hypot(robot.length, robot.width) / 2 + headingLength(vp, robot) + vp.px(10)) / vp.px(1);
     const boxes = mapBoxes(this.view, this.state.doc, { gap: GAP, reach, pathPad: 6 });
-    const a = d.area, bounds = { x0: a.x0 + GAP, y0: a.y0 + GAP, x1: a.x1 - GAP, y1: a.y1 - GAP };
     const best = placeBox(w, h, bounds, boxes);
     const x = Math.round(c.offsetLeft + best.x), y = Math.round(c.offsetTop + best.y);
     this.el.dataset.corner = best.name;

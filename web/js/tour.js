@@ -499,6 +499,7 @@ export class Tour {
     add(document.querySelector('#drag-hint'), 4, 30, 'hint');
     add(document.querySelector('.playbar'), 0, 3, 'player');
     const view = this.app.views && this.app.views.main;
+    this.placedDrawn = view && view.drawn;
     if (view && view.drawn && view.canvas.checkVisibility()) {
       const c = view.canvas.getBoundingClientRect(), vp = view.vp, robot = robotOf(this.app.state.doc);
       add(view.canvas, 0, 1, 'map');
@@ -508,7 +509,6 @@ export class Tour {
         const x0 = Math.max(0, b.x0), y0 = Math.max(0, b.y0), x1 = Math.min(c.width, b.x1), y1 = Math.min(c.height, b.y1);
         if (x1 > x0 && y1 > y0) out.push({ x0: c.left + x0, y0: c.top + y0, x1: c.left + x1, y1: c.top + y1, weight: b.weight, what: b.what });
       }
-      this.placedDrawn = view.drawn;
     }
     return out;
   }
@@ -525,7 +525,7 @@ export class Tour {
     const top = Math.min(H - h - m, (document.querySelector('.topbar')?.getBoundingClientRect().bottom ?? 0) + m);
     const boxes = this.keepClear();
     const x = parseFloat(p.style.left), y = parseFloat(p.style.top);
-    if (keep && coverCost({ x0: x, y0: y, x1: x + w, y1: y + h }, boxes.filter((b) => b.weight >= HARD)) < HARD) return;
+    if (keep && Number.isFinite(x) && Number.isFinite(y) && coverCost({ x0: x, y0: y, x1: x + w, y1: y + h }, boxes.filter((b) => b.weight >= HARD)) < HARD) return;
     const best = placeBox(w, h, { x0: m, y0: Math.max(0, top), x1: W - m, y1: H - m }, boxes,
       { corners: ['bottom-right', 'bottom-left', 'top-right', 'top-left'], step: 16 });
     p.dataset.place = best.name;
