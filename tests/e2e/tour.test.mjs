@@ -316,6 +316,13 @@ test('every step’s panel stays in the window, clear of what it outlines, of th
       }
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
       assert.ok(overflow <= 0, `${width}×${height}: nothing overflows sideways (${overflow} px)`);
+      if (step !== 'cost') {
+        // the robot the step is about, in the Now card, is in the window: only the cost step outlines something further
+        // down the results column (the Cost split), and the step after it scrolls back
+        const robot = await page.$eval('#wheel-view', (el) => { const r = el.getBoundingClientRect(); return { y0: r.top, y1: r.bottom, scrolled: window.scrollY }; });
+        assert.ok(robot.y0 >= 0 && robot.y0 + 0.5 * (robot.y1 - robot.y0) <= height,
+          `${width}×${height} step ${i + 1}: the Now card's robot is in the window (${robot.y0.toFixed(0)}–${robot.y1.toFixed(0)} px; the page scrolled ${robot.scrolled} px)`);
+      }
       await page.screenshot({ path: path.join(shotDir, `tour-step${i + 1}-${width}x${height}.png`) });
       if (i < 4) await page.click('.tour-next');
     }

@@ -352,10 +352,17 @@ export class Tour {
     this.opener.focus();
   }
 
-  /** Goes to step i: sets up its preset and modes, then watches. */
+  /**
+   * Goes to step i: sets up its preset and modes, then watches. The page and the results column start each step at
+   * their top — the map, the player and the Now card, where the robot drives — and scroll on only to what the step
+   * outlines (the cost step's Cost split would otherwise keep the Now card out of view in the spin step after it).
+   */
   go(i) {
     this.index = Math.max(0, Math.min(this.steps.length - 1, i));
     this.seen = {};
+    const results = document.querySelector('.results');
+    if (results) results.scrollTop = 0;
+    window.scrollTo(0, 0);
     this.render();
     this.enter(false);
   }
