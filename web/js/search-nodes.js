@@ -7,9 +7,6 @@
 /** How many nodes a set holds (0 for none). */
 export const nodeCount = (nodes) => (nodes ? nodes.count : 0);
 
-export const nodeX = (nodes, i) => nodes.pose[3 * i];
-export const nodeY = (nodes, i) => nodes.pose[3 * i + 1];
-
 /**
  * Node i as planWithTrace() gives it, its keys in that order: {mode, parent, theta, x, y} of an expanded node,
  * {by, expanded, left, mode, theta, x, y} of a generated one.
