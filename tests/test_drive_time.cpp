@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "budgeted_scenario.hpp"
 #include "planner_checks.hpp"
 #include "quadsteer/io/scenario_json.hpp"
 #include "quadsteer/kinematics/drive_time.hpp"
@@ -131,7 +132,7 @@ TEST(DriveTime, RandomElementSequencesMatchTheTrajectory) {
 TEST(DriveTime, EveryScenarioPlanUnderTheCostObjectiveMatchesTheTrajectory) {
   for (const auto& entry : std::filesystem::directory_iterator(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios")) {
     if (entry.path().extension() != ".json") continue;
-    const Scenario s = io::load_scenario_file(entry.path().string()).scenario;
+    const Scenario s = load_budgeted_scenario(entry.path().string());
     const PlanResult r = plan_scenario(s);
     ASSERT_TRUE(r.success) << entry.path();
     ASSERT_TRUE(r.trajectory.has_value());
@@ -170,7 +171,7 @@ std::vector<double> times_along(const Path& path, const DriveTimer& timer) {
 TEST(TimeObjective, TheSearchsTimeAtTheGoalIsTheRawTrajectorysOnEveryScenario) {
   for (const auto& entry : std::filesystem::directory_iterator(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios")) {
     if (entry.path().extension() != ".json") continue;
-    Scenario s = io::load_scenario_file(entry.path().string()).scenario;
+    Scenario s = load_budgeted_scenario(entry.path().string());
     s.planner.objective = Objective::time;
     s.planner.refine = false;
     const PlanResult searched = plan_scenario(s);

@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "budgeted_scenario.hpp"
 #include "planner_checks.hpp"
 #include "quadsteer/io/scenario_json.hpp"
 #include "quadsteer/plan/planner.hpp"
@@ -401,7 +402,7 @@ class PaperScenario : public ::testing::TestWithParam<std::string> {};
 // (env2-s1: a parallel slide into the slot, 10.5 m for cost 11.5, against the baseline's 10.0 m for 18.3).
 TEST_P(PaperScenario, BothPlannersSucceedEndExactlyAndMultiModalIsCheaper) {
   const std::string file = std::string(QUADSTEER_SOURCE_DIR) + "/scenarios/" + GetParam() + ".json";
-  const Scenario s = io::load_scenario_file(file).scenario;
+  const Scenario s = load_budgeted_scenario(file);
   const World world(s.map, s.robot);
   const PlannerConfig base_cfg = baseline_config(s.planner);
   HybridAStar multi_planner(world, s.planner), base_planner(world, base_cfg);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "budgeted_scenario.hpp"
 #include "planner_checks.hpp"
 #include "quadsteer/io/scenario_json.hpp"
 #include "quadsteer/plan/planner.hpp"
@@ -148,7 +149,7 @@ void expect_trace_invariants(const PlanResult& r, const PlannerConfig& cfg, Vec2
 }
 
 PlanResult traced_plan(const std::string& name, int trace_limit, PlannerConfig* cfg_out, Vec2* origin_out) {
-  Scenario s = io::load_scenario_file(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios/" + name + ".json").scenario;
+  Scenario s = load_budgeted_scenario(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios/" + name + ".json");
   s.planner.trace_limit = trace_limit;
   *cfg_out = s.planner;
   *origin_out = World(s.map, s.robot).map().origin();
@@ -187,7 +188,7 @@ TEST(SearchTrace, ACappedTraceKeepsItsInvariantsUpToTheLimit) {
 }
 
 TEST(SearchTrace, AnUntracedPlanRecordsNothingAndSearchesTheSame) {
-  Scenario s = io::load_scenario_file(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios/demo-corridor.json").scenario;
+  Scenario s = load_budgeted_scenario(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios/demo-corridor.json");
   const PlanResult plain = plan_scenario(s, false), traced = plan_scenario(s, true);
   EXPECT_TRUE(plain.trace.empty());
   EXPECT_TRUE(plain.trace_generated.empty());

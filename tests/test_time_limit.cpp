@@ -1,7 +1,7 @@
 // planner.time_limit_ms is honoured in every phase of a one-shot plan on a large map: building the map, the
 // distance field and the checker's tables, the heuristic's grid and Dijkstra, the search (issue 11, finding 4:
-// the lazy Dijkstra ran 500 ms past a 100 ms limit between two checks). The limit is measured around the call,
-// the way a caller sees it: within 10 % + 25 ms (kSlackMs).
+// the lazy Dijkstra ran 500 ms past a 100 ms limit between two checks). What a call takes is measured as the CPU
+// time of its thread: within 10 % + 25 ms (kSlackMs) of the limit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <random>
 #include <string>
+
+#include <time.h>
 
 #include "quadsteer/plan/planner.hpp"
 
@@ -31,9 +33,8 @@ Scenario large_map() {
 }
 
 /// How far past the limit a plan may return: 10 % + 25 ms. The limit is checked between chunks of work of well under
-/// a millisecond, so an honoured limit overshoots by far less; the slack is for a loaded machine, where the process
-/// can wait its turn for the CPU (a fresh clone's npm test beside a parallel build overshot a 20 ms limit by 8 ms).
-/// What this catches is a phase that does not check the limit: hundreds of milliseconds. Under AddressSanitizer
+/// a millisecond, so an honoured limit overshoots by far less. What this catches is a phase that does not check the
+/// limit: hundreds of milliseconds. Under AddressSanitizer
 /// every large allocation and release also poisons its shadow memory in one go, which adds tens of milliseconds on
 /// a 4000 × 4000 map: there the slack is 10 % + 75 ms.
 #if defined(__SANITIZE_ADDRESS__)
@@ -48,10 +49,20 @@ constexpr double kSlackMs = 25.0;
 constexpr double kSlackMs = 25.0;
 #endif
 
+/// The CPU time this thread has used, in ms. The limit is a wall-clock one, so a call that honours it spends at most
+/// the limit on the CPU, plus a chunk of work, however loaded the machine is; the wall clock around the call also
+/// counts the time the process waited for a core (134 ms around a 20 ms limit, under the sanitizers beside two
+/// browser-test runs at load average 30 on 2 cores). The planner runs on the calling thread alone.
+double thread_cpu_ms() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return 1e3 * static_cast<double>(now.tv_sec) + 1e-6 * static_cast<double>(now.tv_nsec);
+}
+
 double call_ms(const Scenario& s, PlanResult& result) {
-  const auto started = std::chrono::steady_clock::now();
+  const double started = thread_cpu_ms();
   result = plan_scenario(s);
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  return thread_cpu_ms() - started;
 }
 
 TEST(TimeLimit, IsHonouredInEveryPhaseOfAPlanOnTheLargestMap) {
@@ -84,7 +95,7 @@ TEST(TimeLimit, IsHonouredInEveryPhaseOfAPlanOnTheLargestMap) {
       EXPECT_EQ(result.reason, FailureReason::budget_exhausted);
     }
     phases += result.message + "\n";
-    std::printf("time_limit_ms %5.0f: returned after %6.1f ms, %s\n", limit, took,
+    std::printf("time_limit_ms %5.0f: returned after %6.1f ms of CPU time, %s\n", limit, took,
                 result.message.empty() ? ("in the search, " + std::to_string(result.expansions) + " expansions").c_str()
                                        : result.message.c_str());
   }
@@ -118,10 +129,10 @@ TEST(TimeLimit, AReusedPlannerStopsInItsPerPlanSetUpWithoutThrowing) {
   const World world(s.map, s.robot);
   s.planner.time_limit_ms = 20.0;
   const HybridAStar planner(world, s.planner);
-  const auto started = std::chrono::steady_clock::now();
+  const double started = thread_cpu_ms();
   PlanResult r;
   ASSERT_NO_THROW(r = planner.plan(plan_request(s)));
-  const double took = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  const double took = thread_cpu_ms() - started;
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.stopped_by(), StopCause::time);
   EXPECT_LE(took, 1.1 * 20.0 + kSlackMs) << r.message;

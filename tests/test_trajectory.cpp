@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "budgeted_scenario.hpp"
 #include "planner_checks.hpp"
 #include "quadsteer/io/scenario_json.hpp"
 #include "quadsteer/plan/planner.hpp"
@@ -284,7 +285,7 @@ const Planned& planned(const std::string& name, bool refine = true) {
   auto& p = cache[{name, refine}];
   if (!p) {
     p = std::make_unique<Planned>();
-    p->scenario = io::load_scenario_file(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios/" + name + ".json").scenario;
+    p->scenario = load_budgeted_scenario(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios/" + name + ".json");
     p->scenario.planner.refine = refine;
     p->world = std::make_unique<World>(p->scenario.map, p->scenario.robot);
     p->result = plan_scenario(p->scenario);

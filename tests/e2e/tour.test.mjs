@@ -283,6 +283,9 @@ test('every step’s panel stays in the window, clear of what it outlines, of th
   for (const [width, height] of [[1024, 700], [1366, 768], [1920, 1080]]) {
     await page.setViewportSize({ width, height });
     await fresh('#preset=env1-s1');
+    // no plan plays as it arrives, so that the switch step is still to do when it is looked at (paused only after
+    // its plan had arrived, a loaded machine let the robot drive past the switch first, and the step was done)
+    await page.evaluate(() => { const a = window.quadsteerDemo; a.autoplay = false; a.player.pause(); });
     await page.evaluate(() => { const t = window.quadsteerDemo.tour; t.index = 0; t.status.forEach((s) => { s.done = false; }); });
     await page.click('#btn-tour');
     for (const [i, step] of ['ackermann', 'lateral', 'switch', 'cost', 'spin'].entries()) {
@@ -294,9 +297,8 @@ test('every step’s panel stays in the window, clear of what it outlines, of th
         const a = window.quadsteerDemo;
         return a.plans.multi && a.plans.multi.job.gen === a.gen && a.rows.multi.state === 'done';
       }, null, { timeout: 90000 });
-      // the player paused (a plan plays as it arrives: the switch step would be done before it is looked at), the
-      // map drawn for the plan shown, then two looks of the tour (it places itself again after a new drawing)
-      await page.evaluate(() => window.quadsteerDemo.player.pause());
+      // the map drawn for the plan shown, then two looks of the tour (it places itself again after a new drawing)
+      assert.equal(await page.evaluate(() => window.quadsteerDemo.player.playing), false, 'no plan played as it arrived');
       await drawnNow(page);
       await tourLooked();
       const box = await page.evaluate(() => { const r = document.querySelector('#tour-panel').getBoundingClientRect(); return { x0: r.left, y0: r.top, x1: r.right, y1: r.bottom }; });

@@ -53,6 +53,9 @@ const app = {
   currentPreset: '',
   version: null,
   errors: [],
+  // false: a plan that arrives waits at t = 0 instead of playing (a test that must look at the tour's switch step
+  // before the robot has driven past the switch; on a loaded machine it can take a second to look)
+  autoplay: true,
 };
 window.quadsteerDemo = app;
 // the view options as the page starts: a preset link names only those that differ (url-hash.js presetHash)
@@ -436,7 +439,7 @@ function resetAnimation({ keepTime = false } = {}) {
   plots.setTracking(currentTracking(app) ? currentTracking(app).timeline : null);
   $('#plots').classList.toggle('stale', animatedStale);
   player.seek(keepTime && target ? Math.min(t, player.duration) : 0);
-  if (target && (wasPlaying || app.autoplay !== false)) player.play();
+  if (target && (wasPlaying || app.autoplay)) player.play();
 }
 
 /**
