@@ -145,7 +145,7 @@ namespace {
 /// Only the expansion budgets end a search: what these tests compare must not depend on the machine's speed (a
 /// sanitizer build is several times slower, and the time limit would end its searches elsewhere).
 PlannerConfig without_time_limit(PlannerConfig cfg = {}) {
-  cfg.time_limit_ms = 1e7;
+  cfg.time_limit_ms = kNoTimeLimitMs;
   return cfg;
 }
 

@@ -118,7 +118,7 @@ TEST(Planner, GoalBehindAGapNarrowerThanTheRobotExhaustsTheOpenList) {
   cfg.theta_bins = 24;
   // The search must end by exhausting its nodes, not by the clock: a loaded machine under the sanitizers took
   // more than the default 5 s.
-  cfg.time_limit_ms = 600000;
+  cfg.time_limit_ms = kNoTimeLimitMs;
   const PlanResult r = plan_in(world, cfg, s.start, s.goal);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.reason, FailureReason::no_path);

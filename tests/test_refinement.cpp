@@ -5,6 +5,7 @@
 #include <cmath>
 #include <variant>
 
+#include "budgeted_scenario.hpp"
 #include "planner_checks.hpp"
 #include "quadsteer/plan/planner.hpp"
 #include "quadsteer/refine/refinement.hpp"
@@ -117,7 +118,7 @@ TEST(Refinement, NeverRaisesTheCostOnRandomProblems) {
     Scenario s = random_problem(3, index);
     SCOPED_TRACE(s.name);
     if (index % 2) s.planner.modes.push_back(Mode::spin);  // and the curve-and-spin jumps
-    s.planner.time_limit_ms = 1e7;  // expansion budgets only: the same result on every machine
+    s.planner.time_limit_ms = testing::kNoTimeLimitMs;  // expansion budgets only: the same result on every machine
     s.planner.max_expansions = 20000;
     const World world(s.map, s.robot);
     const PlanResult refined = HybridAStar(world, s.planner).plan(plan_request(s));

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "budgeted_scenario.hpp"
 #include "planner_checks.hpp"
 #include "quadsteer/io/scenario_json.hpp"
 #include "quadsteer/plan/planner.hpp"
@@ -19,13 +20,10 @@ using namespace quadsteer::testing;
 
 namespace {
 
-/// Budgets on expansions alone: a time limit would make a comparison depend on the machine's load.
-constexpr double kNoTimeLimit = 1e6;
-
 PlanResult plan_with_modes(const Scenario& s, const std::vector<Mode>& modes) {
   Scenario copy = s;
   copy.planner.modes = modes;
-  copy.planner.time_limit_ms = kNoTimeLimit;
+  copy.planner.time_limit_ms = kNoTimeLimitMs;
   const World world(copy.map, copy.robot);
   return HybridAStar(world, copy.planner).plan(plan_request(copy));
 }
@@ -121,9 +119,8 @@ TEST(ScenarioFiles, EveryPathEndsExactlyAtItsGoalAndPassesTheIndependentChecks) 
   int planned = 0;
   for (const auto& entry : std::filesystem::directory_iterator(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios")) {
     if (entry.path().extension() != ".json") continue;
-    Scenario s = io::load_scenario_file(entry.path().string()).scenario;
+    const Scenario s = load_budgeted_scenario(entry.path().string());
     SCOPED_TRACE(s.name);
-    s.planner.time_limit_ms = kNoTimeLimit;
     const World world(s.map, s.robot);
     const PlanResult r = HybridAStar(world, s.planner).plan(plan_request(s));
     expect_valid_path(s, r, s.planner);
@@ -244,7 +241,7 @@ PlanResult converged_reference(Scenario s, int budget) {
   s.planner.improvement_ratio = 1e9;
   s.planner.improvement_min_expansions = budget;
   s.planner.single_mode_search = false;
-  s.planner.time_limit_ms = kNoTimeLimit;
+  s.planner.time_limit_ms = kNoTimeLimitMs;
   const World world(s.map, s.robot);
   return HybridAStar(world, s.planner).plan(plan_request(s));
 }
@@ -257,7 +254,7 @@ TEST(ProvenGap, TheLowerBoundNeverExceedsTheConvergedReferenceOnRandomProblems) 
   for (int i : {1, 5, 9, 13, 17, 21, 0, 4}) {  // fields and parking lots: their references converge in seconds
     Scenario s = random_problem(3, i);
     SCOPED_TRACE(s.name);
-    s.planner.time_limit_ms = kNoTimeLimit;
+    s.planner.time_limit_ms = kNoTimeLimitMs;
     const PlanResult reference = converged_reference(s, 150000);
     if (!reference.success || !reference.search.converged) continue;
     const PlanResult r = plan_with_modes(s, s.planner.modes);
@@ -286,7 +283,7 @@ TEST(ProvenGap, MaxGapStopsOnceTheGapIsProvedAndTheProofHolds) {
   s.map = empty_map(20, 14);
   s.start = {5, 7, 0};
   s.goal = {9, 9, 0.5};
-  s.planner.time_limit_ms = kNoTimeLimit;
+  s.planner.time_limit_ms = kNoTimeLimitMs;
   const PlanResult plain = plan_with_modes(s, kDefault);
   ASSERT_TRUE(plain.success);
   ASSERT_EQ(plain.stopped_by(), StopCause::improvement);

@@ -12,6 +12,7 @@
 
 #include <time.h>
 
+#include "budgeted_scenario.hpp"
 #include "quadsteer/plan/planner.hpp"
 
 namespace quadsteer {
@@ -141,7 +142,7 @@ TEST(TimeLimit, AReusedPlannerStopsInItsPerPlanSetUpWithoutThrowing) {
 TEST(TimeLimit, ExpansionBudgetsAreReportedAsSuchAndRepeatExactly) {
   // A run made reproducible with max_expansions says so, and gives the same result twice.
   Scenario s = large_map();
-  s.planner.time_limit_ms = 1e6;
+  s.planner.time_limit_ms = testing::kNoTimeLimitMs;
   s.planner.max_expansions = 300;
   PlanResult a, b;
   call_ms(s, a);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "budgeted_scenario.hpp"
 #include "planner_checks.hpp"
 #include "quadsteer/io/scenario_json.hpp"
 #include "quadsteer/plan/planner.hpp"
@@ -264,7 +265,7 @@ TEST(PlannerClearance, APlanKeepsItsClearanceOrSaysItCouldNot) {
   s.map.obstacles.push_back(RectObstacle{8.0, 5.5, 1.0, 4.5});  // a 1 m gap for a 0.62 m robot
   s.start = {3.0, 5.0, 0.0};
   s.goal = {15.0, 5.0, 0.0};
-  s.planner.time_limit_ms = 1e7;
+  s.planner.time_limit_ms = kNoTimeLimitMs;
   s.planner.clearance = 0.1;
   const PlanResult kept = plan_scenario(s);
   ASSERT_TRUE(kept.success);
@@ -292,8 +293,7 @@ TEST(PlannerClearance, APlanKeepsItsClearanceOrSaysItCouldNot) {
 
 TEST(TrackingPaperScenarios, DefaultDisturbancesStayWithinThePapersHardwareErrors) {
   for (const char* name : {"env1-s1", "env1-s2", "env1-s3", "env2-s1", "env2-s2", "env2-s3"}) {
-    Scenario s = io::load_scenario_file(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios/" + name + ".json").scenario;
-    s.planner.time_limit_ms = 1e7;
+    const Scenario s = load_budgeted_scenario(std::string(QUADSTEER_SOURCE_DIR) + "/scenarios/" + name + ".json");
     const PlanResult plan = plan_scenario(s);
     ASSERT_TRUE(plan.success && plan.trajectory) << name;
     const World world(s.map, s.robot);
