@@ -293,9 +293,11 @@ test('every step’s panel stays in the window, clear of what it outlines, of th
         const t = window.quadsteerDemo.tour;
         return document.querySelector('#tour-panel').dataset.step === s && t.worlds[t.step.preset] === window.quadsteerDemo.state.worldKey() && !t.busy;
       }, step);
+      // the plan of the step's scenario as shown (not one answering a request before the step set its modes: the
+      // page re-plans a moment after an edit)
       await page.waitForFunction(() => {
         const a = window.quadsteerDemo;
-        return a.plans.multi && a.plans.multi.job.gen === a.gen && a.rows.multi.state === 'done';
+        return a.plans.multi && a.plans.multi.job.gen === a.gen && a.rows.multi.state === 'done' && a.plans.multi.job.args[0].text === a.state.toText();
       }, null, { timeout: 90000 });
       // the map drawn for the plan shown, then two looks of the tour (it places itself again after a new drawing)
       assert.equal(await page.evaluate(() => window.quadsteerDemo.player.playing), false, 'no plan played as it arrived');
@@ -315,6 +317,17 @@ test('every step’s panel stays in the window, clear of what it outlines, of th
         const meets = Math.min(mk.box.x1, box.x1) > Math.max(mk.box.x0, box.x0) && Math.min(mk.box.y1, box.y1) > Math.max(mk.box.y0, box.y0);
         assert.ok(!meets, `${width}×${height} step ${i + 1}: the panel does not cover ${mk.id}`);
         assert.ok(mk.box.y1 > 0 && mk.box.y0 < height, `${width}×${height} step ${i + 1}: ${mk.id} is scrolled into the window`);
+      }
+      if (step === 'cost') {
+        // what the step compares and says without outlining it: both planners' rows of Table III and of the cost
+        // and driving time, and the sentence under the Cost split — in the window, and none under the panel
+        const about = await page.$$eval('#metrics tbody tr, #objective-summary tbody tr, #why-won', (els) => els.map((el) => {
+          const r = el.getBoundingClientRect();
+          return { what: el.id || `${el.closest('table').id} row ${el.rowIndex}`, x0: r.left, y0: r.top, x1: r.right, y1: r.bottom };
+        }));
+        assert.equal(about.length, 5, 'two rows in each table and the sentence');
+        for (const b of about) assert.ok(b.y0 >= 0 && b.y1 <= height, `${width}×${height}: ${b.what} is in the window (${b.y0.toFixed(0)}–${b.y1.toFixed(0)} px)`);
+        assert.deepEqual(covered(box, { boxes: [], paths: [] }, about), [], `${width}×${height} step 4: the panel ${JSON.stringify(box)} leaves the costs it compares in view`);
       }
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
       assert.ok(overflow <= 0, `${width}×${height}: nothing overflows sideways (${overflow} px)`);

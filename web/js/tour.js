@@ -17,9 +17,13 @@ export const TOUR_PRESETS = { parking: 'env2-s1', closet: 'demo-spin' };
 const f2 = (v) => v.toFixed(2);
 /**
  * The weight (per px²) of what the panel must never cover (the outlined controls, the Now card, the map's robots
- * and paths): 1 px² of it weighs more than all the rest the panel could cover (its area at weight ≤ 30).
+ * and paths): 1 px² of it weighs more than all the rest the panel could cover (its area at weight ≤ MENTIONED).
  */
 const HARD = 1e7;
+/** The weight of what a step's text is about without outlining it (its `mentions`): kept clear unless it cannot be. */
+const MENTIONED = 50;
+/** The weight of the wheel plots: what the robot's wheels did, the page's own lesson, rather not covered. */
+const PLOTS = 20;
 const plural = (n, one, many = `${one}s`) => `${n} ${n === 1 ? one : many}`;
 const wrap = (a) => Math.atan2(Math.sin(a), Math.cos(a));
 
@@ -79,16 +83,6 @@ export function firstSwitch(plan) {
   return d || null;
 }
 
-/** The cost terms of g(n), each with the symbol that weighs it and the words for saving on it. */
-const TERMS = [
-  ['length', 'length', 'Σ Δs'],
-  ['reverse', 'reversing', 'C_reverse·𝟙[d = −1]'],
-  ['steer', 'steering', 'C_steer·|φ|'],
-  ['steer_change', 'steer changes', 'C_steer-change·|Δφ|'],
-  ['direction_change', 'direction changes', 'C_direction-change·𝟙[d ≠ d_prev]'],
-  ['switch', 'mode switches', 'C_switch·𝟙[m ≠ m_prev]'],
-];
-
 /** A path's cost terms in hundredths as the Cost split shows them (rounded to add up to the shown cost). */
 function shownTerms(metrics) {
   const rounded = roundedTerms(metrics.cost_terms, metrics.cost);
@@ -104,7 +98,7 @@ const and = (items) => (items.length < 2 ? items.join('') : `${items.slice(0, -1
  */
 export function termComparison(multi, base) {
   const a = shownTerms(multi.metrics), b = shownTerms(base.metrics);
-  const rows = TERMS.map(([key, noun, formula], i) => ({ key, noun, formula, d: b[i] - a[i] }));
+  const rows = COST_TERMS.map(({ key, noun, formula }, i) => ({ key, noun, formula, d: b[i] - a[i] }));
   const saves = rows.filter((r) => r.d > 0).sort((x, y) => y.d - x.d);
   const pays = rows.filter((r) => r.d < 0).sort((x, y) => x.d - y.d);
   const words = (items, join) => and(items.map((r) => join(f2(Math.abs(r.d) / 100), `${r.noun} (${r.formula})`)));
@@ -117,8 +111,9 @@ export function termComparison(multi, base) {
 
 /**
  * The steps. Each has its preset, `modes(current)` → the modes it starts from (null: keep them), `targets`
- * (selectors of the controls it asks for, outlined), `todo(ctx)` (the instruction), `check(ctx)` → {done, hint,
- * result}: whether the user has done it, what is missing, and what happened.
+ * (selectors of the controls it asks for, outlined), `mentions` (selectors of what else its text is about, kept
+ * clear), `todo(ctx)` (the instruction), `check(ctx)` → {done, hint, result}: whether the user has done it, what is
+ * missing, and what happened.
  */
 const STEPS = [
   {
@@ -192,6 +187,7 @@ const STEPS = [
     id: 'cost', preset: TOUR_PRESETS.parking, title: 'Compare the cost terms',
     modes: (current) => (current.includes('lateral') ? null : ['ackermann', 'lateral']),
     targets: () => ['#btn-why', '#cost-split'],
+    mentions: ['#metrics', '#objective-summary', '#why-won'], // the costs it compares, and the sentence on them
     todo: () => `Both planners minimise one cost, g(n): length plus a price for reversing, steering, steer changes, cusps and mode
       switches. The <b>Cost split</b> in the Comparison card shows it per planner; press <b>Why this path won…</b> for the terms side by side.`,
     check({ app, modes, seen }) {
@@ -253,6 +249,21 @@ function reveal(els) {
   const r = span();
   if (r.bottom > window.innerHeight) window.scrollBy(0, Math.min(r.top - 8, r.bottom - window.innerHeight + 8));
   else if (r.top < 0) window.scrollBy(0, r.top - 8);
+}
+
+/**
+ * The part of an element that its scrolling (or clipping) ancestors show, in window px: {left, top, right, bottom,
+ * width, height} (width or height ≤ 0: none of it shows).
+ */
+function shownRect(el) {
+  let { left, top, right, bottom } = el.getBoundingClientRect();
+  for (let box = el.parentElement; box && box !== document.body; box = box.parentElement) {
+    const style = getComputedStyle(box);
+    if (style.display === 'contents' || (style.overflowX === 'visible' && style.overflowY === 'visible')) continue; // (no box: clips nothing)
+    const b = box.getBoundingClientRect();
+    left = Math.max(left, b.left); top = Math.max(top, b.top); right = Math.min(right, b.right); bottom = Math.min(bottom, b.bottom);
+  }
+  return { left, top, right, bottom, width: right - left, height: bottom - top };
 }
 
 export class Tour {
@@ -359,7 +370,6 @@ export class Tour {
    */
   go(i) {
     this.index = Math.max(0, Math.min(this.steps.length - 1, i));
-    this.seen = {};
     const results = document.querySelector('.results');
     if (results) results.scrollTop = 0;
     window.scrollTo(0, 0);
@@ -398,7 +408,7 @@ export class Tour {
     }
     if (step.id === 'spin') this.before = null;
     if (step.rewind) app.player.scrub(0);
-    this.seen = {};
+    this.seen = {}; // from here, on the step's world (no step is checked, nor the dialog seen, before it is shown)
     this.render();
     this.tick();
     this.place();
@@ -491,20 +501,23 @@ export class Tour {
   /**
    * What the panel must leave clear, in window px (clear-place.js): the outlined controls and the *Now* card
    * (weight HARD), the map's start and goal robots, their labels and the paths with the robot driving them (HARD);
-   * and, if it must, rather the rest of the map than its legend, scale bar and axis labels, the first-use hint or
-   * the player.
+   * and, if it must, rather the rest of the map than its legend, scale bar and axis labels, the first-use hint, the
+   * player, the wheel plots or what the step's text is about (its `mentions`).
    */
   keepClear() {
     const out = [];
-    const add = (el, pad, weight, what) => {
+    // clipped: only the part its scrolled columns show (a soft box; the hard ones are kept clear whole)
+    const add = (el, pad, weight, what, clipped = false) => {
       if (!el || !el.checkVisibility()) return;
-      const r = el.getBoundingClientRect();
-      if (r.width && r.height) out.push({ x0: r.left - pad, y0: r.top - pad, x1: r.right + pad, y1: r.bottom + pad, weight, what });
+      const r = clipped ? shownRect(el) : el.getBoundingClientRect();
+      if (r && r.width > 0 && r.height > 0) out.push({ x0: r.left - pad, y0: r.top - pad, x1: r.right + pad, y1: r.bottom + pad, weight, what });
     };
     for (const el of this.targets) add(el, 6, HARD, 'target');
     add(document.querySelector('.now-card'), 4, HARD, 'now');
     add(document.querySelector('#drag-hint'), 4, 30, 'hint');
     add(document.querySelector('.playbar'), 0, 3, 'player');
+    add(document.querySelector('#plots'), 4, PLOTS, 'plots', true);
+    for (const sel of this.step.mentions || []) add(document.querySelector(sel), 4, MENTIONED, 'mentioned', true);
     const view = this.app.views && this.app.views.main;
     this.placedDrawn = view && view.drawn;
     if (view && view.drawn && view.canvas.checkVisibility()) {
