@@ -31,7 +31,7 @@ function examples(markdown) {
 
 /** Inputs that other commands make: the command that writes them, run first in the scratch folder. */
 const GENERATED = {
-  'probs/sweep-1-0-parking.json': ['sweep', '--count', '1', '--write', 'probs'],
+  'probs/sweep-1-0-parking.json': ['sweep', '--count', '1', '--write', 'probs', '--no-plan', '--planner', '{"time_limit_ms": 600000}'],
   'walled.json': null,        // tests/cli/common.bash's walled_scenario: written below
   'lateral-start.json': null, // a scenario starting in lateral: written below
 };
