@@ -259,7 +259,8 @@ function shownRect(el) {
   let { left, top, right, bottom } = el.getBoundingClientRect();
   for (let box = el.parentElement; box && box !== document.body; box = box.parentElement) {
     const style = getComputedStyle(box);
-    if (style.display === 'contents' || (style.overflowX === 'visible' && style.overflowY === 'visible')) continue; // (no box: clips nothing)
+    // a box that shows all it holds clips nothing, nor does `display: contents` (it has no box of its own)
+    if (style.display === 'contents' || (style.overflowX === 'visible' && style.overflowY === 'visible')) continue;
     const b = box.getBoundingClientRect();
     left = Math.max(left, b.left); top = Math.max(top, b.top); right = Math.min(right, b.right); bottom = Math.min(bottom, b.bottom);
   }
@@ -510,7 +511,7 @@ export class Tour {
     const add = (el, pad, weight, what, clipped = false) => {
       if (!el || !el.checkVisibility()) return;
       const r = clipped ? shownRect(el) : el.getBoundingClientRect();
-      if (r && r.width > 0 && r.height > 0) out.push({ x0: r.left - pad, y0: r.top - pad, x1: r.right + pad, y1: r.bottom + pad, weight, what });
+      if (r.width > 0 && r.height > 0) out.push({ x0: r.left - pad, y0: r.top - pad, x1: r.right + pad, y1: r.bottom + pad, weight, what });
     };
     for (const el of this.targets) add(el, 6, HARD, 'target');
     add(document.querySelector('.now-card'), 4, HARD, 'now');
